@@ -1,0 +1,22 @@
+//! The evolutionary side of the RC task, in process and at full speed.
+//!
+//! - [`config`]: every model and GA setting in one serialisable tree (the `params` of a
+//!   run's JSON), with the defaults of DESIGN §2.
+//! - [`runner`]: runs one animat through one instance: world rules, decision table,
+//!   shunting landscape (cached by world content and iota), gradient ascent.
+//! - [`ga`]: the steady-state GA: initial population, 3-animat tournaments, breeding.
+//! - [`stats`]: 250-tournament windows, the 80% criterion, and the Table-1 summary.
+//! - [`evolution`]: one seeded run from start to stop.
+//! - [`streams`]: the seeded random streams, one per purpose.
+
+pub mod config;
+pub mod evolution;
+pub mod ga;
+pub mod runner;
+pub mod stats;
+pub mod streams;
+
+pub use config::{Config, ConfigError, Evaluation, GaParams};
+pub use evolution::{Progress, RunResult, StopReason, evolve};
+pub use runner::{EpisodeReport, Runner};
+pub use stats::{MapSummary, Summary, Window};

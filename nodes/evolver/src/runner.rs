@@ -1,0 +1,201 @@
+//! Runs one animat through one instance, in process.
+//!
+//! The loop answers the episode's requests: decisions come from the genome's
+//! [`DecisionTable`], moves from gradient ascent on the shunting landscape for the current
+//! grid and iota values. Landscapes are cached by (grid content, iota): the three animats
+//! of a tournament share each map instance, and an animat often returns to a world and
+//! iota setting it has seen, so most "resettles" are lookups. A landscape is a pure
+//! function of its key (settling starts from rest), so the cache changes no result.
+
+use std::collections::HashMap;
+
+use rc_decision::{ClassIota, Decision, DecisionTable};
+use rc_planner::{Inputs, Landscape, ParamError, Plateau, Shunting, ShuntingParams, next_cell};
+use rc_world::{Cell, Class, Episode, EpisodeRules, Event, Instance, Outcome, Request};
+use serde::{Deserialize, Serialize};
+
+/// What happened in one episode.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct EpisodeReport {
+    pub outcome: Outcome,
+    /// Moves made.
+    pub steps: u32,
+    pub bridges: u32,
+    /// Pick-ups, put-downs, bridge cells and wall moves, in order.
+    pub events: Vec<Event>,
+}
+
+/// Past this many cached landscapes the cache starts afresh (bounds memory on very long
+/// episodes; it never changes a result).
+const CACHE_LIMIT: usize = 4096;
+
+struct Slot {
+    cells: Vec<Class>,
+    iota: usize,
+    land: Landscape,
+}
+
+#[derive(Default)]
+struct Cache {
+    index: HashMap<(u64, usize), usize>,
+    slots: Vec<Slot>,
+    used: usize,
+}
+
+impl Cache {
+    fn clear(&mut self) {
+        self.index.clear();
+        self.used = 0;
+    }
+}
+
+/// Content hash of a grid (FNV-1a over 8 cells at a time).
+fn grid_hash(cells: &[Class]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for chunk in cells.chunks(8) {
+        let word = chunk.iter().fold(0u64, |w, &c| (w << 8) | c as u64);
+        h = (h ^ word).wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// An in-process episode runner for one grid size and one set of planner parameters.
+pub struct Runner {
+    net: Shunting,
+    plateau: Plateau,
+    rules: EpisodeRules,
+    inputs: Inputs,
+    cache: Cache,
+    settles: u64,
+    settle_sweeps: u64,
+}
+
+impl Runner {
+    pub fn new(
+        width: u16,
+        height: u16,
+        shunting: ShuntingParams,
+        rules: EpisodeRules,
+    ) -> Result<Runner, ParamError> {
+        Ok(Runner {
+            net: Shunting::new(width, height, shunting)?,
+            plateau: shunting.plateau,
+            rules,
+            inputs: Inputs::zeros(width, height),
+            cache: Cache::default(),
+            settles: 0,
+            settle_sweeps: 0,
+        })
+    }
+
+    pub fn rules(&self) -> EpisodeRules {
+        self.rules
+    }
+
+    /// Drops cached landscapes (call when the instances change, e.g. per tournament).
+    pub fn forget(&mut self) {
+        self.cache.clear();
+    }
+
+    /// Landscapes actually settled so far (cache misses), and their sweeps.
+    pub fn settle_counts(&self) -> (u64, u64) {
+        (self.settles, self.settle_sweeps)
+    }
+
+    /// The landscape for `grid` under `iota`, from the cache or settled now.
+    pub fn landscape(&mut self, grid: &rc_world::Grid, iota: &ClassIota) -> &Landscape {
+        let slot = self.slot(grid, grid_hash(grid.cells()), iota.code(), iota);
+        &self.cache.slots[slot].land
+    }
+
+    fn slot(&mut self, grid: &rc_world::Grid, hash: u64, code: usize, iota: &ClassIota) -> usize {
+        if let Some(&i) = self.cache.index.get(&(hash, code)) {
+            let s = &self.cache.slots[i];
+            if s.iota == code && s.cells == grid.cells() {
+                return i;
+            }
+        }
+        if self.cache.used >= CACHE_LIMIT {
+            self.cache.clear();
+        }
+        let i = self.cache.used;
+        if i == self.cache.slots.len() {
+            self.cache.slots.push(Slot {
+                cells: Vec::new(),
+                iota: code,
+                land: self.net.landscape(),
+            });
+        }
+        self.cache.used += 1;
+        self.inputs.fill_from_grid(grid, iota, self.net.params().e);
+        let slot = &mut self.cache.slots[i];
+        slot.cells.clear();
+        slot.cells.extend_from_slice(grid.cells());
+        slot.iota = code;
+        let s = self.net.settle(&self.inputs, &mut slot.land);
+        self.settles += 1;
+        self.settle_sweeps += s.sweeps as u64;
+        // On a hash collision the older entry simply loses its index.
+        self.cache.index.insert((hash, code), i);
+        i
+    }
+
+    /// Runs `table`'s animat on `instance`. When `path` is given, it receives the start
+    /// cell and then the cell after every move.
+    pub fn run(
+        &mut self,
+        instance: &Instance,
+        table: &DecisionTable,
+        mut path: Option<&mut Vec<Cell>>,
+    ) -> EpisodeReport {
+        let mut ep = Episode::new(instance, self.rules);
+        if let Some(p) = path.as_deref_mut() {
+            p.push(ep.position());
+        }
+        let mut latest: Option<Decision> = None;
+        // The landscape in use: valid for (world version, iota code).
+        let mut current: Option<(u64, usize, usize)> = None;
+        let mut hash: Option<(u64, u64)> = None;
+        loop {
+            match ep.request() {
+                Request::Decide(state) => {
+                    let d = table.get(state);
+                    ep.decide(d.action)
+                        .expect("a decision answers a decision request");
+                    latest = Some(d);
+                }
+                Request::Move => {
+                    let iota = latest.expect("a move always follows a decision").iota;
+                    let (version, code) = (ep.version(), iota.code());
+                    let slot = match current {
+                        Some((v, c, s)) if v == version && c == code => s,
+                        _ => {
+                            let h = match hash {
+                                Some((v, h)) if v == version => h,
+                                _ => grid_hash(ep.grid().cells()),
+                            };
+                            hash = Some((version, h));
+                            let s = self.slot(ep.grid(), h, code, &iota);
+                            current = Some((version, code, s));
+                            s
+                        }
+                    };
+                    let next = next_cell(&self.cache.slots[slot].land, ep.position(), self.plateau);
+                    ep.move_to(next)
+                        .expect("gradient ascent moves to a neighbour or stays");
+                    if let Some(p) = path.as_deref_mut() {
+                        p.push(next);
+                    }
+                }
+                Request::Done(outcome) => {
+                    return EpisodeReport {
+                        outcome,
+                        steps: ep.step(),
+                        bridges: ep.bridges(),
+                        events: ep.events().to_vec(),
+                    };
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,21 @@
+//! Yang & Meng's shunting neural field as a grid planner, after Robinson, Ellis & Channon
+//! (ECAL 2007), Eq. 1:
+//!
+//! ```text
+//! dx_i/dt = -A x_i + I_i + sum_{j in 8-neighbourhood(i)} w_ij [x_j]^+
+//! ```
+//!
+//! - [`params`]: A, E, the weight rule and the convergence rule, validated so that a
+//!   setting whose activity would diverge is refused with the reason.
+//! - [`field`]: the landscape: settling to the steady state and integrating in time.
+//! - [`navigate`]: gradient ascent, with the tie and plateau rules.
+//! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
+
+pub mod bfs;
+pub mod field;
+pub mod navigate;
+pub mod params;
+
+pub use field::{Inputs, Landscape, Settle, Shunting};
+pub use navigate::next_cell;
+pub use params::{ParamError, Plateau, ShuntingParams, WeightRule};

@@ -1,0 +1,210 @@
+//! The shunting network's parameters and why they are what they are
+//! (`docs/decisions/0001-shunting-parameters.md`).
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// How the lateral weight `w_ij` depends on the distance `d` between two cells.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WeightRule {
+    /// Yang & Meng: `w = mu / d` (orthogonal `mu`, diagonal `mu / sqrt 2`). Default.
+    InverseDistance,
+    /// The paper's literal text, "the Euclidean distance": `w = mu * d`.
+    Distance,
+}
+
+/// What gradient ascent does when no neighbour is more active than the current cell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Plateau {
+    /// Move to the most active neighbour anyway: the paper's text ("picks the one with the
+    /// highest value"). Default.
+    Move,
+    /// Stay on the current cell (Yang & Meng's robot at its target).
+    Stay,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ShuntingParams {
+    /// Passive decay rate A. Must exceed the row sum of the weights (see [`ShuntingParams::validate`]).
+    pub a: f64,
+    /// Magnitude E of the external input: +E for targets, -E for obstacles (paper: 15).
+    pub e: f64,
+    /// Weight scale mu.
+    pub mu: f64,
+    pub weights: WeightRule,
+    /// Settling stops after the first forward-and-backward sweep pair whose backward
+    /// sweep changed no activity by more than `tolerance * E / A` (E / A is the least
+    /// activity of a target cell, so this is relative to the landscape's peak).
+    pub tolerance: f64,
+    /// Over-relaxation factor of the Gauss-Seidel sweeps (1 = plain Gauss-Seidel); it
+    /// changes how fast the steady state is reached, not the steady state.
+    pub relaxation: f64,
+    /// Settling gives up (reporting `converged: false`) after this many sweeps.
+    pub max_sweeps: u32,
+    pub plateau: Plateau,
+}
+
+impl Default for ShuntingParams {
+    fn default() -> Self {
+        ShuntingParams {
+            a: 10.0,
+            e: 15.0,
+            mu: 1.0,
+            weights: WeightRule::InverseDistance,
+            tolerance: 1e-9,
+            relaxation: 1.15,
+            max_sweeps: 10_000,
+            plateau: Plateau::Move,
+        }
+    }
+}
+
+#[derive(Debug, Error, PartialEq)]
+pub enum ParamError {
+    #[error("{name} = {value} is invalid: it must be a finite number above 0")]
+    NotPositive { name: &'static str, value: f64 },
+    #[error(
+        "A = {a} would let activity diverge: A must exceed the weights' row sum {row_sum:.4} (4 orthogonal weights {orth:.4} and 4 diagonal weights {diag:.4}); choose A > {row_sum:.4} or a smaller mu"
+    )]
+    Unstable {
+        a: f64,
+        row_sum: f64,
+        orth: f64,
+        diag: f64,
+    },
+    #[error("tolerance = {0} is invalid: it must be above 0 and below 1")]
+    Tolerance(f64),
+    #[error("relaxation = {0} is invalid: over-relaxation converges only for 0 < relaxation < 2")]
+    Relaxation(f64),
+    #[error("max_sweeps must be at least 1")]
+    NoSweeps,
+    #[error(
+        "dt = {dt} is invalid: explicit Euler on this network is stable only for 0 < dt < 2 / (A + row sum) = {limit:.6}"
+    )]
+    TimeStep { dt: f64, limit: f64 },
+}
+
+impl ShuntingParams {
+    /// The (orthogonal, diagonal) weights.
+    pub fn weights(&self) -> (f64, f64) {
+        let s2 = std::f64::consts::SQRT_2;
+        match self.weights {
+            WeightRule::InverseDistance => (self.mu, self.mu / s2),
+            WeightRule::Distance => (self.mu, self.mu * s2),
+        }
+    }
+
+    /// The largest sum of a neuron's incoming weights (an interior cell's).
+    pub fn row_sum(&self) -> f64 {
+        let (o, d) = self.weights();
+        4.0 * o + 4.0 * d
+    }
+
+    /// Refuses settings under which Eq. 1 has no unique, reachable steady state.
+    ///
+    /// With `S` the row sum, the map `x -> (I + W [x]^+) / A` is a contraction in the max
+    /// norm with factor `S / A` whenever `A > S`; then the steady state exists, is unique,
+    /// and Gauss-Seidel sweeps converge to it from any start, on any grid size. For
+    /// `A <= S` activity grows without bound on a large enough open grid (on a finite
+    /// grid the exact limit is the spectral radius, a little below `S`), so the bound is
+    /// taken as the contract.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, value) in [("A", self.a), ("E", self.e), ("mu", self.mu)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(ParamError::NotPositive { name, value });
+            }
+        }
+        let (orth, diag) = self.weights();
+        let row_sum = self.row_sum();
+        if self.a <= row_sum {
+            return Err(ParamError::Unstable {
+                a: self.a,
+                row_sum,
+                orth,
+                diag,
+            });
+        }
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return Err(ParamError::Tolerance(self.tolerance));
+        }
+        if !(self.relaxation > 0.0 && self.relaxation < 2.0) {
+            return Err(ParamError::Relaxation(self.relaxation));
+        }
+        if self.max_sweeps == 0 {
+            return Err(ParamError::NoSweeps);
+        }
+        Ok(())
+    }
+
+    /// Refuses an Euler step that would oscillate out of control: the network's
+    /// eigenvalues lie in `[-(A + S), -(A - S)]`, and explicit Euler is stable for
+    /// `dt < 2 / (A + S)`.
+    pub fn validate_dt(&self, dt: f64) -> Result<(), ParamError> {
+        let limit = 2.0 / (self.a + self.row_sum());
+        if !(dt.is_finite() && dt > 0.0 && dt < limit) {
+            return Err(ParamError::TimeStep { dt, limit });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_for_both_weight_rules() {
+        let p = ShuntingParams::default();
+        p.validate().unwrap();
+        ShuntingParams {
+            weights: WeightRule::Distance,
+            ..p
+        }
+        .validate()
+        .unwrap();
+        assert!((p.row_sum() - (4.0 + 2.0 * std::f64::consts::SQRT_2)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn diverging_a_is_refused_with_the_bound() {
+        let p = ShuntingParams {
+            a: 6.5,
+            ..ShuntingParams::default()
+        };
+        let e = p.validate().unwrap_err();
+        assert!(matches!(e, ParamError::Unstable { a, .. } if a == 6.5));
+        assert!(e.to_string().contains("row sum 6.8284"), "{e}");
+        let p = ShuntingParams {
+            a: 9.6,
+            weights: WeightRule::Distance,
+            ..ShuntingParams::default()
+        };
+        assert!(
+            p.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("row sum 9.6569")
+        );
+        let p = ShuntingParams {
+            e: f64::NAN,
+            ..ShuntingParams::default()
+        };
+        assert!(matches!(
+            p.validate(),
+            Err(ParamError::NotPositive { name: "E", .. })
+        ));
+    }
+
+    #[test]
+    fn euler_step_bound() {
+        let p = ShuntingParams::default();
+        let limit = 2.0 / (10.0 + p.row_sum());
+        p.validate_dt(limit * 0.99).unwrap();
+        assert!(p.validate_dt(limit).is_err());
+        assert!(p.validate_dt(0.0).is_err());
+        assert!(p.validate_dt(f64::INFINITY).is_err());
+    }
+}

@@ -1,0 +1,273 @@
+//! Gradient ascent on settled landscapes: shortest paths round obstacles, the two
+//! landscapes of the paper's Fig. 2, and the tie and plateau rules.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rc_decision::{ClassIota, Iota};
+use rc_planner::{Landscape, Plateau, Shunting, ShuntingParams, WeightRule, bfs, next_cell};
+use rc_world::{Cell, Class, Grid, Instance, MapConfig, MapKind};
+
+use Iota::{Negative as N, Positive as P, Zero as Z};
+
+/// Resource attracts, traps repel: the maze tests' setting.
+const SEEK: ClassIota = ClassIota {
+    resource: P,
+    stone: Z,
+    water: Z,
+    trap: N,
+};
+
+/// Follows the gradient from `start` until it stands on a cell for which `arrived`
+/// holds; returns the path (start included). Panics on a loop, a trap or a dead end.
+fn ascend(
+    grid: &Grid,
+    iota: &ClassIota,
+    params: ShuntingParams,
+    start: Cell,
+    arrived: impl Fn(Cell) -> bool,
+) -> Vec<Cell> {
+    let net = Shunting::new(grid.width(), grid.height(), params).unwrap();
+    let mut land = net.landscape();
+    assert!(net.settle(&net.inputs(grid, iota), &mut land).converged);
+    let mut path = vec![start];
+    let mut at = start;
+    while !arrived(at) {
+        let next = next_cell(&land, at, params.plateau);
+        assert_ne!(next, at, "stuck at {at:?}");
+        assert_ne!(
+            iota.get(grid.get(next)),
+            N,
+            "stepped onto an obstacle at {next:?}"
+        );
+        assert!(
+            path.len() < grid.len(),
+            "no arrival after {} moves: {path:?}",
+            path.len()
+        );
+        path.push(next);
+        at = next;
+    }
+    path
+}
+
+fn find(grid: &Grid, class: Class) -> Vec<Cell> {
+    (0..grid.len())
+        .map(|i| grid.cell(i))
+        .filter(|&c| grid.get(c) == class)
+        .collect()
+}
+
+/// Moves of a breadth-first shortest path from `start` to the resource, avoiding traps.
+fn bfs_moves(grid: &Grid, start: Cell) -> u32 {
+    let d = bfs::distances(grid, find(grid, Class::Resource), |c| {
+        grid.get(c) != Class::Trap
+    });
+    d[grid.index(start)]
+}
+
+fn assert_shortest(rows: &[&str], start: Cell) {
+    let grid = Grid::parse(rows).unwrap();
+    for weights in [WeightRule::InverseDistance, WeightRule::Distance] {
+        let params = ShuntingParams {
+            weights,
+            ..ShuntingParams::default()
+        };
+        let path = ascend(&grid, &SEEK, params, start, |c| {
+            grid.get(c) == Class::Resource
+        });
+        let moves = path.len() as u32 - 1;
+        assert_eq!(moves, bfs_moves(&grid, start), "{weights:?}: {path:?}");
+        assert!(path.windows(2).all(|p| p[0].is_neighbour(p[1])));
+    }
+}
+
+#[test]
+fn wall_with_a_gap() {
+    let mut rows = vec!["..........t........."; 20];
+    rows[16] = "...................."; // the gap
+    rows[4] = "..........t......r..";
+    assert_shortest(&rows, Cell::new(2, 3));
+}
+
+#[test]
+fn u_shape_that_traps_a_potential_field() {
+    // A cup of traps open to the left, away from the resource; the animat starts inside,
+    // where a potential field would leave it at a local minimum against the bottom.
+    let rows = [
+        "....................",
+        "....................",
+        "....................",
+        "....................",
+        "....................",
+        "......ttttttttt.....",
+        "..............t.....",
+        "..............t.....",
+        "..............t.....",
+        "..............t...r.",
+        "..............t.....",
+        "..............t.....",
+        "..............t.....",
+        "..............t.....",
+        "......ttttttttt.....",
+        "....................",
+        "....................",
+        "....................",
+        "....................",
+        "....................",
+    ];
+    assert_shortest(&rows, Cell::new(12, 9));
+}
+
+#[test]
+fn winding_maze() {
+    // A serpentine: every fourth row is a wall with a gap at alternating ends.
+    let rows = [
+        "r...................",
+        "....................",
+        "....................",
+        "ttttttttttttttttttt.",
+        "....................",
+        "....................",
+        "....................",
+        ".ttttttttttttttttttt",
+        "....................",
+        "....................",
+        "....................",
+        "ttttttttttttttttttt.",
+        "....................",
+        "....................",
+        "....................",
+        ".ttttttttttttttttttt",
+        "....................",
+        "....................",
+        "....................",
+        "....................",
+    ];
+    assert_shortest(&rows, Cell::new(0, 19));
+    assert_eq!(
+        bfs_moves(&Grid::parse(&rows).unwrap(), Cell::new(0, 19)),
+        80
+    );
+}
+
+fn map3(seed: u64) -> Instance {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    Instance::generate(MapKind::Wide, &MapConfig::default(), &mut rng).unwrap()
+}
+
+#[test]
+fn fig2_a_resource_attracts_traps_repel() {
+    // Iota a: resource +15, stone 0, water 0, trap -15. The river carries activity, so
+    // the gradient leads straight to the resource (through the water, which is what
+    // drowns an animat that has not learnt to avoid it).
+    for seed in 0..20 {
+        let i = map3(seed);
+        let path = ascend(&i.grid, &SEEK, ShuntingParams::default(), i.start, |c| {
+            c == i.resource
+        });
+        assert_eq!(
+            path.len() as u32 - 1,
+            bfs_moves(&i.grid, i.start),
+            "seed {seed}"
+        );
+        assert!(path.iter().any(|&c| i.grid.get(c) == Class::Water));
+    }
+}
+
+#[test]
+fn fig2_b_no_activity_crosses_the_river_and_the_animat_heads_for_the_nearest_stone() {
+    // Iota b: resource +15, stone +15, water -15, trap -15.
+    let b = ClassIota {
+        resource: P,
+        stone: P,
+        water: N,
+        trap: N,
+    };
+    let net = Shunting::new(20, 20, ShuntingParams::default()).unwrap();
+    for seed in 0..20 {
+        let i = map3(seed);
+        let mut land = net.landscape();
+        net.settle(&net.inputs(&i.grid, &b), &mut land);
+        for c in find(&i.grid, Class::Water) {
+            assert!(
+                land.get(c) < 0.0,
+                "seed {seed}: water at {c:?} has {}",
+                land.get(c)
+            );
+        }
+        // The left bank is the same with nothing at all right of the river.
+        let mut left_only = i.grid.clone();
+        for k in 0..left_only.len() {
+            let c = left_only.cell(k);
+            if c.x >= 14 {
+                left_only.set(c, Class::Grass);
+            }
+        }
+        let mut land2 = net.landscape();
+        net.settle(&net.inputs(&left_only, &b), &mut land2);
+        for y in 0..20 {
+            for x in 0..12 {
+                let c = Cell::new(x, y);
+                let (a, z) = (land.get(c), land2.get(c));
+                assert!(
+                    (a - z).abs() <= 1e-9 * a.abs(),
+                    "seed {seed} {c:?}: {a} vs {z}"
+                );
+            }
+        }
+        // Gradient ascent goes to a nearest stone, by a shortest path.
+        let stones = find(&i.grid, Class::Stone);
+        let passable = |c: Cell| !matches!(i.grid.get(c), Class::Water | Class::Trap);
+        let d = bfs::distances(&i.grid, [i.start], passable);
+        let nearest = stones.iter().map(|&s| d[i.grid.index(s)]).min().unwrap();
+        let path = ascend(&i.grid, &b, ShuntingParams::default(), i.start, |c| {
+            stones.contains(&c)
+        });
+        assert_eq!(path.len() as u32 - 1, nearest, "seed {seed}: {path:?}");
+    }
+}
+
+#[test]
+fn ties_go_to_the_first_neighbour_clockwise_from_north() {
+    let flat = Landscape::from_values(3, 3, &[0.0; 9]).unwrap();
+    assert_eq!(
+        next_cell(&flat, Cell::new(1, 1), Plateau::Move),
+        Cell::new(1, 0)
+    );
+    // East and west tie above the rest: east comes first.
+    #[rustfmt::skip]
+    let v = [
+        0.0, 0.0, 0.0,
+        2.0, 1.0, 2.0,
+        0.0, 0.0, 0.0,
+    ];
+    let land = Landscape::from_values(3, 3, &v).unwrap();
+    assert_eq!(
+        next_cell(&land, Cell::new(1, 1), Plateau::Move),
+        Cell::new(2, 1)
+    );
+    // In a corner only in-grid neighbours count (E, SE, S): E wins the tie.
+    assert_eq!(
+        next_cell(&flat, Cell::new(0, 0), Plateau::Move),
+        Cell::new(1, 0)
+    );
+    assert!(Landscape::from_values(3, 3, &[0.0; 8]).is_none());
+}
+
+#[test]
+fn when_no_neighbour_is_higher_move_anyway_or_stay() {
+    #[rustfmt::skip]
+    let v = [
+        0.1, 0.2, 0.1,
+        0.3, 1.0, 0.1,
+        0.1, 0.1, 0.1,
+    ];
+    let peak = Landscape::from_values(3, 3, &v).unwrap();
+    let centre = Cell::new(1, 1);
+    assert_eq!(next_cell(&peak, centre, Plateau::Move), Cell::new(0, 1));
+    assert_eq!(next_cell(&peak, centre, Plateau::Stay), centre);
+    // Equal to the current cell is not higher.
+    let level = Landscape::from_values(3, 3, &[1.0; 9]).unwrap();
+    assert_eq!(next_cell(&level, centre, Plateau::Stay), centre);
+    assert_eq!(next_cell(&level, centre, Plateau::Move), Cell::new(1, 0));
+}
