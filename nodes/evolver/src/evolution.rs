@@ -7,8 +7,14 @@
 //! replaced by a child of the other two. Every `window` tournaments the solve counts are
 //! closed into a [`Window`]; the run stops at the end of the first window in which at
 //! least `solved_threshold` evaluations solved all maps.
+//!
+//! [`Evolution`] keeps the GA apart from how episodes are evaluated: a tournament is
+//! drawn with [`Evolution::draw`], its episodes run anywhere (in process with
+//! [`Evolution::evaluate`], or over topics), and the outcome applied with
+//! [`Evolution::apply`]. [`evolve`] is the in-process loop.
 
 use rand::Rng;
+use rand_chacha::ChaCha8Rng;
 use rc_decision::{DecisionTable, Genome};
 use rc_world::{Instance, MapKind};
 use serde::{Deserialize, Serialize};
@@ -50,6 +56,27 @@ pub struct RunResult {
     pub champion: Option<Genome>,
 }
 
+/// One drawn tournament: who meets on which instances.
+#[derive(Clone, Debug)]
+pub struct Tournament {
+    /// Population indices.
+    pub contestants: [usize; TOURNAMENT],
+    /// One instance per training map, in curriculum order.
+    pub instances: Vec<Instance>,
+}
+
+/// What applying a tournament did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Applied {
+    pub fitness: [u32; TOURNAMENT],
+    /// Index into the contestants of the one replaced.
+    pub loser: usize,
+    /// The window this tournament closed, if it closed one.
+    pub closed: Option<Window>,
+    /// Whether the stopping rule is met.
+    pub done: bool,
+}
+
 /// A snapshot for progress displays, after every tournament.
 #[derive(Clone, Copy, Debug)]
 pub struct Progress {
@@ -60,130 +87,237 @@ pub struct Progress {
     pub last: Option<Window>,
 }
 
-/// Runs one evolution. `progress` is called after every tournament.
-pub fn evolve(
+/// The state of one evolution.
+pub struct Evolution {
     seed: u64,
-    config: &Config,
-    max_tournaments: u64,
-    progress: &mut dyn FnMut(&Progress),
-) -> Result<RunResult, ConfigError> {
-    config.validate()?;
-    let ga = &config.ga;
-    let mut population_rng = stream(seed, Purpose::Population);
-    let mut select = stream(seed, Purpose::Selection);
-    let mut maps = stream(seed, Purpose::Maps);
-    let mut breeding = stream(seed, Purpose::Breeding);
+    config: Config,
+    genomes: Vec<Genome>,
+    tables: Vec<DecisionTable>,
+    select: ChaCha8Rng,
+    maps: ChaCha8Rng,
+    breeding: ChaCha8Rng,
+    tournaments: u64,
+    windows: Vec<Window>,
+    current: Window,
+    reached_80: [Option<u64>; 3],
+    reached_all: Option<u64>,
+    champion: Option<Genome>,
+}
 
-    let mut genomes: Vec<Genome> = (0..ga.population)
-        .map(|_| random_genome(config.network, ga, &mut population_rng))
-        .collect();
-    let mut tables: Vec<DecisionTable> = genomes.iter().map(DecisionTable::new).collect();
-    let mut runner = Runner::new(
-        config.map.width,
-        config.map.height,
-        config.shunting,
-        config.episode,
-    )?;
+impl Evolution {
+    /// A random initial population (weights uniform in `[-init_range, init_range]`).
+    pub fn new(seed: u64, config: &Config) -> Result<Evolution, ConfigError> {
+        config.validate()?;
+        let mut rng = stream(seed, Purpose::Population);
+        let genomes = (0..config.ga.population)
+            .map(|_| random_genome(config.network, &config.ga, &mut rng))
+            .collect();
+        Evolution::with_population(seed, config, genomes)
+    }
 
-    let mut windows = Vec::new();
-    let mut current = Window::default();
-    let mut reached_80 = [None; 3];
-    let mut reached_all = None;
-    let mut champion = None;
-    let mut tournaments = 0;
-    let mut stopped = StopReason::Limit;
-
-    while tournaments < max_tournaments {
-        let contestants = pick_three(ga.population, &mut select);
-        let mut instances = Vec::with_capacity(3);
-        for kind in MapKind::TRAINING {
-            instances.push(Instance::generate(kind, &config.map, &mut maps)?);
+    /// A given initial population (its size overrides `ga.population`).
+    pub fn with_population(
+        seed: u64,
+        config: &Config,
+        genomes: Vec<Genome>,
+    ) -> Result<Evolution, ConfigError> {
+        let mut config = config.clone();
+        config.ga.population = genomes.len();
+        config.validate()?;
+        if let Some(g) = genomes.iter().find(|g| g.shape() != config.network) {
+            return Err(ConfigError::Ga {
+                name: "population",
+                value: format!("{:?}", g.shape()),
+                why: "every genome must have the configured network shape",
+            });
         }
+        Ok(Evolution {
+            seed,
+            tables: genomes.iter().map(DecisionTable::new).collect(),
+            genomes,
+            select: stream(seed, Purpose::Selection),
+            maps: stream(seed, Purpose::Maps),
+            breeding: stream(seed, Purpose::Breeding),
+            config,
+            tournaments: 0,
+            windows: Vec::new(),
+            current: Window::default(),
+            reached_80: [None; 3],
+            reached_all: None,
+            champion: None,
+        })
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    pub fn genomes(&self) -> &[Genome] {
+        &self.genomes
+    }
+
+    pub fn table(&self, index: usize) -> &DecisionTable {
+        &self.tables[index]
+    }
+
+    pub fn tournaments(&self) -> u64 {
+        self.tournaments
+    }
+
+    /// Draws the next tournament's contestants and instances.
+    pub fn draw(&mut self) -> Tournament {
+        let contestants = pick_three(self.genomes.len(), &mut self.select);
+        let instances = MapKind::TRAINING
+            .iter()
+            .map(|&kind| {
+                Instance::generate(kind, &self.config.map, &mut self.maps)
+                    .expect("the map config was validated")
+            })
+            .collect();
+        Tournament {
+            contestants,
+            instances,
+        }
+    }
+
+    /// Runs a tournament's episodes in process: `solved[c][m]` for contestant `c` and map
+    /// `m`. Under [`Evaluation::UntilFailure`] maps after a failure are not run.
+    pub fn evaluate(&self, t: &Tournament, runner: &mut Runner) -> [[bool; 3]; TOURNAMENT] {
         runner.forget();
-        let mut fitness = [0u32; TOURNAMENT];
-        let mut solved_all_by = None;
-        for (slot, &who) in contestants.iter().enumerate() {
-            let mut all = true;
-            for (m, instance) in instances.iter().enumerate() {
-                if !all && ga.evaluation == Evaluation::UntilFailure {
+        let mut solved = [[false; 3]; TOURNAMENT];
+        for (c, &who) in t.contestants.iter().enumerate() {
+            for (m, instance) in t.instances.iter().enumerate() {
+                solved[c][m] = runner
+                    .run(instance, &self.tables[who], None)
+                    .outcome
+                    .solved();
+                if !solved[c][m] && self.config.ga.evaluation == Evaluation::UntilFailure {
                     break;
                 }
-                let solved = runner.run(instance, &tables[who], None).outcome.solved();
-                if solved {
-                    current.solved[m] += 1;
-                    fitness[slot] += ga.fitness_per_map;
-                } else {
-                    all = false;
+            }
+        }
+        solved
+    }
+
+    /// Scores a tournament, replaces its worst animat by a child of the other two, and
+    /// updates the statistics.
+    pub fn apply(&mut self, t: &Tournament, solved: &[[bool; 3]; TOURNAMENT]) -> Applied {
+        let ga = self.config.ga;
+        let mut fitness = [0u32; TOURNAMENT];
+        for (c, maps) in solved.iter().enumerate() {
+            for (m, &s) in maps.iter().enumerate() {
+                if s {
+                    self.current.solved[m] += 1;
+                    fitness[c] += ga.fitness_per_map;
                 }
             }
-            if all {
-                current.solved_all += 1;
-                solved_all_by = Some(who);
+            if maps.iter().all(|&s| s) {
+                self.current.solved_all += 1;
+                self.champion = Some(self.genomes[t.contestants[c]].clone());
             }
         }
-        if let Some(who) = solved_all_by {
-            champion = Some(genomes[who].clone());
-        }
-
         // The worst, ties broken at random (a draw only when there is a tie).
         let low = *fitness.iter().min().expect("three contestants");
         let tied: Vec<usize> = (0..TOURNAMENT).filter(|&i| fitness[i] == low).collect();
         let loser = if tied.len() == 1 {
             tied[0]
         } else {
-            tied[select.random_range(0..tied.len())]
+            tied[self.select.random_range(0..tied.len())]
         };
         let parents: Vec<usize> = (0..TOURNAMENT)
             .filter(|&i| i != loser)
-            .map(|i| contestants[i])
+            .map(|i| t.contestants[i])
             .collect();
         let child = breed(
-            &genomes[parents[0]],
-            &genomes[parents[1]],
-            ga,
-            &mut breeding,
+            &self.genomes[parents[0]],
+            &self.genomes[parents[1]],
+            &ga,
+            &mut self.breeding,
         );
-        let replaced = contestants[loser];
-        tables[replaced] = DecisionTable::new(&child);
-        genomes[replaced] = child;
-        tournaments += 1;
+        let replaced = t.contestants[loser];
+        self.tables[replaced] = DecisionTable::new(&child);
+        self.genomes[replaced] = child;
+        self.tournaments += 1;
 
         let mut closed = None;
-        if tournaments % ga.window == 0 {
-            current.tournaments = tournaments;
-            for (reached, &solved) in reached_80.iter_mut().zip(&current.solved) {
-                if reached.is_none() && solved >= ga.solved_threshold {
-                    *reached = Some(tournaments);
+        let mut done = false;
+        if self.tournaments % ga.window == 0 {
+            let mut w = std::mem::take(&mut self.current);
+            w.tournaments = self.tournaments;
+            for (reached, &n) in self.reached_80.iter_mut().zip(&w.solved) {
+                if reached.is_none() && n >= ga.solved_threshold {
+                    *reached = Some(self.tournaments);
                 }
             }
-            windows.push(current);
-            closed = Some(current);
-            current = Window::default();
-        }
-        progress(&Progress {
-            tournaments,
-            current,
-            last: windows.last().copied(),
-        });
-        if let Some(w) = closed {
             if w.solved_all >= ga.solved_threshold {
-                reached_all = Some(tournaments);
+                self.reached_all.get_or_insert(self.tournaments);
+                done = true;
+            }
+            self.windows.push(w);
+            closed = Some(w);
+        }
+        Applied {
+            fitness,
+            loser,
+            closed,
+            done,
+        }
+    }
+
+    pub fn progress(&self) -> Progress {
+        Progress {
+            tournaments: self.tournaments,
+            current: self.current,
+            last: self.windows.last().copied(),
+        }
+    }
+
+    pub fn result(&self, stopped: StopReason, runner: &Runner) -> RunResult {
+        let (settles, settle_sweeps) = runner.settle_counts();
+        RunResult {
+            seed: self.seed,
+            params: self.config.clone(),
+            tournaments: self.tournaments,
+            stopped,
+            windows: self.windows.clone(),
+            reached_80: self.reached_80,
+            reached_all: self.reached_all,
+            settles,
+            settle_sweeps,
+            champion: self.champion.clone(),
+        }
+    }
+
+    /// Runs in process until the stopping rule or `max_tournaments`; `progress` is
+    /// called after every tournament.
+    pub fn run(
+        &mut self,
+        max_tournaments: u64,
+        progress: &mut dyn FnMut(&Progress),
+    ) -> Result<RunResult, ConfigError> {
+        let c = &self.config;
+        let mut runner = Runner::new(c.map.width, c.map.height, c.shunting, c.episode)?;
+        let mut stopped = StopReason::Limit;
+        while self.tournaments < max_tournaments {
+            let t = self.draw();
+            let solved = self.evaluate(&t, &mut runner);
+            let applied = self.apply(&t, &solved);
+            progress(&self.progress());
+            if applied.done {
                 stopped = StopReason::Criterion;
                 break;
             }
         }
+        Ok(self.result(stopped, &runner))
     }
-    let (settles, settle_sweeps) = runner.settle_counts();
-    Ok(RunResult {
-        seed,
-        params: config.clone(),
-        tournaments,
-        stopped,
-        windows,
-        reached_80,
-        reached_all,
-        settles,
-        settle_sweeps,
-        champion,
-    })
+}
+
+/// One in-process evolution from a random population.
+pub fn evolve(
+    seed: u64,
+    config: &Config,
+    max_tournaments: u64,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<RunResult, ConfigError> {
+    Evolution::new(seed, config)?.run(max_tournaments, progress)
 }

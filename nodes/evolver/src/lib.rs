@@ -17,6 +17,6 @@ pub mod stats;
 pub mod streams;
 
 pub use config::{Config, ConfigError, Evaluation, GaParams};
-pub use evolution::{Progress, RunResult, StopReason, evolve};
+pub use evolution::{Applied, Evolution, Progress, RunResult, StopReason, Tournament, evolve};
 pub use runner::{EpisodeReport, Runner};
 pub use stats::{MapSummary, Summary, Window};

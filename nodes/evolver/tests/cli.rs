@@ -1,0 +1,161 @@
+//! The `evolver` command line: JSON shape, byte-identical output whatever `--jobs`, and
+//! errors that name the bad value.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn evolver(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_evolver"))
+        .args(args)
+        .output()
+        .expect("the evolver binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rc-evolver-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn single_run_json_has_the_documented_fields() {
+    let path = scratch("single.json");
+    let o = evolver(&[
+        "run",
+        "--seed",
+        "1",
+        "--max-tournaments",
+        "600",
+        "--json",
+        path.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(v["seed"], 1);
+    assert_eq!(v["tournaments"], 600);
+    assert_eq!(v["stopped"], "limit");
+    assert_eq!(v["params"]["ga"]["population"], 250);
+    assert_eq!(v["params"]["shunting"]["e"], 15.0);
+    let windows = v["windows"].as_array().unwrap();
+    assert_eq!(windows.len(), 2);
+    assert_eq!(windows[1]["tournaments"], 500);
+    assert_eq!(windows[0]["solved"].as_array().unwrap().len(), 3);
+    assert!(windows[0]["solved_all"].is_u64());
+    let reached = v["reached_80"].as_array().unwrap();
+    assert_eq!(reached.len(), 3);
+    assert!(
+        reached.iter().all(|r| r.is_null()),
+        "600 tournaments are too few: {reached:?}"
+    );
+}
+
+#[test]
+fn parallel_runs_are_byte_identical_whatever_the_jobs() {
+    let one = scratch("jobs1.json");
+    let two = scratch("jobs2.json");
+    for (path, jobs) in [(&one, "1"), (&two, "2")] {
+        let o = evolver(&[
+            "run",
+            "--seed",
+            "7",
+            "--runs",
+            "3",
+            "--jobs",
+            jobs,
+            "--max-tournaments",
+            "500",
+            "--json",
+            path.to_str().unwrap(),
+            "-q",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let (a, b) = (std::fs::read(&one).unwrap(), std::fs::read(&two).unwrap());
+    assert_eq!(a, b);
+    let v: serde_json::Value = serde_json::from_slice(&a).unwrap();
+    let seeds: Vec<u64> = v["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["seed"].as_u64().unwrap())
+        .collect();
+    assert_eq!(seeds, vec![7, 8, 9]);
+    assert_eq!(v["summary"]["runs"], 3);
+    assert_eq!(v["summary"]["maps"][2]["never"], 3);
+}
+
+#[test]
+fn bad_values_are_named_in_the_error() {
+    let o = evolver(&["run", "--seed", "1", "--decay", "5"]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("A = 5 would let activity diverge"),
+        "{}",
+        stderr(&o)
+    );
+    let o = evolver(&["run", "--seed", "1", "--stones", "1"]);
+    assert!(
+        stderr(&o).contains("map3: 1 stones cannot bridge a river 2 cells wide"),
+        "{}",
+        stderr(&o)
+    );
+    let o = evolver(&["run", "--seed", "1", "--config", "/nonexistent/config.json"]);
+    assert!(
+        stderr(&o).contains("reading config /nonexistent/config.json"),
+        "{}",
+        stderr(&o)
+    );
+    let bad = scratch("bad.json");
+    std::fs::write(&bad, r#"{"ga": {"populaton": 10}}"#).unwrap();
+    let o = evolver(&["run", "--seed", "1", "--config", bad.to_str().unwrap()]);
+    assert!(
+        stderr(&o).contains("unknown field `populaton`"),
+        "{}",
+        stderr(&o)
+    );
+    let o = evolver(&["run", "--seed", "1", "--runs", "0"]);
+    assert!(
+        stderr(&o).contains("--runs must be at least 1"),
+        "{}",
+        stderr(&o)
+    );
+    let o = evolver(&["run", "--seed", "x"]);
+    assert!(stderr(&o).contains("invalid value 'x'"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_config_file_is_read_and_echoed_in_params() {
+    let cfg = scratch("small.json");
+    std::fs::write(&cfg, r#"{"ga": {"population": 30}, "map": {"stones": 12}}"#).unwrap();
+    let out = scratch("small-out.json");
+    let o = evolver(&[
+        "run",
+        "--seed",
+        "2",
+        "--max-tournaments",
+        "10",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--traps",
+        "5",
+        "--json",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["params"]["ga"]["population"], 30);
+    assert_eq!(v["params"]["map"]["stones"], 12);
+    assert_eq!(v["params"]["map"]["traps"], 5);
+    assert!(
+        String::from_utf8_lossy(&o.stdout)
+            .contains("seed 2: stopped by Limit after 10 tournaments")
+    );
+}

@@ -1,0 +1,143 @@
+//! The steady-state GA end to end: determinism, tournaments, windows and the stopping rule.
+
+use rc_decision::{Genome, NetworkShape};
+use rc_evolver::{Config, Evaluation, Evolution, Runner, StopReason, evolve};
+
+fn config() -> Config {
+    Config::default()
+}
+
+#[test]
+fn same_seed_same_run_and_another_seed_another() {
+    let a = evolve(3, &config(), 1000, &mut |_| {}).unwrap();
+    let b = evolve(3, &config(), 1000, &mut |_| {}).unwrap();
+    assert_eq!(a, b);
+    let c = evolve(4, &config(), 1000, &mut |_| {}).unwrap();
+    assert_ne!(a.windows, c.windows);
+}
+
+#[test]
+fn windows_close_every_250_tournaments_and_count_out_of_750() {
+    let r = evolve(5, &config(), 1100, &mut |_| {}).unwrap();
+    assert_eq!(r.tournaments, 1100);
+    assert_eq!(r.stopped, StopReason::Limit);
+    let ends: Vec<u64> = r.windows.iter().map(|w| w.tournaments).collect();
+    assert_eq!(ends, vec![250, 500, 750, 1000]);
+    for w in &r.windows {
+        assert!(w.solved.iter().all(|&s| s <= 750));
+        assert!(w.solved_all <= *w.solved.iter().min().unwrap());
+    }
+    // Reached-80 is the end of the first window with 600 solves of that map.
+    for m in 0..3 {
+        let first = r
+            .windows
+            .iter()
+            .find(|w| w.solved[m] >= 600)
+            .map(|w| w.tournaments);
+        assert_eq!(r.reached_80[m], first);
+    }
+}
+
+#[test]
+fn a_population_of_bridge_builders_meets_the_stopping_rule_in_the_first_window() {
+    let genomes = vec![Genome::bridge_builder(); 250];
+    let mut e = Evolution::with_population(9, &config(), genomes).unwrap();
+    let r = e.run(100_000, &mut |_| {}).unwrap();
+    assert_eq!(r.stopped, StopReason::Criterion);
+    assert_eq!(r.tournaments, 250);
+    assert_eq!(r.reached_80, [Some(250), Some(250), Some(250)]);
+    assert_eq!(r.reached_all, Some(250));
+    assert!(r.windows[0].solved_all >= 600);
+    assert_eq!(r.champion, Some(Genome::bridge_builder()));
+}
+
+#[test]
+fn the_worst_is_replaced_by_a_child_of_the_other_two() {
+    let zero = Genome::new(NetworkShape::default(), vec![0.0; 44]).unwrap();
+    let mut cfg = config();
+    cfg.ga.p_mutation = 0.0;
+    for seed in 0..20 {
+        let genomes = vec![Genome::bridge_builder(), zero.clone(), zero.clone()];
+        let mut e = Evolution::with_population(seed, &cfg, genomes).unwrap();
+        let mut runner = Runner::new(20, 20, cfg.shunting, cfg.episode).unwrap();
+        let t = e.draw();
+        let mut sorted = t.contestants;
+        sorted.sort();
+        assert_eq!(sorted, [0, 1, 2]);
+        let solved = e.evaluate(&t, &mut runner);
+        let applied = e.apply(&t, &solved);
+        let builder = t.contestants.iter().position(|&i| i == 0).unwrap();
+        for c in 0..3 {
+            let expect = if c == builder {
+                solved[c].iter().filter(|&&s| s).count() as u32 * 100
+            } else {
+                0
+            };
+            assert_eq!(applied.fitness[c], expect);
+        }
+        assert!(
+            applied.fitness[builder] > 0,
+            "seed {seed}: the builder failed every map"
+        );
+        // One of the two (tied) zero genomes goes; the builder stays.
+        assert_ne!(applied.loser, builder);
+        assert_eq!(e.genomes()[0], Genome::bridge_builder());
+        // The child: each chromosome whole from a parent, or one cut between them.
+        let child = &e.genomes()[t.contestants[applied.loser]];
+        for k in 0..9 {
+            let (c, a, z) = (
+                child.chromosome(k),
+                Genome::bridge_builder(),
+                zero.chromosome(k),
+            );
+            let a = a.chromosome(k);
+            let from = |j: usize| {
+                if c[j] == a[j] && c[j] == z[j] {
+                    0
+                } else if c[j] == a[j] {
+                    1
+                } else {
+                    2
+                }
+            };
+            assert!(c.iter().enumerate().all(|(j, &w)| w == a[j] || w == z[j]));
+            let sources: Vec<u8> = (0..c.len()).map(from).filter(|&s| s != 0).collect();
+            assert!(
+                sources.windows(2).filter(|p| p[0] != p[1]).count() <= 1,
+                "{k}: {c:?}"
+            );
+        }
+        assert_eq!(e.tournaments(), 1);
+    }
+}
+
+#[test]
+fn until_failure_evaluation_never_solves_a_later_map_without_the_earlier_ones() {
+    let mut cfg = config();
+    cfg.ga.evaluation = Evaluation::UntilFailure;
+    let r = evolve(2, &cfg, 3000, &mut |_| {}).unwrap();
+    for w in &r.windows {
+        assert!(
+            w.solved[2] <= w.solved[1] && w.solved[1] <= w.solved[0],
+            "{w:?}"
+        );
+        assert_eq!(w.solved_all, w.solved[2]);
+    }
+    assert!(r.windows.last().unwrap().solved[0] > 0);
+}
+
+#[test]
+fn bad_populations_are_refused() {
+    let biased = Genome::new(
+        NetworkShape {
+            hidden: 4,
+            biases: true,
+        },
+        vec![0.0; 53],
+    )
+    .unwrap();
+    let e = Evolution::with_population(1, &config(), vec![biased; 3]);
+    assert!(e.err().unwrap().to_string().contains("network shape"));
+    let e = Evolution::with_population(1, &config(), vec![Genome::bridge_builder(); 2]);
+    assert!(e.err().unwrap().to_string().contains("ga.population = 2"));
+}
