@@ -67,13 +67,9 @@ fn the_worst_is_replaced_by_a_child_of_the_other_two() {
         let solved = e.evaluate(&t, &mut runner);
         let applied = e.apply(&t, &solved);
         let builder = t.contestants.iter().position(|&i| i == 0).unwrap();
-        for c in 0..3 {
-            let expect = if c == builder {
-                solved[c].iter().filter(|&&s| s).count() as u32 * 100
-            } else {
-                0
-            };
-            assert_eq!(applied.fitness[c], expect);
+        for (c, (maps, &fitness)) in solved.iter().zip(&applied.fitness).enumerate() {
+            let wins = maps.iter().filter(|&&s| s).count() as u32;
+            assert_eq!(fitness, if c == builder { wins * 100 } else { 0 });
         }
         assert!(
             applied.fitness[builder] > 0,
