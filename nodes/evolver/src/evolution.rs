@@ -88,6 +88,7 @@ pub struct Progress {
 }
 
 /// The state of one evolution.
+#[derive(Clone)]
 pub struct Evolution {
     seed: u64,
     config: Config,

@@ -6,12 +6,13 @@
 //! of a tournament share each map instance, and an animat often returns to a world and
 //! iota setting it has seen, so most "resettles" are lookups. A landscape is a pure
 //! function of its key (settling starts from rest), so the cache changes no result.
+//! The key is the landscape's sign image (see [`Cache`]).
 
 use std::collections::HashMap;
 
 use rc_decision::{ClassIota, Decision, DecisionTable};
-use rc_planner::{Inputs, Landscape, ParamError, Plateau, Shunting, ShuntingParams, next_cell};
-use rc_world::{Cell, Class, Episode, EpisodeRules, Event, Instance, Outcome, Request};
+use rc_planner::{Inputs, Landscape, ParamError, Shunting, ShuntingParams, next_cell};
+use rc_world::{Cell, Class, Episode, EpisodeRules, Event, Grid, Instance, Outcome, Request};
 use serde::{Deserialize, Serialize};
 
 /// What happened in one episode.
@@ -30,14 +31,17 @@ pub struct EpisodeReport {
 const CACHE_LIMIT: usize = 4096;
 
 struct Slot {
-    cells: Vec<Class>,
-    iota: usize,
+    signs: Vec<i8>,
     land: Landscape,
 }
 
+/// Landscapes keyed by their sign image: `iota(class)` of every cell, which is all a
+/// landscape depends on. Keying on it rather than on (grid, iota) also shares the
+/// landscape between worlds that differ only in classes of iota 0 (moving a stone that
+/// does not matter, say).
 #[derive(Default)]
 struct Cache {
-    index: HashMap<(u64, usize), usize>,
+    index: HashMap<u64, usize>,
     slots: Vec<Slot>,
     used: usize,
 }
@@ -49,11 +53,11 @@ impl Cache {
     }
 }
 
-/// Content hash of a grid (FNV-1a over 8 cells at a time).
-fn grid_hash(cells: &[Class]) -> u64 {
+/// FNV-1a over the signs, 8 cells at a time.
+fn signs_hash(signs: &[i8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for chunk in cells.chunks(8) {
-        let word = chunk.iter().fold(0u64, |w, &c| (w << 8) | c as u64);
+    for chunk in signs.chunks(8) {
+        let word = chunk.iter().fold(0u64, |w, &s| (w << 8) | (s as u8) as u64);
         h = (h ^ word).wrapping_mul(0x0000_0100_0000_01b3);
     }
     h
@@ -62,9 +66,9 @@ fn grid_hash(cells: &[Class]) -> u64 {
 /// An in-process episode runner for one grid size and one set of planner parameters.
 pub struct Runner {
     net: Shunting,
-    plateau: Plateau,
     rules: EpisodeRules,
     inputs: Inputs,
+    signs: Vec<i8>,
     cache: Cache,
     settles: u64,
     settle_sweeps: u64,
@@ -79,9 +83,9 @@ impl Runner {
     ) -> Result<Runner, ParamError> {
         Ok(Runner {
             net: Shunting::new(width, height, shunting)?,
-            plateau: shunting.plateau,
             rules,
             inputs: Inputs::zeros(width, height),
+            signs: Vec::with_capacity(width as usize * height as usize),
             cache: Cache::default(),
             settles: 0,
             settle_sweeps: 0,
@@ -103,15 +107,19 @@ impl Runner {
     }
 
     /// The landscape for `grid` under `iota`, from the cache or settled now.
-    pub fn landscape(&mut self, grid: &rc_world::Grid, iota: &ClassIota) -> &Landscape {
-        let slot = self.slot(grid, grid_hash(grid.cells()), iota.code(), iota);
+    pub fn landscape(&mut self, grid: &Grid, iota: &ClassIota) -> &Landscape {
+        let slot = self.slot(grid, iota);
         &self.cache.slots[slot].land
     }
 
-    fn slot(&mut self, grid: &rc_world::Grid, hash: u64, code: usize, iota: &ClassIota) -> usize {
-        if let Some(&i) = self.cache.index.get(&(hash, code)) {
-            let s = &self.cache.slots[i];
-            if s.iota == code && s.cells == grid.cells() {
+    fn slot(&mut self, grid: &Grid, iota: &ClassIota) -> usize {
+        let per_class = Class::ALL.map(|c| iota.get(c).value());
+        self.signs.clear();
+        self.signs
+            .extend(grid.cells().iter().map(|c| per_class[c.index()]));
+        let hash = signs_hash(&self.signs);
+        if let Some(&i) = self.cache.index.get(&hash) {
+            if self.cache.slots[i].signs == self.signs {
                 return i;
             }
         }
@@ -121,22 +129,20 @@ impl Runner {
         let i = self.cache.used;
         if i == self.cache.slots.len() {
             self.cache.slots.push(Slot {
-                cells: Vec::new(),
-                iota: code,
+                signs: Vec::new(),
                 land: self.net.landscape(),
             });
         }
         self.cache.used += 1;
-        self.inputs.fill_from_grid(grid, iota, self.net.params().e);
+        self.inputs
+            .fill_from_signs(&self.signs, self.net.params().e);
         let slot = &mut self.cache.slots[i];
-        slot.cells.clear();
-        slot.cells.extend_from_slice(grid.cells());
-        slot.iota = code;
+        slot.signs.clone_from(&self.signs);
         let s = self.net.settle(&self.inputs, &mut slot.land);
         self.settles += 1;
         self.settle_sweeps += s.sweeps as u64;
         // On a hash collision the older entry simply loses its index.
-        self.cache.index.insert((hash, code), i);
+        self.cache.index.insert(hash, i);
         i
     }
 
@@ -155,7 +161,6 @@ impl Runner {
         let mut latest: Option<Decision> = None;
         // The landscape in use: valid for (world version, iota code).
         let mut current: Option<(u64, usize, usize)> = None;
-        let mut hash: Option<(u64, u64)> = None;
         loop {
             match ep.request() {
                 Request::Decide(state) => {
@@ -170,17 +175,16 @@ impl Runner {
                     let slot = match current {
                         Some((v, c, s)) if v == version && c == code => s,
                         _ => {
-                            let h = match hash {
-                                Some((v, h)) if v == version => h,
-                                _ => grid_hash(ep.grid().cells()),
-                            };
-                            hash = Some((version, h));
-                            let s = self.slot(ep.grid(), h, code, &iota);
+                            let s = self.slot(ep.grid(), &iota);
                             current = Some((version, code, s));
                             s
                         }
                     };
-                    let next = next_cell(&self.cache.slots[slot].land, ep.position(), self.plateau);
+                    let next = next_cell(
+                        &self.cache.slots[slot].land,
+                        ep.position(),
+                        self.net.params(),
+                    );
                     ep.move_to(next)
                         .expect("gradient ascent moves to a neighbour or stays");
                     if let Some(p) = path.as_deref_mut() {

@@ -35,7 +35,7 @@ fn main() {
             trap: z,
         },
     ];
-    for omega in [1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.4] {
+    for omega in [1.0, 1.1, 1.2, 1.25, 1.3, 1.35, 1.4, 1.5] {
         let params = ShuntingParams {
             relaxation: omega,
             ..ShuntingParams::default()

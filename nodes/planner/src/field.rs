@@ -79,6 +79,22 @@ impl Inputs {
             && grid.cells().iter().any(|c| per_class[c.index()] > 0.0);
     }
 
+    /// Inputs from one sign per cell (row-major): `sign * E`. The sign image is what a
+    /// landscape depends on, so it is also the natural cache key.
+    pub fn fill_from_signs(&mut self, signs: &[i8], e: f64) {
+        let w = self.width as usize;
+        assert_eq!(signs.len(), w * self.height as usize);
+        let mut any = false;
+        for (y, row) in signs.chunks(w).enumerate() {
+            let start = (y + 1) * stride(self.width) + 1;
+            for (v, &sign) in self.values[start..start + w].iter_mut().zip(row) {
+                *v = f64::from(sign) * e;
+                any |= sign > 0;
+            }
+        }
+        self.any_positive = any;
+    }
+
     pub fn set(&mut self, cell: Cell, value: f64) {
         let i = padded_index(self.width, cell);
         self.values[i] = value;
@@ -160,6 +176,40 @@ fn positive(v: f64) -> f64 {
     if v > 0.0 { v } else { 0.0 }
 }
 
+/// Symmetric sweep pairs until a backward sweep changes no cell by more than `tolerance`
+/// times its activity.
+///
+/// Compiled twice, for the x86-64 baseline and for AVX2 (chosen at run time), because
+/// the row sums vectorise four wide with AVX2. Both do the same IEEE operations in the
+/// same order (no fused multiply-add is enabled), so the results are bit-identical.
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn sweep_until<'a>(
+    b: &mut SweepBuffers<'a>,
+    k: &SweepConstants,
+    h: usize,
+    max_sweeps: u32,
+) -> Settle {
+    for sweep in 1..=max_sweeps {
+        let mut change = Change::default();
+        for y in 1..=h {
+            sweep_row(b, y, false, k, &mut change);
+        }
+        for y in (1..=h).rev() {
+            sweep_row(b, y, true, k, &mut change);
+        }
+        if change.excess <= 0.0 {
+            return Settle {
+                sweeps: sweep,
+                converged: true,
+            };
+        }
+    }
+    Settle {
+        sweeps: max_sweeps,
+        converged: false,
+    }
+}
+
 struct SweepConstants {
     stride: usize,
     width: usize,
@@ -167,12 +217,14 @@ struct SweepConstants {
     wd: f64,
     inv_a: f64,
     omega: f64,
+    tolerance: f64,
 }
 
-/// Largest change seen in a backward sweep.
+/// The largest amount by which a cell's change in a backward sweep exceeded
+/// `tolerance` times its activity (zero or less when converged).
 #[derive(Default)]
 struct Change {
-    delta: f64,
+    excess: f64,
 }
 
 /// Working buffers for one row sweep: the activities, their positive parts `[x]^+`
@@ -231,9 +283,11 @@ fn sweep_row(
     let mut walk = |j: usize| {
         let new = base[j] + chain * prev;
         if backward {
-            let d = (new - x[j]).abs();
-            if d > change.delta {
-                change.delta = d;
+            // Relative to the cell's own activity: the far field, many orders of
+            // magnitude below the peak, must be as right as the near field.
+            let d = (new - x[j]).abs() - k.tolerance * new.abs();
+            if d > change.excess {
+                change.excess = d;
             }
         }
         x[j] = new;
@@ -338,29 +392,9 @@ impl Shunting {
             wd: self.wd,
             inv_a: self.inv_a,
             omega: self.params.relaxation,
+            tolerance: self.params.tolerance,
         };
-        // Every landscape with a positive input has activity of at least E / A (at a
-        // target) and at most E / (A - S), so E / A is the scale of "relative".
-        let scale = self.params.e * self.inv_a;
-        for sweep in 1..=self.params.max_sweeps {
-            let mut change = Change::default();
-            for y in 1..=h {
-                sweep_row(&mut buffers, y, false, &k, &mut change);
-            }
-            for y in (1..=h).rev() {
-                sweep_row(&mut buffers, y, true, &k, &mut change);
-            }
-            if change.delta <= self.params.tolerance * scale {
-                return Settle {
-                    sweeps: sweep,
-                    converged: true,
-                };
-            }
-        }
-        Settle {
-            sweeps: self.params.max_sweeps,
-            converged: false,
-        }
+        sweep_until(&mut buffers, &k, h, self.params.max_sweeps)
     }
 
     /// Advances `state` by `steps` explicit Euler steps of length `dt` (model time), to

@@ -45,6 +45,10 @@ pub struct ShuntingParams {
     /// Settling gives up (reporting `converged: false`) after this many sweeps.
     pub max_sweeps: u32,
     pub plateau: Plateau,
+    /// Gradient ascent treats two activities as tied unless they differ by more than
+    /// this fraction of the larger magnitude (see [`crate::navigate`]). It must be well
+    /// above `tolerance`, the settle's own error.
+    pub tie_tolerance: f64,
 }
 
 impl Default for ShuntingParams {
@@ -54,10 +58,11 @@ impl Default for ShuntingParams {
             e: 15.0,
             mu: 1.0,
             weights: WeightRule::InverseDistance,
-            tolerance: 1e-9,
-            relaxation: 1.15,
+            tolerance: 1e-8,
+            relaxation: 1.2,
             max_sweeps: 10_000,
             plateau: Plateau::Move,
+            tie_tolerance: 1e-6,
         }
     }
 }
@@ -79,6 +84,10 @@ pub enum ParamError {
     Tolerance(f64),
     #[error("relaxation = {0} is invalid: over-relaxation converges only for 0 < relaxation < 2")]
     Relaxation(f64),
+    #[error(
+        "tie_tolerance = {tie} is invalid: it must be below 1 and at least 10 x tolerance ({tolerance}), or settling noise would decide ties"
+    )]
+    TieTolerance { tie: f64, tolerance: f64 },
     #[error("max_sweeps must be at least 1")]
     NoSweeps,
     #[error(
@@ -129,6 +138,14 @@ impl ShuntingParams {
         }
         if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
             return Err(ParamError::Tolerance(self.tolerance));
+        }
+        if !(self.tie_tolerance >= 0.0 && self.tie_tolerance < 1.0)
+            || self.tie_tolerance < 10.0 * self.tolerance
+        {
+            return Err(ParamError::TieTolerance {
+                tie: self.tie_tolerance,
+                tolerance: self.tolerance,
+            });
         }
         if !(self.relaxation > 0.0 && self.relaxation < 2.0) {
             return Err(ParamError::Relaxation(self.relaxation));
