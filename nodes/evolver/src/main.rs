@@ -2,6 +2,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
@@ -201,40 +202,53 @@ fn run(args: RunArgs) -> Result<()> {
         ProgressBar::new(runs * args.max_tournaments)
     };
     bar.set_style(
-        ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:30}] {human_pos}/{human_len} tournaments, {per_sec} {msg}",
-        )
-        .expect("static template")
-        .progress_chars("=> "),
+        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {human_pos}/{human_len} tournaments {msg}")
+            .expect("static template")
+            .progress_chars("=> "),
     );
     let start = Instant::now();
+    // Tournaments actually run (the bar also counts the unused budget of finished runs).
+    let ran = AtomicU64::new(0);
+    let finished = AtomicU64::new(0);
     let results: Vec<Result<RunResult>> = pool.install(|| {
         seeds
             .par_iter()
             .map(|&seed| {
                 let mut done = 0u64;
-                let single = runs == 1;
                 let result = evolve(seed, &config, args.max_tournaments, &mut |p| {
+                    let total = ran.fetch_add(p.tournaments - done, Ordering::Relaxed) + p.tournaments - done;
                     bar.inc(p.tournaments - done);
                     done = p.tournaments;
-                    if single && p.tournaments % 50 == 0 {
+                    if p.tournaments % 50 == 0 {
+                        let rate = total as f64 / start.elapsed().as_secs_f64().max(1e-9);
                         let w = p.last.unwrap_or(p.current);
-                        bar.set_message(format!(
-                            "| last window solved map1 {} map2 {} map3 {} all {} of 750",
-                            w.solved[0], w.solved[1], w.solved[2], w.solved_all
-                        ));
+                        bar.set_message(if runs == 1 {
+                            format!(
+                                "| {rate:.0}/s | last window solved map1 {} map2 {} map3 {} all {} of 750",
+                                w.solved[0], w.solved[1], w.solved[2], w.solved_all
+                            )
+                        } else {
+                            format!("| {rate:.0}/s | {}/{runs} runs done", finished.load(Ordering::Relaxed))
+                        });
                     }
                 })
                 .with_context(|| format!("run with seed {seed}"))?;
+                finished.fetch_add(1, Ordering::Relaxed);
                 // A run that met the criterion early frees its share of the bar.
                 bar.inc(args.max_tournaments - done);
-                if !single {
-                    bar.println(format!(
-                        "seed {seed}: {} tournaments, {:?}; 80% at {}",
+                if runs > 1 && !args.quiet {
+                    let line = format!(
+                        "seed {seed} done: {} tournaments, stopped by {:?}; 80% reached at {}",
                         result.tournaments,
                         result.stopped,
                         reached(&result)
-                    ));
+                    );
+                    // Without a terminal the bar is hidden; say it plainly instead.
+                    if bar.is_hidden() {
+                        eprintln!("{line}");
+                    } else {
+                        bar.println(line);
+                    }
                 }
                 Ok(result)
             })

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Runs every test of the project: formatting, lints, and every crate's tests (unit,
+# integration and command-line). This is the README's test command and what CI runs.
+# Later suite-level tests (several processes over DDS) are added here as they land.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== cargo fmt --check"
+cargo fmt --all -- --check
+echo "== cargo clippy"
+cargo clippy --workspace --all-targets --locked -- -D warnings
+echo "== cargo test"
+cargo test --workspace --locked
