@@ -13,7 +13,7 @@ use rc_decision::{ClassIota, DecisionTable, Genome, Iota};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, Evolution, Runner};
 use rc_planner::bfs;
-use rc_world::{Class, Instance, MapKind};
+use rc_world::{Instance, MapKind};
 
 /// Tournaments per measured batch: short enough that a random population stays random.
 const BATCH: u64 = 100;
@@ -87,17 +87,20 @@ fn bfs_seconds(config: &Config) -> f64 {
         trap: Iota::Negative,
     };
     let reps = 300;
-    let t = Instant::now();
-    for _ in 0..reps {
-        for i in &instances {
-            let g = &i.grid;
-            black_box(bfs::distances(g, [i.resource], |c| {
-                !matches!(g.get(c), Class::Water | Class::Trap)
-            }));
+    let mut best = f64::INFINITY;
+    for _ in 0..5 {
+        let t = Instant::now();
+        for _ in 0..reps {
+            for i in &instances {
+                let g = &i.grid;
+                black_box(bfs::distances(g, [i.resource], |c| {
+                    iota.get(g.get(c)) != Iota::Negative
+                }));
+            }
         }
+        best = best.min(t.elapsed().as_secs_f64());
     }
-    let _ = iota;
-    t.elapsed().as_secs_f64() / (reps * instances.len()) as f64
+    best / (reps * instances.len()) as f64
 }
 
 fn summary() {

@@ -202,9 +202,11 @@ fn run(args: RunArgs) -> Result<()> {
         ProgressBar::new(runs * args.max_tournaments)
     };
     bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {human_pos}/{human_len} tournaments {msg}")
-            .expect("static template")
-            .progress_chars("=> "),
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:30}] {human_pos}/{human_len} tournaments {msg}",
+        )
+        .expect("static template")
+        .progress_chars("=> "),
     );
     let start = Instant::now();
     // Tournaments actually run (the bar also counts the unused budget of finished runs).

@@ -44,12 +44,15 @@ struct Cache {
     index: HashMap<u64, usize>,
     slots: Vec<Slot>,
     used: usize,
+    /// Counts clears: a slot index is valid only within one generation.
+    generation: u64,
 }
 
 impl Cache {
     fn clear(&mut self) {
         self.index.clear();
         self.used = 0;
+        self.generation += 1;
     }
 }
 
@@ -70,6 +73,7 @@ pub struct Runner {
     inputs: Inputs,
     signs: Vec<i8>,
     cache: Cache,
+    cache_limit: usize,
     settles: u64,
     settle_sweeps: u64,
 }
@@ -87,6 +91,7 @@ impl Runner {
             inputs: Inputs::zeros(width, height),
             signs: Vec::with_capacity(width as usize * height as usize),
             cache: Cache::default(),
+            cache_limit: CACHE_LIMIT,
             settles: 0,
             settle_sweeps: 0,
         })
@@ -98,6 +103,13 @@ impl Runner {
 
     /// Drops cached landscapes (call when the instances change, e.g. per tournament).
     pub fn forget(&mut self) {
+        self.cache.clear();
+    }
+
+    /// Caps the landscapes kept (default 4096, at least 1); past it the cache starts
+    /// afresh. Results do not depend on it.
+    pub fn set_cache_limit(&mut self, limit: usize) {
+        self.cache_limit = limit.max(1);
         self.cache.clear();
     }
 
@@ -123,7 +135,7 @@ impl Runner {
                 return i;
             }
         }
-        if self.cache.used >= CACHE_LIMIT {
+        if self.cache.used >= self.cache_limit {
             self.cache.clear();
         }
         let i = self.cache.used;
@@ -159,8 +171,11 @@ impl Runner {
             p.push(ep.position());
         }
         let mut latest: Option<Decision> = None;
-        // The landscape in use: valid for (world version, iota code).
-        let mut current: Option<(u64, usize, usize)> = None;
+        // Landscapes already looked up for the current world version, by iota code:
+        // an animat often alternates between a few iota settings between world changes,
+        // and this spares recomputing the sign image for each.
+        let mut version = (ep.version(), self.cache.generation);
+        let mut known: Vec<(usize, usize)> = Vec::new();
         loop {
             match ep.request() {
                 Request::Decide(state) => {
@@ -171,12 +186,21 @@ impl Runner {
                 }
                 Request::Move => {
                     let iota = latest.expect("a move always follows a decision").iota;
-                    let (version, code) = (ep.version(), iota.code());
-                    let slot = match current {
-                        Some((v, c, s)) if v == version && c == code => s,
-                        _ => {
+                    if (ep.version(), self.cache.generation) != version {
+                        version = (ep.version(), self.cache.generation);
+                        known.clear();
+                    }
+                    let code = iota.code();
+                    let slot = match known.iter().find(|&&(c, _)| c == code) {
+                        Some(&(_, s)) => s,
+                        None => {
                             let s = self.slot(ep.grid(), &iota);
-                            current = Some((version, code, s));
+                            if self.cache.generation != version.1 {
+                                // The cache started afresh: earlier slots are gone.
+                                version.1 = self.cache.generation;
+                                known.clear();
+                            }
+                            known.push((code, s));
                             s
                         }
                     };

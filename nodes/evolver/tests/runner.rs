@@ -158,6 +158,14 @@ fn the_landscape_cache_changes_no_result() {
         .map(|k| Instance::generate(MapKind::TRAINING[k % 3], &config.map, &mut maps).unwrap())
         .collect();
     let mut shared = runner(20, 20, 100);
+    // A cache of one or two landscapes starts afresh in the middle of episodes.
+    let mut tiny: Vec<Runner> = [1, 2]
+        .map(|n| {
+            let mut r = runner(20, 20, 100);
+            r.set_cache_limit(n);
+            r
+        })
+        .into();
     let mut cold_settles = 0;
     for i in &instances {
         for t in &tables {
@@ -168,6 +176,11 @@ fn the_landscape_cache_changes_no_result() {
             cold_settles += fresh.settle_counts().0;
             assert_eq!(warm, cold);
             assert_eq!(a, b);
+            for r in &mut tiny {
+                let mut c = Vec::new();
+                assert_eq!(r.run(i, t, Some(&mut c)), cold);
+                assert_eq!(c, b);
+            }
         }
     }
     let (settles, _) = shared.settle_counts();
