@@ -17,22 +17,27 @@ pub fn distances(
     passable: impl Fn(Cell) -> bool,
 ) -> Vec<u32> {
     let (w, h) = (grid.width() as i32, grid.height() as i32);
-    let open: Vec<bool> = (0..grid.len()).map(|i| passable(grid.cell(i))).collect();
+    let mut open = Vec::with_capacity(grid.len());
+    for y in 0..grid.height() {
+        for x in 0..grid.width() {
+            open.push(passable(Cell::new(x, y)));
+        }
+    }
     let mut dist = vec![UNREACHABLE; grid.len()];
-    let mut queue: Vec<u32> = Vec::with_capacity(grid.len());
+    // Cells as (x, y), so that no index is ever divided back into coordinates.
+    let mut queue: Vec<(i32, i32)> = Vec::with_capacity(grid.len());
     for t in targets {
         let i = grid.index(t);
         if dist[i] != 0 {
             dist[i] = 0;
-            queue.push(i as u32);
+            queue.push((t.x as i32, t.y as i32));
         }
     }
     let mut head = 0;
     while head < queue.len() {
-        let i = queue[head] as usize;
+        let (x, y) = queue[head];
         head += 1;
-        let (x, y) = ((i as i32) % w, (i as i32) / w);
-        let d = dist[i] + 1;
+        let d = dist[(y * w + x) as usize] + 1;
         for &(dx, dy) in &NEIGHBOURS {
             let (nx, ny) = (x + dx as i32, y + dy as i32);
             if nx < 0 || ny < 0 || nx >= w || ny >= h {
@@ -41,7 +46,7 @@ pub fn distances(
             let j = (ny * w + nx) as usize;
             if dist[j] == UNREACHABLE && open[j] {
                 dist[j] = d;
-                queue.push(j as u32);
+                queue.push((nx, ny));
             }
         }
     }
