@@ -5,23 +5,10 @@ use rc_decision::{DecisionTable, Genome, NetworkShape};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, Runner};
 use rc_planner::{Plateau, ShuntingParams};
-use rc_world::{Cell, Class, EpisodeRules, Event, Grid, Instance, MapConfig, MapKind, Outcome};
+use rc_world::{Cell, EpisodeRules, Event, Grid, Instance, MapConfig, MapKind, Outcome};
 
 fn corridor(rows: &[&str], start: Cell) -> Instance {
-    let grid = Grid::parse(rows).unwrap();
-    let resource = (0..grid.len())
-        .map(|i| grid.cell(i))
-        .find(|&c| grid.get(c) == Class::Resource)
-        .unwrap();
-    Instance {
-        kind: MapKind::Narrow,
-        grid,
-        start,
-        resource,
-        river_x: 2,
-        river_width: 1,
-        wall: None,
-    }
+    Instance::custom(Grid::parse(rows).unwrap(), start).unwrap()
 }
 
 fn runner(w: u16, h: u16, step_limit: u32) -> Runner {

@@ -227,29 +227,11 @@ fn fig2_b_no_activity_crosses_the_river_and_the_animat_heads_for_the_nearest_sto
     }
 }
 
-const MOVE: ShuntingParams = ShuntingParams {
-    plateau: Plateau::Move,
-    ..DEFAULT
-};
-const STAY: ShuntingParams = ShuntingParams {
-    plateau: Plateau::Stay,
-    ..DEFAULT
-};
-const DEFAULT: ShuntingParams = ShuntingParams {
-    a: 10.0,
-    e: 15.0,
-    mu: 1.0,
-    weights: WeightRule::InverseDistance,
-    tolerance: 1e-8,
-    relaxation: 1.2,
-    max_sweeps: 10_000,
-    plateau: Plateau::Move,
-    tie_tolerance: 1e-6,
-};
-
-#[test]
-fn the_test_defaults_are_the_defaults() {
-    assert_eq!(DEFAULT, ShuntingParams::default());
+fn navigation(plateau: Plateau) -> ShuntingParams {
+    ShuntingParams {
+        plateau,
+        ..ShuntingParams::default()
+    }
 }
 
 #[test]
@@ -263,23 +245,35 @@ fn activities_equal_up_to_settling_noise_are_ties() {
         0.0, 0.0, 0.0,
     ];
     let land = Landscape::from_values(3, 3, &v).unwrap();
-    assert_eq!(next_cell(&land, Cell::new(1, 1), &MOVE), Cell::new(1, 0));
+    assert_eq!(
+        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move)),
+        Cell::new(1, 0)
+    );
     let mut v = v;
     v[3] = 1.001;
     let land = Landscape::from_values(3, 3, &v).unwrap();
-    assert_eq!(next_cell(&land, Cell::new(1, 1), &MOVE), Cell::new(0, 1));
+    assert_eq!(
+        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move)),
+        Cell::new(0, 1)
+    );
     // Stay needs a clearly higher neighbour to move.
     let mut v = [0.0; 9];
     v[4] = 1.0;
     v[1] = 1.0 + 1e-9;
     let land = Landscape::from_values(3, 3, &v).unwrap();
-    assert_eq!(next_cell(&land, Cell::new(1, 1), &STAY), Cell::new(1, 1));
+    assert_eq!(
+        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Stay)),
+        Cell::new(1, 1)
+    );
 }
 
 #[test]
 fn ties_go_to_the_first_neighbour_clockwise_from_north() {
     let flat = Landscape::from_values(3, 3, &[0.0; 9]).unwrap();
-    assert_eq!(next_cell(&flat, Cell::new(1, 1), &MOVE), Cell::new(1, 0));
+    assert_eq!(
+        next_cell(&flat, Cell::new(1, 1), &navigation(Plateau::Move)),
+        Cell::new(1, 0)
+    );
     // East and west tie above the rest: east comes first.
     #[rustfmt::skip]
     let v = [
@@ -288,9 +282,15 @@ fn ties_go_to_the_first_neighbour_clockwise_from_north() {
         0.0, 0.0, 0.0,
     ];
     let land = Landscape::from_values(3, 3, &v).unwrap();
-    assert_eq!(next_cell(&land, Cell::new(1, 1), &MOVE), Cell::new(2, 1));
+    assert_eq!(
+        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move)),
+        Cell::new(2, 1)
+    );
     // In a corner only in-grid neighbours count (E, SE, S): E wins the tie.
-    assert_eq!(next_cell(&flat, Cell::new(0, 0), &MOVE), Cell::new(1, 0));
+    assert_eq!(
+        next_cell(&flat, Cell::new(0, 0), &navigation(Plateau::Move)),
+        Cell::new(1, 0)
+    );
     assert!(Landscape::from_values(3, 3, &[0.0; 8]).is_none());
 }
 
@@ -304,10 +304,19 @@ fn when_no_neighbour_is_higher_move_anyway_or_stay() {
     ];
     let peak = Landscape::from_values(3, 3, &v).unwrap();
     let centre = Cell::new(1, 1);
-    assert_eq!(next_cell(&peak, centre, &MOVE), Cell::new(0, 1));
-    assert_eq!(next_cell(&peak, centre, &STAY), centre);
+    assert_eq!(
+        next_cell(&peak, centre, &navigation(Plateau::Move)),
+        Cell::new(0, 1)
+    );
+    assert_eq!(next_cell(&peak, centre, &navigation(Plateau::Stay)), centre);
     // Equal to the current cell is not higher.
     let level = Landscape::from_values(3, 3, &[1.0; 9]).unwrap();
-    assert_eq!(next_cell(&level, centre, &STAY), centre);
-    assert_eq!(next_cell(&level, centre, &MOVE), Cell::new(1, 0));
+    assert_eq!(
+        next_cell(&level, centre, &navigation(Plateau::Stay)),
+        centre
+    );
+    assert_eq!(
+        next_cell(&level, centre, &navigation(Plateau::Move)),
+        Cell::new(1, 0)
+    );
 }

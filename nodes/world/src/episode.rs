@@ -378,24 +378,10 @@ impl Episode {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::maps::MapKind;
 
     /// A hand-made instance: `rows` of class letters, the animat starting at `start`.
     fn instance(rows: &[&str], start: (u16, u16)) -> Instance {
-        let grid = Grid::parse(rows).unwrap();
-        let resource = (0..grid.len())
-            .map(|i| grid.cell(i))
-            .find(|&c| grid.get(c) == Class::Resource)
-            .unwrap_or(Cell::new(0, 0));
-        Instance {
-            kind: MapKind::Wide,
-            grid,
-            start: Cell::new(start.0, start.1),
-            resource,
-            river_x: 0,
-            river_width: 0,
-            wall: None,
-        }
+        Instance::custom(Grid::parse(rows).unwrap(), Cell::new(start.0, start.1)).unwrap()
     }
 
     fn rules(step_limit: u32) -> EpisodeRules {
@@ -617,7 +603,6 @@ mod tests {
             ".wwwt..", ".wwwt..", ".wwwt..", ".www..r", ".www...", ".www...", ".www...",
         ];
         let mut i = instance(&rows, (0, 3));
-        i.kind = MapKind::Dynamic;
         i.river_x = 1;
         i.river_width = 3;
         i.wall = Some(Wall {

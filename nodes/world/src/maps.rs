@@ -22,6 +22,8 @@ pub enum MapKind {
     Wide,
     /// Fig. 5: a river wider than in training and a wall of traps that moves.
     Dynamic,
+    /// A hand-made grid ([`Instance::custom`]).
+    Custom,
 }
 
 impl MapKind {
@@ -35,6 +37,7 @@ impl MapKind {
             MapKind::Narrow => "map2",
             MapKind::Wide => "map3",
             MapKind::Dynamic => "fig5",
+            MapKind::Custom => "custom",
         }
     }
 
@@ -152,6 +155,16 @@ pub enum MapError {
         free: usize,
         left_free: usize,
     },
+    #[error("the start {start:?} is outside the {width}x{height} grid")]
+    StartOutside {
+        start: Cell,
+        width: u16,
+        height: u16,
+    },
+    #[error("the grid has no resource cell")]
+    NoResource,
+    #[error("custom maps are made with Instance::custom, not generated")]
+    NotGenerated,
     #[error(
         "fig5: the wall ({length} cells) must be shorter than the grid height ({height}) and at least 1, and its column ({column}) must be inside the grid"
     )]
@@ -173,7 +186,7 @@ struct Layout {
 }
 
 impl MapConfig {
-    fn layout(&self, kind: MapKind) -> Layout {
+    fn layout(&self, kind: MapKind) -> Result<Layout, MapError> {
         let (river_x, river_width, bridge_row, stones, wall) = match kind {
             MapKind::Bridged => (
                 self.river_x,
@@ -191,14 +204,15 @@ impl MapConfig {
                 self.dynamic_stones,
                 Some(self.wall),
             ),
+            MapKind::Custom => return Err(MapError::NotGenerated),
         };
-        Layout {
+        Ok(Layout {
             river_x,
             river_width,
             bridge_row,
             stones,
             wall,
-        }
+        })
     }
 
     /// Checks that every map type can be generated, with a message naming the bad value.
@@ -222,7 +236,7 @@ impl MapConfig {
             MapKind::Wide,
             MapKind::Dynamic,
         ] {
-            let l = self.layout(kind);
+            let l = self.layout(kind)?;
             let river_end = l.river_x.saturating_add(l.river_width);
             // The resource must not touch the river: its column is at least one past the
             // river's right edge, plus the wall's column on the Fig. 5 map.
@@ -293,6 +307,32 @@ pub struct Instance {
 }
 
 impl Instance {
+    /// A hand-made instance: any grid, with the animat at `start`. The resource is the
+    /// grid's first resource cell (row-major); there is no wall, and the river fields are
+    /// empty (they describe generated maps only).
+    pub fn custom(grid: Grid, start: Cell) -> Result<Instance, MapError> {
+        if !grid.contains(start) {
+            return Err(MapError::StartOutside {
+                start,
+                width: grid.width(),
+                height: grid.height(),
+            });
+        }
+        let resource = (0..grid.len())
+            .map(|i| grid.cell(i))
+            .find(|&c| grid.get(c) == Class::Resource)
+            .ok_or(MapError::NoResource)?;
+        Ok(Instance {
+            kind: MapKind::Custom,
+            grid,
+            start,
+            resource,
+            river_x: 0,
+            river_width: 0,
+            wall: None,
+        })
+    }
+
     /// Generates an instance. Draw order (a contract for reproducibility): the start cell,
     /// then the stones (the first `river_width` of them on the left bank so that the river
     /// can always be bridged, the rest anywhere), then the traps. Stones and traps go on
@@ -303,7 +343,7 @@ impl Instance {
         rng: &mut R,
     ) -> Result<Instance, MapError> {
         config.validate()?;
-        let l = config.layout(kind);
+        let l = config.layout(kind)?;
         let mut grid = Grid::new(config.width, config.height, Class::Grass)?;
         for y in 0..config.height {
             for x in l.river_x..l.river_x + l.river_width {
@@ -509,5 +549,31 @@ mod tests {
             ..MapConfig::default()
         };
         assert!(matches!(c.validate(), Err(MapError::TooCrowded { .. })));
+    }
+
+    #[test]
+    fn custom_instances_find_their_resource_and_check_the_start() {
+        let g = Grid::parse(&["..w.r", "....r"]).unwrap();
+        let i = Instance::custom(g.clone(), Cell::new(0, 1)).unwrap();
+        assert_eq!(
+            (i.kind, i.resource, i.wall),
+            (MapKind::Custom, Cell::new(4, 0), None)
+        );
+        assert_eq!(
+            Instance::custom(g, Cell::new(5, 0))
+                .unwrap_err()
+                .to_string(),
+            "the start Cell { x: 5, y: 0 } is outside the 5x2 grid"
+        );
+        let none = Grid::parse(&["..w.."]).unwrap();
+        assert_eq!(
+            Instance::custom(none, Cell::new(0, 0)).unwrap_err(),
+            MapError::NoResource
+        );
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        assert_eq!(
+            Instance::generate(MapKind::Custom, &MapConfig::default(), &mut rng).unwrap_err(),
+            MapError::NotGenerated
+        );
     }
 }
