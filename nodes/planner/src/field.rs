@@ -67,16 +67,8 @@ impl Inputs {
     /// As [`Inputs::from_grid`], reusing this buffer (which must have the grid's size).
     pub fn fill_from_grid(&mut self, grid: &Grid, iota: &ClassIota, e: f64) {
         assert_eq!((self.width, self.height), (grid.width(), grid.height()));
-        let per_class = rc_world::Class::ALL.map(|c| f64::from(iota.get(c).value()) * e);
-        let w = grid.width() as usize;
-        for (y, row) in grid.cells().chunks(w).enumerate() {
-            let start = (y + 1) * stride(self.width) + 1;
-            for (v, c) in self.values[start..start + w].iter_mut().zip(row) {
-                *v = per_class[c.index()];
-            }
-        }
-        self.any_positive = per_class.iter().any(|&v| v > 0.0)
-            && grid.cells().iter().any(|c| per_class[c.index()] > 0.0);
+        let signs: Vec<i8> = grid.cells().iter().map(|&c| iota.get(c).value()).collect();
+        self.fill_from_signs(&signs, e);
     }
 
     /// Inputs from one sign per cell (row-major): `sign * E`. The sign image is what a
