@@ -149,6 +149,9 @@ impl RunArgs {
     }
 }
 
+/// More runs than anyone needs, few enough that their seeds and results fit in memory.
+const MAX_RUNS: u64 = 100_000;
+
 #[derive(Serialize)]
 struct MultiRun<'a> {
     runs: &'a [RunResult],
@@ -178,8 +181,8 @@ fn run(args: RunArgs) -> Result<()> {
         bail!("--max-tournaments must be at least 1");
     }
     let runs = args.runs.unwrap_or(1);
-    if runs == 0 {
-        bail!("--runs must be at least 1");
+    if !(1..=MAX_RUNS).contains(&runs) {
+        bail!("--runs must be between 1 and {MAX_RUNS}, got {runs}");
     }
     let seeds: Vec<u64> = (0..runs)
         .map(|i| args.seed.checked_add(i))
@@ -199,7 +202,7 @@ fn run(args: RunArgs) -> Result<()> {
     let bar = if args.quiet {
         ProgressBar::hidden()
     } else {
-        ProgressBar::new(runs * args.max_tournaments)
+        ProgressBar::new(runs.saturating_mul(args.max_tournaments))
     };
     bar.set_style(
         ProgressStyle::with_template(

@@ -121,7 +121,7 @@ fn bad_values_are_named_in_the_error() {
     );
     let o = evolver(&["run", "--seed", "1", "--runs", "0"]);
     assert!(
-        stderr(&o).contains("--runs must be at least 1"),
+        stderr(&o).contains("--runs must be between 1 and 100000, got 0"),
         "{}",
         stderr(&o)
     );

@@ -42,7 +42,10 @@ fn reference(grid: &Grid, iota: &ClassIota, p: &ShuntingParams) -> (Vec<f64>, u3
                     let ahead = if backward { i - 1 } else { i + 1 };
                     let rest = input[i] * inv_a
                         + wo * (pos(x[i - s]) + pos(x[i + s]) + pos(x[ahead]))
-                        + wd * (pos(x[i - s - 1]) + pos(x[i - s + 1]) + pos(x[i + s - 1]) + pos(x[i + s + 1]));
+                        + wd * (pos(x[i - s - 1])
+                            + pos(x[i - s + 1])
+                            + pos(x[i + s - 1])
+                            + pos(x[i + s + 1]));
                     let new = (keep * x[i] + gain * rest) + chain * behind;
                     if backward && (new - x[i]).abs() - p.tolerance * new.abs() > 0.0 {
                         converged = false;
@@ -60,25 +63,55 @@ fn reference(grid: &Grid, iota: &ClassIota, p: &ShuntingParams) -> (Vec<f64>, u3
 }
 
 fn unpad(v: &[f64], w: usize, h: usize) -> Vec<f64> {
-    (0..h).flat_map(|y| v[(y + 1) * (w + 2) + 1..(y + 1) * (w + 2) + 1 + w].to_vec()).collect()
+    (0..h)
+        .flat_map(|y| v[(y + 1) * (w + 2) + 1..(y + 1) * (w + 2) + 1 + w].to_vec())
+        .collect()
 }
 
 #[test]
 fn settle_is_bit_identical_to_the_plain_sweep() {
     let (p, z, n) = (Iota::Positive, Iota::Zero, Iota::Negative);
     let settings = [
-        ClassIota { resource: p, stone: z, water: z, trap: n },
-        ClassIota { resource: p, stone: p, water: n, trap: n },
-        ClassIota { resource: z, stone: p, water: z, trap: p },
-        ClassIota { resource: n, stone: n, water: n, trap: n },
+        ClassIota {
+            resource: p,
+            stone: z,
+            water: z,
+            trap: n,
+        },
+        ClassIota {
+            resource: p,
+            stone: p,
+            water: n,
+            trap: n,
+        },
+        ClassIota {
+            resource: z,
+            stone: p,
+            water: z,
+            trap: p,
+        },
+        ClassIota {
+            resource: n,
+            stone: n,
+            water: n,
+            trap: n,
+        },
     ];
     let mut rng = ChaCha8Rng::seed_from_u64(99);
     let mut checked = 0;
     for weights in [WeightRule::InverseDistance, WeightRule::Distance] {
-        let params = ShuntingParams { weights, ..ShuntingParams::default() };
+        let params = ShuntingParams {
+            weights,
+            ..ShuntingParams::default()
+        };
         let net = Shunting::new(20, 20, params).unwrap();
         for k in 0..12 {
-            let kind = [MapKind::Bridged, MapKind::Narrow, MapKind::Wide, MapKind::Dynamic][k % 4];
+            let kind = [
+                MapKind::Bridged,
+                MapKind::Narrow,
+                MapKind::Wide,
+                MapKind::Dynamic,
+            ][k % 4];
             let i = Instance::generate(kind, &MapConfig::default(), &mut rng).unwrap();
             for iota in &settings {
                 let mut land = net.landscape();
