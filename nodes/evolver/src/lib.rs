@@ -8,6 +8,7 @@
 //! - [`stats`]: 250-tournament windows, the 80% criterion, and the Table-1 summary.
 //! - [`evolution`]: one seeded run from start to stop.
 //! - [`streams`]: the seeded random streams, one per purpose.
+//! - [`table1`]: the paper's Table 1 and ours beside it, as Markdown and CSV.
 
 pub mod config;
 pub mod evolution;
@@ -15,6 +16,7 @@ pub mod ga;
 pub mod runner;
 pub mod stats;
 pub mod streams;
+pub mod table1;
 
 pub use config::{Config, ConfigError, Evaluation, GaParams};
 pub use evolution::{Applied, Evolution, Progress, RunResult, StopReason, Tournament, evolve};

@@ -9,7 +9,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
-use rc_evolver::{Config, Evaluation, RunResult, Summary, evolve};
+use rc_evolver::{Config, Evaluation, RunResult, Summary, evolve, table1};
 use rc_planner::{Plateau, WeightRule};
 use serde::Serialize;
 
@@ -29,6 +29,9 @@ enum Command {
     /// Run one evolution (or several consecutive seeds in parallel) to the paper's
     /// stopping rule or a tournament limit.
     Run(RunArgs),
+    /// Reproduce Table 1: independent runs (15 by default, as in the paper), then
+    /// `table1.md`, `table1.csv` and `replicate.json` in the output folder.
+    Replicate(ReplicateArgs),
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -64,9 +67,45 @@ struct RunArgs {
     /// Table-1 `summary`.
     #[arg(long)]
     runs: Option<u64>,
+    #[command(flatten)]
+    parallel: ParallelArgs,
+    #[command(flatten)]
+    model: ModelArgs,
+}
+
+#[derive(clap::Args)]
+struct ReplicateArgs {
+    /// Seed of the first run; the others follow it.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Independent runs (the paper's Table 1 has 15).
+    #[arg(long, default_value_t = 15)]
+    runs: u64,
+    /// Stop a run after this many tournaments if the criterion was not met.
+    #[arg(long, default_value_t = 500_000)]
+    max_tournaments: u64,
+    /// Folder for table1.md, table1.csv and replicate.json.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    #[command(flatten)]
+    parallel: ParallelArgs,
+    #[command(flatten)]
+    model: ModelArgs,
+}
+
+#[derive(clap::Args)]
+struct ParallelArgs {
     /// Runs evaluated at once (default: one per core). Results do not depend on it.
     #[arg(long)]
     jobs: Option<usize>,
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// The model and GA settings a command line can change.
+#[derive(clap::Args)]
+struct ModelArgs {
     /// Start from this configuration (JSON, the `params` of a result; missing fields
     /// take their defaults). The options below override it.
     #[arg(long)]
@@ -95,12 +134,9 @@ struct RunArgs {
     /// Give every neuron a bias weight (the paper has none).
     #[arg(long)]
     biases: bool,
-    /// No progress bar.
-    #[arg(long, short)]
-    quiet: bool,
 }
 
-impl RunArgs {
+impl ModelArgs {
     fn config(&self) -> Result<Config> {
         let mut c = match &self.config {
             Some(p) => {
@@ -162,6 +198,7 @@ fn main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Run(args) => run(args),
+        Command::Replicate(args) => replicate(args),
     }
 }
 
@@ -175,20 +212,37 @@ fn reached(r: &RunResult) -> String {
     )
 }
 
-fn run(args: RunArgs) -> Result<()> {
-    let config = args.config()?;
-    if args.max_tournaments == 0 {
-        bail!("--max-tournaments must be at least 1");
-    }
-    let runs = args.runs.unwrap_or(1);
+/// Runs finished by [`evolve_seeds`], with what it took.
+struct Batch {
+    results: Vec<RunResult>,
+    seconds: f64,
+    jobs: usize,
+}
+
+/// Seeds `first, first + 1, ...`, checked.
+fn seeds(first: u64, runs: u64) -> Result<Vec<u64>> {
     if !(1..=MAX_RUNS).contains(&runs) {
         bail!("--runs must be between 1 and {MAX_RUNS}, got {runs}");
     }
-    let seeds: Vec<u64> = (0..runs)
-        .map(|i| args.seed.checked_add(i))
+    (0..runs)
+        .map(|i| first.checked_add(i))
         .collect::<Option<_>>()
-        .context("--seed + --runs overflows a 64-bit seed")?;
-    let jobs = args
+        .context("--seed + --runs overflows a 64-bit seed")
+}
+
+/// Evolves every seed in process, `jobs` at a time, with a progress bar on a terminal.
+/// Results come back in seed order, whatever the scheduling.
+fn evolve_seeds(
+    seeds: &[u64],
+    config: &Config,
+    max_tournaments: u64,
+    parallel: &ParallelArgs,
+) -> Result<Batch> {
+    if max_tournaments == 0 {
+        bail!("--max-tournaments must be at least 1");
+    }
+    let runs = seeds.len() as u64;
+    let jobs = parallel
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     if jobs == 0 {
@@ -198,11 +252,10 @@ fn run(args: RunArgs) -> Result<()> {
         .num_threads(jobs)
         .build()
         .context("starting the worker threads")?;
-
-    let bar = if args.quiet {
+    let bar = if parallel.quiet {
         ProgressBar::hidden()
     } else {
-        ProgressBar::new(runs.saturating_mul(args.max_tournaments))
+        ProgressBar::new(runs.saturating_mul(max_tournaments))
     };
     bar.set_style(
         ProgressStyle::with_template(
@@ -220,9 +273,10 @@ fn run(args: RunArgs) -> Result<()> {
             .par_iter()
             .map(|&seed| {
                 let mut done = 0u64;
-                let result = evolve(seed, &config, args.max_tournaments, &mut |p| {
-                    let total = ran.fetch_add(p.tournaments - done, Ordering::Relaxed) + p.tournaments - done;
-                    bar.inc(p.tournaments - done);
+                let result = evolve(seed, config, max_tournaments, &mut |p| {
+                    let step = p.tournaments - done;
+                    let total = ran.fetch_add(step, Ordering::Relaxed) + step;
+                    bar.inc(step);
                     done = p.tournaments;
                     if p.tournaments % 50 == 0 {
                         let rate = total as f64 / start.elapsed().as_secs_f64().max(1e-9);
@@ -233,15 +287,16 @@ fn run(args: RunArgs) -> Result<()> {
                                 w.solved[0], w.solved[1], w.solved[2], w.solved_all
                             )
                         } else {
-                            format!("| {rate:.0}/s | {}/{runs} runs done", finished.load(Ordering::Relaxed))
+                            let f = finished.load(Ordering::Relaxed);
+                            format!("| {rate:.0}/s | {f}/{runs} runs done")
                         });
                     }
                 })
                 .with_context(|| format!("run with seed {seed}"))?;
                 finished.fetch_add(1, Ordering::Relaxed);
                 // A run that met the criterion early frees its share of the bar.
-                bar.inc(args.max_tournaments - done);
-                if runs > 1 && !args.quiet {
+                bar.inc(max_tournaments - done);
+                if runs > 1 && !parallel.quiet {
                     let line = format!(
                         "seed {seed} done: {} tournaments, stopped by {:?}; 80% reached at {}",
                         result.tournaments,
@@ -260,11 +315,16 @@ fn run(args: RunArgs) -> Result<()> {
             .collect()
     });
     bar.finish_and_clear();
-    let results: Vec<RunResult> = results.into_iter().collect::<Result<_>>()?;
-    let elapsed = start.elapsed().as_secs_f64();
-    let total: u64 = results.iter().map(|r| r.tournaments).sum();
-    let mut out = std::io::stdout().lock();
-    for r in &results {
+    Ok(Batch {
+        results: results.into_iter().collect::<Result<_>>()?,
+        seconds: start.elapsed().as_secs_f64(),
+        jobs,
+    })
+}
+
+/// One line per run and a throughput line, on standard output.
+fn report(batch: &Batch, out: &mut impl Write) -> Result<()> {
+    for r in &batch.results {
         writeln!(
             out,
             "seed {}: stopped by {:?} after {} tournaments; 80% reached at {}",
@@ -274,23 +334,73 @@ fn run(args: RunArgs) -> Result<()> {
             reached(r)
         )?;
     }
+    let total: u64 = batch.results.iter().map(|r| r.tournaments).sum();
     writeln!(
         out,
-        "{total} tournaments in {elapsed:.1} s ({:.0}/s on {jobs} thread{})",
-        total as f64 / elapsed.max(1e-9),
-        if jobs == 1 { "" } else { "s" }
+        "{total} tournaments in {:.1} s ({:.0}/s on {} thread{})",
+        batch.seconds,
+        total as f64 / batch.seconds.max(1e-9),
+        batch.jobs,
+        if batch.jobs == 1 { "" } else { "s" }
     )?;
+    Ok(())
+}
+
+fn multi_run_json(results: &[RunResult]) -> Result<String> {
+    let reached: Vec<_> = results.iter().map(|r| r.reached_80).collect();
+    Ok(serde_json::to_string_pretty(&MultiRun {
+        runs: results,
+        summary: Summary::of(&reached),
+    })? + "\n")
+}
+
+fn run(args: RunArgs) -> Result<()> {
+    let config = args.model.config()?;
+    let seeds = seeds(args.seed, args.runs.unwrap_or(1))?;
+    let batch = evolve_seeds(&seeds, &config, args.max_tournaments, &args.parallel)?;
+    let mut out = std::io::stdout().lock();
+    report(&batch, &mut out)?;
     if let Some(path) = &args.json {
         let text = if args.runs.is_some() {
-            let reached: Vec<_> = results.iter().map(|r| r.reached_80).collect();
-            serde_json::to_string_pretty(&MultiRun {
-                runs: &results,
-                summary: Summary::of(&reached),
-            })?
+            multi_run_json(&batch.results)?
         } else {
-            serde_json::to_string_pretty(&results[0])?
+            serde_json::to_string_pretty(&batch.results[0])? + "\n"
         };
-        write_atomically(path, &(text + "\n"))?;
+        write_atomically(path, &text)?;
+        writeln!(out, "wrote {}", path.display())?;
+    }
+    Ok(())
+}
+
+fn replicate(args: ReplicateArgs) -> Result<()> {
+    let config = args.model.config()?;
+    let seeds = seeds(args.seed, args.runs)?;
+    let batch = evolve_seeds(&seeds, &config, args.max_tournaments, &args.parallel)?;
+    let mut out = std::io::stdout().lock();
+    report(&batch, &mut out)?;
+    let reached: Vec<_> = batch.results.iter().map(|r| r.reached_80).collect();
+    let summary = Summary::of(&reached);
+    let command = std::iter::once("evolver".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
+    let made = table1::Provenance {
+        command: &command,
+        seconds: batch.seconds,
+        threads: batch.jobs,
+        cap: args.max_tournaments,
+    };
+    let files = [
+        (
+            "table1.md",
+            table1::markdown(&batch.results, &summary, &config, &made),
+        ),
+        ("table1.csv", table1::csv(&summary)),
+        ("replicate.json", multi_run_json(&batch.results)?),
+    ];
+    for (name, text) in files {
+        let path = args.out.join(name);
+        write_atomically(&path, &text)?;
         writeln!(out, "wrote {}", path.display())?;
     }
     Ok(())
@@ -301,7 +411,9 @@ fn write_atomically(path: &Path, text: &str) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
-    let tmp = path.with_extension("json.tmp");
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
     std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
     std::fs::rename(&tmp, path)
         .with_context(|| format!("renaming {} to {}", tmp.display(), path.display()))?;

@@ -159,3 +159,47 @@ fn a_config_file_is_read_and_echoed_in_params() {
             .contains("seed 2: stopped by Limit after 10 tournaments")
     );
 }
+
+#[test]
+fn replicate_writes_table1_beside_the_papers() {
+    let out = scratch("replicate");
+    let o = evolver(&[
+        "replicate",
+        "--runs",
+        "2",
+        "--seed",
+        "2",
+        "--max-tournaments",
+        "3000",
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(out.join("table1.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 7);
+    assert_eq!(
+        lines[0],
+        "map,source,runs,reached,never,mean,best,worst,stdev"
+    );
+    // Seeds 2 and 3 learn map 1 at 2,750 and 3,000 tournaments (see the README).
+    assert_eq!(lines[1], "1,ours,2,2,0,2875.0,2750,3000,176.8");
+    assert_eq!(lines[2], "1,paper,15,15,0,5700.0,4000,8250,1203.4");
+    assert_eq!(lines[3], "2,ours,2,0,2,,,,");
+    let md = std::fs::read_to_string(out.join("table1.md")).unwrap();
+    assert!(
+        md.contains(
+            "| 1 | 2 of 2 | 2875.0 | 2750 | 3000 | 176.8 | 5700.0 | 4000 | 8250 | 1203.4 |"
+        ),
+        "{md}"
+    );
+    assert!(md.contains("| 3 | 3000 | - | - | 3000 | Limit |"), "{md}");
+    assert!(md.contains("not reached within 3000 tournaments"));
+    assert!(md.contains("\"population\": 250"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("replicate.json")).unwrap())
+            .unwrap();
+    assert_eq!(v["runs"].as_array().unwrap().len(), 2);
+    assert_eq!(v["summary"]["maps"][0]["reached"], 2);
+}
