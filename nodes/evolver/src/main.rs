@@ -6,6 +6,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
+
+mod figures;
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -32,6 +34,25 @@ enum Command {
     /// Reproduce Table 1: independent runs (15 by default, as in the paper), then
     /// `table1.md`, `table1.csv` and `replicate.json` in the output folder.
     Replicate(ReplicateArgs),
+    /// Draw Figs. 2, 3 and 4 and a champion's path on map 3 as PNG files, from the
+    /// model and from the runs of `replicate`.
+    Figures(FiguresArgs),
+}
+
+#[derive(clap::Args)]
+struct FiguresArgs {
+    /// The runs, as written by `replicate` (or `run --runs --json`).
+    #[arg(long, default_value = "results/replicate.json")]
+    runs: PathBuf,
+    /// Folder for the PNG files.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// A TrueType font for the labels.
+    #[arg(
+        long,
+        default_value = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+    )]
+    font: PathBuf,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -199,6 +220,7 @@ fn main() -> Result<()> {
     match cli.command {
         Command::Run(args) => run(args),
         Command::Replicate(args) => replicate(args),
+        Command::Figures(args) => figures(args),
     }
 }
 
@@ -368,6 +390,34 @@ fn run(args: RunArgs) -> Result<()> {
         };
         write_atomically(path, &text)?;
         writeln!(out, "wrote {}", path.display())?;
+    }
+    Ok(())
+}
+
+fn figures(args: FiguresArgs) -> Result<()> {
+    figures::load_font(&args.font)?;
+    let runs = figures::read_runs(&args.runs)?;
+    let config = runs[0].params.clone();
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let mut out = std::io::stdout().lock();
+    let path = |name: &str| args.out.join(name);
+    figures::fig2(&config, &path("fig2_landscapes.png"))?;
+    figures::fig3(&config, &path("fig3_maps.png"))?;
+    figures::fig4(&runs, &path("fig4_solves.png"))?;
+    for name in ["fig2_landscapes.png", "fig3_maps.png", "fig4_solves.png"] {
+        writeln!(out, "wrote {}", path(name).display())?;
+    }
+    match figures::champion_path(&runs, &config, &path("champion_map3.png"))? {
+        Some(seed) => writeln!(
+            out,
+            "wrote {} (champion of seed {seed})",
+            path("champion_map3.png").display()
+        )?,
+        None => writeln!(
+            out,
+            "no run met the stopping rule, so there is no champion path to draw"
+        )?,
     }
     Ok(())
 }

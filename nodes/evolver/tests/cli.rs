@@ -203,3 +203,73 @@ fn replicate_writes_table1_beside_the_papers() {
     assert_eq!(v["runs"].as_array().unwrap().len(), 2);
     assert_eq!(v["summary"]["maps"][0]["reached"], 2);
 }
+
+/// Width and height from a PNG's header.
+fn png_size(path: &std::path::Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).unwrap();
+    assert_eq!(
+        &bytes[..8],
+        b"\x89PNG\r\n\x1a\n",
+        "{} is not a PNG",
+        path.display()
+    );
+    let be = |i: usize| u32::from_be_bytes(bytes[i..i + 4].try_into().unwrap());
+    (be(16), be(20))
+}
+
+#[test]
+fn figures_are_drawn_from_replicated_runs() {
+    let out = scratch("figures");
+    // Seeds 2 and 3 meet the stopping rule within 9,000 tournaments.
+    let o = evolver(&[
+        "replicate",
+        "--runs",
+        "2",
+        "--seed",
+        "2",
+        "--max-tournaments",
+        "9000",
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = evolver(&[
+        "figures",
+        "--runs",
+        out.join("replicate.json").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        said.contains("champion_map3.png (champion of seed 3)"),
+        "{said}"
+    );
+    assert_eq!(png_size(&out.join("fig3_maps.png")), (3 * 440 + 40, 468));
+    assert_eq!(
+        png_size(&out.join("fig2_landscapes.png")),
+        (3 * 440 + 40, 492)
+    );
+    assert_eq!(png_size(&out.join("fig4_solves.png")), (1100, 420));
+    assert_eq!(png_size(&out.join("champion_map3.png")), (440, 468));
+    let o = evolver(&[
+        "figures",
+        "--runs",
+        "/nonexistent.json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        stderr(&o).contains("reading /nonexistent.json"),
+        "{}",
+        stderr(&o)
+    );
+    let o = evolver(&["figures", "--font", "/nonexistent.ttf"]);
+    assert!(
+        stderr(&o).contains("install fonts-dejavu-core"),
+        "{}",
+        stderr(&o)
+    );
+}

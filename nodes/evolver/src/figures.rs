@@ -1,0 +1,407 @@
+//! The paper's figures, drawn from this implementation's own runs and model (the
+//! `figures` subcommand). Plotting is I/O, so it lives in the binary, not the library.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use rc_decision::{ClassIota, DecisionTable, Iota};
+use rc_evolver::streams::{Purpose, stream};
+use rc_evolver::{Config, RunResult, Runner};
+use rc_planner::{Landscape, Shunting};
+use rc_world::{Cell, Class, Event, Grid, Instance, MapKind};
+
+const CELL: u32 = 22;
+const FONT: &str = "sans-serif";
+
+type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+
+fn to_anyhow<E: std::fmt::Display>(e: E) -> anyhow::Error {
+    anyhow::anyhow!("{e}")
+}
+
+/// Registers the font used for every label. plotters draws text only with a font it
+/// has been given; the default is Debian's DejaVu Sans (package fonts-dejavu-core).
+pub fn load_font(path: &Path) -> Result<()> {
+    let bytes = std::fs::read(path).with_context(|| {
+        format!(
+            "reading the font {} (install fonts-dejavu-core, or pass --font with any .ttf file)",
+            path.display()
+        )
+    })?;
+    let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+    plotters::style::register_font(FONT, FontStyle::Normal, bytes)
+        .map_err(|_| anyhow::anyhow!("{} is not a font plotters can read", path.display()))
+}
+
+fn class_colour(c: Class) -> RGBColor {
+    match c {
+        Class::Grass => RGBColor(205, 232, 185),
+        Class::Resource => RGBColor(205, 232, 185),
+        Class::Stone => RGBColor(205, 232, 185),
+        Class::Water => RGBColor(80, 140, 225),
+        Class::Trap => RGBColor(205, 232, 185),
+    }
+}
+
+/// Draws a world: coloured cells, a square per stone, a cross per trap, a circle for the
+/// resource, a ring at the start.
+fn draw_grid(area: &Area<'_>, grid: &Grid, start: Option<Cell>) -> Result<()> {
+    for i in 0..grid.len() {
+        let c = grid.cell(i);
+        let (x, y) = (c.x as i32 * CELL as i32, c.y as i32 * CELL as i32);
+        let (w, k) = (CELL as i32, grid.get(c));
+        area.draw(&Rectangle::new(
+            [(x, y), (x + w, y + w)],
+            class_colour(k).filled(),
+        ))
+        .map_err(to_anyhow)?;
+        area.draw(&Rectangle::new(
+            [(x, y), (x + w, y + w)],
+            RGBColor(170, 200, 150),
+        ))
+        .map_err(to_anyhow)?;
+        let (cx, cy) = (x + w / 2, y + w / 2);
+        match k {
+            Class::Stone => area
+                .draw(&Rectangle::new(
+                    [(x + 5, y + 5), (x + w - 5, y + w - 5)],
+                    RGBColor(110, 110, 110).filled(),
+                ))
+                .map_err(to_anyhow)?,
+            Class::Trap => area
+                .draw(&Cross::new(
+                    (cx, cy),
+                    7,
+                    RGBColor(200, 30, 30).stroke_width(3),
+                ))
+                .map_err(to_anyhow)?,
+            Class::Resource => area
+                .draw(&Circle::new((cx, cy), 8, RGBColor(235, 180, 0).filled()))
+                .map_err(to_anyhow)?,
+            Class::Grass | Class::Water => {}
+        }
+    }
+    if let Some(s) = start {
+        let (cx, cy) = (
+            s.x as i32 * CELL as i32 + CELL as i32 / 2,
+            s.y as i32 * CELL as i32 + CELL as i32 / 2,
+        );
+        area.draw(&Circle::new((cx, cy), 7, BLACK.stroke_width(3)))
+            .map_err(to_anyhow)?;
+    }
+    Ok(())
+}
+
+/// A landscape as colour: positive activity on a 12-decade log scale from dark
+/// (1e-12 of the peak and below) to yellow (the peak); negative activity purple; zero
+/// white.
+fn draw_landscape(area: &Area<'_>, land: &Landscape) -> Result<()> {
+    let peak = land.to_vec().iter().copied().fold(0.0f64, f64::max);
+    for y in 0..land.height() {
+        for x in 0..land.width() {
+            let v = land.get(Cell::new(x, y));
+            let colour = if v > 0.0 && peak > 0.0 {
+                let t = ((v / peak).log10() / 12.0 + 1.0).clamp(0.0, 1.0);
+                RGBColor(
+                    (40.0 + 215.0 * t) as u8,
+                    (20.0 + 210.0 * t * t) as u8,
+                    (90.0 * (1.0 - t)) as u8,
+                )
+            } else if v < 0.0 {
+                RGBColor(120, 60, 170)
+            } else {
+                WHITE
+            };
+            let (px, py) = (x as i32 * CELL as i32, y as i32 * CELL as i32);
+            area.draw(&Rectangle::new(
+                [(px, py), (px + CELL as i32, py + CELL as i32)],
+                colour.filled(),
+            ))
+            .map_err(to_anyhow)?;
+        }
+    }
+    Ok(())
+}
+
+fn titled<'a>(area: &Area<'a>, title: &str) -> Result<Area<'a>> {
+    let (top, rest) = area.split_vertically(28);
+    top.draw(&Text::new(
+        title.to_string(),
+        (4, 6),
+        (FONT, 16).into_font(),
+    ))
+    .map_err(to_anyhow)?;
+    Ok(rest)
+}
+
+/// The instances the figures show: the first of each map type from seed `seed`'s map
+/// stream, the same as that run's first tournament.
+fn instances(config: &Config, seed: u64) -> Result<Vec<Instance>> {
+    let mut rng = stream(seed, Purpose::Maps);
+    let mut out = Vec::new();
+    for kind in MapKind::TRAINING {
+        out.push(Instance::generate(kind, &config.map, &mut rng)?);
+    }
+    Ok(out)
+}
+
+/// Fig. 3: an instance of each training map.
+pub fn fig3(config: &Config, path: &Path) -> Result<()> {
+    let maps = instances(config, 1)?;
+    let side = (
+        config.map.width as u32 * CELL,
+        config.map.height as u32 * CELL + 28,
+    );
+    let root = BitMapBackend::new(path, (3 * side.0 + 40, side.1)).into_drawing_area();
+    root.fill(&WHITE).map_err(to_anyhow)?;
+    let panels = root.split_evenly((1, 3));
+    let names = [
+        "Map 1: bridge in place",
+        "Map 2: river 1 wide",
+        "Map 3: river 2 wide",
+    ];
+    for ((panel, i), name) in panels.iter().zip(&maps).zip(names) {
+        let inner = titled(panel, name)?;
+        draw_grid(&inner, &i.grid, Some(i.start))?;
+    }
+    root.present().map_err(to_anyhow)?;
+    Ok(())
+}
+
+/// Fig. 2: one environment and its landscapes under the paper's two iota settings.
+pub fn fig2(config: &Config, path: &Path) -> Result<()> {
+    let env = instances(config, 1)?.remove(2);
+    let net = Shunting::new(config.map.width, config.map.height, config.shunting)?;
+    let (p, z, n) = (Iota::Positive, Iota::Zero, Iota::Negative);
+    let settings = [
+        (
+            "a: resource +15, stone 0, water 0, trap -15",
+            ClassIota {
+                resource: p,
+                stone: z,
+                water: z,
+                trap: n,
+            },
+        ),
+        (
+            "b: resource +15, stone +15, water -15, trap -15",
+            ClassIota {
+                resource: p,
+                stone: p,
+                water: n,
+                trap: n,
+            },
+        ),
+    ];
+    let side = (
+        config.map.width as u32 * CELL,
+        config.map.height as u32 * CELL + 28,
+    );
+    let root = BitMapBackend::new(path, (3 * side.0 + 40, side.1 + 24)).into_drawing_area();
+    root.fill(&WHITE).map_err(to_anyhow)?;
+    let (main, legend) = root.split_vertically(side.1);
+    let panels = main.split_evenly((1, 3));
+    draw_grid(
+        &titled(&panels[0], "Environment (map 3)")?,
+        &env.grid,
+        Some(env.start),
+    )?;
+    for (panel, (name, iota)) in panels[1..].iter().zip(settings) {
+        let mut land = net.landscape();
+        net.settle(&net.inputs(&env.grid, &iota), &mut land);
+        draw_landscape(&titled(panel, name)?, &land)?;
+    }
+    legend
+        .draw(&Text::new(
+            "Landscapes: log scale, yellow = peak, dark = 1e-12 of the peak or less, purple = negative",
+            (4, 4),
+            (FONT, 14).into_font(),
+        ))
+        .map_err(to_anyhow)?;
+    root.present().map_err(to_anyhow)?;
+    Ok(())
+}
+
+/// The run that met the stopping rule first, if any did.
+fn fastest(runs: &[RunResult]) -> Option<&RunResult> {
+    runs.iter()
+        .filter(|r| r.reached_all.is_some())
+        .min_by_key(|r| r.reached_all)
+}
+
+/// Fig. 4: solves per 250-tournament window, for the fastest run, and for every run.
+pub fn fig4(runs: &[RunResult], path: &Path) -> Result<()> {
+    let root = BitMapBackend::new(path, (1100, 420)).into_drawing_area();
+    root.fill(&WHITE).map_err(to_anyhow)?;
+    let (left, right) = root.split_horizontally(520);
+    let colours = [
+        RGBColor(30, 120, 30),
+        RGBColor(30, 90, 200),
+        RGBColor(200, 60, 30),
+    ];
+    if let Some(best) = fastest(runs) {
+        let end = best.tournaments as f64;
+        let mut chart = ChartBuilder::on(&left)
+            .caption(format!("Fastest run (seed {})", best.seed), (FONT, 18))
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(48)
+            .build_cartesian_2d(0.0..end, 0.0..750.0)
+            .map_err(to_anyhow)?;
+        chart
+            .configure_mesh()
+            .x_desc("tournaments")
+            .y_desc("evaluations solved per window (of 750)")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .label_style((FONT, 12))
+            .draw()
+            .map_err(to_anyhow)?;
+        for (m, colour) in colours.iter().enumerate() {
+            let points = best
+                .windows
+                .iter()
+                .map(|w| (w.tournaments as f64, w.solved[m] as f64));
+            chart
+                .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+                .map_err(to_anyhow)?
+                .label(format!("map {}", m + 1))
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 18, y)], colour.stroke_width(2))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .label_font((FONT, 12))
+            .background_style(WHITE)
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(to_anyhow)?;
+    }
+    let end = runs.iter().map(|r| r.tournaments).max().unwrap_or(1) as f64;
+    let mut chart = ChartBuilder::on(&right)
+        .caption(
+            format!("Map 3 solves per window, all {} runs", runs.len()),
+            (FONT, 18),
+        )
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(48)
+        .build_cartesian_2d(0.0..end, 0.0..750.0)
+        .map_err(to_anyhow)?;
+    chart
+        .configure_mesh()
+        .x_desc("tournaments")
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0}"))
+        .label_style((FONT, 12))
+        .draw()
+        .map_err(to_anyhow)?;
+    for r in runs {
+        let points = r
+            .windows
+            .iter()
+            .map(|w| (w.tournaments as f64, w.solved[2] as f64));
+        chart
+            .draw_series(LineSeries::new(
+                points,
+                RGBColor(200, 60, 30).mix(0.6).stroke_width(1),
+            ))
+            .map_err(to_anyhow)?;
+    }
+    root.present().map_err(to_anyhow)?;
+    Ok(())
+}
+
+/// A champion's path on map 3: the cells it visits, the stones it picks up (white
+/// dots) and the bridge cells it lays (dark squares).
+pub fn champion_path(runs: &[RunResult], config: &Config, path: &Path) -> Result<Option<u64>> {
+    let Some(best) = fastest(runs) else {
+        return Ok(None);
+    };
+    let Some(genome) = &best.champion else {
+        return Ok(None);
+    };
+    let table = DecisionTable::new(genome);
+    let mut runner = Runner::new(
+        config.map.width,
+        config.map.height,
+        config.shunting,
+        config.episode,
+    )?;
+    // The first map-3 instance (from seed 1's map stream) that the champion solves.
+    let mut rng = stream(1, Purpose::Maps);
+    for _ in 0..100 {
+        let i = Instance::generate(MapKind::Wide, &config.map, &mut rng)?;
+        let mut cells = Vec::new();
+        let report = runner.run(&i, &table, Some(&mut cells));
+        if !report.outcome.solved() {
+            continue;
+        }
+        let side = (
+            config.map.width as u32 * CELL,
+            config.map.height as u32 * CELL + 28,
+        );
+        let root = BitMapBackend::new(path, side).into_drawing_area();
+        root.fill(&WHITE).map_err(to_anyhow)?;
+        let title = format!(
+            "Champion of seed {}, map 3: {} moves, {} bridge cells",
+            best.seed, report.steps, report.bridges
+        );
+        let area = titled(&root, &title)?;
+        draw_grid(&area, &i.grid, Some(i.start))?;
+        let centre = |c: Cell| {
+            (
+                c.x as i32 * CELL as i32 + CELL as i32 / 2,
+                c.y as i32 * CELL as i32 + CELL as i32 / 2,
+            )
+        };
+        area.draw(&PathElement::new(
+            cells.iter().map(|&c| centre(c)).collect::<Vec<_>>(),
+            BLACK.stroke_width(2),
+        ))
+        .map_err(to_anyhow)?;
+        for e in &report.events {
+            match *e {
+                Event::PickedUp { cell, .. } => area
+                    .draw(&Circle::new(centre(cell), 5, WHITE.filled()))
+                    .map_err(to_anyhow)?,
+                Event::Bridged { cell, .. } | Event::PutDown { cell, .. } => {
+                    let (x, y) = centre(cell);
+                    area.draw(&Rectangle::new(
+                        [(x - 6, y - 6), (x + 6, y + 6)],
+                        RGBColor(60, 40, 20).filled(),
+                    ))
+                    .map_err(to_anyhow)?
+                }
+                Event::WallMoved { .. } => {}
+            }
+        }
+        root.present().map_err(to_anyhow)?;
+        return Ok(Some(best.seed));
+    }
+    Ok(None)
+}
+
+/// Reads the runs written by `replicate` (or `run --runs`).
+pub fn read_runs(path: &PathBuf) -> Result<Vec<RunResult>> {
+    #[derive(serde::Deserialize)]
+    struct Runs {
+        runs: Vec<RunResult>,
+    }
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let runs: Runs = serde_json::from_str(&text).with_context(|| {
+        format!(
+            "{} is not the JSON of `evolver replicate` or `run --runs`",
+            path.display()
+        )
+    })?;
+    if runs.runs.is_empty() {
+        bail!("{} holds no runs", path.display());
+    }
+    Ok(runs.runs)
+}
