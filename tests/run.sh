@@ -5,6 +5,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# The figure tests draw labels with DejaVu Sans (Debian's fonts-dejavu-core).
+font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+if [ ! -f "$font" ]; then
+    echo "== installing fonts-dejavu-core (for $font)"
+    apt-get update -qq && apt-get install -y -qq fonts-dejavu-core
+fi
+
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy"
