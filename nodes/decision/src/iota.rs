@@ -54,6 +54,24 @@ impl ClassIota {
     /// Number of distinct settings (3^4).
     pub const COUNT: usize = 81;
 
+    /// The paper's Fig. 2a: resource +15, stone 0, water 0, trap -15 ("head for the
+    /// resource, avoid traps"). Also the "correct" strategy while carrying a stone.
+    pub const FIG2_A: ClassIota = ClassIota {
+        resource: Iota::Positive,
+        stone: Iota::Zero,
+        water: Iota::Zero,
+        trap: Iota::Negative,
+    };
+
+    /// The paper's Fig. 2b: resource +15, stone +15, water -15, trap -15 ("head for the
+    /// nearest stone, avoid the river and traps").
+    pub const FIG2_B: ClassIota = ClassIota {
+        resource: Iota::Positive,
+        stone: Iota::Positive,
+        water: Iota::Negative,
+        trap: Iota::Negative,
+    };
+
     pub const ZERO: ClassIota = ClassIota {
         resource: Iota::Zero,
         stone: Iota::Zero,

@@ -213,18 +213,8 @@ mod tests {
     fn bridge_builder_table_is_the_papers_correct_strategy() {
         let t = DecisionTable::new(&Genome::bridge_builder());
         let d = |c, carrying| t.get(st(c, carrying));
-        let seek_stone = ClassIota {
-            resource: P,
-            stone: P,
-            water: N,
-            trap: N,
-        };
-        let seek_resource = ClassIota {
-            resource: P,
-            stone: Z,
-            water: Z,
-            trap: N,
-        };
+        let seek_stone = ClassIota::FIG2_B;
+        let seek_resource = ClassIota::FIG2_A;
         assert_eq!(d(Class::Grass, false).iota, seek_stone);
         assert_eq!(d(Class::Stone, false).action, Action::PickUp);
         assert_eq!(

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use rc_decision::{ClassIota, DecisionTable, Iota};
+use rc_decision::{ClassIota, DecisionTable};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, RunResult, Runner};
 use rc_planner::{Landscape, Shunting};
@@ -174,25 +174,14 @@ pub fn fig3(config: &Config, path: &Path) -> Result<()> {
 pub fn fig2(config: &Config, path: &Path) -> Result<()> {
     let env = instances(config, 1)?.remove(2);
     let net = Shunting::new(config.map.width, config.map.height, config.shunting)?;
-    let (p, z, n) = (Iota::Positive, Iota::Zero, Iota::Negative);
     let settings = [
         (
             "a: resource +15, stone 0, water 0, trap -15",
-            ClassIota {
-                resource: p,
-                stone: z,
-                water: z,
-                trap: n,
-            },
+            ClassIota::FIG2_A,
         ),
         (
             "b: resource +15, stone +15, water -15, trap -15",
-            ClassIota {
-                resource: p,
-                stone: p,
-                water: n,
-                trap: n,
-            },
+            ClassIota::FIG2_B,
         ),
     ];
     let side = (
@@ -241,10 +230,10 @@ pub fn fig4(runs: &[RunResult], path: &Path) -> Result<()> {
         RGBColor(30, 90, 200),
         RGBColor(200, 60, 30),
     ];
-    if let Some(best) = fastest(runs) {
-        let end = best.tournaments as f64;
-        let mut chart = ChartBuilder::on(&left)
-            .caption(format!("Fastest run (seed {})", best.seed), (FONT, 18))
+    // Solves per window against tournaments, with integer axis labels.
+    let solves_chart = |area, caption: String, end: f64| {
+        let mut chart = ChartBuilder::on(area)
+            .caption(caption, (FONT, 18))
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(48)
@@ -259,13 +248,20 @@ pub fn fig4(runs: &[RunResult], path: &Path) -> Result<()> {
             .label_style((FONT, 12))
             .draw()
             .map_err(to_anyhow)?;
+        Ok::<_, anyhow::Error>(chart)
+    };
+    let points = |r: &RunResult, m: usize| -> Vec<(f64, f64)> {
+        r.windows
+            .iter()
+            .map(|w| (w.tournaments as f64, w.solved[m] as f64))
+            .collect()
+    };
+    if let Some(best) = fastest(runs) {
+        let caption = format!("Fastest run (seed {})", best.seed);
+        let mut chart = solves_chart(&left, caption, best.tournaments as f64)?;
         for (m, colour) in colours.iter().enumerate() {
-            let points = best
-                .windows
-                .iter()
-                .map(|w| (w.tournaments as f64, w.solved[m] as f64));
             chart
-                .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+                .draw_series(LineSeries::new(points(best, m), colour.stroke_width(2)))
                 .map_err(to_anyhow)?
                 .label(format!("map {}", m + 1))
                 .legend(move |(x, y)| {
@@ -282,34 +278,12 @@ pub fn fig4(runs: &[RunResult], path: &Path) -> Result<()> {
             .map_err(to_anyhow)?;
     }
     let end = runs.iter().map(|r| r.tournaments).max().unwrap_or(1) as f64;
-    let mut chart = ChartBuilder::on(&right)
-        .caption(
-            format!("Map 3 solves per window, all {} runs", runs.len()),
-            (FONT, 18),
-        )
-        .margin(10)
-        .x_label_area_size(36)
-        .y_label_area_size(48)
-        .build_cartesian_2d(0.0..end, 0.0..750.0)
-        .map_err(to_anyhow)?;
-    chart
-        .configure_mesh()
-        .x_desc("tournaments")
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.0}"))
-        .label_style((FONT, 12))
-        .draw()
-        .map_err(to_anyhow)?;
+    let caption = format!("Map 3 solves per window, all {} runs", runs.len());
+    let mut chart = solves_chart(&right, caption, end)?;
     for r in runs {
-        let points = r
-            .windows
-            .iter()
-            .map(|w| (w.tournaments as f64, w.solved[2] as f64));
+        let style = colours[2].mix(0.6).stroke_width(1);
         chart
-            .draw_series(LineSeries::new(
-                points,
-                RGBColor(200, 60, 30).mix(0.6).stroke_width(1),
-            ))
+            .draw_series(LineSeries::new(points(r, 2), style))
             .map_err(to_anyhow)?;
     }
     root.present().map_err(to_anyhow)?;

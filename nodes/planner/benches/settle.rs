@@ -23,21 +23,8 @@ struct Case {
 
 /// Instances of the three training maps under the paper's two Fig. 2 iota settings.
 fn cases(net: &Shunting) -> Vec<Case> {
-    let (p, z, n) = (Iota::Positive, Iota::Zero, Iota::Negative);
-    let settings = [
-        ClassIota {
-            resource: p,
-            stone: z,
-            water: z,
-            trap: n,
-        },
-        ClassIota {
-            resource: p,
-            stone: p,
-            water: n,
-            trap: n,
-        },
-    ];
+    let p = Iota::Positive;
+    let settings = [ClassIota::FIG2_A, ClassIota::FIG2_B];
     let config = MapConfig::default();
     let mut rng = ChaCha8Rng::seed_from_u64(2007);
     let mut out = Vec::new();

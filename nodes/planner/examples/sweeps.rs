@@ -14,20 +14,10 @@ fn main() {
     let instances: Vec<Instance> = (0..30)
         .map(|i| Instance::generate(MapKind::TRAINING[i % 3], &config, &mut rng).unwrap())
         .collect();
-    let (p, z, n) = (Iota::Positive, Iota::Zero, Iota::Negative);
+    let (p, z) = (Iota::Positive, Iota::Zero);
     let settings = [
-        ClassIota {
-            resource: p,
-            stone: z,
-            water: z,
-            trap: n,
-        },
-        ClassIota {
-            resource: p,
-            stone: p,
-            water: n,
-            trap: n,
-        },
+        ClassIota::FIG2_A,
+        ClassIota::FIG2_B,
         ClassIota {
             resource: z,
             stone: p,

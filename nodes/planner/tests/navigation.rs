@@ -7,15 +7,10 @@ use rc_decision::{ClassIota, Iota};
 use rc_planner::{Landscape, Plateau, Shunting, ShuntingParams, WeightRule, bfs, next_cell};
 use rc_world::{Cell, Class, Grid, Instance, MapConfig, MapKind};
 
-use Iota::{Negative as N, Positive as P, Zero as Z};
+use Iota::Negative as N;
 
 /// Resource attracts, traps repel: the maze tests' setting.
-const SEEK: ClassIota = ClassIota {
-    resource: P,
-    stone: Z,
-    water: Z,
-    trap: N,
-};
+const SEEK: ClassIota = ClassIota::FIG2_A;
 
 /// Follows the gradient from `start` until it stands on a cell for which `arrived`
 /// holds; returns the path (start included). Panics on a loop, a trap or a dead end.
@@ -177,12 +172,7 @@ fn fig2_a_resource_attracts_traps_repel() {
 #[test]
 fn fig2_b_no_activity_crosses_the_river_and_the_animat_heads_for_the_nearest_stone() {
     // Iota b: resource +15, stone +15, water -15, trap -15.
-    let b = ClassIota {
-        resource: P,
-        stone: P,
-        water: N,
-        trap: N,
-    };
+    let b = ClassIota::FIG2_B;
     let net = Shunting::new(20, 20, ShuntingParams::default()).unwrap();
     for seed in 0..20 {
         let i = map3(seed);

@@ -72,18 +72,8 @@ fn unpad(v: &[f64], w: usize, h: usize) -> Vec<f64> {
 fn settle_is_bit_identical_to_the_plain_sweep() {
     let (p, z, n) = (Iota::Positive, Iota::Zero, Iota::Negative);
     let settings = [
-        ClassIota {
-            resource: p,
-            stone: z,
-            water: z,
-            trap: n,
-        },
-        ClassIota {
-            resource: p,
-            stone: p,
-            water: n,
-            trap: n,
-        },
+        ClassIota::FIG2_A,
+        ClassIota::FIG2_B,
         ClassIota {
             resource: z,
             stone: p,
