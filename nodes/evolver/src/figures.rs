@@ -360,6 +360,100 @@ pub fn champion_path(runs: &[RunResult], config: &Config, path: &Path) -> Result
     Ok(None)
 }
 
+/// The world after move `k`: the instance's grid with every event of steps up to `k`.
+fn world_after(i: &Instance, events: &[Event], k: u32) -> Grid {
+    let mut g = i.grid.clone();
+    let mut top = i.wall.map(|w| w.top);
+    for e in events {
+        match *e {
+            Event::PickedUp { step, cell } | Event::Bridged { step, cell } if step <= k => {
+                g.set(cell, Class::Grass)
+            }
+            Event::PutDown { step, cell } if step <= k => g.set(cell, Class::Stone),
+            Event::WallMoved { step, top: new } if step <= k => {
+                if let (Some(w), Some(old)) = (i.wall, top) {
+                    for y in old..old + w.length {
+                        g.set(Cell::new(w.column, y), Class::Grass);
+                    }
+                    for y in new..new + w.length {
+                        g.set(Cell::new(w.column, y), Class::Trap);
+                    }
+                }
+                top = Some(new);
+            }
+            _ => {}
+        }
+    }
+    g
+}
+
+/// Fig. 5: the champion on the dynamic map: before the wall moves, as it moves, and at
+/// the end, with its path so far.
+pub fn fig5(runs: &[RunResult], config: &Config, path: &Path) -> Result<Option<u64>> {
+    let Some(best) = fastest(runs) else {
+        return Ok(None);
+    };
+    let Some(genome) = &best.champion else {
+        return Ok(None);
+    };
+    let table = DecisionTable::new(genome);
+    let rules = rc_world::EpisodeRules { step_limit: 300 };
+    let mut runner = Runner::new(config.map.width, config.map.height, config.shunting, rules)?;
+    let mut rng = stream(1, Purpose::Maps);
+    for _ in 0..100 {
+        let i = Instance::generate(MapKind::Dynamic, &config.map, &mut rng)?;
+        let mut cells = Vec::new();
+        let report = runner.run(&i, &table, Some(&mut cells));
+        let moved = report.events.iter().find_map(|e| match *e {
+            Event::WallMoved { step, .. } => Some(step),
+            _ => None,
+        });
+        let Some(moved) = moved.filter(|_| report.outcome.solved()) else {
+            continue;
+        };
+        if report.bridges <= i.river_width as u32 {
+            continue;
+        }
+        let side = (
+            config.map.width as u32 * CELL,
+            config.map.height as u32 * CELL + 28,
+        );
+        let root = BitMapBackend::new(path, (3 * side.0 + 40, side.1)).into_drawing_area();
+        root.fill(&WHITE).map_err(to_anyhow)?;
+        let panels = root.split_evenly((1, 3));
+        let moments = [
+            (
+                moved - 1,
+                format!("A: move {}, the wall still up", moved - 1),
+            ),
+            (moved, format!("B: move {moved}, the wall has moved")),
+            (
+                report.steps,
+                format!(
+                    "C: move {}, across ({} bridge cells)",
+                    report.steps, report.bridges
+                ),
+            ),
+        ];
+        for (panel, (k, title)) in panels.iter().zip(moments) {
+            let area = titled(panel, &title)?;
+            draw_grid(&area, &world_after(&i, &report.events, k), Some(i.start))?;
+            let centre = |c: Cell| {
+                (
+                    c.x as i32 * CELL as i32 + CELL as i32 / 2,
+                    c.y as i32 * CELL as i32 + CELL as i32 / 2,
+                )
+            };
+            let trail: Vec<_> = cells[..=k as usize].iter().map(|&c| centre(c)).collect();
+            area.draw(&PathElement::new(trail, BLACK.stroke_width(2)))
+                .map_err(to_anyhow)?;
+        }
+        root.present().map_err(to_anyhow)?;
+        return Ok(Some(best.seed));
+    }
+    Ok(None)
+}
+
 /// Reads the runs written by `replicate` (or `run --runs`).
 pub fn read_runs(path: &PathBuf) -> Result<Vec<RunResult>> {
     #[derive(serde::Deserialize)]

@@ -419,6 +419,17 @@ fn figures(args: FiguresArgs) -> Result<()> {
             "no run met the stopping rule, so there is no champion path to draw"
         )?,
     }
+    match figures::fig5(&runs, &config, &path("fig5_dynamic.png"))? {
+        Some(seed) => writeln!(
+            out,
+            "wrote {} (champion of seed {seed})",
+            path("fig5_dynamic.png").display()
+        )?,
+        None => writeln!(
+            out,
+            "no champion re-routed round the moving wall in 100 instances, so no Fig. 5"
+        )?,
+    }
     Ok(())
 }
 

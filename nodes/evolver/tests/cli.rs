@@ -254,6 +254,11 @@ fn figures_are_drawn_from_replicated_runs() {
     );
     assert_eq!(png_size(&out.join("fig4_solves.png")), (1100, 420));
     assert_eq!(png_size(&out.join("champion_map3.png")), (440, 468));
+    assert!(
+        said.contains("fig5_dynamic.png (champion of seed 3)"),
+        "{said}"
+    );
+    assert_eq!(png_size(&out.join("fig5_dynamic.png")), (3 * 440 + 40, 468));
     let o = evolver(&[
         "figures",
         "--runs",

@@ -1,0 +1,61 @@
+//! A run's champion: its decision table, and how it does on each map type.
+//! `cargo run --release -p rc-evolver --example champion -- results/replicate.json 3 [instances]`
+//! (the runs file of `evolver replicate` and a seed in it).
+use std::collections::BTreeMap;
+
+use rc_decision::{DecisionTable, Genome};
+use rc_evolver::streams::{Purpose, stream};
+use rc_evolver::{Config, Runner};
+use rc_world::{EpisodeRules, Instance, MapKind};
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let usage = "usage: champion RUNS.json SEED [instances]";
+    let path = args.next().expect(usage);
+    let seed: u64 = args.next().and_then(|a| a.parse().ok()).expect(usage);
+    let n: u64 = args.next().and_then(|a| a.parse().ok()).unwrap_or(1000);
+    #[derive(serde::Deserialize)]
+    struct Runs {
+        runs: Vec<rc_evolver::RunResult>,
+    }
+    let runs: Runs = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let run = runs
+        .runs
+        .iter()
+        .find(|r| r.seed == seed)
+        .expect("no run with that seed");
+    let genome: &Genome = run.champion.as_ref().expect("that run has no champion");
+    let table = DecisionTable::new(genome);
+    for (s, d) in table.iter() {
+        println!("{:?} carrying {}: {:?}", s.class, s.carrying, d);
+    }
+    let config = Config::default();
+    for kind in [
+        MapKind::Bridged,
+        MapKind::Narrow,
+        MapKind::Wide,
+        MapKind::Dynamic,
+    ] {
+        let rules = if kind == MapKind::Dynamic {
+            EpisodeRules { step_limit: 300 }
+        } else {
+            config.episode
+        };
+        let mut runner = Runner::new(20, 20, config.shunting, rules).unwrap();
+        let mut outcomes = BTreeMap::new();
+        let mut bridges = BTreeMap::new();
+        let mut rng = stream(1, Purpose::Maps);
+        for _ in 0..n {
+            let i = Instance::generate(kind, &config.map, &mut rng).unwrap();
+            let r = runner.run(&i, &table, None);
+            *outcomes.entry(format!("{:?}", r.outcome)).or_insert(0) += 1;
+            if r.outcome.solved() {
+                *bridges.entry(r.bridges).or_insert(0) += 1;
+            }
+        }
+        println!(
+            "{}: {outcomes:?}; bridge cells per success {bridges:?}",
+            kind.name()
+        );
+    }
+}
