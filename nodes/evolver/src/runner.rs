@@ -3,7 +3,7 @@
 //! The loop answers the episode's requests: decisions come from the genome's
 //! [`DecisionTable`], moves from gradient ascent on the shunting landscape for the current
 //! grid and iota values. Landscapes are cached by their sign image (the iota of every
-//! cell, see [`Cache`]): the three animats of a tournament share each map instance, and
+//! cell): the three animats of a tournament share each map instance, and
 //! an animat often returns to a world and iota setting it has seen, so most "resettles"
 //! are lookups. A landscape is a pure function of its key (settling starts from rest),
 //! so the cache changes no result.
