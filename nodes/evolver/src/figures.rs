@@ -84,11 +84,7 @@ fn draw_grid(area: &Area<'_>, grid: &Grid, start: Option<Cell>) -> Result<()> {
         }
     }
     if let Some(s) = start {
-        let (cx, cy) = (
-            s.x as i32 * CELL as i32 + CELL as i32 / 2,
-            s.y as i32 * CELL as i32 + CELL as i32 / 2,
-        );
-        area.draw(&Circle::new((cx, cy), 7, BLACK.stroke_width(3)))
+        area.draw(&Circle::new(centre(s), 7, BLACK.stroke_width(3)))
             .map_err(to_anyhow)?;
     }
     Ok(())
@@ -125,6 +121,23 @@ fn draw_landscape(area: &Area<'_>, land: &Landscape) -> Result<()> {
     Ok(())
 }
 
+/// Pixel size of one titled grid panel.
+fn panel_size(config: &Config) -> (u32, u32) {
+    (
+        config.map.width as u32 * CELL,
+        config.map.height as u32 * CELL + 28,
+    )
+}
+
+/// Pixel centre of a cell.
+fn centre(c: Cell) -> (i32, i32) {
+    let half = CELL as i32 / 2;
+    (
+        c.x as i32 * CELL as i32 + half,
+        c.y as i32 * CELL as i32 + half,
+    )
+}
+
 fn titled<'a>(area: &Area<'a>, title: &str) -> Result<Area<'a>> {
     let (top, rest) = area.split_vertically(28);
     top.draw(&Text::new(
@@ -150,10 +163,7 @@ fn instances(config: &Config, seed: u64) -> Result<Vec<Instance>> {
 /// Fig. 3: an instance of each training map.
 pub fn fig3(config: &Config, path: &Path) -> Result<()> {
     let maps = instances(config, 1)?;
-    let side = (
-        config.map.width as u32 * CELL,
-        config.map.height as u32 * CELL + 28,
-    );
+    let side = panel_size(config);
     let root = BitMapBackend::new(path, (3 * side.0 + 40, side.1)).into_drawing_area();
     root.fill(&WHITE).map_err(to_anyhow)?;
     let panels = root.split_evenly((1, 3));
@@ -184,10 +194,7 @@ pub fn fig2(config: &Config, path: &Path) -> Result<()> {
             ClassIota::FIG2_B,
         ),
     ];
-    let side = (
-        config.map.width as u32 * CELL,
-        config.map.height as u32 * CELL + 28,
-    );
+    let side = panel_size(config);
     let root = BitMapBackend::new(path, (3 * side.0 + 40, side.1 + 24)).into_drawing_area();
     root.fill(&WHITE).map_err(to_anyhow)?;
     let (main, legend) = root.split_vertically(side.1);
@@ -315,10 +322,7 @@ pub fn champion_path(runs: &[RunResult], config: &Config, path: &Path) -> Result
         if !report.outcome.solved() {
             continue;
         }
-        let side = (
-            config.map.width as u32 * CELL,
-            config.map.height as u32 * CELL + 28,
-        );
+        let side = panel_size(config);
         let root = BitMapBackend::new(path, side).into_drawing_area();
         root.fill(&WHITE).map_err(to_anyhow)?;
         let title = format!(
@@ -327,12 +331,6 @@ pub fn champion_path(runs: &[RunResult], config: &Config, path: &Path) -> Result
         );
         let area = titled(&root, &title)?;
         draw_grid(&area, &i.grid, Some(i.start))?;
-        let centre = |c: Cell| {
-            (
-                c.x as i32 * CELL as i32 + CELL as i32 / 2,
-                c.y as i32 * CELL as i32 + CELL as i32 / 2,
-            )
-        };
         area.draw(&PathElement::new(
             cells.iter().map(|&c| centre(c)).collect::<Vec<_>>(),
             BLACK.stroke_width(2),
@@ -414,10 +412,7 @@ pub fn fig5(runs: &[RunResult], config: &Config, path: &Path) -> Result<Option<u
         if report.bridges <= i.river_width as u32 {
             continue;
         }
-        let side = (
-            config.map.width as u32 * CELL,
-            config.map.height as u32 * CELL + 28,
-        );
+        let side = panel_size(config);
         let root = BitMapBackend::new(path, (3 * side.0 + 40, side.1)).into_drawing_area();
         root.fill(&WHITE).map_err(to_anyhow)?;
         let panels = root.split_evenly((1, 3));
@@ -438,12 +433,6 @@ pub fn fig5(runs: &[RunResult], config: &Config, path: &Path) -> Result<Option<u
         for (panel, (k, title)) in panels.iter().zip(moments) {
             let area = titled(panel, &title)?;
             draw_grid(&area, &world_after(&i, &report.events, k), Some(i.start))?;
-            let centre = |c: Cell| {
-                (
-                    c.x as i32 * CELL as i32 + CELL as i32 / 2,
-                    c.y as i32 * CELL as i32 + CELL as i32 / 2,
-                )
-            };
             let trail: Vec<_> = cells[..=k as usize].iter().map(|&c| centre(c)).collect();
             area.draw(&PathElement::new(trail, BLACK.stroke_width(2)))
                 .map_err(to_anyhow)?;
