@@ -1,6 +1,8 @@
-//! A run's champion: its decision table, and how it does on each map type.
+//! A genome's decision table, and how it does on 1,000 (or `instances`) instances of each
+//! map type: a run's champion, or the hand-written bridge builder.
 //! `cargo run --release -p rc-evolver --example champion -- results/replicate.json 3 [instances]`
-//! (the runs file of `evolver replicate` and a seed in it).
+//! (the runs file of `evolver replicate` and a seed in it), or
+//! `cargo run --release -p rc-evolver --example champion -- builder [instances]`.
 use std::collections::BTreeMap;
 
 use rc_decision::{DecisionTable, Genome};
@@ -9,22 +11,30 @@ use rc_evolver::{Config, Runner};
 use rc_world::{EpisodeRules, Instance, MapKind};
 
 fn main() {
-    let mut args = std::env::args().skip(1);
-    let usage = "usage: champion RUNS.json SEED [instances]";
-    let path = args.next().expect(usage);
-    let seed: u64 = args.next().and_then(|a| a.parse().ok()).expect(usage);
-    let n: u64 = args.next().and_then(|a| a.parse().ok()).unwrap_or(1000);
-    #[derive(serde::Deserialize)]
-    struct Runs {
-        runs: Vec<rc_evolver::RunResult>,
-    }
-    let runs: Runs = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let run = runs
-        .runs
-        .iter()
-        .find(|r| r.seed == seed)
-        .expect("no run with that seed");
-    let genome: &Genome = run.champion.as_ref().expect("that run has no champion");
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let usage = "usage: champion (RUNS.json SEED | builder) [instances]";
+    let count = |a: Option<&String>| a.and_then(|a| a.parse().ok()).unwrap_or(1000u64);
+    let (genome, n) = if args.first().map(String::as_str) == Some("builder") {
+        (Genome::bridge_builder(), count(args.get(1)))
+    } else {
+        #[derive(serde::Deserialize)]
+        struct Runs {
+            runs: Vec<rc_evolver::RunResult>,
+        }
+        let path = args.first().expect(usage);
+        let seed: u64 = args.get(1).and_then(|a| a.parse().ok()).expect(usage);
+        let runs: Runs = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let run = runs
+            .runs
+            .into_iter()
+            .find(|r| r.seed == seed)
+            .expect("no run with that seed");
+        (
+            run.champion.expect("that run has no champion"),
+            count(args.get(2)),
+        )
+    };
+    let genome = &genome;
     let table = DecisionTable::new(genome);
     for (s, d) in table.iter() {
         println!("{:?} carrying {}: {:?}", s.class, s.carrying, d);
