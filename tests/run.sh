@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of the project: formatting, lints, and every crate's tests (unit,
 # integration and command-line). This is the README's test command and what CI runs.
-# Later suite-level tests (several processes over DDS) are added here as they land.
+# Suite-level tests start several node processes talking over DDS on loopback.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,6 +12,17 @@ if [ ! -f "$font" ]; then
     apt-get update -qq && apt-get install -y -qq fonts-dejavu-core
 fi
 
+# Independent clients (rosbags, Cyclone DDS's Python binding) in a private venv.
+py=target/py
+stamp="$py/.requirements"
+if ! cmp -s tests/requirements.txt "$stamp" 2>/dev/null; then
+    echo "== installing tests/requirements.txt into $py"
+    python3 -m venv "$py"
+    "$py/bin/pip" install --quiet --disable-pip-version-check -r tests/requirements.txt
+    cp tests/requirements.txt "$stamp"
+fi
+export RC_PYTHON="$PWD/$py/bin/python"
+
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy"
@@ -19,4 +30,9 @@ cargo clippy --workspace --all-targets --locked -- -D warnings
 echo "== cargo doc"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 echo "== cargo test"
-cargo test --workspace --locked
+# Build first, then run inside a private network namespace: DDS discovery multicasts,
+# and in there it reaches nothing but this run's own loopback (with multicast on, so
+# that participants find each other), whatever runs beside it.
+cargo test --workspace --locked --no-run --quiet
+unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec cargo test --workspace --locked --offline'
+

@@ -9,6 +9,7 @@
 pub mod genome;
 pub mod iota;
 pub mod network;
+pub mod session;
 
 pub use genome::{Genome, GenomeError, NetworkShape};
 pub use iota::{ClassIota, Iota};

@@ -242,7 +242,7 @@ impl Evolution {
 
         let mut closed = None;
         let mut done = false;
-        if self.tournaments % ga.window == 0 {
+        if self.tournaments.is_multiple_of(ga.window) {
             let mut w = std::mem::take(&mut self.current);
             w.tournaments = self.tournaments;
             for (reached, &n) in self.reached_80.iter_mut().zip(&w.solved) {

@@ -13,6 +13,7 @@
 pub mod config;
 pub mod evolution;
 pub mod ga;
+pub mod remote;
 pub mod runner;
 pub mod stats;
 pub mod streams;

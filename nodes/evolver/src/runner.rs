@@ -130,10 +130,10 @@ impl Runner {
         self.signs
             .extend(grid.cells().iter().map(|c| per_class[c.index()]));
         let hash = signs_hash(&self.signs);
-        if let Some(&i) = self.cache.index.get(&hash) {
-            if self.cache.slots[i].signs == self.signs {
-                return i;
-            }
+        if let Some(&i) = self.cache.index.get(&hash)
+            && self.cache.slots[i].signs == self.signs
+        {
+            return i;
         }
         if self.cache.used >= self.cache_limit {
             self.cache.clear();

@@ -323,6 +323,11 @@ impl Shunting {
         })
     }
 
+    /// The grid size this network serves: (width, height).
+    pub fn size(&self) -> (u16, u16) {
+        (self.width, self.height)
+    }
+
     pub fn params(&self) -> &ShuntingParams {
         &self.params
     }

@@ -15,6 +15,7 @@ pub mod bfs;
 pub mod field;
 pub mod navigate;
 pub mod params;
+pub mod session;
 
 pub use field::{Inputs, Landscape, Settle, Shunting};
 pub use navigate::next_cell;

@@ -125,8 +125,9 @@ pub enum EpisodeError {
     BadMove { from: Cell, to: Cell },
 }
 
+/// Where the episode is within a step (what [`Episode::request`] asks for, and why).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Phase {
+pub enum Phase {
     /// Start of a step: the decision's action is attempted.
     Act,
     /// After an action changed the state: the decision only steers.
@@ -186,6 +187,10 @@ impl Episode {
             Phase::Move => Request::Move,
             Phase::Done(o) => Request::Done(o),
         }
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.phase
     }
 
     pub fn state(&self) -> AnimatState {

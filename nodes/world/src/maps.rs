@@ -256,14 +256,14 @@ impl MapConfig {
                     needed: l.river_width,
                 });
             }
-            if let Some(wall) = l.wall {
-                if wall.length == 0 || wall.length >= self.height || river_end >= self.width {
-                    return Err(MapError::BadWall {
-                        length: wall.length,
-                        height: self.height,
-                        column: river_end,
-                    });
-                }
+            if let Some(wall) = l.wall
+                && (wall.length == 0 || wall.length >= self.height || river_end >= self.width)
+            {
+                return Err(MapError::BadWall {
+                    length: wall.length,
+                    height: self.height,
+                    column: river_end,
+                });
             }
             // One cell for the start, the rest for stones and traps.
             let left_free = l.river_x as usize * self.height as usize - 1;

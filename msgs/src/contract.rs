@@ -1,0 +1,171 @@
+//! The topic contract, read from `msgs/topics.json` (the one machine-readable source:
+//! the nodes take every name, type and QoS from it, the README's table is checked
+//! against it).
+
+use std::sync::OnceLock;
+
+use serde::{Deserialize, Serialize};
+
+use crate::definitions::MessageType;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Reliability {
+    Reliable,
+    BestEffort,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Durability {
+    Volatile,
+    TransientLocal,
+}
+
+/// Keep-last QoS: the history depth bounds the burst a reader can absorb.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Qos {
+    pub reliability: Reliability,
+    pub durability: Durability,
+    pub depth: u32,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TopicSpec {
+    pub key: String,
+    /// Relative to the node's namespace.
+    pub name: String,
+    #[serde(rename = "type")]
+    pub type_name: String,
+    pub qos: Qos,
+    pub publishers: Vec<String>,
+    pub subscribers: Vec<String>,
+    pub about: String,
+}
+
+impl TopicSpec {
+    pub fn message_type(&self) -> Option<MessageType> {
+        MessageType::parse(&self.type_name)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Contract {
+    pub about: String,
+    pub protocol: Vec<String>,
+    pub topics: Vec<TopicSpec>,
+}
+
+/// The contract file's text.
+pub const CONTRACT_JSON: &str = include_str!("../topics.json");
+
+/// The suite's topics, as typed handles on the contract's entries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Topic {
+    Spec,
+    Result,
+    Occupancy,
+    Objects,
+    State,
+    Animat,
+    Clock,
+    Decision,
+    Landscape,
+    NextCell,
+    Window,
+}
+
+impl Topic {
+    pub const ALL: [Topic; 11] = [
+        Topic::Spec,
+        Topic::Result,
+        Topic::Occupancy,
+        Topic::Objects,
+        Topic::State,
+        Topic::Animat,
+        Topic::Clock,
+        Topic::Decision,
+        Topic::Landscape,
+        Topic::NextCell,
+        Topic::Window,
+    ];
+
+    /// The contract's key for this topic.
+    pub fn key(self) -> &'static str {
+        match self {
+            Topic::Spec => "spec",
+            Topic::Result => "result",
+            Topic::Occupancy => "occupancy",
+            Topic::Objects => "objects",
+            Topic::State => "state",
+            Topic::Animat => "animat",
+            Topic::Clock => "clock",
+            Topic::Decision => "decision",
+            Topic::Landscape => "landscape",
+            Topic::NextCell => "next_cell",
+            Topic::Window => "window",
+        }
+    }
+
+    /// This topic's entry in the contract.
+    pub fn spec(self) -> &'static TopicSpec {
+        Contract::get()
+            .topics
+            .iter()
+            .find(|t| t.key == self.key())
+            .expect("every Topic has an entry (tested)")
+    }
+}
+
+impl Contract {
+    /// The contract, parsed once.
+    pub fn get() -> &'static Contract {
+        static CONTRACT: OnceLock<Contract> = OnceLock::new();
+        CONTRACT.get_or_init(|| {
+            serde_json::from_str(CONTRACT_JSON).expect("msgs/topics.json parses (tested)")
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_typed_handles_and_the_file_agree() {
+        let c = Contract::get();
+        let keys: Vec<&str> = c.topics.iter().map(|t| t.key.as_str()).collect();
+        let handles: Vec<&str> = Topic::ALL.iter().map(|t| t.key()).collect();
+        assert_eq!(keys, handles);
+    }
+
+    #[test]
+    fn every_topic_has_a_known_type_and_a_unique_name() {
+        let c = Contract::get();
+        for t in &c.topics {
+            let ty = t
+                .message_type()
+                .unwrap_or_else(|| panic!("{}: unknown type", t.key));
+            assert!(ty.definition().is_some());
+            assert!(!t.name.starts_with('/'), "{}: names are relative", t.key);
+            assert!(t.qos.depth >= 1);
+        }
+        let mut names: Vec<&str> = c.topics.iter().map(|t| t.name.as_str()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), c.topics.len());
+    }
+
+    #[test]
+    fn the_occupancy_grid_is_where_viewers_look() {
+        let t = Topic::Occupancy.spec();
+        assert_eq!(t.name, "world/occupancy");
+        assert_eq!(t.type_name, "nav_msgs/msg/OccupancyGrid");
+        assert_eq!(t.qos.reliability, Reliability::Reliable);
+        assert_eq!(t.qos.durability, Durability::TransientLocal);
+        assert_eq!(Topic::Clock.spec().type_name, "rosgraph_msgs/msg/Clock");
+    }
+}

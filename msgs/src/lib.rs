@@ -1,0 +1,68 @@
+//! The suite's ROS 2 interfaces.
+//!
+//! Every definition exists once, as a `.msg` file under `msgs/` (the suite's own in
+//! `rc_msgs/msg/`, the standard ones it uses in `std/`, copied from the ROS 2 Jazzy
+//! interfaces). The Rust types here mirror them field for field, so that their CDR
+//! bytes are the bytes a ROS 2 node would send; [`definitions`] serves the same text to
+//! anything that needs a schema (bags, tests). [`contract`] holds the topic contract,
+//! read from `msgs/topics.json`.
+//!
+//! No ROS client library is linked here: the types are plain serde structs, usable by
+//! the pure libraries, the nodes and the bag tools alike.
+
+pub mod cdr;
+pub mod contract;
+pub mod definitions;
+pub mod lockstep;
+pub mod rc;
+pub mod standard;
+
+pub use cdr::{CdrError, from_cdr, to_cdr};
+pub use contract::{Contract, Durability, Qos, Reliability, TopicSpec};
+pub use definitions::{MessageType, schema_text};
+
+/// A Rust type that mirrors one ROS 2 message definition.
+pub trait Message: serde::Serialize + serde::de::DeserializeOwned + Clone + Send + 'static {
+    const TYPE: MessageType;
+}
+
+/// Declares the ROS type of each Rust mirror.
+macro_rules! message_types {
+    ($($ty:ty => $pkg:literal / $name:literal),* $(,)?) => {
+        $(impl $crate::Message for $ty {
+            const TYPE: $crate::MessageType = $crate::MessageType::new($pkg, $name);
+        })*
+        /// The ROS types that have a Rust mirror here.
+        pub const MIRRORED: &[$crate::MessageType] = &[$($crate::MessageType::new($pkg, $name)),*];
+    };
+}
+
+message_types! {
+    standard::builtin_interfaces::Time => "builtin_interfaces" / "Time",
+    standard::builtin_interfaces::Duration => "builtin_interfaces" / "Duration",
+    standard::std_msgs::Header => "std_msgs" / "Header",
+    standard::std_msgs::ColorRGBA => "std_msgs" / "ColorRGBA",
+    standard::geometry_msgs::Point => "geometry_msgs" / "Point",
+    standard::geometry_msgs::Quaternion => "geometry_msgs" / "Quaternion",
+    standard::geometry_msgs::Pose => "geometry_msgs" / "Pose",
+    standard::geometry_msgs::PoseStamped => "geometry_msgs" / "PoseStamped",
+    standard::geometry_msgs::Vector3 => "geometry_msgs" / "Vector3",
+    standard::nav_msgs::MapMetaData => "nav_msgs" / "MapMetaData",
+    standard::nav_msgs::OccupancyGrid => "nav_msgs" / "OccupancyGrid",
+    standard::nav_msgs::Path => "nav_msgs" / "Path",
+    standard::rosgraph_msgs::Clock => "rosgraph_msgs" / "Clock",
+    standard::sensor_msgs::CompressedImage => "sensor_msgs" / "CompressedImage",
+    standard::visualization_msgs::Marker => "visualization_msgs" / "Marker",
+    standard::visualization_msgs::MarkerArray => "visualization_msgs" / "MarkerArray",
+    standard::visualization_msgs::UVCoordinate => "visualization_msgs" / "UVCoordinate",
+    standard::visualization_msgs::MeshFile => "visualization_msgs" / "MeshFile",
+    rc::ObjectGrid => "rc_msgs" / "ObjectGrid",
+    rc::AnimatState => "rc_msgs" / "AnimatState",
+    rc::Decision => "rc_msgs" / "Decision",
+    rc::ActivityLandscape => "rc_msgs" / "ActivityLandscape",
+    rc::NextCell => "rc_msgs" / "NextCell",
+    rc::EpisodeSpec => "rc_msgs" / "EpisodeSpec",
+    rc::EpisodeEvent => "rc_msgs" / "EpisodeEvent",
+    rc::EpisodeResult => "rc_msgs" / "EpisodeResult",
+    rc::WindowStats => "rc_msgs" / "WindowStats",
+}

@@ -1,0 +1,234 @@
+//! Mirrors of the standard ROS 2 (Jazzy) messages the suite uses; their definitions are
+//! the `.msg` files under `msgs/std/`.
+
+pub mod builtin_interfaces {
+    use serde::{Deserialize, Serialize};
+
+    #[derive(
+        Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize,
+    )]
+    pub struct Time {
+        pub sec: i32,
+        pub nanosec: u32,
+    }
+
+    impl Time {
+        /// Nanoseconds since the epoch; saturates outside the representable range.
+        pub fn from_nanos(nanos: i64) -> Time {
+            let sec = nanos.div_euclid(1_000_000_000);
+            let nanosec = nanos.rem_euclid(1_000_000_000) as u32;
+            match i32::try_from(sec) {
+                Ok(sec) => Time { sec, nanosec },
+                Err(_) if sec < 0 => Time {
+                    sec: i32::MIN,
+                    nanosec: 0,
+                },
+                Err(_) => Time {
+                    sec: i32::MAX,
+                    nanosec: 999_999_999,
+                },
+            }
+        }
+
+        pub fn to_nanos(self) -> i64 {
+            i64::from(self.sec) * 1_000_000_000 + i64::from(self.nanosec)
+        }
+    }
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Duration {
+        pub sec: i32,
+        pub nanosec: u32,
+    }
+}
+
+pub mod std_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::builtin_interfaces::Time;
+
+    #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Header {
+        pub stamp: Time,
+        pub frame_id: String,
+    }
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct ColorRGBA {
+        pub r: f32,
+        pub g: f32,
+        pub b: f32,
+        pub a: f32,
+    }
+}
+
+pub mod geometry_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::std_msgs::Header;
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Point {
+        pub x: f64,
+        pub y: f64,
+        pub z: f64,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+    pub struct Quaternion {
+        pub x: f64,
+        pub y: f64,
+        pub z: f64,
+        pub w: f64,
+    }
+
+    impl Default for Quaternion {
+        /// The identity rotation (the definition's default `w = 1`).
+        fn default() -> Self {
+            Quaternion {
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+                w: 1.0,
+            }
+        }
+    }
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Pose {
+        pub position: Point,
+        pub orientation: Quaternion,
+    }
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct PoseStamped {
+        pub header: Header,
+        pub pose: Pose,
+    }
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Vector3 {
+        pub x: f64,
+        pub y: f64,
+        pub z: f64,
+    }
+}
+
+pub mod nav_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::builtin_interfaces::Time;
+    use super::geometry_msgs::{Pose, PoseStamped};
+    use super::std_msgs::Header;
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct MapMetaData {
+        pub map_load_time: Time,
+        /// Metres per cell.
+        pub resolution: f32,
+        pub width: u32,
+        pub height: u32,
+        /// The pose of cell (0, 0)'s corner in the map frame.
+        pub origin: Pose,
+    }
+
+    /// Occupancy in percent (0 free, 100 occupied, -1 unknown), row-major from the
+    /// origin (which is the bottom-left corner when drawn with y up).
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct OccupancyGrid {
+        pub header: Header,
+        pub info: MapMetaData,
+        pub data: Vec<i8>,
+    }
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Path {
+        pub header: Header,
+        pub poses: Vec<PoseStamped>,
+    }
+}
+
+pub mod rosgraph_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::builtin_interfaces::Time;
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Clock {
+        pub clock: Time,
+    }
+}
+
+pub mod sensor_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::std_msgs::Header;
+
+    #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct CompressedImage {
+        pub header: Header,
+        pub format: String,
+        #[serde(with = "serde_bytes")]
+        pub data: Vec<u8>,
+    }
+}
+
+pub mod visualization_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::builtin_interfaces::Duration;
+    use super::geometry_msgs::{Point, Pose, Vector3};
+    use super::sensor_msgs::CompressedImage;
+    use super::std_msgs::{ColorRGBA, Header};
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct UVCoordinate {
+        pub u: f32,
+        pub v: f32,
+    }
+
+    #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct MeshFile {
+        pub filename: String,
+        #[serde(with = "serde_bytes")]
+        pub data: Vec<u8>,
+    }
+
+    /// The Jazzy layout (with texture and mesh_file; Humble's lacks them).
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Marker {
+        pub header: Header,
+        pub ns: String,
+        pub id: i32,
+        #[serde(rename = "type")]
+        pub type_: i32,
+        pub action: i32,
+        pub pose: Pose,
+        pub scale: Vector3,
+        pub color: ColorRGBA,
+        pub lifetime: Duration,
+        pub frame_locked: bool,
+        pub points: Vec<Point>,
+        pub colors: Vec<ColorRGBA>,
+        pub texture_resource: String,
+        pub texture: CompressedImage,
+        pub uv_coordinates: Vec<UVCoordinate>,
+        pub text: String,
+        pub mesh_resource: String,
+        pub mesh_file: MeshFile,
+        pub mesh_use_embedded_materials: bool,
+    }
+
+    impl Marker {
+        pub const CUBE: i32 = 1;
+        pub const SPHERE: i32 = 2;
+        pub const LINE_STRIP: i32 = 4;
+        pub const ADD: i32 = 0;
+        pub const DELETEALL: i32 = 3;
+    }
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct MarkerArray {
+        pub markers: Vec<Marker>,
+    }
+}

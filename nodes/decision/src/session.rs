@@ -1,0 +1,165 @@
+//! The decision node's side of the lockstep protocol, without ROS: it answers every
+//! decision request of the current episode exactly once, from the genome the episode's
+//! spec carries (or the node's own, when the spec carries none).
+
+use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
+use rc_msgs::rc::{AnimatState as StateMsg, Decision as DecisionMsg, EpisodeSpec};
+use rc_msgs::standard::std_msgs::Header;
+use rc_world::{Action, AnimatState, Class};
+
+use crate::genome::{Genome, NetworkShape};
+use crate::network::DecisionTable;
+
+/// Requests of a newer episode kept until its spec arrives.
+const WAITING: usize = 16;
+
+pub struct DecisionNode {
+    own: Option<DecisionTable>,
+    table: Option<DecisionTable>,
+    gate: EpisodeGate,
+    /// The highest seq answered in the current episode.
+    answered: Option<u32>,
+    waiting: Waiting<StateMsg>,
+    drops: DropCounts,
+}
+
+impl DecisionNode {
+    /// `own`: the genome used for specs that carry none.
+    pub fn new(own: Option<&Genome>) -> DecisionNode {
+        DecisionNode {
+            own: own.map(DecisionTable::new),
+            table: None,
+            gate: EpisodeGate::default(),
+            answered: None,
+            waiting: Waiting::new(WAITING),
+            drops: DropCounts::default(),
+        }
+    }
+
+    pub fn drops(&self) -> DropCounts {
+        self.drops
+    }
+
+    fn drop(&mut self, d: Dropped) -> Dropped {
+        self.drops.add(d.reason);
+        d
+    }
+
+    /// Takes the spec's genome; answers the requests that came before it.
+    pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<DecisionMsg>, Dropped> {
+        let mut gate = self.gate;
+        gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
+        let table = if spec.genome.is_empty() {
+            match &self.own {
+                Some(t) => *t,
+                None => {
+                    let d = Dropped::new(
+                        DropReason::Invalid,
+                        format!(
+                            "spec {} carries no genome and this node has none (-p genome:=FILE)",
+                            spec.episode_id
+                        ),
+                    );
+                    return Err(self.drop(d));
+                }
+            }
+        } else if let Some(w) = spec.genome.iter().find(|w| !w.is_finite()) {
+            let d = Dropped::new(
+                DropReason::Invalid,
+                format!("spec {}: genome weight {w} is not finite", spec.episode_id),
+            );
+            return Err(self.drop(d));
+        } else {
+            let shape = NetworkShape {
+                hidden: spec.hidden as usize,
+                biases: spec.biases,
+            };
+            match Genome::new(shape, spec.genome.clone()) {
+                Ok(g) => DecisionTable::new(&g),
+                Err(e) => {
+                    let d = Dropped::new(
+                        DropReason::Invalid,
+                        format!("spec {}: {e}", spec.episode_id),
+                    );
+                    return Err(self.drop(d));
+                }
+            }
+        };
+        self.gate = gate;
+        self.table = Some(table);
+        self.answered = None;
+        let (early, others) = self.waiting.take(spec.episode_id);
+        for _ in 0..others {
+            self.drops.add(DropReason::Foreign);
+        }
+        Ok(early
+            .iter()
+            .filter_map(|s| self.on_state(s).ok().flatten())
+            .collect())
+    }
+
+    /// Answers a decision request; a move request is not for this node (`Ok(None)`).
+    pub fn on_state(&mut self, s: &StateMsg) -> Result<Option<DecisionMsg>, Dropped> {
+        if s.phase == StateMsg::PHASE_MOVE {
+            return Ok(None);
+        }
+        if s.phase > StateMsg::PHASE_WATER {
+            let d = Dropped::new(
+                DropReason::Invalid,
+                format!("request phase {} is not 0-3", s.phase),
+            );
+            return Err(self.drop(d));
+        }
+        match self.gate.order(s.episode_id) {
+            EpisodeOrder::Newer => {
+                if let Some(d) = self.waiting.push(s.episode_id, s.clone()) {
+                    self.drops.add(d.reason);
+                }
+                return Ok(None);
+            }
+            EpisodeOrder::Older => {
+                let d = self.gate.check(s.episode_id, "request").unwrap_err();
+                return Err(self.drop(d));
+            }
+            EpisodeOrder::Current => {}
+        }
+        if self.answered.is_some_and(|a| s.seq <= a) {
+            let d = Dropped::new(
+                DropReason::Duplicate,
+                format!("request seq {} already answered", s.seq),
+            );
+            return Err(self.drop(d));
+        }
+        let Some(class) = Class::from_index(s.underfoot as usize) else {
+            let d = Dropped::new(
+                DropReason::Invalid,
+                format!("underfoot class {} is not 0-4", s.underfoot),
+            );
+            return Err(self.drop(d));
+        };
+        let table = self.table.as_ref().expect("a current episode has a table");
+        let d = table.get(AnimatState {
+            class,
+            carrying: s.carrying,
+        });
+        self.answered = Some(s.seq);
+        Ok(Some(DecisionMsg {
+            header: Header {
+                stamp: s.header.stamp,
+                frame_id: s.header.frame_id.clone(),
+            },
+            episode_id: s.episode_id,
+            step: s.step,
+            seq: s.seq,
+            action: match d.action {
+                Action::None => DecisionMsg::NONE,
+                Action::PickUp => DecisionMsg::PICK_UP,
+                Action::PutDown => DecisionMsg::PUT_DOWN,
+            },
+            iota_resource: d.iota.resource.value(),
+            iota_stone: d.iota.stone.value(),
+            iota_water: d.iota.water.value(),
+            iota_trap: d.iota.trap.value(),
+        }))
+    }
+}

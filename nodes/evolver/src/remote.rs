@@ -1,0 +1,62 @@
+//! Episodes as messages: the spec the evolver sends for (instance, genome) and the
+//! report it reads back from the world's result. The waiting (deadlines, re-sends)
+//! is the node binary's; this is the pure part both it and the tests use.
+
+use rc_decision::Genome;
+use rc_msgs::rc::{EpisodeResult, EpisodeSpec};
+use rc_world::wire::{event, outcome, spec_of_instance};
+use rc_world::{Cell, EpisodeRules, Instance};
+
+use crate::runner::EpisodeReport;
+
+/// The spec that runs `genome` on `instance` (the whole instance travels, so that the
+/// world needs no map parameters to reproduce it).
+pub fn spec_for(
+    episode_id: u64,
+    instance: &Instance,
+    genome: &Genome,
+    rules: EpisodeRules,
+) -> EpisodeSpec {
+    let shape = genome.shape();
+    EpisodeSpec {
+        episode_id,
+        step_limit: rules.step_limit,
+        genome: genome.weights().to_vec(),
+        hidden: shape.hidden.min(u8::MAX as usize) as u8,
+        biases: shape.biases,
+        ..spec_of_instance(instance)
+    }
+}
+
+/// What the world's result says, in the in-process runner's terms, and the path.
+pub fn report_of(result: &EpisodeResult) -> Result<(EpisodeReport, Vec<Cell>), String> {
+    let outcome =
+        outcome(result.outcome).ok_or_else(|| format!("outcome {} is not 0-4", result.outcome))?;
+    if result.path_x.len() != result.path_y.len() {
+        return Err(format!(
+            "path has {} x and {} y coordinates",
+            result.path_x.len(),
+            result.path_y.len()
+        ));
+    }
+    let events = result
+        .events
+        .iter()
+        .map(|e| event(e).ok_or_else(|| format!("event kind {} is not 0-3", e.kind)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let path = result
+        .path_x
+        .iter()
+        .zip(&result.path_y)
+        .map(|(&x, &y)| Cell::new(x, y))
+        .collect();
+    Ok((
+        EpisodeReport {
+            outcome,
+            steps: result.steps,
+            bridges: result.bridges,
+            events,
+        },
+        path,
+    ))
+}

@@ -1,0 +1,257 @@
+//! The lockstep protocol without DDS: the world, decision and planner sessions wired by
+//! an in-memory bus that delivers messages in a random order across writers (DDS keeps
+//! order per writer only) and delivers some twice. Every episode must come out exactly
+//! as the in-process runner plays it, and every duplicate must be dropped.
+
+use std::collections::VecDeque;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rc_decision::session::DecisionNode;
+use rc_decision::{DecisionTable, Genome};
+use rc_evolver::ga::random_genome;
+use rc_evolver::remote::{report_of, spec_for};
+use rc_evolver::{Config, EpisodeReport, Runner};
+use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid};
+use rc_planner::session::{PlannerNode, PlannerSettings};
+use rc_world::session::{Out, World, WorldSettings};
+use rc_world::{Cell, EpisodeRules, Instance, MapConfig, MapKind, Outcome};
+
+#[derive(Clone, Debug)]
+enum Msg {
+    Spec(EpisodeSpec),
+    Objects(ObjectGrid),
+    State(AnimatState),
+    Decision(Decision),
+    Next(NextCell),
+}
+
+/// One FIFO per writer (spec: the client; world; decision; planner).
+struct Bus {
+    queues: [VecDeque<Msg>; 4],
+    rng: ChaCha8Rng,
+    duplicate_every: u32,
+}
+
+struct Nodes {
+    world: World,
+    decision: DecisionNode,
+    planner: PlannerNode,
+}
+
+fn run_over_bus(
+    nodes: &mut Nodes,
+    spec: EpisodeSpec,
+    seed: u64,
+    duplicate_every: u32,
+) -> (EpisodeResult, u64) {
+    let mut bus = Bus {
+        queues: Default::default(),
+        rng: ChaCha8Rng::seed_from_u64(seed),
+        duplicate_every,
+    };
+    bus.queues[0].push_back(Msg::Spec(spec.clone()));
+    // Every node gets the spec; the world's first request may overtake it elsewhere.
+    let mut spec_for_others = Some(spec);
+    let mut duplicates = 0u64;
+    let mut result = None;
+    for _ in 0..1_000_000 {
+        let ready: Vec<usize> = (0..4).filter(|&i| !bus.queues[i].is_empty()).collect();
+        if ready.is_empty() {
+            break;
+        }
+        let q = ready[bus.rng.random_range(0..ready.len())];
+        let msg = bus.queues[q].pop_front().expect("non-empty");
+        let twice = bus.duplicate_every > 0 && bus.rng.random_ratio(1, bus.duplicate_every);
+        let rounds = if twice { 2 } else { 1 };
+        for round in 0..rounds {
+            if round == 1 {
+                duplicates += 1;
+            }
+            match &msg {
+                Msg::Spec(s) => {
+                    for out in nodes.world.on_spec(s).into_iter().flatten() {
+                        route(&mut bus, 1, out, &mut result);
+                    }
+                    if let Some(s) = spec_for_others.take() {
+                        for d in nodes.decision.on_spec(&s).unwrap() {
+                            bus.queues[2].push_back(Msg::Decision(d));
+                        }
+                        for (_, n) in nodes.planner.on_spec(&s).unwrap() {
+                            bus.queues[3].push_back(Msg::Next(n));
+                        }
+                    }
+                }
+                Msg::Objects(g) => {
+                    if let Ok(Some((_, n))) = nodes.planner.on_grid(g) {
+                        bus.queues[3].push_back(Msg::Next(n));
+                    }
+                }
+                Msg::State(s) => {
+                    if let Ok(Some(d)) = nodes.decision.on_state(s) {
+                        bus.queues[2].push_back(Msg::Decision(d));
+                    }
+                    if let Ok(Some((_, n))) = nodes.planner.on_state(s) {
+                        bus.queues[3].push_back(Msg::Next(n));
+                    }
+                }
+                Msg::Decision(d) => {
+                    for out in nodes.world.on_decision(d).into_iter().flatten() {
+                        route(&mut bus, 1, out, &mut result);
+                    }
+                    if let Ok(Some((_, n))) = nodes.planner.on_decision(d) {
+                        bus.queues[3].push_back(Msg::Next(n));
+                    }
+                }
+                Msg::Next(n) => {
+                    for out in nodes.world.on_next_cell(n).into_iter().flatten() {
+                        route(&mut bus, 1, out, &mut result);
+                    }
+                }
+            }
+        }
+    }
+    (result.expect("the episode ended"), duplicates)
+}
+
+fn route(bus: &mut Bus, q: usize, out: Out, result: &mut Option<EpisodeResult>) {
+    match out {
+        Out::Objects(g) => bus.queues[q].push_back(Msg::Objects(g)),
+        Out::State(s) => bus.queues[q].push_back(Msg::State(s)),
+        Out::Result(r) => *result = Some(r),
+        Out::Occupancy(_) | Out::Animat(_) | Out::Clock(_) => {}
+    }
+}
+
+fn nodes() -> Nodes {
+    Nodes {
+        world: World::new(WorldSettings::default()),
+        decision: DecisionNode::new(None),
+        planner: PlannerNode::new(PlannerSettings::default()).unwrap(),
+    }
+}
+
+fn in_process(instance: &Instance, genome: &Genome) -> (EpisodeReport, Vec<Cell>) {
+    let c = MapConfig::default();
+    let mut runner = Runner::new(
+        c.width,
+        c.height,
+        Default::default(),
+        EpisodeRules::default(),
+    )
+    .unwrap();
+    let mut path = Vec::new();
+    let report = runner.run(instance, &DecisionTable::new(genome), Some(&mut path));
+    (report, path)
+}
+
+fn instance(kind: MapKind, seed: u64) -> Instance {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    Instance::generate(kind, &MapConfig::default(), &mut rng).unwrap()
+}
+
+#[test]
+fn episodes_over_the_protocol_equal_the_in_process_runs() {
+    let mut n = nodes();
+    let mut id = 100;
+    let config = Config::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut genomes = vec![Genome::bridge_builder()];
+    genomes.extend((0..6).map(|_| random_genome(config.network, &config.ga, &mut rng)));
+    let mut outcomes = Vec::new();
+    let mut total_duplicates = 0;
+    for (g, genome) in genomes.iter().enumerate() {
+        for kind in [
+            MapKind::Bridged,
+            MapKind::Narrow,
+            MapKind::Wide,
+            MapKind::Dynamic,
+        ] {
+            for seed in 0..3u64 {
+                let inst = instance(kind, seed * 31 + g as u64);
+                let (want, want_path) = in_process(&inst, genome);
+                id += 1;
+                let spec = spec_for(id, &inst, genome, EpisodeRules::default());
+                let (result, dups) = run_over_bus(&mut n, spec, id, 5);
+                total_duplicates += dups;
+                let (got, got_path) = report_of(&result).unwrap();
+                assert_eq!(
+                    got_path, want_path,
+                    "genome {g} on {kind:?} seed {seed}: path"
+                );
+                assert_eq!(got, want, "genome {g} on {kind:?} seed {seed}");
+                assert_eq!(result.episode_id, id);
+                outcomes.push(got.outcome);
+            }
+        }
+    }
+    // The bridge builder solves every training instance here and two of the three Fig. 5
+    // instances (the wall boxes it in on the second); random genomes mostly fail.
+    use Outcome::*;
+    let builder = [
+        Success, Success, Success, Success, Success, Success, Success, Success,
+    ];
+    assert_eq!(outcomes[..8], builder);
+    assert_eq!(outcomes[8..12], [Success, Success, TimedOut, Success]);
+    assert!(outcomes[12..].iter().filter(|&&o| o != Success).count() > 60);
+    // Every duplicate delivery was dropped somewhere, none acted on (the paths agree).
+    let dropped = n.world.drops().total() + n.decision.drops().total() + n.planner.drops().total();
+    assert!(total_duplicates > 100, "{total_duplicates}");
+    assert!(
+        dropped >= total_duplicates,
+        "{dropped} drops for {total_duplicates} duplicates"
+    );
+}
+
+#[test]
+fn late_and_foreign_messages_change_nothing() {
+    let mut n = nodes();
+    let genome = Genome::bridge_builder();
+    let inst = instance(MapKind::Wide, 3);
+    let (want, _) = in_process(&inst, &genome);
+    let (first, _) = run_over_bus(
+        &mut n,
+        spec_for(10, &inst, &genome, EpisodeRules::default()),
+        1,
+        0,
+    );
+    assert_eq!(report_of(&first).unwrap().0, want);
+    // A stale spec does not restart anything.
+    assert!(
+        n.world
+            .on_spec(&spec_for(9, &inst, &genome, EpisodeRules::default()))
+            .is_err()
+    );
+    assert!(
+        n.world
+            .on_spec(&spec_for(10, &inst, &genome, EpisodeRules::default()))
+            .is_err()
+    );
+    // Answers for an episode that is over, or was never started, are dropped.
+    let stale = Decision {
+        episode_id: 10,
+        seq: 0,
+        ..Decision::default()
+    };
+    assert!(n.world.on_decision(&stale).is_err());
+    let foreign = NextCell {
+        episode_id: 77,
+        seq: 1,
+        ..NextCell::default()
+    };
+    assert!(n.world.on_next_cell(&foreign).is_err());
+    let counts = n.world.drops();
+    use rc_msgs::lockstep::DropReason::*;
+    assert_eq!(
+        (counts.get(Late), counts.get(Duplicate), counts.get(Foreign)),
+        (2, 1, 1)
+    );
+    // The next episode still comes out right.
+    let (second, _) = run_over_bus(
+        &mut n,
+        spec_for(11, &inst, &genome, EpisodeRules::default()),
+        2,
+        0,
+    );
+    assert_eq!(report_of(&second).unwrap().0, want);
+}

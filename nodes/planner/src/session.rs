@@ -1,0 +1,275 @@
+//! The shunting planner node's side of the lockstep protocol, without ROS.
+//!
+//! A move request (`AnimatState` with phase MOVE, seq n) is answered once the planner
+//! holds the decision with seq n - 1 (its iota values) and the object grid with the
+//! request's grid version: DDS orders messages per writer only, so these three may
+//! arrive in any order. The answer is the landscape and the next cell by gradient
+//! ascent, exactly as the in-process runner computes them.
+
+use rc_decision::{ClassIota, Iota};
+use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
+use rc_msgs::rc::{
+    ActivityLandscape, AnimatState as StateMsg, Decision, EpisodeSpec, NextCell, ObjectGrid,
+};
+use rc_world::{Cell, Grid};
+use serde::{Deserialize, Serialize};
+
+use crate::field::{Inputs, Landscape, Shunting};
+use crate::navigate::next_cell;
+use crate::params::{ParamError, ShuntingParams};
+
+/// The planner node's settings (its ROS parameters).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerSettings {
+    pub shunting: ShuntingParams,
+}
+
+/// Messages of a newer episode kept until its spec arrives.
+const WAITING: usize = 64;
+
+#[derive(Clone, Debug)]
+enum Early {
+    Grid(ObjectGrid),
+    Decision(Decision),
+    State(StateMsg),
+}
+
+pub struct PlannerNode {
+    params: ShuntingParams,
+    net: Option<Shunting>,
+    gate: EpisodeGate,
+    grid: Option<(u64, Grid)>,
+    /// Recent decisions of the current episode: (seq, iota).
+    decisions: Vec<(u32, ClassIota)>,
+    request: Option<StateMsg>,
+    answered: Option<u32>,
+    /// The last landscape, by (grid version, iota): a steer after a pick-up often
+    /// needs the same one again.
+    last: Option<(u64, ClassIota, Landscape)>,
+    waiting: Waiting<Early>,
+    drops: DropCounts,
+}
+
+/// An answer: the landscape, then the next cell.
+pub type Answer = (ActivityLandscape, NextCell);
+
+impl PlannerNode {
+    pub fn new(settings: PlannerSettings) -> Result<PlannerNode, ParamError> {
+        settings.shunting.validate()?;
+        Ok(PlannerNode {
+            params: settings.shunting,
+            net: None,
+            gate: EpisodeGate::default(),
+            grid: None,
+            decisions: Vec::new(),
+            request: None,
+            answered: None,
+            last: None,
+            waiting: Waiting::new(WAITING),
+            drops: DropCounts::default(),
+        })
+    }
+
+    pub fn drops(&self) -> DropCounts {
+        self.drops
+    }
+
+    fn drop(&mut self, d: Dropped) -> Dropped {
+        self.drops.add(d.reason);
+        d
+    }
+
+    pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<Answer>, Dropped> {
+        self.gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
+        self.grid = None;
+        self.decisions.clear();
+        self.request = None;
+        self.answered = None;
+        self.last = None;
+        let (early, others) = self.waiting.take(spec.episode_id);
+        for _ in 0..others {
+            self.drops.add(DropReason::Foreign);
+        }
+        let mut answers = Vec::new();
+        for m in early {
+            let r = match m {
+                Early::Grid(g) => self.on_grid(&g),
+                Early::Decision(d) => self.on_decision(&d),
+                Early::State(s) => self.on_state(&s),
+            };
+            answers.extend(r.ok().flatten());
+        }
+        Ok(answers)
+    }
+
+    /// `Ok(true)` if the message is for the current episode; a newer one waits.
+    fn admit(
+        &mut self,
+        id: u64,
+        what: &str,
+        early: impl FnOnce() -> Early,
+    ) -> Result<bool, Dropped> {
+        match self.gate.order(id) {
+            EpisodeOrder::Current => Ok(true),
+            EpisodeOrder::Newer => {
+                if let Some(d) = self.waiting.push(id, early()) {
+                    self.drops.add(d.reason);
+                }
+                Ok(false)
+            }
+            EpisodeOrder::Older => {
+                let d = self.gate.check(id, what).unwrap_err();
+                Err(self.drop(d))
+            }
+        }
+    }
+
+    pub fn on_grid(&mut self, g: &ObjectGrid) -> Result<Option<Answer>, Dropped> {
+        if !self.admit(g.episode_id, "object grid", || Early::Grid(g.clone()))? {
+            return Ok(None);
+        }
+        if self.grid.as_ref().is_some_and(|(v, _)| g.version <= *v) {
+            let d = Dropped::new(
+                DropReason::Duplicate,
+                format!("object grid version {} is not newer", g.version),
+            );
+            return Err(self.drop(d));
+        }
+        let grid = match rc_world::wire::grid_from_cells(
+            "ObjectGrid.cells",
+            g.width,
+            g.height,
+            &g.cells,
+        ) {
+            Ok(grid) => grid,
+            Err(e) => return Err(self.drop(Dropped::new(DropReason::Invalid, e.to_string()))),
+        };
+        if self
+            .net
+            .as_ref()
+            .is_none_or(|n| n.size() != (g.width, g.height))
+        {
+            let net = Shunting::new(g.width, g.height, self.params)
+                .expect("parameters validated at start");
+            self.net = Some(net);
+        }
+        self.grid = Some((g.version, grid));
+        Ok(self.try_answer())
+    }
+
+    pub fn on_decision(&mut self, d: &Decision) -> Result<Option<Answer>, Dropped> {
+        if !self.admit(d.episode_id, "decision", || Early::Decision(d.clone()))? {
+            return Ok(None);
+        }
+        let iota = |v: i8| Iota::from_value(v);
+        let (Some(resource), Some(stone), Some(water), Some(trap)) = (
+            iota(d.iota_resource),
+            iota(d.iota_stone),
+            iota(d.iota_water),
+            iota(d.iota_trap),
+        ) else {
+            let e = Dropped::new(
+                DropReason::Invalid,
+                format!("decision seq {}: an iota is not -1, 0 or 1", d.seq),
+            );
+            return Err(self.drop(e));
+        };
+        if self.decisions.iter().any(|&(s, _)| s == d.seq) {
+            let e = Dropped::new(
+                DropReason::Duplicate,
+                format!("decision seq {} already received", d.seq),
+            );
+            return Err(self.drop(e));
+        }
+        // Only the latest few matter: a move uses the decision just before it.
+        if self.decisions.len() == 8 {
+            self.decisions.remove(0);
+        }
+        self.decisions.push((
+            d.seq,
+            ClassIota {
+                resource,
+                stone,
+                water,
+                trap,
+            },
+        ));
+        Ok(self.try_answer())
+    }
+
+    pub fn on_state(&mut self, s: &StateMsg) -> Result<Option<Answer>, Dropped> {
+        if s.phase != StateMsg::PHASE_MOVE {
+            return Ok(None);
+        }
+        if !self.admit(s.episode_id, "request", || Early::State(s.clone()))? {
+            return Ok(None);
+        }
+        if self.answered.is_some_and(|a| s.seq <= a)
+            || self.request.as_ref().is_some_and(|r| r.seq == s.seq)
+        {
+            let d = Dropped::new(
+                DropReason::Duplicate,
+                format!("move request seq {} already seen", s.seq),
+            );
+            return Err(self.drop(d));
+        }
+        if s.seq == 0 {
+            let d = Dropped::new(
+                DropReason::Invalid,
+                "a move request cannot be seq 0 (it follows a decision)",
+            );
+            return Err(self.drop(d));
+        }
+        self.request = Some(s.clone());
+        Ok(self.try_answer())
+    }
+
+    fn try_answer(&mut self) -> Option<Answer> {
+        let s = self.request.as_ref()?;
+        let &(_, iota) = self.decisions.iter().find(|&&(q, _)| q == s.seq - 1)?;
+        let (version, grid) = self.grid.as_ref().filter(|(v, _)| *v == s.grid_version)?;
+        let at = Cell::new(s.x, s.y);
+        if !grid.contains(at) {
+            // The request's cell is outside the grid it refers to.
+            self.request = None;
+            self.drops.add(DropReason::Invalid);
+            return None;
+        }
+        let version = *version;
+        let net = self.net.as_ref().expect("a grid came with a network");
+        if !self
+            .last
+            .as_ref()
+            .is_some_and(|(v, i, _)| *v == version && *i == iota)
+        {
+            let inputs = Inputs::from_grid(grid, &iota, self.params.e);
+            let mut land = net.landscape();
+            net.settle(&inputs, &mut land);
+            self.last = Some((version, iota, land));
+        }
+        let land = &self.last.as_ref().expect("just set").2;
+        let to = next_cell(land, at, &self.params);
+        let s = self.request.take().expect("present");
+        self.answered = Some(s.seq);
+        let landscape = ActivityLandscape {
+            header: s.header.clone(),
+            episode_id: s.episode_id,
+            step: s.step,
+            seq: s.seq,
+            grid_version: version,
+            width: grid.width(),
+            height: grid.height(),
+            activity: land.to_vec(),
+        };
+        let next = NextCell {
+            header: s.header.clone(),
+            episode_id: s.episode_id,
+            step: s.step,
+            seq: s.seq,
+            x: to.x,
+            y: to.y,
+        };
+        Some((landscape, next))
+    }
+}

@@ -1,0 +1,223 @@
+//! A ROS 2 node of the suite: context, node, spinner, typed topics, logging, shutdown.
+
+use anyhow::{Context as _, Result, anyhow, bail};
+use rc_msgs::Message;
+use rc_msgs::contract::{Durability, Reliability, Topic};
+use ros2_client::dds::rustdds::{DomainParticipantBuilder, Topic as DdsTopic};
+use ros2_client::qos::{self as rqos, History, WhenFull};
+use ros2_client::ros2::LogLevel;
+use ros2_client::{
+    Context, MessageTypeName, Name, Node, NodeName, NodeOptions, ParameterValue, Publisher,
+    QosProfile, RosoutRaw, Subscription,
+};
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use serde_json::Value;
+
+use crate::args::RosArgs;
+use crate::names::resolve;
+use crate::network::{self, Range};
+use crate::settings::{apply, leaves};
+
+/// One node: its DDS participant, the ROS node on it, and what it was started with.
+pub struct SuiteNode {
+    node: Node,
+    namespace: String,
+    remaps: Vec<(String, String)>,
+    // Dropped after the node, so that the participant says goodbye on exit.
+    _context: Context,
+}
+
+impl SuiteNode {
+    /// Creates the node `default_name` (or the `__node` remap) with `settings` declared as
+    /// its parameters, and starts its spinner on the current tokio runtime.
+    pub fn new<T: Serialize>(default_name: &str, ros: &RosArgs, settings: &T) -> Result<SuiteNode> {
+        let (domain, range) = network::from_env()?;
+        let mut builder = DomainParticipantBuilder::new(domain);
+        if let Some(nets) = network::only_networks(range) {
+            builder = builder.with_only_networks(nets);
+        }
+        let participant = builder
+            .build()
+            .with_context(|| format!("cannot join DDS domain {domain}"))?;
+        let context = Context::from_domain_participant(participant)
+            .map_err(|e| anyhow!("cannot create the ROS context: {e:?}"))?;
+        let namespace = ros.namespace.clone().unwrap_or_else(|| "/".into());
+        let name = ros.node_name.as_deref().unwrap_or(default_name);
+        let node_name = NodeName::new(&namespace, name)
+            .map_err(|e| anyhow!("bad node name {name:?} in namespace {namespace:?}: {e}"))?;
+        let mut options = NodeOptions::new()
+            .enable_rosout(true)
+            .start_parameter_services(true);
+        for (path, value) in leaves(&serde_json::to_value(settings)?) {
+            options = options.declare_parameter(&path, parameter_value(&value));
+        }
+        // Settings are read once, at start-up; say so instead of accepting a change
+        // that would have no effect.
+        let options = options.parameter_validator(Box::new(|name, _| {
+            Err(format!(
+                "{name} is read at start-up; restart the node with -p {name}:=VALUE"
+            ))
+        }));
+        let mut node = context
+            .new_node(node_name, options)
+            .map_err(|e| anyhow!("cannot create node {name}: {e:?}"))?;
+        let spinner = node
+            .spinner()
+            .map_err(|e| anyhow!("cannot start the spinner: {e:?}"))?;
+        tokio::spawn(async move {
+            if let Err(e) = spinner.spin().await {
+                tracing::error!("spinner stopped: {e:?}");
+            }
+        });
+        tracing::info!(
+            "node {} on domain {domain}, {}",
+            node.fully_qualified_name(),
+            match range {
+                Range::Localhost => "loopback only",
+                Range::Subnet =>
+                    "all networks (ROS_AUTOMATIC_DISCOVERY_RANGE / ROS_LOCALHOST_ONLY)",
+            }
+        );
+        Ok(SuiteNode {
+            node,
+            namespace,
+            remaps: ros.remaps.clone(),
+            _context: context,
+        })
+    }
+
+    pub fn node(&self) -> &Node {
+        &self.node
+    }
+
+    /// The fully qualified name a contract topic has for this node.
+    pub fn topic_name(&self, topic: Topic) -> String {
+        resolve(&self.namespace, &topic.spec().name, &self.remaps)
+    }
+
+    fn topic<M: Message>(&mut self, topic: Topic) -> Result<(DdsTopic, QosProfile)> {
+        let spec = topic.spec();
+        if spec.type_name != M::TYPE.to_string() {
+            bail!(
+                "topic {} carries {}, not {} (msgs/topics.json)",
+                spec.name,
+                spec.type_name,
+                M::TYPE
+            );
+        }
+        let full = self.topic_name(topic);
+        let name = Name::parse(&full).map_err(|e| anyhow!("bad topic name {full:?}: {e}"))?;
+        let qos = qos(topic);
+        let t = self
+            .node
+            .create_topic(
+                &name,
+                MessageTypeName::new(M::TYPE.package, M::TYPE.name),
+                &qos,
+            )
+            .map_err(|e| anyhow!("cannot create topic {full}: {e:?}"))?;
+        Ok((t, qos))
+    }
+
+    pub fn publisher<M: Message>(&mut self, topic: Topic) -> Result<Publisher<M>> {
+        let (t, qos) = self.topic::<M>(topic)?;
+        self.node
+            .create_publisher(&t, Some(qos))
+            .map_err(|e| anyhow!("cannot publish {}: {e:?}", self.topic_name(topic)))
+    }
+
+    pub fn subscription<M: Message + DeserializeOwned>(
+        &mut self,
+        topic: Topic,
+    ) -> Result<Subscription<M>> {
+        let (t, qos) = self.topic::<M>(topic)?;
+        self.node
+            .create_subscription(&t, Some(qos))
+            .map_err(|e| anyhow!("cannot subscribe to {}: {e:?}", self.topic_name(topic)))
+    }
+
+    /// Logs to the terminal (tracing) and to `/rosout`.
+    pub fn log(&self, level: LogLevel, message: &str) {
+        match level {
+            LogLevel::Fatal | LogLevel::Error => tracing::error!("{message}"),
+            LogLevel::Warn => tracing::warn!("{message}"),
+            LogLevel::Info => tracing::info!("{message}"),
+            LogLevel::Debug => tracing::debug!("{message}"),
+        }
+        self.node.rosout_raw(
+            ros2_client::builtin_interfaces::Time::now(),
+            level,
+            self.node.base_name(),
+            message,
+            file!(),
+            "",
+            line!(),
+        );
+    }
+
+    pub fn info(&self, message: &str) {
+        self.log(LogLevel::Info, message);
+    }
+
+    pub fn warn(&self, message: &str) {
+        self.log(LogLevel::Warn, message);
+    }
+}
+
+/// The contract's QoS for a topic, as ros2-client takes it.
+pub fn qos(topic: Topic) -> QosProfile {
+    let q = topic.spec().qos;
+    let base = QosProfile::publisher_default().history(History::KeepLast {
+        depth: q.depth as usize,
+    });
+    let base = match q.reliability {
+        Reliability::Reliable => base.reliability_reliable(WhenFull::DEFAULT),
+        Reliability::BestEffort => base.reliability_best_effort(),
+    };
+    base.durability(match q.durability {
+        Durability::Volatile => rqos::Durability::Volatile,
+        Durability::TransientLocal => rqos::Durability::TransientLocal,
+    })
+}
+
+fn parameter_value(v: &Value) -> ParameterValue {
+    match v {
+        Value::Bool(b) => ParameterValue::Boolean(*b),
+        Value::Number(n) if n.is_f64() => ParameterValue::Double(n.as_f64().unwrap_or(0.0)),
+        Value::Number(n) => ParameterValue::Integer(n.as_i64().unwrap_or(i64::MAX)),
+        Value::String(s) => ParameterValue::String(s.clone()),
+        Value::Null => ParameterValue::String(String::new()),
+        other => ParameterValue::String(other.to_string()),
+    }
+}
+
+/// Reads the command line: the node's own arguments and its settings (defaults with
+/// every `-p` applied). Also starts terminal logging at `--log-level` (default info,
+/// or `RUST_LOG`).
+pub fn start<T: Serialize + DeserializeOwned + Default>() -> Result<(Vec<String>, RosArgs, T)> {
+    let (own, ros) = RosArgs::split(std::env::args())?;
+    let filter = match (&ros.log_level, std::env::var("RUST_LOG")) {
+        (Some(l), _) => l.replace("fatal", "error"),
+        (None, Ok(env)) => env,
+        (None, Err(_)) => "info".into(),
+    };
+    tracing_subscriber::fmt()
+        .with_env_filter(tracing_subscriber::EnvFilter::new(filter))
+        .with_writer(std::io::stderr)
+        .init();
+    let settings = apply::<T>(&ros.params)?;
+    Ok((own, ros, settings))
+}
+
+/// Completes on SIGINT or SIGTERM.
+pub async fn shutdown_signal() -> Result<()> {
+    use tokio::signal::unix::{SignalKind, signal};
+    let mut term = signal(SignalKind::terminate()).context("cannot watch SIGTERM")?;
+    let mut int = signal(SignalKind::interrupt()).context("cannot watch SIGINT")?;
+    tokio::select! {
+        _ = term.recv() => {}
+        _ = int.recv() => {}
+    }
+    Ok(())
+}

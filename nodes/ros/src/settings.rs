@@ -1,0 +1,215 @@
+//! A node's settings as ROS parameters.
+//!
+//! Each node keeps its settings in one serde struct whose `Default` is the single
+//! source of its defaults. Its leaves, named by their dotted path (`shunting.a`), are
+//! the node's parameters: `-p` assigns them (the value parsed to the leaf's type), and
+//! the node declares them so that `ros2 param list/get` shows what it runs with.
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use serde_json::{Map, Value};
+use thiserror::Error;
+
+#[derive(Debug, Error, PartialEq, Eq)]
+pub enum SettingsError {
+    #[error("unknown parameter {name:?}; the parameters are: {known}")]
+    Unknown { name: String, known: String },
+    #[error("parameter {name}: {value:?} is not {expected}")]
+    Type {
+        name: String,
+        value: String,
+        expected: &'static str,
+    },
+    #[error("parameters: {0}")]
+    Invalid(String),
+}
+
+/// Every leaf of a settings value, by dotted path, in field order.
+pub fn leaves(value: &Value) -> Vec<(String, Value)> {
+    fn walk(prefix: &str, v: &Value, out: &mut Vec<(String, Value)>) {
+        match v {
+            Value::Object(m) => {
+                for (k, v) in m {
+                    let p = if prefix.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{prefix}.{k}")
+                    };
+                    walk(&p, v, out);
+                }
+            }
+            _ => out.push((prefix.to_string(), v.clone())),
+        }
+    }
+    let mut out = Vec::new();
+    walk("", value, &mut out);
+    out
+}
+
+fn slot<'a>(root: &'a mut Value, path: &str) -> Option<&'a mut Value> {
+    path.split('.').try_fold(root, |v, k| match v {
+        Value::Object(m) => m.get_mut(k),
+        _ => None,
+    })
+}
+
+/// `raw` parsed as the type of `current`.
+fn coerce(name: &str, raw: &str, current: &Value) -> Result<Value, SettingsError> {
+    let bad = |expected| SettingsError::Type {
+        name: name.into(),
+        value: raw.into(),
+        expected,
+    };
+    Ok(match current {
+        Value::Bool(_) => match raw {
+            "true" | "True" | "1" => Value::Bool(true),
+            "false" | "False" | "0" => Value::Bool(false),
+            _ => return Err(bad("a boolean (true or false)")),
+        },
+        Value::Number(n) if n.is_f64() => {
+            let f: f64 = raw.parse().map_err(|_| bad("a number"))?;
+            serde_json::Number::from_f64(f)
+                .map(Value::Number)
+                .ok_or_else(|| bad("a finite number"))?
+        }
+        Value::Number(n) if n.is_u64() => Value::from(
+            raw.parse::<u64>()
+                .map_err(|_| bad("a non-negative integer"))?,
+        ),
+        Value::Number(_) => Value::from(raw.parse::<i64>().map_err(|_| bad("an integer"))?),
+        Value::Null | Value::String(_) => {
+            let s = raw.trim_matches(|c| c == '"' || c == '\'');
+            if s.is_empty() && current.is_null() {
+                Value::Null
+            } else {
+                Value::String(s.into())
+            }
+        }
+        Value::Array(_) | Value::Object(_) => {
+            serde_json::from_str(raw).map_err(|_| bad("a JSON array"))?
+        }
+    })
+}
+
+/// The defaults with every `-p` applied; each assignment must name a leaf.
+pub fn apply<T: Serialize + DeserializeOwned + Default>(
+    params: &[(String, String)],
+) -> Result<T, SettingsError> {
+    let mut root =
+        serde_json::to_value(T::default()).map_err(|e| SettingsError::Invalid(e.to_string()))?;
+    let known = || {
+        leaves(&root_defaults::<T>())
+            .into_iter()
+            .map(|(k, _)| k)
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    for (name, raw) in params {
+        let Some(current) = slot(&mut root, name).filter(|v| !v.is_object()) else {
+            return Err(SettingsError::Unknown {
+                name: name.clone(),
+                known: known(),
+            });
+        };
+        *current = coerce(name, raw, current)?;
+    }
+    serde_json::from_value(root).map_err(|e| SettingsError::Invalid(e.to_string()))
+}
+
+fn root_defaults<T: Serialize + Default>() -> Value {
+    serde_json::to_value(T::default()).unwrap_or(Value::Object(Map::new()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::Deserialize;
+
+    #[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
+    struct Inner {
+        a: f64,
+        n: u32,
+    }
+
+    #[derive(Debug, PartialEq, Serialize, Deserialize)]
+    struct S {
+        inner: Inner,
+        on: bool,
+        file: Option<String>,
+        name: String,
+    }
+
+    impl Default for S {
+        fn default() -> Self {
+            S {
+                inner: Inner { a: 10.0, n: 3 },
+                on: false,
+                file: None,
+                name: "w".into(),
+            }
+        }
+    }
+
+    fn p(v: &[(&str, &str)]) -> Vec<(String, String)> {
+        v.iter()
+            .map(|(a, b)| (a.to_string(), b.to_string()))
+            .collect()
+    }
+
+    #[test]
+    fn assigns_leaves_by_path_and_type() {
+        let s: S = apply(&p(&[
+            ("inner.a", "12"),
+            ("inner.n", "7"),
+            ("on", "true"),
+            ("file", "g.json"),
+        ]))
+        .unwrap();
+        assert_eq!(
+            s,
+            S {
+                inner: Inner { a: 12.0, n: 7 },
+                on: true,
+                file: Some("g.json".into()),
+                name: "w".into()
+            }
+        );
+        let names: Vec<String> = leaves(&serde_json::to_value(S::default()).unwrap())
+            .into_iter()
+            .map(|(k, _)| k)
+            .collect();
+        assert_eq!(names, ["inner.a", "inner.n", "on", "file", "name"]);
+    }
+
+    #[test]
+    fn names_the_bad_parameter() {
+        let e = apply::<S>(&p(&[("inner.b", "1")])).unwrap_err();
+        assert_eq!(
+            e,
+            SettingsError::Unknown {
+                name: "inner.b".into(),
+                known: "inner.a, inner.n, on, file, name".into()
+            }
+        );
+        assert!(matches!(
+            apply::<S>(&p(&[("inner", "1")])),
+            Err(SettingsError::Unknown { .. })
+        ));
+        assert_eq!(
+            apply::<S>(&p(&[("inner.n", "-1")])).unwrap_err(),
+            SettingsError::Type {
+                name: "inner.n".into(),
+                value: "-1".into(),
+                expected: "a non-negative integer"
+            }
+        );
+        assert!(matches!(
+            apply::<S>(&p(&[("on", "yes")])),
+            Err(SettingsError::Type { .. })
+        ));
+        assert!(matches!(
+            apply::<S>(&p(&[("inner.a", "nan")])),
+            Err(SettingsError::Type { .. })
+        ));
+    }
+}

@@ -1,0 +1,299 @@
+//! The world's types on the wire (`rc_msgs`): classes, instances as episode specs,
+//! outcomes and events. Every conversion from a message checks what it reads, because
+//! messages come from outside.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rc_msgs::rc::{EpisodeEvent, EpisodeResult, EpisodeSpec, ObjectGrid};
+use thiserror::Error;
+
+use crate::episode::{Event, Outcome};
+use crate::grid::{Cell, Class, Grid};
+use crate::maps::{Instance, MapConfig, MapError, MapKind, Wall, WallTrigger};
+
+#[derive(Debug, Error, PartialEq, Eq)]
+pub enum WireError {
+    #[error("map_kind {0} is not a map (0 custom, 1-3 training maps, 4 the Fig. 5 map)")]
+    MapKind(u8),
+    #[error("map_kind 0 (custom) needs the cells")]
+    CustomWithoutCells,
+    #[error("{what}: {len} cells for a {width}x{height} grid")]
+    Size {
+        what: &'static str,
+        len: usize,
+        width: u16,
+        height: u16,
+    },
+    #[error("{what}: cell {index} has class {value}, not 0-4")]
+    Class {
+        what: &'static str,
+        index: usize,
+        value: u8,
+    },
+    #[error("wall_trigger {0} is not 0 (none), 1 (after bridge cells) or 2 (at step)")]
+    WallTrigger(u8),
+    #[error("the wall (column {column}, rows {top}..{end}) is outside the grid")]
+    WallOutside { column: u16, top: u16, end: u32 },
+    #[error(transparent)]
+    Map(#[from] MapError),
+}
+
+pub fn map_kind_code(kind: MapKind) -> u8 {
+    match kind {
+        MapKind::Custom => EpisodeSpec::MAP_CUSTOM,
+        MapKind::Bridged => EpisodeSpec::MAP_BRIDGED,
+        MapKind::Narrow => EpisodeSpec::MAP_NARROW,
+        MapKind::Wide => EpisodeSpec::MAP_WIDE,
+        MapKind::Dynamic => EpisodeSpec::MAP_DYNAMIC,
+    }
+}
+
+pub fn map_kind(code: u8) -> Result<MapKind, WireError> {
+    Ok(match code {
+        EpisodeSpec::MAP_CUSTOM => MapKind::Custom,
+        EpisodeSpec::MAP_BRIDGED => MapKind::Bridged,
+        EpisodeSpec::MAP_NARROW => MapKind::Narrow,
+        EpisodeSpec::MAP_WIDE => MapKind::Wide,
+        EpisodeSpec::MAP_DYNAMIC => MapKind::Dynamic,
+        c => return Err(WireError::MapKind(c)),
+    })
+}
+
+/// Classes by their `ObjectGrid` code (the enum order, tested).
+pub fn class_code(c: Class) -> u8 {
+    c.index() as u8
+}
+
+/// A grid from its wire form.
+pub fn grid_from_cells(
+    what: &'static str,
+    width: u16,
+    height: u16,
+    cells: &[u8],
+) -> Result<Grid, WireError> {
+    if cells.len() != width as usize * height as usize || cells.is_empty() {
+        return Err(WireError::Size {
+            what,
+            len: cells.len(),
+            width,
+            height,
+        });
+    }
+    let classes = cells
+        .iter()
+        .enumerate()
+        .map(|(index, &value)| {
+            Class::from_index(value as usize).ok_or(WireError::Class { what, index, value })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Grid::from_cells(width, height, classes).map_err(MapError::from)?)
+}
+
+pub fn cells_of(grid: &Grid) -> Vec<u8> {
+    grid.cells().iter().map(|&c| class_code(c)).collect()
+}
+
+pub fn object_grid(grid: &Grid) -> ObjectGrid {
+    ObjectGrid {
+        width: grid.width(),
+        height: grid.height(),
+        cells: cells_of(grid),
+        ..ObjectGrid::default()
+    }
+}
+
+/// A spec's instance: given whole, or generated from its map kind and seed with
+/// `config` (the world's map parameters).
+pub fn instance_from_spec(spec: &EpisodeSpec, config: &MapConfig) -> Result<Instance, WireError> {
+    let kind = map_kind(spec.map_kind)?;
+    if spec.cells.is_empty() {
+        if kind == MapKind::Custom {
+            return Err(WireError::CustomWithoutCells);
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(spec.map_seed);
+        return Ok(Instance::generate(kind, config, &mut rng)?);
+    }
+    let grid = grid_from_cells("EpisodeSpec.cells", spec.width, spec.height, &spec.cells)?;
+    let mut instance = Instance::custom(grid, Cell::new(spec.start_x, spec.start_y))?;
+    instance.kind = kind;
+    let trigger = match spec.wall_trigger {
+        EpisodeSpec::WALL_NONE => None,
+        EpisodeSpec::WALL_AFTER_BRIDGE_CELLS => {
+            Some(WallTrigger::AfterBridgeCells(spec.wall_trigger_value))
+        }
+        EpisodeSpec::WALL_AT_STEP => Some(WallTrigger::AtStep(spec.wall_trigger_value)),
+        t => return Err(WireError::WallTrigger(t)),
+    };
+    if let Some(trigger) = trigger {
+        let end = spec.wall_top as u32 + spec.wall_length as u32;
+        if spec.wall_column >= spec.width || end > spec.height as u32 || spec.wall_length == 0 {
+            return Err(WireError::WallOutside {
+                column: spec.wall_column,
+                top: spec.wall_top,
+                end,
+            });
+        }
+        instance.wall = Some(Wall {
+            column: spec.wall_column,
+            top: spec.wall_top,
+            length: spec.wall_length,
+            trigger,
+        });
+    }
+    Ok(instance)
+}
+
+/// The spec that carries `instance` whole (the genome fields left empty).
+pub fn spec_of_instance(instance: &Instance) -> EpisodeSpec {
+    let (wall_trigger, wall_trigger_value) = match instance.wall.map(|w| w.trigger) {
+        None => (EpisodeSpec::WALL_NONE, 0),
+        Some(WallTrigger::AfterBridgeCells(n)) => (EpisodeSpec::WALL_AFTER_BRIDGE_CELLS, n),
+        Some(WallTrigger::AtStep(n)) => (EpisodeSpec::WALL_AT_STEP, n),
+    };
+    let wall = instance.wall;
+    EpisodeSpec {
+        map_kind: map_kind_code(instance.kind),
+        width: instance.grid.width(),
+        height: instance.grid.height(),
+        cells: cells_of(&instance.grid),
+        start_x: instance.start.x,
+        start_y: instance.start.y,
+        wall_trigger,
+        wall_trigger_value,
+        wall_column: wall.map_or(0, |w| w.column),
+        wall_top: wall.map_or(0, |w| w.top),
+        wall_length: wall.map_or(0, |w| w.length),
+        ..EpisodeSpec::default()
+    }
+}
+
+pub fn outcome_code(o: Outcome) -> u8 {
+    match o {
+        Outcome::Success => EpisodeResult::SUCCESS,
+        Outcome::Drowned => EpisodeResult::DROWNED,
+        Outcome::Trapped => EpisodeResult::TRAPPED,
+        Outcome::TimedOut => EpisodeResult::TIMED_OUT,
+        Outcome::Stalled => EpisodeResult::STALLED,
+    }
+}
+
+pub fn outcome(code: u8) -> Option<Outcome> {
+    Some(match code {
+        EpisodeResult::SUCCESS => Outcome::Success,
+        EpisodeResult::DROWNED => Outcome::Drowned,
+        EpisodeResult::TRAPPED => Outcome::Trapped,
+        EpisodeResult::TIMED_OUT => Outcome::TimedOut,
+        EpisodeResult::STALLED => Outcome::Stalled,
+        _ => return None,
+    })
+}
+
+pub fn event_msg(e: &Event) -> EpisodeEvent {
+    let (kind, step, x, y) = match *e {
+        Event::PickedUp { step, cell } => (EpisodeEvent::PICKED_UP, step, cell.x, cell.y),
+        Event::PutDown { step, cell } => (EpisodeEvent::PUT_DOWN, step, cell.x, cell.y),
+        Event::Bridged { step, cell } => (EpisodeEvent::BRIDGED, step, cell.x, cell.y),
+        // The wall's column is not in the event; the world fills it in.
+        Event::WallMoved { step, top } => (EpisodeEvent::WALL_MOVED, step, 0, top),
+    };
+    EpisodeEvent { kind, step, x, y }
+}
+
+pub fn event(m: &EpisodeEvent) -> Option<Event> {
+    let cell = Cell::new(m.x, m.y);
+    Some(match m.kind {
+        EpisodeEvent::PICKED_UP => Event::PickedUp { step: m.step, cell },
+        EpisodeEvent::PUT_DOWN => Event::PutDown { step: m.step, cell },
+        EpisodeEvent::BRIDGED => Event::Bridged { step: m.step, cell },
+        EpisodeEvent::WALL_MOVED => Event::WallMoved {
+            step: m.step,
+            top: m.y,
+        },
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn class_codes_are_the_definitions_constants() {
+        assert_eq!(class_code(Class::Grass), ObjectGrid::GRASS);
+        assert_eq!(class_code(Class::Resource), ObjectGrid::RESOURCE);
+        assert_eq!(class_code(Class::Stone), ObjectGrid::STONE);
+        assert_eq!(class_code(Class::Water), ObjectGrid::WATER);
+        assert_eq!(class_code(Class::Trap), ObjectGrid::TRAP);
+    }
+
+    #[test]
+    fn an_instance_survives_the_wire() {
+        let config = MapConfig::default();
+        for (kind, seed) in [(MapKind::Wide, 4u64), (MapKind::Dynamic, 9)] {
+            let spec = EpisodeSpec {
+                map_kind: map_kind_code(kind),
+                map_seed: seed,
+                ..EpisodeSpec::default()
+            };
+            let generated = instance_from_spec(&spec, &config).unwrap();
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let direct = Instance::generate(kind, &config, &mut rng).unwrap();
+            assert_eq!(generated, direct);
+            let whole = instance_from_spec(&spec_of_instance(&direct), &config).unwrap();
+            assert_eq!(whole.grid, direct.grid);
+            assert_eq!(
+                (whole.start, whole.wall, whole.kind),
+                (direct.start, direct.wall, kind)
+            );
+        }
+    }
+
+    #[test]
+    fn bad_specs_are_refused_with_a_reason() {
+        let config = MapConfig::default();
+        let bad = |f: &dyn Fn(&mut EpisodeSpec)| {
+            let mut rng = ChaCha8Rng::seed_from_u64(1);
+            let mut s =
+                spec_of_instance(&Instance::generate(MapKind::Narrow, &config, &mut rng).unwrap());
+            f(&mut s);
+            instance_from_spec(&s, &config).unwrap_err()
+        };
+        assert_eq!(bad(&|s| s.map_kind = 9), WireError::MapKind(9));
+        assert!(matches!(
+            bad(&|s| {
+                s.cells.pop();
+            }),
+            WireError::Size { len: 399, .. }
+        ));
+        assert!(matches!(
+            bad(&|s| s.cells[5] = 7),
+            WireError::Class {
+                index: 5,
+                value: 7,
+                ..
+            }
+        ));
+        assert!(matches!(
+            bad(&|s| s.start_x = 20),
+            WireError::Map(MapError::StartOutside { .. })
+        ));
+        assert_eq!(bad(&|s| s.wall_trigger = 3), WireError::WallTrigger(3));
+        assert!(matches!(
+            bad(&|s| {
+                s.wall_trigger = 2;
+                s.wall_top = 15;
+                s.wall_length = 7;
+            }),
+            WireError::WallOutside { end: 22, .. }
+        ));
+        assert!(matches!(
+            bad(&|s| {
+                s.width = 0;
+                s.height = 0;
+                s.cells.clear();
+                s.map_kind = 0;
+            }),
+            WireError::CustomWithoutCells
+        ));
+    }
+}
