@@ -17,8 +17,9 @@ pub struct DecisionNode {
     own: Option<DecisionTable>,
     table: Option<DecisionTable>,
     gate: EpisodeGate,
-    /// The highest seq answered in the current episode.
-    answered: Option<u32>,
+    /// The latest answer of the current episode (re-sent if its request is repeated).
+    last: Option<DecisionMsg>,
+    reanswered: u64,
     waiting: Waiting<StateMsg>,
     drops: DropCounts,
 }
@@ -30,7 +31,8 @@ impl DecisionNode {
             own: own.map(DecisionTable::new),
             table: None,
             gate: EpisodeGate::default(),
-            answered: None,
+            last: None,
+            reanswered: 0,
             waiting: Waiting::new(WAITING),
             drops: DropCounts::default(),
         }
@@ -38,6 +40,12 @@ impl DecisionNode {
 
     pub fn drops(&self) -> DropCounts {
         self.drops
+    }
+
+    /// Repeated requests answered again (the world repeats a request whose answer it
+    /// did not get; the answer is the same).
+    pub fn reanswered(&self) -> u64 {
+        self.reanswered
     }
 
     fn drop(&mut self, d: Dropped) -> Dropped {
@@ -87,7 +95,7 @@ impl DecisionNode {
         };
         self.gate = gate;
         self.table = Some(table);
-        self.answered = None;
+        self.last = None;
         let (early, others) = self.waiting.take(spec.episode_id);
         for _ in 0..others {
             self.drops.add(DropReason::Foreign);
@@ -123,7 +131,11 @@ impl DecisionNode {
             }
             EpisodeOrder::Current => {}
         }
-        if self.answered.is_some_and(|a| s.seq <= a) {
+        if let Some(last) = self.last.as_ref().filter(|l| l.seq == s.seq) {
+            self.reanswered += 1;
+            return Ok(Some(last.clone()));
+        }
+        if self.last.as_ref().is_some_and(|l| s.seq < l.seq) {
             let d = Dropped::new(
                 DropReason::Duplicate,
                 format!("request seq {} already answered", s.seq),
@@ -142,8 +154,7 @@ impl DecisionNode {
             class,
             carrying: s.carrying,
         });
-        self.answered = Some(s.seq);
-        Ok(Some(DecisionMsg {
+        let answer = DecisionMsg {
             header: Header {
                 stamp: s.header.stamp,
                 frame_id: s.header.frame_id.clone(),
@@ -160,6 +171,8 @@ impl DecisionNode {
             iota_stone: d.iota.stone.value(),
             iota_water: d.iota.water.value(),
             iota_trap: d.iota.trap.value(),
-        }))
+        };
+        self.last = Some(answer.clone());
+        Ok(Some(answer))
     }
 }

@@ -161,6 +161,11 @@ impl Evolution {
         &self.tables[index]
     }
 
+    /// The most recent animat that solved all three maps of a tournament.
+    pub fn champion(&self) -> Option<&Genome> {
+        self.champion.as_ref()
+    }
+
     pub fn tournaments(&self) -> u64 {
         self.tournaments
     }
@@ -273,8 +278,10 @@ impl Evolution {
         }
     }
 
-    pub fn result(&self, stopped: StopReason, runner: &Runner) -> RunResult {
-        let (settles, settle_sweeps) = runner.settle_counts();
+    /// The run's result; `settle_counts` are the evaluator's (settles, sweep pairs), as
+    /// [`Runner::settle_counts`] gives them (zero when episodes ran elsewhere).
+    pub fn result(&self, stopped: StopReason, settle_counts: (u64, u64)) -> RunResult {
+        let (settles, settle_sweeps) = settle_counts;
         RunResult {
             seed: self.seed,
             params: self.config.clone(),
@@ -309,7 +316,7 @@ impl Evolution {
                 break;
             }
         }
-        Ok(self.result(stopped, &runner))
+        Ok(self.result(stopped, runner.settle_counts()))
     }
 }
 

@@ -1,7 +1,9 @@
 //! The lockstep protocol without DDS: the world, decision and planner sessions wired by
 //! an in-memory bus that delivers messages in a random order across writers (DDS keeps
-//! order per writer only) and delivers some twice. Every episode must come out exactly
-//! as the in-process runner plays it, and every duplicate must be dropped.
+//! order per writer only), delivers some twice and loses some (the suite subscribes
+//! best effort). Every episode must come out exactly as the in-process runner plays
+//! it: duplicates are dropped or answered identically, losses are repaired by the
+//! world repeating its unanswered request.
 
 use std::collections::VecDeque;
 
@@ -31,6 +33,7 @@ struct Bus {
     queues: [VecDeque<Msg>; 4],
     rng: ChaCha8Rng,
     duplicate_every: u32,
+    lose_every: u32,
 }
 
 struct Nodes {
@@ -44,11 +47,13 @@ fn run_over_bus(
     spec: EpisodeSpec,
     seed: u64,
     duplicate_every: u32,
+    lose_every: u32,
 ) -> (EpisodeResult, u64) {
     let mut bus = Bus {
         queues: Default::default(),
         rng: ChaCha8Rng::seed_from_u64(seed),
         duplicate_every,
+        lose_every,
     };
     bus.queues[0].push_back(Msg::Spec(spec.clone()));
     // Every node gets the spec; the world's first request may overtake it elsewhere.
@@ -58,10 +63,20 @@ fn run_over_bus(
     for _ in 0..1_000_000 {
         let ready: Vec<usize> = (0..4).filter(|&i| !bus.queues[i].is_empty()).collect();
         if ready.is_empty() {
-            break;
+            if result.is_some() {
+                break;
+            }
+            // Nothing moves: the world's resend timer fires.
+            for out in nodes.world.resend() {
+                route(&mut bus, 1, out, &mut result);
+            }
+            continue;
         }
         let q = ready[bus.rng.random_range(0..ready.len())];
         let msg = bus.queues[q].pop_front().expect("non-empty");
+        if q != 0 && bus.lose_every > 0 && bus.rng.random_ratio(1, bus.lose_every) {
+            continue;
+        }
         let twice = bus.duplicate_every > 0 && bus.rng.random_ratio(1, bus.duplicate_every);
         let rounds = if twice { 2 } else { 1 };
         for round in 0..rounds {
@@ -172,7 +187,7 @@ fn episodes_over_the_protocol_equal_the_in_process_runs() {
                 let (want, want_path) = in_process(&inst, genome);
                 id += 1;
                 let spec = spec_for(id, &inst, genome, EpisodeRules::default());
-                let (result, dups) = run_over_bus(&mut n, spec, id, 5);
+                let (result, dups) = run_over_bus(&mut n, spec, id, 5, 7);
                 total_duplicates += dups;
                 let (got, got_path) = report_of(&result).unwrap();
                 assert_eq!(
@@ -214,6 +229,7 @@ fn late_and_foreign_messages_change_nothing() {
         spec_for(10, &inst, &genome, EpisodeRules::default()),
         1,
         0,
+        0,
     );
     assert_eq!(report_of(&first).unwrap().0, want);
     // A stale spec does not restart anything.
@@ -251,6 +267,7 @@ fn late_and_foreign_messages_change_nothing() {
         &mut n,
         spec_for(11, &inst, &genome, EpisodeRules::default()),
         2,
+        0,
         0,
     );
     assert_eq!(report_of(&second).unwrap().0, want);

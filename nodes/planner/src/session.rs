@@ -43,7 +43,9 @@ pub struct PlannerNode {
     /// Recent decisions of the current episode: (seq, iota).
     decisions: Vec<(u32, ClassIota)>,
     request: Option<StateMsg>,
-    answered: Option<u32>,
+    /// The latest answer of the current episode (re-sent if its request is repeated).
+    answered: Option<Answer>,
+    reanswered: u64,
     /// The last landscape, by (grid version, iota): a steer after a pick-up often
     /// needs the same one again.
     last: Option<(u64, ClassIota, Landscape)>,
@@ -65,6 +67,7 @@ impl PlannerNode {
             decisions: Vec::new(),
             request: None,
             answered: None,
+            reanswered: 0,
             last: None,
             waiting: Waiting::new(WAITING),
             drops: DropCounts::default(),
@@ -73,6 +76,11 @@ impl PlannerNode {
 
     pub fn drops(&self) -> DropCounts {
         self.drops
+    }
+
+    /// Repeated move requests answered again with the same answer.
+    pub fn reanswered(&self) -> u64 {
+        self.reanswered
     }
 
     fn drop(&mut self, d: Dropped) -> Dropped {
@@ -195,7 +203,41 @@ impl PlannerNode {
                 trap,
             },
         ));
-        Ok(self.try_answer())
+        let answer = self.try_answer();
+        if answer.is_none() && self.request.is_none() {
+            // The move request usually follows: settle its landscape now, while the
+            // world is still applying this decision.
+            if let Some(version) = self.grid.as_ref().map(|(v, _)| *v) {
+                let iota = self.decisions.last().expect("just pushed").1;
+                self.ensure_landscape(version, iota);
+            }
+        }
+        Ok(answer)
+    }
+
+    /// Makes `self.last` the landscape of the current grid (at `version`) under `iota`.
+    fn ensure_landscape(&mut self, version: u64, iota: ClassIota) {
+        if self
+            .last
+            .as_ref()
+            .is_some_and(|(v, i, _)| *v == version && *i == iota)
+        {
+            return;
+        }
+        let (Some((_, grid)), Some(net)) = (self.grid.as_ref(), self.net.as_ref()) else {
+            return;
+        };
+        let inputs = Inputs::from_grid(grid, &iota, self.params.e);
+        let mut land = match self.last.take() {
+            Some((_, _, land))
+                if land.width() == grid.width() && land.height() == grid.height() =>
+            {
+                land
+            }
+            _ => net.landscape(),
+        };
+        net.settle(&inputs, &mut land);
+        self.last = Some((version, iota, land));
     }
 
     pub fn on_state(&mut self, s: &StateMsg) -> Result<Option<Answer>, Dropped> {
@@ -205,7 +247,11 @@ impl PlannerNode {
         if !self.admit(s.episode_id, "request", || Early::State(s.clone()))? {
             return Ok(None);
         }
-        if self.answered.is_some_and(|a| s.seq <= a)
+        if let Some(a) = self.answered.as_ref().filter(|a| a.1.seq == s.seq) {
+            self.reanswered += 1;
+            return Ok(Some(a.clone()));
+        }
+        if self.answered.as_ref().is_some_and(|a| s.seq < a.1.seq)
             || self.request.as_ref().is_some_and(|r| r.seq == s.seq)
         {
             let d = Dropped::new(
@@ -237,29 +283,19 @@ impl PlannerNode {
             return None;
         }
         let version = *version;
-        let net = self.net.as_ref().expect("a grid came with a network");
-        if !self
-            .last
-            .as_ref()
-            .is_some_and(|(v, i, _)| *v == version && *i == iota)
-        {
-            let inputs = Inputs::from_grid(grid, &iota, self.params.e);
-            let mut land = net.landscape();
-            net.settle(&inputs, &mut land);
-            self.last = Some((version, iota, land));
-        }
+        let (width, height) = (grid.width(), grid.height());
+        self.ensure_landscape(version, iota);
         let land = &self.last.as_ref().expect("just set").2;
         let to = next_cell(land, at, &self.params);
         let s = self.request.take().expect("present");
-        self.answered = Some(s.seq);
         let landscape = ActivityLandscape {
             header: s.header.clone(),
             episode_id: s.episode_id,
             step: s.step,
             seq: s.seq,
             grid_version: version,
-            width: grid.width(),
-            height: grid.height(),
+            width,
+            height,
             activity: land.to_vec(),
         };
         let next = NextCell {
@@ -270,6 +306,7 @@ impl PlannerNode {
             x: to.x,
             y: to.y,
         };
+        self.answered = Some((landscape.clone(), next.clone()));
         Some((landscape, next))
     }
 }

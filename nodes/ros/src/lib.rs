@@ -9,6 +9,8 @@
 //! The pure parts (argument grammar, name resolution, settings as parameters) are
 //! plain functions with unit tests; [`node::SuiteNode`] puts them on a real node.
 
+pub use ros2_client;
+
 pub mod args;
 pub mod names;
 pub mod network;

@@ -32,16 +32,7 @@ impl SuiteNode {
     /// Creates the node `default_name` (or the `__node` remap) with `settings` declared as
     /// its parameters, and starts its spinner on the current tokio runtime.
     pub fn new<T: Serialize>(default_name: &str, ros: &RosArgs, settings: &T) -> Result<SuiteNode> {
-        let (domain, range) = network::from_env()?;
-        let mut builder = DomainParticipantBuilder::new(domain);
-        if let Some(nets) = network::only_networks(range) {
-            builder = builder.with_only_networks(nets);
-        }
-        let participant = builder
-            .build()
-            .with_context(|| format!("cannot join DDS domain {domain}"))?;
-        let context = Context::from_domain_participant(participant)
-            .map_err(|e| anyhow!("cannot create the ROS context: {e:?}"))?;
+        let (context, domain, range) = context()?;
         let namespace = ros.namespace.clone().unwrap_or_else(|| "/".into());
         let name = ros.node_name.as_deref().unwrap_or(default_name);
         let node_name = NodeName::new(&namespace, name)
@@ -49,15 +40,26 @@ impl SuiteNode {
         let mut options = NodeOptions::new()
             .enable_rosout(true)
             .start_parameter_services(true);
-        for (path, value) in leaves(&serde_json::to_value(settings)?) {
-            options = options.declare_parameter(&path, parameter_value(&value));
+        let declared: Vec<(String, ParameterValue)> = leaves(&serde_json::to_value(settings)?)
+            .into_iter()
+            .map(|(path, value)| (path, parameter_value(&value)))
+            .collect();
+        for (path, value) in &declared {
+            options = options.declare_parameter(path, value.clone());
         }
-        // Settings are read once, at start-up; say so instead of accepting a change
-        // that would have no effect.
-        let options = options.parameter_validator(Box::new(|name, _| {
-            Err(format!(
-                "{name} is read at start-up; restart the node with -p {name}:=VALUE"
-            ))
+        // Settings are read once, at start-up: refuse a change (it would have no effect)
+        // instead of accepting it silently. The declared values themselves pass.
+        let options = options.parameter_validator(Box::new(move |name, value| {
+            let same = declared
+                .iter()
+                .any(|(n, v)| n == name && format!("{v:?}") == format!("{value:?}"));
+            if same {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{name} is read at start-up; restart the node with -p {name}:=VALUE"
+                ))
+            }
         }));
         let mut node = context
             .new_node(node_name, options)
@@ -127,11 +129,20 @@ impl SuiteNode {
             .map_err(|e| anyhow!("cannot publish {}: {e:?}", self.topic_name(topic)))
     }
 
+    /// A best-effort, volatile subscription, whatever the writer offers: RustDDS holds
+    /// a reliable writer's samples until every reliable reader acknowledges them
+    /// (blocking writes past 8192 outstanding), and a SIGKILLed reader stays matched
+    /// for its 50 s lease, which would stall the whole suite. The protocol recovers
+    /// lost messages itself (the world repeats unanswered requests, the evolver
+    /// re-sends episodes without a result).
     pub fn subscription<M: Message + DeserializeOwned>(
         &mut self,
         topic: Topic,
     ) -> Result<Subscription<M>> {
         let (t, qos) = self.topic::<M>(topic)?;
+        let qos = qos
+            .reliability_best_effort()
+            .durability(rqos::Durability::Volatile);
         self.node
             .create_subscription(&t, Some(qos))
             .map_err(|e| anyhow!("cannot subscribe to {}: {e:?}", self.topic_name(topic)))
@@ -163,6 +174,34 @@ impl SuiteNode {
     pub fn warn(&self, message: &str) {
         self.log(LogLevel::Warn, message);
     }
+
+    /// Logs a dropped message: malformed and foreign ones as warnings, the late and
+    /// duplicated ones that retries and restarts produce as a matter of course at
+    /// debug level.
+    pub fn log_drop(&self, d: &rc_msgs::lockstep::Dropped) {
+        use rc_msgs::lockstep::DropReason::*;
+        let level = match d.reason {
+            Late | Duplicate => LogLevel::Debug,
+            Foreign | Unexpected | Invalid => LogLevel::Warn,
+        };
+        self.log(level, &d.to_string());
+    }
+}
+
+/// A ROS context on the domain and networks the environment asks for (loopback only
+/// by default, see [`network`]).
+pub fn context() -> Result<(Context, u16, Range)> {
+    let (domain, range) = network::from_env()?;
+    let mut builder = DomainParticipantBuilder::new(domain);
+    if let Some(nets) = network::only_networks(range) {
+        builder = builder.with_only_networks(nets);
+    }
+    let participant = builder
+        .build()
+        .with_context(|| format!("cannot join DDS domain {domain}"))?;
+    let context = Context::from_domain_participant(participant)
+        .map_err(|e| anyhow!("cannot create the ROS context: {e:?}"))?;
+    Ok((context, domain, range))
 }
 
 /// The contract's QoS for a topic, as ros2-client takes it.
@@ -202,9 +241,15 @@ pub fn start<T: Serialize + DeserializeOwned + Default>() -> Result<(Vec<String>
         (None, Ok(env)) => env,
         (None, Err(_)) => "info".into(),
     };
+    // ros2-client echoes every /rosout message to the terminal too; the suite already
+    // logged it there.
+    use std::io::IsTerminal;
     tracing_subscriber::fmt()
-        .with_env_filter(tracing_subscriber::EnvFilter::new(filter))
+        .with_env_filter(tracing_subscriber::EnvFilter::new(format!(
+            "{filter},ros2_client::rosout=off"
+        )))
         .with_writer(std::io::stderr)
+        .with_ansi(std::io::stderr().is_terminal())
         .init();
     let settings = apply::<T>(&ros.params)?;
     Ok((own, ros, settings))
@@ -220,4 +265,36 @@ pub async fn shutdown_signal() -> Result<()> {
         _ = int.recv() => {}
     }
     Ok(())
+}
+
+/// Runs a node's async body on a single-threaded runtime and turns its error into a
+/// message and exit code 1 (a node never panics on what it was given).
+pub fn run_main<F, Fut>(name: &str, body: F) -> std::process::ExitCode
+where
+    F: FnOnce() -> Fut,
+    Fut: std::future::Future<Output = Result<()>>,
+{
+    let runtime = match tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("{name}: cannot start the runtime: {e}");
+            return std::process::ExitCode::FAILURE;
+        }
+    };
+    match runtime.block_on(body()) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("{name}: error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// A received message, or why it could not be read.
+pub fn received<M>(r: ros2_client::ReadResult<(M, ros2_client::MessageInfo)>) -> Result<M, String> {
+    r.map(|(m, _)| m)
+        .map_err(|e| format!("undecodable message: {e:?}"))
 }

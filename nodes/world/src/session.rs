@@ -34,6 +34,9 @@ pub struct WorldSettings {
     pub step_ms: u32,
     /// The frame of the occupancy grid and the markers.
     pub frame_id: String,
+    /// An unanswered request is sent again after this many milliseconds (the suite's
+    /// subscriptions are best effort; see the README's contract).
+    pub resend_ms: u32,
 }
 
 impl Default for WorldSettings {
@@ -43,6 +46,7 @@ impl Default for WorldSettings {
             episode: EpisodeRules::default(),
             step_ms: 100,
             frame_id: "map".into(),
+            resend_ms: 100,
         }
     }
 }
@@ -67,6 +71,8 @@ struct Live {
     request: Option<StateMsg>,
     path: Vec<Cell>,
     published_version: Option<u64>,
+    /// The latest object grid sent, repeated with an unanswered request.
+    objects: Option<ObjectGrid>,
     last_step: u32,
     drops_at_start: u64,
 }
@@ -79,6 +85,7 @@ pub struct World {
     drops: DropCounts,
     /// Steps over all episodes: the simulated clock.
     steps: u64,
+    requests: u64,
 }
 
 impl World {
@@ -89,6 +96,7 @@ impl World {
             live: None,
             drops: DropCounts::default(),
             steps: 0,
+            requests: 0,
         }
     }
 
@@ -96,9 +104,32 @@ impl World {
         self.drops
     }
 
-    /// The outstanding request, to re-publish if nobody answers.
+    /// Steps (moves) and requests made over all episodes.
+    pub fn totals(&self) -> (u64, u64) {
+        (self.steps, self.requests)
+    }
+
+    /// The outstanding request, if any.
     pub fn request(&self) -> Option<&StateMsg> {
         self.live.as_ref().and_then(|l| l.request.as_ref())
+    }
+
+    /// What to send again when a request has gone unanswered for a while (a message
+    /// was lost, or a node restarted): the latest object grid and the request. The
+    /// answerers recognise the repeat by its seq and answer it again, identically.
+    pub fn resend(&self) -> Vec<Out> {
+        let Some(live) = &self.live else {
+            return Vec::new();
+        };
+        let Some(request) = &live.request else {
+            return Vec::new();
+        };
+        let mut out = Vec::new();
+        if let Some(g) = &live.objects {
+            out.push(Out::Objects(g.clone()));
+        }
+        out.push(Out::State(request.clone()));
+        out
     }
 
     fn drop(&mut self, d: Dropped) -> Dropped {
@@ -157,6 +188,7 @@ impl World {
             seq: 0,
             request: None,
             published_version: None,
+            objects: None,
             last_step: 0,
             drops_at_start: self.drops.total(),
         });
@@ -268,14 +300,17 @@ impl World {
         Ok(())
     }
 
-    /// Publishes what changed and the next request (or the result).
+    /// Publishes what changed and the next request (or the result). What the answerers
+    /// need (the object grid, the request) goes first; what only viewers use (clock,
+    /// occupancy, markers) after it, off the lockstep's critical path.
     fn advance(&mut self, out: &mut Vec<Out>, moved: bool) {
+        let mut later = Vec::new();
         let live = self.live.as_mut().expect("advance runs on a live episode");
         let step = live.episode.step();
         if step != live.last_step {
             self.steps += u64::from(step - live.last_step);
             live.last_step = step;
-            out.push(Out::Clock(Clock { clock: self.now() }));
+            later.push(Out::Clock(Clock { clock: self.now() }));
         }
         let header = self.header();
         let live = self.live.as_mut().expect("advance runs on a live episode");
@@ -287,11 +322,12 @@ impl World {
             objects.episode_id = live.id;
             objects.step = ep.step();
             objects.version = ep.version();
+            live.objects = Some(objects.clone());
             out.push(Out::Objects(objects));
-            out.push(Out::Occupancy(occupancy(ep.grid(), header.clone())));
+            later.push(Out::Occupancy(occupancy(ep.grid(), header.clone())));
         }
         if moved {
-            out.push(Out::Animat(markers(ep, &live.path, &header)));
+            later.push(Out::Animat(markers(ep, &live.path, &header)));
         }
         let request = match ep.request() {
             Request::Done(o) => {
@@ -348,8 +384,10 @@ impl World {
             }
         };
         if let Some(r) = &request {
+            self.requests += 1;
             out.push(Out::State(r.clone()));
         }
+        out.append(&mut later);
         live.request = request;
     }
 }

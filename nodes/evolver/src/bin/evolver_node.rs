@@ -1,0 +1,474 @@
+//! The evolver node: runs the GA and orchestrates episodes over topics.
+//!
+//! `evolve --eval topics`: every episode goes through the world, decision and planner
+//! nodes (any planner that honours the contract serves), with the same result as an
+//! in-process run of the same seed. `evolve --eval local`: episodes run in process at
+//! full speed; every closed window is published, and every `champion_every` windows
+//! the latest champion plays one episode of each training map through the nodes, to be
+//! watched and recorded. `demo`: a genome plays maps 1, 2, 3 and the Fig. 5 map through
+//! the nodes.
+
+use std::pin::pin;
+use std::time::Duration;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand, ValueEnum};
+use futures::StreamExt;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rc_decision::Genome;
+use rc_evolver::config::TOURNAMENT;
+use rc_evolver::remote::{report_of, spec_for};
+use rc_evolver::{Config, Evaluation, Evolution, RunResult, Runner, StopReason};
+use rc_msgs::contract::Topic;
+use rc_msgs::rc::{EpisodeResult, EpisodeSpec, WindowStats};
+use rc_msgs::standard::std_msgs::Header;
+use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
+use rc_ros::ros2_client::{Publisher, Subscription};
+use rc_world::{Instance, MapKind};
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ValueEnum)]
+#[serde(rename_all = "snake_case")]
+enum Eval {
+    Topics,
+    Local,
+}
+
+/// The evolver's settings (its ROS parameters; the command-line flags override them).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct Settings {
+    seed: u64,
+    max_tournaments: u64,
+    eval: Eval,
+    /// Local mode: a champion episode through the nodes every this many windows.
+    champion_every: u32,
+    /// How long an episode may take over topics before it is re-sent.
+    episode_timeout_ms: u64,
+    /// Re-sends of one episode before the run gives up.
+    retries: u32,
+    /// How long to wait at start for the world, decision and planner to appear.
+    discovery_timeout_ms: u64,
+    /// The first episode id; 0: microseconds since the Unix epoch, so that a restarted
+    /// evolver's ids are above any earlier run's (nodes never go back to a lower id).
+    first_episode_id: u64,
+    config: Config,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            seed: 1,
+            max_tournaments: 500_000,
+            eval: Eval::Local,
+            champion_every: 4,
+            episode_timeout_ms: 2_000,
+            retries: 30,
+            discovery_timeout_ms: 30_000,
+            first_episode_id: 0,
+            config: Config::default(),
+        }
+    }
+}
+
+/// The GA as a ROS 2 node (settings also as `--ros-args -p name:=value`).
+#[derive(Parser)]
+#[command(name = "evolver_node", version)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Evolve, with episodes over topics or in process.
+    Evolve {
+        #[arg(long)]
+        eval: Option<Eval>,
+        #[arg(long)]
+        seed: Option<u64>,
+        #[arg(long)]
+        max_tournaments: Option<u64>,
+        /// Write the run's result (as `evolver run --json` does) here.
+        #[arg(long)]
+        json: Option<std::path::PathBuf>,
+    },
+    /// Play a genome on one instance of maps 1, 2, 3 and the Fig. 5 map through the nodes.
+    Demo {
+        /// A genome JSON file (default: the hand-written bridge builder).
+        #[arg(long)]
+        genome: Option<std::path::PathBuf>,
+        /// Seed of the instances.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Write each episode's result as one JSON line here.
+        #[arg(long)]
+        json: Option<std::path::PathBuf>,
+    },
+}
+
+/// Episodes over topics: spec out, result in, with a deadline and re-sends.
+struct Remote<'a> {
+    node: &'a SuiteNode,
+    specs: &'a Publisher<EpisodeSpec>,
+    results: std::pin::Pin<
+        &'a mut (
+                    dyn futures::Stream<
+            Item = rc_ros::ros2_client::ReadResult<(
+                EpisodeResult,
+                rc_ros::ros2_client::MessageInfo,
+            )>,
+        > + 'a
+                ),
+    >,
+    next_id: u64,
+    timeout: Duration,
+    retries: u32,
+    resent: u64,
+    ignored: u64,
+    episodes: u64,
+    steps: u64,
+}
+
+impl Remote<'_> {
+    async fn run(&mut self, spec: EpisodeSpec) -> Result<EpisodeResult> {
+        for attempt in 0..=self.retries {
+            let id = self.next_id;
+            self.next_id += 1;
+            let spec = EpisodeSpec {
+                episode_id: id,
+                ..spec.clone()
+            };
+            if let Err(e) = self.specs.publish(spec) {
+                self.node.warn(&format!("cannot publish spec {id}: {e:?}"));
+            }
+            let deadline = tokio::time::sleep(self.timeout);
+            let mut deadline = pin!(deadline);
+            loop {
+                tokio::select! {
+                    _ = &mut deadline => break,
+                    m = self.results.next() => match m.map(received) {
+                        Some(Ok(r)) if r.episode_id == id => {
+                            self.episodes += 1;
+                            self.steps += u64::from(r.steps);
+                            return Ok(r);
+                        }
+                        Some(Ok(_)) => self.ignored += 1,
+                        Some(Err(e)) => self.node.warn(&e),
+                        None => bail!("the result stream ended"),
+                    },
+                }
+            }
+            self.resent += 1;
+            self.node.warn(&format!(
+                "episode {id}: no result within {:?} (attempt {}); re-sending",
+                self.timeout,
+                attempt + 1
+            ));
+        }
+        bail!(
+            "no result after {} attempts: is the suite (world, decision, planner) running?",
+            self.retries + 1
+        )
+    }
+}
+
+fn main() -> std::process::ExitCode {
+    run_main("evolver_node", run)
+}
+
+async fn wait_for_nodes(
+    node: &SuiteNode,
+    specs: &Publisher<EpisodeSpec>,
+    results: &Subscription<EpisodeResult>,
+    timeout: Duration,
+) -> Result<()> {
+    let n = node.node();
+    let waited = tokio::time::timeout(timeout, async {
+        while specs.get_subscription_count(n) < 3 || results.get_publisher_count(n) < 1 {
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    })
+    .await;
+    if waited.is_err() {
+        bail!(
+            "after {timeout:?}: {} of 3 nodes (world, decision, planner) subscribe to {}, {} world publishes {}; start them first (launch_scripts/suite.sh)",
+            specs.get_subscription_count(n),
+            node.topic_name(Topic::Spec),
+            results.get_publisher_count(n),
+            node.topic_name(Topic::Result),
+        );
+    }
+    // Let the nodes finish matching each other too.
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    Ok(())
+}
+
+async fn run() -> Result<()> {
+    let (own, ros, mut settings) = start::<Settings>()?;
+    let cli = Cli::parse_from(own);
+    if let Command::Evolve {
+        eval,
+        seed,
+        max_tournaments,
+        ..
+    } = &cli.command
+    {
+        settings.eval = eval.unwrap_or(settings.eval);
+        settings.seed = seed.unwrap_or(settings.seed);
+        settings.max_tournaments = max_tournaments.unwrap_or(settings.max_tournaments);
+    }
+    settings.config.validate()?;
+    let mut node = SuiteNode::new("evolver", &ros, &settings)?;
+    let specs = node.publisher::<EpisodeSpec>(Topic::Spec)?;
+    let windows = node.publisher::<WindowStats>(Topic::Window)?;
+    let results = node.subscription::<EpisodeResult>(Topic::Result)?;
+    let first_id = match settings.first_episode_id {
+        0 => std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map(|d| d.as_micros() as u64)
+            .unwrap_or(1),
+        id => id,
+    };
+    let needs_nodes = !matches!(cli.command, Command::Evolve { .. })
+        || settings.eval == Eval::Topics
+        || settings.champion_every > 0;
+    if needs_nodes {
+        wait_for_nodes(
+            &node,
+            &specs,
+            &results,
+            Duration::from_millis(settings.discovery_timeout_ms),
+        )
+        .await?;
+    }
+    let stream = results.async_stream();
+    let stream = pin!(stream);
+    let mut remote = Remote {
+        node: &node,
+        specs: &specs,
+        results: stream,
+        next_id: first_id,
+        timeout: Duration::from_millis(settings.episode_timeout_ms),
+        retries: settings.retries,
+        resent: 0,
+        ignored: 0,
+        episodes: 0,
+        steps: 0,
+    };
+    let stop = pin!(shutdown_signal());
+    let work = async {
+        match &cli.command {
+            Command::Demo { genome, seed, json } => {
+                demo(
+                    &mut remote,
+                    &settings,
+                    genome.as_deref(),
+                    *seed,
+                    json.as_deref(),
+                )
+                .await?
+            }
+            Command::Evolve { json, .. } => {
+                evolve(&mut remote, &windows, &settings, json.as_deref()).await?
+            }
+        }
+        anyhow::Ok((remote.episodes, remote.steps))
+    };
+    let started = std::time::Instant::now();
+    let (episodes, steps) = tokio::select! {
+        r = stop => { r?; node.info("interrupted"); (0, 0) }
+        r = work => r?,
+    };
+    let secs = started.elapsed().as_secs_f64();
+    node.info(&format!(
+        "over topics: {episodes} episodes, {steps} steps in {secs:.3} s ({:.0} episodes/s, {:.1} us per step)",
+        episodes as f64 / secs.max(1e-9),
+        secs * 1e6 / (steps.max(1) as f64)
+    ));
+    Ok(())
+}
+
+fn load_genome(path: Option<&std::path::Path>) -> Result<Genome> {
+    match path {
+        None => Ok(Genome::bridge_builder()),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("cannot read {}", p.display()))?;
+            serde_json::from_str(&text).with_context(|| format!("{} is not a genome", p.display()))
+        }
+    }
+}
+
+async fn demo(
+    remote: &mut Remote<'_>,
+    settings: &Settings,
+    genome: Option<&std::path::Path>,
+    seed: u64,
+    json: Option<&std::path::Path>,
+) -> Result<()> {
+    let genome = load_genome(genome)?;
+    let config = &settings.config;
+    let mut lines = String::new();
+    for kind in [
+        MapKind::Bridged,
+        MapKind::Narrow,
+        MapKind::Wide,
+        MapKind::Dynamic,
+    ] {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let instance = Instance::generate(kind, &config.map, &mut rng)?;
+        let result = remote
+            .run(spec_for(0, &instance, &genome, config.episode))
+            .await?;
+        let (report, path) = report_of(&result).map_err(anyhow::Error::msg)?;
+        remote.node.info(&format!(
+            "{}: {:?} after {} steps, {} bridge cells",
+            kind.name(),
+            report.outcome,
+            report.steps,
+            report.bridges
+        ));
+        let line =
+            serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path });
+        lines.push_str(&line.to_string());
+        lines.push('\n');
+    }
+    if let Some(p) = json {
+        std::fs::write(p, lines).with_context(|| format!("cannot write {}", p.display()))?;
+    }
+    Ok(())
+}
+
+async fn evolve(
+    remote: &mut Remote<'_>,
+    windows: &Publisher<WindowStats>,
+    settings: &Settings,
+    json: Option<&std::path::Path>,
+) -> Result<()> {
+    let config = &settings.config;
+    let mut evolution = Evolution::new(settings.seed, config)?;
+    let mut runner = Runner::new(
+        config.map.width,
+        config.map.height,
+        config.shunting,
+        config.episode,
+    )?;
+    let mut stopped = StopReason::Limit;
+    let mut closed = 0u32;
+    remote.node.info(&format!(
+        "evolving seed {} with episodes {:?}",
+        settings.seed, settings.eval
+    ));
+    while evolution.tournaments() < settings.max_tournaments {
+        let t = evolution.draw();
+        let solved = match settings.eval {
+            Eval::Local => evolution.evaluate(&t, &mut runner),
+            Eval::Topics => {
+                let mut solved = [[false; 3]; TOURNAMENT];
+                for (c, &who) in t.contestants.iter().enumerate() {
+                    for (m, instance) in t.instances.iter().enumerate() {
+                        let genome = &evolution.genomes()[who];
+                        let r = remote
+                            .run(spec_for(0, instance, genome, config.episode))
+                            .await?;
+                        solved[c][m] = report_of(&r)
+                            .map_err(anyhow::Error::msg)?
+                            .0
+                            .outcome
+                            .solved();
+                        if !solved[c][m] && config.ga.evaluation == Evaluation::UntilFailure {
+                            break;
+                        }
+                    }
+                }
+                solved
+            }
+        };
+        let applied = evolution.apply(&t, &solved);
+        if let Some(w) = applied.closed {
+            let msg = WindowStats {
+                header: Header::default(),
+                seed: settings.seed,
+                window: closed,
+                tournaments: w.tournaments,
+                evaluations: (config.ga.window * TOURNAMENT as u64).min(u32::MAX as u64) as u32,
+                maps: MapKind::TRAINING
+                    .iter()
+                    .map(|k| k.name().to_string())
+                    .collect(),
+                solved: w.solved.to_vec(),
+                solved_all: w.solved_all,
+            };
+            if let Err(e) = windows.publish(msg) {
+                remote
+                    .node
+                    .warn(&format!("cannot publish window stats: {e:?}"));
+            }
+            remote.node.info(&format!(
+                "{} tournaments: solved {:?} of {}, all three {}",
+                w.tournaments,
+                w.solved,
+                config.ga.window * TOURNAMENT as u64,
+                w.solved_all
+            ));
+            closed += 1;
+            if settings.eval == Eval::Local
+                && settings.champion_every > 0
+                && closed.is_multiple_of(settings.champion_every)
+            {
+                show_champion(remote, &evolution, config, settings.seed, closed).await?;
+            }
+        }
+        if applied.done {
+            stopped = StopReason::Criterion;
+            break;
+        }
+    }
+    let counts = if settings.eval == Eval::Local {
+        runner.settle_counts()
+    } else {
+        (0, 0)
+    };
+    let result: RunResult = evolution.result(stopped, counts);
+    remote.node.info(&format!(
+        "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} episodes re-sent",
+        result.stopped, result.tournaments, result.reached_80, remote.resent
+    ));
+    if let Some(p) = json {
+        let text = serde_json::to_string_pretty(&result)?;
+        std::fs::write(p, text + "\n").with_context(|| format!("cannot write {}", p.display()))?;
+    }
+    Ok(())
+}
+
+/// The latest champion on a fresh instance of each training map, through the nodes.
+/// Its instances come from their own seed (seed, window), so that showing champions
+/// changes nothing in the evolution.
+async fn show_champion(
+    remote: &mut Remote<'_>,
+    evolution: &Evolution,
+    config: &Config,
+    seed: u64,
+    window: u32,
+) -> Result<()> {
+    let Some(champion) = evolution.champion() else {
+        return Ok(());
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(seed.rotate_left(32) ^ u64::from(window));
+    for kind in MapKind::TRAINING {
+        let instance = Instance::generate(kind, &config.map, &mut rng)?;
+        let r = remote
+            .run(spec_for(0, &instance, champion, config.episode))
+            .await?;
+        let (report, _) = report_of(&r).map_err(anyhow::Error::msg)?;
+        remote.node.info(&format!(
+            "champion on {}: {:?} in {} steps",
+            kind.name(),
+            report.outcome,
+            report.steps
+        ));
+    }
+    Ok(())
+}

@@ -1,0 +1,79 @@
+//! The shunting planner node: answers the world's move requests with gradient ascent
+//! on the settled shunting landscape, and publishes the landscape it climbed.
+//!
+//! Parameters: the fields of `ShuntingParams` under `shunting.` (`shunting.a`,
+//! `shunting.e`, `shunting.mu`, `shunting.weights`, `shunting.plateau`, ...).
+
+use std::pin::pin;
+
+use anyhow::Result;
+use clap::Parser;
+use futures::StreamExt;
+use rc_msgs::contract::Topic;
+use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
+use rc_planner::session::{PlannerNode, PlannerSettings};
+use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
+
+/// Yang & Meng's shunting planner as a ROS 2 node. Settings are ROS parameters:
+/// `--ros-args -p shunting.a:=12`.
+#[derive(Parser)]
+#[command(name = "planner_node", version)]
+struct Cli {}
+
+fn main() -> std::process::ExitCode {
+    run_main("planner_node", run)
+}
+
+async fn run() -> Result<()> {
+    let (own, ros, settings) = start::<PlannerSettings>()?;
+    Cli::parse_from(own);
+    let mut planner = PlannerNode::new(settings)?;
+    let mut node = SuiteNode::new("planner", &ros, &settings)?;
+    let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
+    let grids = node.subscription::<ObjectGrid>(Topic::Objects)?;
+    let decisions = node.subscription::<Decision>(Topic::Decision)?;
+    let states = node.subscription::<AnimatState>(Topic::State)?;
+    let landscapes = node.publisher::<ActivityLandscape>(Topic::Landscape)?;
+    let next_cells = node.publisher::<NextCell>(Topic::NextCell)?;
+    let mut undecodable = 0u64;
+    let mut specs = pin!(specs.async_stream());
+    let mut grids = pin!(grids.async_stream());
+    let mut decisions = pin!(decisions.async_stream());
+    let mut states = pin!(states.async_stream());
+    let mut stop = pin!(shutdown_signal());
+    node.info("planner ready");
+    loop {
+        let handled = tokio::select! {
+            r = &mut stop => { r?; break; }
+            Some(m) = specs.next() => received(m).map(|s| planner.on_spec(&s)),
+            Some(m) = grids.next() => received(m).map(|g| planner.on_grid(&g).map(|a| a.into_iter().collect())),
+            Some(m) = decisions.next() => received(m).map(|d| planner.on_decision(&d).map(|a| a.into_iter().collect())),
+            Some(m) = states.next() => received(m).map(|s| planner.on_state(&s).map(|a| a.into_iter().collect())),
+        };
+        match handled {
+            Ok(Ok(answers)) => {
+                for (landscape, next) in answers {
+                    // The answer first (the world waits for it), then the landscape.
+                    let r = next_cells
+                        .publish(next)
+                        .map_err(|e| format!("{e:?}"))
+                        .and_then(|()| landscapes.publish(landscape).map_err(|e| format!("{e:?}")));
+                    if let Err(e) = r {
+                        node.warn(&format!("publish failed: {e}"));
+                    }
+                }
+            }
+            Ok(Err(dropped)) => node.log_drop(&dropped),
+            Err(e) => {
+                undecodable += 1;
+                node.warn(&e);
+            }
+        }
+    }
+    node.info(&format!(
+        "planner stopping; dropped: {}, undecodable: {undecodable}, re-answered: {}",
+        planner.drops(),
+        planner.reanswered()
+    ));
+    Ok(())
+}

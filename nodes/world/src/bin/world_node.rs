@@ -1,0 +1,120 @@
+//! The world node: runs episodes as the lockstep protocol's world (`msgs/topics.json`).
+//!
+//! Parameters (`-p name:=value`): the fields of `WorldSettings`, dotted
+//! (`map.stones`, `episode.step_limit`, `step_ms`, `frame_id`).
+
+use std::pin::pin;
+
+use anyhow::Result;
+use clap::Parser;
+use futures::StreamExt;
+use rc_msgs::contract::Topic;
+use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid};
+use rc_msgs::standard::nav_msgs::OccupancyGrid;
+use rc_msgs::standard::rosgraph_msgs::Clock;
+use rc_msgs::standard::visualization_msgs::MarkerArray;
+use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
+use rc_ros::ros2_client::Publisher;
+use rc_world::session::{Out, World, WorldSettings};
+
+/// The river-crossing world as a ROS 2 node. Settings are ROS parameters: pass them as
+/// `--ros-args -p name:=value` (see the README's node reference).
+#[derive(Parser)]
+#[command(name = "world_node", version)]
+struct Cli {}
+
+struct Pubs {
+    occupancy: Publisher<OccupancyGrid>,
+    objects: Publisher<ObjectGrid>,
+    state: Publisher<AnimatState>,
+    animat: Publisher<MarkerArray>,
+    clock: Publisher<Clock>,
+    result: Publisher<EpisodeResult>,
+}
+
+impl Pubs {
+    fn send(&self, node: &SuiteNode, outs: Vec<Out>) {
+        for out in outs {
+            let r = match out {
+                Out::Occupancy(m) => self.occupancy.publish(m).map_err(|e| format!("{e:?}")),
+                Out::Objects(m) => self.objects.publish(m).map_err(|e| format!("{e:?}")),
+                Out::State(m) => self.state.publish(m).map_err(|e| format!("{e:?}")),
+                Out::Animat(m) => self.animat.publish(m).map_err(|e| format!("{e:?}")),
+                Out::Clock(m) => self.clock.publish(m).map_err(|e| format!("{e:?}")),
+                Out::Result(m) => {
+                    node.info(&format!(
+                        "episode {} ended: outcome {} after {} steps",
+                        m.episode_id, m.outcome, m.steps
+                    ));
+                    self.result.publish(m).map_err(|e| format!("{e:?}"))
+                }
+            };
+            if let Err(e) = r {
+                node.warn(&format!("publish failed: {e}"));
+            }
+        }
+    }
+}
+
+fn main() -> std::process::ExitCode {
+    run_main("world_node", run)
+}
+
+async fn run() -> Result<()> {
+    let (own, ros, settings) = start::<WorldSettings>()?;
+    Cli::parse_from(own);
+    settings.map.validate()?;
+    let mut node = SuiteNode::new("world", &ros, &settings)?;
+    let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
+    let decisions = node.subscription::<Decision>(Topic::Decision)?;
+    let next_cells = node.subscription::<NextCell>(Topic::NextCell)?;
+    let pubs = Pubs {
+        occupancy: node.publisher(Topic::Occupancy)?,
+        objects: node.publisher(Topic::Objects)?,
+        state: node.publisher(Topic::State)?,
+        animat: node.publisher(Topic::Animat)?,
+        clock: node.publisher(Topic::Clock)?,
+        result: node.publisher(Topic::Result)?,
+    };
+    let resend = std::time::Duration::from_millis(settings.resend_ms.max(1) as u64);
+    let mut world = World::new(settings);
+    let mut resends = 0u64;
+    let mut last_progress = tokio::time::Instant::now();
+    let mut undecodable = 0u64;
+    let mut specs = pin!(specs.async_stream());
+    let mut decisions = pin!(decisions.async_stream());
+    let mut next_cells = pin!(next_cells.async_stream());
+    let mut stop = pin!(shutdown_signal());
+    node.info("world ready");
+    loop {
+        let waiting = world.request().is_some();
+        let handled = tokio::select! {
+            r = &mut stop => { r?; break; }
+            _ = tokio::time::sleep_until(last_progress + resend), if waiting => {
+                resends += 1;
+                Ok(Ok(world.resend()))
+            }
+            Some(m) = specs.next() => received(m).map(|s| world.on_spec(&s)),
+            Some(m) = decisions.next() => received(m).map(|d| world.on_decision(&d)),
+            Some(m) = next_cells.next() => received(m).map(|n| world.on_next_cell(&n)),
+        };
+        match handled {
+            Ok(Ok(outs)) => {
+                last_progress = tokio::time::Instant::now();
+                pubs.send(&node, outs);
+            }
+            Ok(Err(dropped)) => node.log_drop(&dropped),
+            Err(e) => {
+                undecodable += 1;
+                node.warn(&e);
+            }
+        }
+    }
+    let (steps, requests) = world.totals();
+    node.info(&format!("world ran {steps} steps, {requests} requests"));
+    node.info(&format!(
+        "world stopping; dropped: {}, undecodable: {undecodable}, requests re-sent: {resends}",
+        world.drops()
+    ));
+    Ok(())
+}

@@ -1,0 +1,159 @@
+//! Starting the suite's node binaries as processes for tests: each test gets its own
+//! DDS domain (and `tests/run.sh` runs them all inside a private network namespace),
+//! every wait is bounded, and every process started is killed by its id on drop.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// A node binary of this workspace, next to the test executable's directory.
+pub fn bin(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("the test knows where it is");
+    let dir = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("test executables live in target/<profile>/deps");
+    let path = dir.join(name);
+    assert!(
+        path.exists(),
+        "{} is missing: build the node binaries first (cargo build --workspace --bins; tests/run.sh does)",
+        path.display()
+    );
+    path
+}
+
+/// A scratch directory for one test's logs and outputs.
+pub fn scratch(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rc-suite-{test}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// Processes of one test; killed (by id) when dropped.
+pub struct Procs {
+    pub domain: u16,
+    pub dir: PathBuf,
+    children: Vec<(String, Child)>,
+}
+
+impl Procs {
+    pub fn new(test: &str, domain: u16) -> Procs {
+        Procs {
+            domain,
+            dir: scratch(test),
+            children: Vec::new(),
+        }
+    }
+
+    pub fn command(&self, binary: &str) -> Command {
+        let mut c = Command::new(bin(binary));
+        c.env("ROS_DOMAIN_ID", self.domain.to_string())
+            .env_remove("ROS_AUTOMATIC_DISCOVERY_RANGE")
+            .env_remove("ROS_LOCALHOST_ONLY")
+            .env("RUST_LOG", "info");
+        c
+    }
+
+    /// Starts a node in the background, its output in `<dir>/<label>.log`.
+    pub fn spawn(&mut self, label: &str, mut cmd: Command) {
+        let log = std::fs::File::create(self.dir.join(format!("{label}.log"))).expect("log file");
+        let child = cmd
+            .stdin(Stdio::null())
+            .stdout(log.try_clone().expect("log"))
+            .stderr(log)
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot start {label}: {e}"));
+        self.children.push((label.to_string(), child));
+    }
+
+    /// Starts the world, decision and planner nodes.
+    pub fn suite(&mut self) {
+        for (label, binary) in [
+            ("world", "world_node"),
+            ("decision", "decision_node"),
+            ("planner", "planner_node"),
+        ] {
+            let cmd = self.command(binary);
+            self.spawn(label, cmd);
+        }
+    }
+
+    /// SIGKILLs one node.
+    pub fn kill(&mut self, label: &str) {
+        let i = self
+            .children
+            .iter()
+            .position(|(l, _)| l == label)
+            .unwrap_or_else(|| panic!("no process {label}"));
+        let (_, mut child) = self.children.remove(i);
+        child.kill().expect("kill");
+        child.wait().expect("reap");
+    }
+
+    pub fn log(&self, label: &str) -> String {
+        std::fs::read_to_string(self.dir.join(format!("{label}.log"))).unwrap_or_default()
+    }
+
+    fn logs(&self) -> String {
+        let mut s = String::new();
+        for (label, _) in &self.children {
+            let log = self.log(label);
+            let tail: Vec<&str> = log.lines().rev().take(15).collect();
+            s.push_str(&format!("--- {label} (last lines)\n"));
+            for l in tail.iter().rev() {
+                s.push_str(l);
+                s.push('\n');
+            }
+        }
+        s
+    }
+
+    /// Runs a command to completion within `timeout`, or kills it and fails with what
+    /// every process logged.
+    pub fn run(&self, label: &str, mut cmd: Command, timeout: Duration) -> Output {
+        let mut child = cmd
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot start {label}: {e}"));
+        let start = Instant::now();
+        loop {
+            if child.try_wait().expect("wait").is_some() {
+                return child.wait_with_output().expect("output");
+            }
+            if start.elapsed() > timeout {
+                child.kill().ok();
+                let out = child.wait_with_output().expect("output");
+                panic!(
+                    "{label} did not finish within {timeout:?}\n--- {label} stderr\n{}\n{}",
+                    String::from_utf8_lossy(&out.stderr),
+                    self.logs()
+                );
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// Like [`Procs::run`], and fails unless the command exits 0.
+    pub fn run_ok(&self, label: &str, cmd: Command, timeout: Duration) -> Output {
+        let out = self.run(label, cmd, timeout);
+        assert!(
+            out.status.success(),
+            "{label} failed ({})\n--- {label} stderr\n{}\n{}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr),
+            self.logs()
+        );
+        out
+    }
+}
+
+impl Drop for Procs {
+    fn drop(&mut self) {
+        for (_, child) in &mut self.children {
+            child.kill().ok();
+            child.wait().ok();
+        }
+    }
+}

@@ -1,0 +1,178 @@
+//! The suite over DDS: world, decision and planner nodes as processes, driven by the
+//! evolver node. Episodes over topics must equal the in-process runs exactly.
+
+use std::time::Duration;
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rc_decision::{DecisionTable, Genome};
+use rc_evolver::{Config, Evolution, RunResult, Runner};
+use rc_suite_tests::Procs;
+use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
+use serde_json::Value;
+
+const MINUTE: Duration = Duration::from_secs(60);
+
+/// What `evolver_node demo` must print for a genome: the in-process runs.
+fn in_process_demo(genome: &Genome, seed: u64) -> Vec<Value> {
+    let c = MapConfig::default();
+    let mut runner = Runner::new(
+        c.width,
+        c.height,
+        Default::default(),
+        EpisodeRules::default(),
+    )
+    .unwrap();
+    let table = DecisionTable::new(genome);
+    [
+        MapKind::Bridged,
+        MapKind::Narrow,
+        MapKind::Wide,
+        MapKind::Dynamic,
+    ]
+    .iter()
+    .map(|&kind| {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let instance = Instance::generate(kind, &c, &mut rng).unwrap();
+        let mut path = Vec::new();
+        let report = runner.run(&instance, &table, Some(&mut path));
+        serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path })
+    })
+    .collect()
+}
+
+fn lines(path: &std::path::Path) -> Vec<Value> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn a_bridge_builder_over_topics_plays_exactly_as_in_process() {
+    let mut p = Procs::new("demo", 61);
+    p.suite();
+    for seed in [1u64, 4] {
+        let out = p.dir.join(format!("demo-{seed}.jsonl"));
+        let mut cmd = p.command("evolver_node");
+        cmd.args(["demo", "--seed", &seed.to_string(), "--json"])
+            .arg(&out);
+        p.run_ok("evolver demo", cmd, MINUTE);
+        let got = lines(&out);
+        let want = in_process_demo(&Genome::bridge_builder(), seed);
+        assert_eq!(got, want, "seed {seed}");
+        // Map 3 is bridged and solved; the Fig. 5 wall moved during the episode.
+        assert_eq!(got[2]["report"]["outcome"], "success");
+        assert!(got[2]["report"]["bridges"].as_u64().unwrap() >= 2);
+        let fig5 = got[3]["report"]["events"].as_array().unwrap();
+        assert!(fig5.iter().any(|e| e["kind"] == "wall_moved"), "{fig5:?}");
+    }
+}
+
+fn small_config() -> Config {
+    let mut c = Config::default();
+    c.ga.window = 4;
+    c.ga.solved_threshold = 10;
+    c
+}
+
+fn in_process_evolution(seed: u64, tournaments: u64) -> RunResult {
+    let mut e = Evolution::new(seed, &small_config()).unwrap();
+    let mut r = e.run(tournaments, &mut |_| {}).unwrap();
+    (r.settles, r.settle_sweeps) = (0, 0);
+    r
+}
+
+fn evolve_over_topics(p: &Procs, seed: u64, tournaments: u64, extra: &[&str]) -> RunResult {
+    let out = p.dir.join(format!("evolve-{seed}.json"));
+    let mut cmd = p.command("evolver_node");
+    cmd.args(["evolve", "--eval", "topics", "--seed", &seed.to_string()])
+        .args(["--max-tournaments", &tournaments.to_string(), "--json"])
+        .arg(&out)
+        .args([
+            "--ros-args",
+            "-p",
+            "config.ga.window:=4",
+            "-p",
+            "config.ga.solved_threshold:=10",
+        ])
+        .args(extra);
+    p.run_ok("evolver evolve", cmd, 3 * MINUTE);
+    serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap()
+}
+
+#[test]
+fn an_evolution_over_topics_equals_the_in_process_one() {
+    let mut p = Procs::new("evolve", 62);
+    p.suite();
+    // 16 tournaments: 144 episodes of 40 different random genomes and their children.
+    let got = evolve_over_topics(&p, 5, 16, &[]);
+    let want = in_process_evolution(5, 16);
+    assert_eq!(got, want);
+    assert_eq!(got.windows.len(), 4);
+    assert!(
+        got.windows.iter().any(|w| w.solved.iter().any(|&n| n > 0)),
+        "{:?}",
+        got.windows
+    );
+}
+
+#[test]
+fn a_killed_planner_does_not_lose_the_run() {
+    let mut p = Procs::new("kill", 63);
+    p.suite();
+    let out = p.dir.join("evolve-7.json");
+    let mut cmd = p.command("evolver_node");
+    cmd.args([
+        "evolve",
+        "--eval",
+        "topics",
+        "--seed",
+        "7",
+        "--max-tournaments",
+        "40",
+        "--json",
+    ])
+    .arg(&out)
+    .args([
+        "--ros-args",
+        "-p",
+        "config.ga.window:=4",
+        "-p",
+        "config.ga.solved_threshold:=10",
+    ])
+    .args(["-p", "episode_timeout_ms:=1000"]);
+    p.spawn("evolver", cmd);
+    // Kill the planner once the run is under way, then start a new one.
+    let deadline = std::time::Instant::now() + MINUTE;
+    while !p.log("evolver").contains("tournaments: solved") {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the run never got going:\n{}",
+            p.log("evolver")
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    p.kill("planner");
+    std::thread::sleep(Duration::from_millis(1500));
+    let planner = p.command("planner_node");
+    p.spawn("planner2", planner);
+    let deadline = std::time::Instant::now() + 3 * MINUTE;
+    while !out.exists() {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the run did not finish:\n{}",
+            p.log("evolver")
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    std::thread::sleep(Duration::from_millis(100));
+    let log = p.log("evolver");
+    assert!(
+        log.contains("re-sending"),
+        "the evolver never noticed the dead planner:\n{log}"
+    );
+    let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(got, in_process_evolution(7, 40));
+}
