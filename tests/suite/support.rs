@@ -109,8 +109,8 @@ impl Procs {
     }
 
     /// Runs a command to completion within `timeout`, or kills it and fails with what
-    /// every process logged.
-    pub fn run(&self, label: &str, mut cmd: Command, timeout: Duration) -> Output {
+    /// every process logged. Also fails as soon as a background process dies.
+    pub fn run(&mut self, label: &str, mut cmd: Command, timeout: Duration) -> Output {
         let mut child = cmd
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
@@ -121,6 +121,18 @@ impl Procs {
         loop {
             if child.try_wait().expect("wait").is_some() {
                 return child.wait_with_output().expect("output");
+            }
+            let dead = self
+                .children
+                .iter_mut()
+                .find_map(|(l, c)| c.try_wait().ok().flatten().map(|s| (l.clone(), s)));
+            if let Some((dead, status)) = dead {
+                child.kill().ok();
+                child.wait().ok();
+                panic!(
+                    "{dead} exited ({status}) while {label} ran\n{}",
+                    self.logs()
+                );
             }
             if start.elapsed() > timeout {
                 child.kill().ok();
@@ -136,7 +148,7 @@ impl Procs {
     }
 
     /// Like [`Procs::run`], and fails unless the command exits 0.
-    pub fn run_ok(&self, label: &str, cmd: Command, timeout: Duration) -> Output {
+    pub fn run_ok(&mut self, label: &str, cmd: Command, timeout: Duration) -> Output {
         let out = self.run(label, cmd, timeout);
         assert!(
             out.status.success(),

@@ -84,7 +84,7 @@ fn in_process_evolution(seed: u64, tournaments: u64) -> RunResult {
     r
 }
 
-fn evolve_over_topics(p: &Procs, seed: u64, tournaments: u64, extra: &[&str]) -> RunResult {
+fn evolve_over_topics(p: &mut Procs, seed: u64, tournaments: u64, extra: &[&str]) -> RunResult {
     let out = p.dir.join(format!("evolve-{seed}.json"));
     let mut cmd = p.command("evolver_node");
     cmd.args(["evolve", "--eval", "topics", "--seed", &seed.to_string()])
@@ -107,7 +107,7 @@ fn an_evolution_over_topics_equals_the_in_process_one() {
     let mut p = Procs::new("evolve", 62);
     p.suite();
     // 16 tournaments: 144 episodes of 40 different random genomes and their children.
-    let got = evolve_over_topics(&p, 5, 16, &[]);
+    let got = evolve_over_topics(&mut p, 5, 16, &[]);
     let want = in_process_evolution(5, 16);
     assert_eq!(got, want);
     assert_eq!(got.windows.len(), 4);
@@ -175,4 +175,104 @@ fn a_killed_planner_does_not_lose_the_run() {
     );
     let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(got, in_process_evolution(7, 40));
+}
+
+/// The bridge builder's decision table as the Cyclone peer reads it: by state index,
+/// [action, iota resource, stone, water, trap].
+fn table_json(genome: &Genome) -> String {
+    let table = DecisionTable::new(genome);
+    let mut rows = vec![Value::Null; 10];
+    for (state, d) in table.iter() {
+        let action = match d.action {
+            rc_world::Action::None => 0,
+            rc_world::Action::PickUp => 1,
+            rc_world::Action::PutDown => -1,
+        };
+        rows[state.index()] = serde_json::json!([
+            action,
+            d.iota.resource.value(),
+            d.iota.stone.value(),
+            d.iota.water.value(),
+            d.iota.trap.value()
+        ]);
+    }
+    Value::Array(rows).to_string()
+}
+
+#[test]
+fn cyclone_dds_sees_the_topics_and_plays_the_decision_node() {
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let mut p = Procs::new("cyclone", 64);
+    for (label, binary) in [("world", "world_node"), ("planner", "planner_node")] {
+        let cmd = p.command(binary);
+        p.spawn(label, cmd);
+    }
+    let genome = Genome::bridge_builder();
+    let table = p.dir.join("table.json");
+    std::fs::write(&table, table_json(&genome)).unwrap();
+    let report = p.dir.join("cyclone.json");
+    let mut peer = std::process::Command::new(&python);
+    peer.arg(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/interop/cyclone_peer.py"
+    ))
+    .arg(p.domain.to_string())
+    .arg(&table)
+    .arg(&report)
+    .arg("4");
+    p.spawn("cyclone", peer);
+    let out = p.dir.join("demo.jsonl");
+    let mut cmd = p.command("evolver_node");
+    cmd.args(["demo", "--seed", "1", "--json"]).arg(&out).args([
+        "--ros-args",
+        "-p",
+        "expect_nodes:=2",
+    ]);
+    p.run_ok("evolver demo", cmd, 2 * MINUTE);
+    // Cyclone answered every decision request: the episodes are the in-process ones.
+    assert_eq!(lines(&out), in_process_demo(&genome, 1));
+    let deadline = std::time::Instant::now() + MINUTE;
+    while !report.exists() {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the Cyclone peer wrote no report:\n{}",
+            p.log("cyclone")
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    std::thread::sleep(Duration::from_millis(200));
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    // Cyclone matched readers typed with the ROS 2 names to the suite's writers.
+    for topic in ["rt/world/objects", "rt/planner/next_cell", "rt/clock"] {
+        assert!(
+            r["received"][topic].as_u64().unwrap_or(0) > 0,
+            "nothing on {topic}: {r}"
+        );
+    }
+    // It decoded the occupancy grid: a 20x20 map with water and traps in it.
+    let grids = r["occupancy"].as_array().unwrap();
+    assert!(!grids.is_empty(), "no occupancy grid decoded");
+    for g in grids {
+        assert_eq!(
+            (g["width"].as_u64(), g["height"].as_u64()),
+            (Some(20), Some(20))
+        );
+        assert!(g["occupied"].as_u64().unwrap() >= 20, "{g}");
+        assert_eq!(g["frame"], "map");
+    }
+    // And the results it decoded are the episodes the evolver saw.
+    let demo = lines(&out);
+    let results = r["results"].as_array().unwrap();
+    assert_eq!(results.len(), 4);
+    for (res, d) in results.iter().zip(&demo) {
+        assert_eq!(res["steps"], d["report"]["steps"]);
+        let path: Vec<Value> = d["path"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| serde_json::json!([c["x"], c["y"]]))
+            .collect();
+        assert_eq!(res["path"], Value::Array(path));
+    }
+    assert!(r["decisions_sent"].as_u64().unwrap() > 100);
 }

@@ -50,6 +50,10 @@ struct Settings {
     retries: u32,
     /// How long to wait at start for the world, decision and planner to appear.
     discovery_timeout_ms: u64,
+    /// How many nodes must subscribe to the episode specs before the first is sent
+    /// (world, decision, planner; 2 when the decision node is a peer that reads no
+    /// specs).
+    expect_nodes: u32,
     /// The first episode id; 0: microseconds since the Unix epoch, so that a restarted
     /// evolver's ids are above any earlier run's (nodes never go back to a lower id).
     first_episode_id: u64,
@@ -66,6 +70,7 @@ impl Default for Settings {
             episode_timeout_ms: 2_000,
             retries: 30,
             discovery_timeout_ms: 30_000,
+            expect_nodes: 3,
             first_episode_id: 0,
             config: Config::default(),
         }
@@ -182,18 +187,19 @@ async fn wait_for_nodes(
     node: &SuiteNode,
     specs: &Publisher<EpisodeSpec>,
     results: &Subscription<EpisodeResult>,
+    expected: usize,
     timeout: Duration,
 ) -> Result<()> {
     let n = node.node();
     let waited = tokio::time::timeout(timeout, async {
-        while specs.get_subscription_count(n) < 3 || results.get_publisher_count(n) < 1 {
+        while specs.get_subscription_count(n) < expected || results.get_publisher_count(n) < 1 {
             tokio::time::sleep(Duration::from_millis(50)).await;
         }
     })
     .await;
     if waited.is_err() {
         bail!(
-            "after {timeout:?}: {} of 3 nodes (world, decision, planner) subscribe to {}, {} world publishes {}; start them first (launch_scripts/suite.sh)",
+            "after {timeout:?}: {} of {expected} nodes (world, decision, planner) subscribe to {}, {} world publishes {}; start them first (launch_scripts/suite.sh)",
             specs.get_subscription_count(n),
             node.topic_name(Topic::Spec),
             results.get_publisher_count(n),
@@ -239,6 +245,7 @@ async fn run() -> Result<()> {
             &node,
             &specs,
             &results,
+            settings.expect_nodes as usize,
             Duration::from_millis(settings.discovery_timeout_ms),
         )
         .await?;
