@@ -33,6 +33,7 @@ echo "== cargo test"
 # Build first, then run inside a private network namespace: DDS discovery multicasts,
 # and in there it reaches nothing but this run's own loopback (with multicast on, so
 # that participants find each other), whatever runs beside it.
+cargo build --workspace --bins --locked --quiet
 cargo test --workspace --locked --no-run --quiet
 unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec cargo test --workspace --locked --offline'
 

@@ -90,6 +90,36 @@ impl Procs {
         child.wait().expect("reap");
     }
 
+    /// Sends SIGTERM to one node and waits (bounded) for it to exit; its status.
+    pub fn terminate(&mut self, label: &str, timeout: Duration) -> std::process::ExitStatus {
+        let i = self
+            .children
+            .iter()
+            .position(|(l, _)| l == label)
+            .unwrap_or_else(|| panic!("no process {label}"));
+        let (_, mut child) = self.children.remove(i);
+        let sent = Command::new("kill")
+            .args(["-TERM", &child.id().to_string()])
+            .status()
+            .expect("kill");
+        assert!(sent.success());
+        let start = Instant::now();
+        loop {
+            if let Some(status) = child.try_wait().expect("wait") {
+                return status;
+            }
+            if start.elapsed() > timeout {
+                child.kill().ok();
+                child.wait().ok();
+                panic!(
+                    "{label} did not exit within {timeout:?} of SIGTERM\n{}",
+                    self.log(label)
+                );
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
     pub fn log(&self, label: &str) -> String {
         std::fs::read_to_string(self.dir.join(format!("{label}.log"))).unwrap_or_default()
     }

@@ -276,3 +276,63 @@ fn cyclone_dds_sees_the_topics_and_plays_the_decision_node() {
     }
     assert!(r["decisions_sent"].as_u64().unwrap() > 100);
 }
+
+#[test]
+fn local_evolution_publishes_windows_and_shows_champions_through_the_nodes() {
+    let mut p = Procs::new("local", 65);
+    p.suite();
+    let out = p.dir.join("local.json");
+    let mut cmd = p.command("evolver_node");
+    // Seed 3 reaches map 1's criterion by 3,000 tournaments; windows of 250 as in the
+    // paper, a champion episode through the nodes every 4 windows.
+    cmd.args([
+        "evolve",
+        "--eval",
+        "local",
+        "--seed",
+        "3",
+        "--max-tournaments",
+        "4000",
+        "--json",
+    ])
+    .arg(&out);
+    let run = p.run_ok("evolver local", cmd, 2 * MINUTE);
+    let log = String::from_utf8_lossy(&run.stderr);
+    let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let mut want = Evolution::new(3, &Config::default())
+        .unwrap()
+        .run(4000, &mut |_| {})
+        .unwrap();
+    // Local mode counts its settles; the rest is the in-process run, champions or not.
+    (want.settles, want.settle_sweeps) = (got.settles, got.settle_sweeps);
+    assert_eq!(got, want);
+    assert_eq!(log.matches("tournaments: solved").count(), 16);
+    // Champions exist from early on; each showing is one episode per training map.
+    let shown = log.matches("champion on map").count();
+    assert!(
+        shown >= 3 && shown.is_multiple_of(3),
+        "{shown} champion episodes:\n{log}"
+    );
+}
+
+#[test]
+fn nodes_exit_cleanly_on_sigterm() {
+    let mut p = Procs::new("sigterm", 67);
+    p.suite();
+    let mut cmd = p.command("evolver_node");
+    cmd.args(["demo", "--seed", "2"]);
+    p.run_ok("evolver demo", cmd, MINUTE);
+    for label in ["world", "decision", "planner"] {
+        let status = p.terminate(label, Duration::from_secs(10));
+        assert!(
+            status.success(),
+            "{label} exited with {status}:\n{}",
+            p.log(label)
+        );
+        assert!(
+            p.log(label).contains("stopping; dropped"),
+            "{}",
+            p.log(label)
+        );
+    }
+}

@@ -221,6 +221,26 @@ impl From<Genome> for GenomeFile {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn json_round_trips_every_weight_bit_for_bit() {
+        // Champions travel as JSON files (the demo genome, --genome); a parser that is
+        // one ULP off would make a different animat. Weights from scattered bit patterns.
+        let shape = NetworkShape::default();
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let weights: Vec<f64> = (0..shape.weights())
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+            })
+            .collect();
+        let g = Genome::new(shape, weights).unwrap();
+        let back: Genome = serde_json::from_str(&serde_json::to_string(&g).unwrap()).unwrap();
+        let bits = |g: &Genome| g.weights().iter().map(|w| w.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&back), bits(&g));
+    }
     use super::*;
 
     #[test]

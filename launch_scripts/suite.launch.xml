@@ -1,0 +1,22 @@
+<!--
+  The river-crossing suite for machines with ROS 2 (Jazzy or later):
+
+    ros2 launch launch_scripts/suite.launch.xml bin:=$PWD/target/release
+    ros2 launch launch_scripts/suite.launch.xml bin:=$PWD/target/release namespace:=/rc1 evolver:=evolve
+
+  Build the binaries first (cargo build, release profile, all bins). They are plain
+  executables on ros2-client (no rclcpp), so they are started with executable actions,
+  each with its ROS arguments. Domain: ROS_DOMAIN_ID as usual. They stay on loopback
+  unless ROS_AUTOMATIC_DISCOVERY_RANGE is SUBNET or SYSTEM_DEFAULT (see the README).
+-->
+<launch>
+  <arg name="bin" default="target/release" description="directory of the node binaries"/>
+  <arg name="namespace" default="/" description="namespace of every node"/>
+  <arg name="planner" default="$(var bin)/planner_node" description="planner executable (any that honours msgs/topics.json)"/>
+  <arg name="evolver" default="demo --genome launch_scripts/champion.json" description="evolver_node subcommand and its options"/>
+
+  <executable cmd="$(var bin)/world_node --ros-args -r __ns:=$(var namespace)" name="world" output="screen"/>
+  <executable cmd="$(var bin)/decision_node --ros-args -r __ns:=$(var namespace)" name="decision" output="screen"/>
+  <executable cmd="$(var planner) --ros-args -r __ns:=$(var namespace)" name="planner" output="screen"/>
+  <executable cmd="$(var bin)/evolver_node $(var evolver) --ros-args -r __ns:=$(var namespace)" name="evolver" output="screen"/>
+</launch>

@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# Starts the river-crossing node suite on a machine without ROS 2.
+#
+#   launch_scripts/suite.sh [MODE] [OPTIONS] [-- EVOLVER ARGS...]
+#
+# MODE
+#   demo     play the committed champion (launch_scripts/champion.json) on one instance
+#            of maps 1, 2, 3 and the Fig. 5 map through the nodes, then stop (exit 0
+#            when the four episodes are done)
+#   evolve   evolve in process and show a champion episode through the nodes every few
+#            windows (evolver_node evolve --eval local); add `-- --eval topics` to run
+#            every episode through the nodes
+#   nodes    start the world, decision and planner nodes only, until Ctrl-C (drive them
+#            from your own client, or from another terminal with evolver_node)
+#
+# OPTIONS
+#   --domain N      ROS_DOMAIN_ID (default: $ROS_DOMAIN_ID, else 0)
+#   --ns /NAME      run every node in this namespace (topics become /NAME/world/...)
+#   --planner CMD   the planner to start (default: planner_node); any program that
+#                   honours msgs/topics.json serves; ROS arguments are appended to it
+#   --debug         use debug builds (default: release)
+#   --no-build      do not run cargo build first
+#
+# Traffic stays on loopback unless ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET is set (see the
+# README). Every process this script starts is stopped, by its id, on exit or Ctrl-C.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+
+mode=demo
+case "${1:-}" in
+    demo | evolve | nodes) mode=$1; shift ;;
+    -h | --help) sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
+esac
+domain="${ROS_DOMAIN_ID:-0}"
+ns=""
+planner=""
+profile=release
+build=1
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --domain) domain="${2:?--domain needs a value}"; shift 2 ;;
+        --ns) ns="${2:?--ns needs a value}"; shift 2 ;;
+        --planner) planner="${2:?--planner needs a command}"; shift 2 ;;
+        --debug) profile=debug; shift ;;
+        --no-build) build=0; shift ;;
+        --) shift; break ;;
+        *) echo "suite.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+    esac
+done
+case "$domain" in
+    '' | *[!0-9]*) echo "suite.sh: --domain $domain is not a number" >&2; exit 2 ;;
+esac
+if [ -n "$ns" ] && [ "${ns#/}" = "$ns" ]; then
+    echo "suite.sh: --ns $ns must start with /" >&2
+    exit 2
+fi
+
+if [ "$build" = 1 ]; then
+    flag=""
+    [ "$profile" = release ] && flag="--release"
+    echo "== building the node binaries ($profile)"
+    (cd "$root" && cargo build $flag --quiet --bins -p rc-world -p rc-decision -p rc-planner -p rc-evolver)
+fi
+bin="$root/target/$profile"
+for b in world_node decision_node planner_node evolver_node; do
+    [ -x "$bin/$b" ] || { echo "suite.sh: $bin/$b is missing (run without --no-build)" >&2; exit 1; }
+done
+planner="${planner:-$bin/planner_node}"
+
+export ROS_DOMAIN_ID="$domain"
+ros_args=()
+[ -n "$ns" ] && ros_args=(--ros-args -r "__ns:=$ns")
+logs="$root/target/suite-logs/$(date +%Y%m%d-%H%M%S)"
+mkdir -p "$logs"
+
+pids=()
+stop() {
+    trap - INT TERM EXIT
+    if [ ${#pids[@]} -gt 0 ]; then
+        echo "== stopping ${pids[*]}"
+        kill -TERM "${pids[@]}" 2>/dev/null || true
+        for pid in "${pids[@]}"; do
+            for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+            kill -KILL "$pid" 2>/dev/null || true
+            wait "$pid" 2>/dev/null || true
+        done
+    fi
+}
+trap 'stop; exit 130' INT
+trap 'stop; exit 143' TERM
+trap stop EXIT
+
+start() {
+    local label=$1; shift
+    "$@" >"$logs/$label.log" 2>&1 &
+    pids+=($!)
+    echo "   $label: pid $! (log $logs/$label.log)"
+}
+
+echo "== starting the suite on domain $domain${ns:+ in namespace $ns}"
+start world "$bin/world_node" "${ros_args[@]}"
+start decision "$bin/decision_node" "${ros_args[@]}"
+# shellcheck disable=SC2086 # the planner command may carry its own arguments
+start planner $planner "${ros_args[@]}"
+p="${ns:-}"
+cat <<EOF
+== where to look
+   occupancy grid   $p/world/occupancy   (nav_msgs/msg/OccupancyGrid, frame map: Foxglove, RViz)
+   animat, path     $p/world/animat      (visualization_msgs/msg/MarkerArray)
+   landscape        $p/planner/landscape (rc_msgs/msg/ActivityLandscape)
+   results          $p/episode/result    (rc_msgs/msg/EpisodeResult)
+   sim time         $p/clock             (rosgraph_msgs/msg/Clock)
+   node logs        $logs/
+EOF
+
+evolver=("$bin/evolver_node")
+case "$mode" in
+    demo)
+        echo "== demo: the committed champion on maps 1, 2, 3 and the Fig. 5 map"
+        "${evolver[@]}" demo --genome "$root/launch_scripts/champion.json" --json "$logs/demo.jsonl" "$@" "${ros_args[@]}" \
+            2>&1 | tee "$logs/evolver.log"
+        status=${PIPESTATUS[0]}
+        echo "== episodes: $logs/demo.jsonl"
+        exit "$status"
+        ;;
+    evolve)
+        echo "== evolving (Ctrl-C stops everything)"
+        "${evolver[@]}" evolve "$@" "${ros_args[@]}" 2>&1 | tee "$logs/evolver.log"
+        exit "${PIPESTATUS[0]}"
+        ;;
+    nodes)
+        echo "== nodes running; Ctrl-C stops them"
+        while true; do
+            for pid in "${pids[@]}"; do
+                kill -0 "$pid" 2>/dev/null || { echo "suite.sh: process $pid exited; see $logs" >&2; exit 1; }
+            done
+            sleep 1
+        done
+        ;;
+esac

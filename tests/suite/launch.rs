@@ -1,0 +1,101 @@
+//! The launch scripts: `suite.sh demo` runs the committed champion through the nodes
+//! and exits 0; the ROS 2 launch file starts binaries this workspace builds, with ROS
+//! arguments the nodes accept.
+
+use std::time::Duration;
+
+use rc_suite_tests::{Procs, bin};
+
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+
+#[test]
+fn suite_sh_demo_plays_the_champion_and_exits_0() {
+    let mut p = Procs::new("suite-sh", 66);
+    let mut cmd = std::process::Command::new(format!("{ROOT}/launch_scripts/suite.sh"));
+    cmd.args([
+        "demo",
+        "--debug",
+        "--no-build",
+        "--domain",
+        "66",
+        "--ns",
+        "/launch_test",
+    ]);
+    let out = p.run_ok("suite.sh demo", cmd, Duration::from_secs(120));
+    let text = String::from_utf8_lossy(&out.stdout);
+    for map in ["map1", "map2", "map3", "fig5"] {
+        assert!(
+            text.contains(&format!("{map}: ")),
+            "no {map} episode in:\n{text}"
+        );
+    }
+    assert!(text.contains("/launch_test/world/occupancy"), "{text}");
+    assert!(
+        text.contains("== stopping"),
+        "the script did not stop its nodes:\n{text}"
+    );
+}
+
+/// `$(var name)` substituted with the launch file's defaults.
+fn substitute(s: &str, args: &[(String, String)]) -> String {
+    let mut out = s.to_string();
+    for _ in 0..4 {
+        for (k, v) in args {
+            out = out.replace(&format!("$(var {k})"), v);
+        }
+    }
+    out
+}
+
+fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let start = tag.find(&format!("{name}=\""))? + name.len() + 2;
+    let len = tag[start..].find('"')?;
+    Some(&tag[start..start + len])
+}
+
+#[test]
+fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
+    let xml = std::fs::read_to_string(format!("{ROOT}/launch_scripts/suite.launch.xml")).unwrap();
+    let tags: Vec<&str> = xml
+        .split('<')
+        .skip(1)
+        .map(|t| t.split('>').next().unwrap())
+        .collect();
+    let args: Vec<(String, String)> = tags
+        .iter()
+        .filter(|t| t.starts_with("arg "))
+        .map(|t| {
+            (
+                attr(t, "name").unwrap().to_string(),
+                attr(t, "default").unwrap().to_string(),
+            )
+        })
+        .collect();
+    let cmds: Vec<String> = tags
+        .iter()
+        .filter(|t| t.starts_with("executable "))
+        .map(|t| substitute(attr(t, "cmd").unwrap(), &args))
+        .collect();
+    assert_eq!(cmds.len(), 4);
+    let mut binaries = Vec::new();
+    for cmd in &cmds {
+        let words: Vec<String> = cmd.split_whitespace().map(String::from).collect();
+        let name = words[0].rsplit('/').next().unwrap().to_string();
+        bin(&name); // built by this workspace
+        let (own, ros) = rc_ros::RosArgs::split(words.clone()).unwrap();
+        assert_eq!(ros.namespace.as_deref(), Some("/"), "{cmd}");
+        assert_eq!(own[0], words[0]);
+        binaries.push(name);
+    }
+    assert_eq!(
+        binaries,
+        [
+            "world_node",
+            "decision_node",
+            "planner_node",
+            "evolver_node"
+        ]
+    );
+    assert!(cmds[3].contains("demo --genome launch_scripts/champion.json"));
+    assert!(std::path::Path::new(&format!("{ROOT}/launch_scripts/champion.json")).exists());
+}
