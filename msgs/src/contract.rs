@@ -70,6 +70,7 @@ pub enum Topic {
     Occupancy,
     Objects,
     State,
+    Move,
     Animat,
     Clock,
     Decision,
@@ -79,12 +80,13 @@ pub enum Topic {
 }
 
 impl Topic {
-    pub const ALL: [Topic; 11] = [
+    pub const ALL: [Topic; 12] = [
         Topic::Spec,
         Topic::Result,
         Topic::Occupancy,
         Topic::Objects,
         Topic::State,
+        Topic::Move,
         Topic::Animat,
         Topic::Clock,
         Topic::Decision,
@@ -101,6 +103,7 @@ impl Topic {
             Topic::Occupancy => "occupancy",
             Topic::Objects => "objects",
             Topic::State => "state",
+            Topic::Move => "move",
             Topic::Animat => "animat",
             Topic::Clock => "clock",
             Topic::Decision => "decision",

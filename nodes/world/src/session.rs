@@ -37,6 +37,9 @@ pub struct WorldSettings {
     /// An unanswered request is sent again after this many milliseconds (the suite's
     /// subscriptions are best effort; see the README's contract).
     pub resend_ms: u32,
+    /// Publish what only viewers use: the occupancy grid and the animat's markers
+    /// (`/clock` is always published). Off, an evolution over topics runs faster.
+    pub viewer_topics: bool,
 }
 
 impl Default for WorldSettings {
@@ -47,6 +50,7 @@ impl Default for WorldSettings {
             step_ms: 100,
             frame_id: "map".into(),
             resend_ms: 100,
+            viewer_topics: true,
         }
     }
 }
@@ -313,6 +317,7 @@ impl World {
             later.push(Out::Clock(Clock { clock: self.now() }));
         }
         let header = self.header();
+        let viewers = self.settings.viewer_topics;
         let live = self.live.as_mut().expect("advance runs on a live episode");
         let ep = &live.episode;
         if live.published_version != Some(ep.version()) {
@@ -324,9 +329,11 @@ impl World {
             objects.version = ep.version();
             live.objects = Some(objects.clone());
             out.push(Out::Objects(objects));
-            later.push(Out::Occupancy(occupancy(ep.grid(), header.clone())));
+            if viewers {
+                later.push(Out::Occupancy(occupancy(ep.grid(), header.clone())));
+            }
         }
-        if moved {
+        if moved && viewers {
             later.push(Out::Animat(markers(ep, &live.path, &header)));
         }
         let request = match ep.request() {

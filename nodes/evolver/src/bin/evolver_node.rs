@@ -289,11 +289,19 @@ async fn run() -> Result<()> {
         r = work => r?,
     };
     let secs = started.elapsed().as_secs_f64();
-    node.info(&format!(
-        "over topics: {episodes} episodes, {steps} steps in {secs:.3} s ({:.0} episodes/s, {:.1} us per step)",
-        episodes as f64 / secs.max(1e-9),
-        secs * 1e6 / (steps.max(1) as f64)
-    ));
+    let local = matches!(cli.command, Command::Evolve { .. }) && settings.eval == Eval::Local;
+    if local {
+        node.info(&format!(
+            "{episodes} champion episodes over topics ({steps} steps)"
+        ));
+    } else {
+        // Every second of the run went to episodes over topics: a throughput figure.
+        node.info(&format!(
+            "over topics: {episodes} episodes, {steps} steps in {secs:.3} s ({:.0} episodes/s, {:.1} us per step)",
+            episodes as f64 / secs.max(1e-9),
+            secs * 1e6 / (steps.max(1) as f64)
+        ));
+    }
     Ok(())
 }
 

@@ -32,7 +32,7 @@ async fn run() -> Result<()> {
     let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
     let grids = node.subscription::<ObjectGrid>(Topic::Objects)?;
     let decisions = node.subscription::<Decision>(Topic::Decision)?;
-    let states = node.subscription::<AnimatState>(Topic::State)?;
+    let states = node.subscription::<AnimatState>(Topic::Move)?;
     let landscapes = node.publisher::<ActivityLandscape>(Topic::Landscape)?;
     let next_cells = node.publisher::<NextCell>(Topic::NextCell)?;
     let mut undecodable = 0u64;

@@ -27,6 +27,7 @@ struct Pubs {
     occupancy: Publisher<OccupancyGrid>,
     objects: Publisher<ObjectGrid>,
     state: Publisher<AnimatState>,
+    moves: Publisher<AnimatState>,
     animat: Publisher<MarkerArray>,
     clock: Publisher<Clock>,
     result: Publisher<EpisodeResult>,
@@ -38,6 +39,9 @@ impl Pubs {
             let r = match out {
                 Out::Occupancy(m) => self.occupancy.publish(m).map_err(|e| format!("{e:?}")),
                 Out::Objects(m) => self.objects.publish(m).map_err(|e| format!("{e:?}")),
+                Out::State(m) if m.phase == AnimatState::PHASE_MOVE => {
+                    self.moves.publish(m).map_err(|e| format!("{e:?}"))
+                }
                 Out::State(m) => self.state.publish(m).map_err(|e| format!("{e:?}")),
                 Out::Animat(m) => self.animat.publish(m).map_err(|e| format!("{e:?}")),
                 Out::Clock(m) => self.clock.publish(m).map_err(|e| format!("{e:?}")),
@@ -72,6 +76,7 @@ async fn run() -> Result<()> {
         occupancy: node.publisher(Topic::Occupancy)?,
         objects: node.publisher(Topic::Objects)?,
         state: node.publisher(Topic::State)?,
+        moves: node.publisher(Topic::Move)?,
         animat: node.publisher(Topic::Animat)?,
         clock: node.publisher(Topic::Clock)?,
         result: node.publisher(Topic::Result)?,
