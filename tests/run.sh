@@ -35,5 +35,10 @@ echo "== cargo test"
 # that participants find each other), whatever runs beside it.
 cargo build --workspace --bins --locked --quiet
 cargo test --workspace --locked --no-run --quiet
-unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec cargo test --workspace --locked --offline'
+if unshare -n true 2>/dev/null; then
+    unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec cargo test --workspace --locked --offline'
+else
+    echo "== (no private network namespace without root: the DDS tests run on the host's loopback, each on its own domain)"
+    cargo test --workspace --locked --offline
+fi
 
