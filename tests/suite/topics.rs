@@ -70,6 +70,49 @@ fn a_bridge_builder_over_topics_plays_exactly_as_in_process() {
     }
 }
 
+#[test]
+fn several_genomes_over_topics_play_exactly_as_in_process() {
+    // Random genomes (most fail in varied ways: drowned, trapped, stalled, timed out)
+    // and the committed champion, each on one instance of every map, step for step.
+    let mut p = Procs::new("genomes", 68);
+    p.suite();
+    let config = Config::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let mut genomes: Vec<Genome> = (0..3)
+        .map(|_| rc_evolver::ga::random_genome(config.network, &config.ga, &mut rng))
+        .collect();
+    let champion = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../launch_scripts/champion.json"
+    ))
+    .unwrap();
+    genomes.push(serde_json::from_str(&champion).unwrap());
+    let mut outcomes = Vec::new();
+    for (i, genome) in genomes.iter().enumerate() {
+        let file = p.dir.join(format!("genome-{i}.json"));
+        std::fs::write(&file, serde_json::to_string(genome).unwrap()).unwrap();
+        let out = p.dir.join(format!("genome-{i}.jsonl"));
+        let mut cmd = p.command("evolver_node");
+        cmd.args(["demo", "--seed", "5", "--genome"])
+            .arg(&file)
+            .arg("--json")
+            .arg(&out);
+        p.run_ok("evolver demo", cmd, MINUTE);
+        let got = lines(&out);
+        assert_eq!(got, in_process_demo(genome, 5), "genome {i}");
+        outcomes.extend(
+            got.iter()
+                .map(|l| l["report"]["outcome"].as_str().unwrap().to_string()),
+        );
+    }
+    outcomes.sort();
+    outcomes.dedup();
+    assert!(
+        outcomes.len() >= 3,
+        "too little variety to mean much: {outcomes:?}"
+    );
+}
+
 fn small_config() -> Config {
     let mut c = Config::default();
     c.ga.window = 4;
