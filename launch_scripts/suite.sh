@@ -18,6 +18,8 @@
 #   --ns /NAME      run every node in this namespace (topics become /NAME/world/...)
 #   --planner CMD   the planner to start (default: planner_node); any program that
 #                   honours msgs/topics.json serves; ROS arguments are appended to it
+#   --record DIR    record every topic into the rosbag2 bag DIR (default: bags/<UTC date-time>)
+#   --no-record     record nothing
 #   --debug         use debug builds (default: release)
 #   --no-build      do not run cargo build first
 #
@@ -34,6 +36,7 @@ esac
 domain="${ROS_DOMAIN_ID:-0}"
 ns=""
 planner=""
+record=default
 profile=release
 build=1
 while [ $# -gt 0 ]; do
@@ -41,6 +44,8 @@ while [ $# -gt 0 ]; do
         --domain) domain="${2:?--domain needs a value}"; shift 2 ;;
         --ns) ns="${2:?--ns needs a value}"; shift 2 ;;
         --planner) planner="${2:?--planner needs a command}"; shift 2 ;;
+        --record) record="${2:?--record needs a directory}"; shift 2 ;;
+        --no-record) record=""; shift ;;
         --debug) profile=debug; shift ;;
         --no-build) build=0; shift ;;
         --) shift; break ;;
@@ -59,10 +64,10 @@ if [ "$build" = 1 ]; then
     flag=""
     [ "$profile" = release ] && flag="--release"
     echo "== building the node binaries ($profile)"
-    (cd "$root" && cargo build $flag --quiet --bins -p rc-world -p rc-decision -p rc-planner -p rc-evolver)
+    (cd "$root" && cargo build $flag --quiet --bins -p rc-world -p rc-decision -p rc-planner -p rc-evolver -p rc-recorder)
 fi
 bin="$root/target/$profile"
-for b in world_node decision_node planner_node evolver_node; do
+for b in world_node decision_node planner_node evolver_node recorder_node; do
     [ -x "$bin/$b" ] || { echo "suite.sh: $bin/$b is missing (run without --no-build)" >&2; exit 1; }
 done
 planner="${planner:-$bin/planner_node}"
@@ -97,7 +102,15 @@ start() {
     echo "   $label: pid $! (log $logs/$label.log)"
 }
 
+[ "$record" = default ] && record="$root/bags/$(date -u +%Y%m%d-%H%M%S)"
+evolver_ros=(--ros-args)
+[ -n "$ns" ] && evolver_ros+=(-r "__ns:=$ns")
 echo "== starting the suite on domain $domain${ns:+ in namespace $ns}"
+if [ -n "$record" ]; then
+    start recorder "$bin/recorder_node" --ros-args -p "out:=$record" ${ns:+-r "__ns:=$ns"}
+    # The evolver waits for the recorder too (it subscribes to the episode specs).
+    evolver_ros+=(-p expect_nodes:=4)
+fi
 start world "$bin/world_node" "${ros_args[@]}"
 start decision "$bin/decision_node" "${ros_args[@]}"
 # shellcheck disable=SC2086 # the planner command may carry its own arguments
@@ -112,12 +125,15 @@ cat <<EOF
    sim time         $p/clock             (rosgraph_msgs/msg/Clock)
    node logs        $logs/
 EOF
+if [ -n "$record" ]; then
+    echo "   bag              $record (rosbag2 with MCAP: Foxglove, rosbags, ros2 bag)"
+fi
 
 evolver=("$bin/evolver_node")
 case "$mode" in
     demo)
         echo "== demo: the committed champion on maps 1, 2, 3 and the Fig. 5 map"
-        "${evolver[@]}" demo --genome "$root/launch_scripts/champion.json" --json "$logs/demo.jsonl" "$@" "${ros_args[@]}" \
+        "${evolver[@]}" demo --genome "$root/launch_scripts/champion.json" --json "$logs/demo.jsonl" "$@" "${evolver_ros[@]}" \
             2>&1 | tee "$logs/evolver.log"
         status=${PIPESTATUS[0]}
         echo "== episodes: $logs/demo.jsonl"
@@ -125,7 +141,7 @@ case "$mode" in
         ;;
     evolve)
         echo "== evolving (Ctrl-C stops everything)"
-        "${evolver[@]}" evolve "$@" "${ros_args[@]}" 2>&1 | tee "$logs/evolver.log"
+        "${evolver[@]}" evolve "$@" "${evolver_ros[@]}" 2>&1 | tee "$logs/evolver.log"
         exit "${PIPESTATUS[0]}"
         ;;
     nodes)

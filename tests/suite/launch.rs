@@ -16,6 +16,7 @@ fn suite_sh_demo_plays_the_champion_and_exits_0() {
         "demo",
         "--debug",
         "--no-build",
+        "--no-record",
         "--domain",
         "66",
         "--ns",

@@ -7,7 +7,8 @@ Usage: read_bag.py BAG_DIR
 - mcap with mcap-ros2-support (Foxglove's decoder), straight from the .mcap file.
 
 Prints one JSON object: message counts per topic from metadata.yaml, from rosbags and
-from mcap, and the first decoded message of every topic (rosbags' view).
+from mcap, the first decoded message of every topic, and every episode result (rosbags'
+view).
 """
 
 import dataclasses
@@ -37,7 +38,7 @@ def plain(value):
 
 def main():
     bag = pathlib.Path(sys.argv[1])
-    out = {"metadata": {}, "rosbags": {}, "mcap": {}, "first": {}, "types": {}}
+    out = {"metadata": {}, "rosbags": {}, "mcap": {}, "first": {}, "types": {}, "results": []}
     with Reader(bag) as reader:
         store = get_typestore(Stores.EMPTY)
         types = {}
@@ -50,6 +51,9 @@ def main():
             msg = store.deserialize_cdr(raw, conn.msgtype)
             out["rosbags"][conn.topic] = out["rosbags"].get(conn.topic, 0) + 1
             out["first"].setdefault(conn.topic, plain(msg))
+            if conn.topic.endswith("/episode/result"):
+                out["results"].append({"outcome": int(msg.outcome), "steps": int(msg.steps),
+                                       "path": [[int(x), int(y)] for x, y in zip(msg.path_x, msg.path_y)]})
     mcap_file = next(bag.glob("*.mcap"))
     with open(mcap_file, "rb") as f:
         reader = make_reader(f, decoder_factories=[DecoderFactory()])

@@ -15,6 +15,7 @@ pub mod args;
 pub mod names;
 pub mod network;
 pub mod node;
+pub mod raw;
 pub mod settings;
 
 pub use args::{ArgsError, RosArgs};

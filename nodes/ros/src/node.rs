@@ -25,7 +25,7 @@ pub struct SuiteNode {
     namespace: String,
     remaps: Vec<(String, String)>,
     // Dropped after the node, so that the participant says goodbye on exit.
-    _context: Context,
+    context: Context,
 }
 
 impl SuiteNode {
@@ -85,12 +85,16 @@ impl SuiteNode {
             node,
             namespace,
             remaps: ros.remaps.clone(),
-            _context: context,
+            context,
         })
     }
 
     pub fn node(&self) -> &Node {
         &self.node
+    }
+
+    pub fn context(&self) -> &Context {
+        &self.context
     }
 
     /// The fully qualified name a contract topic has for this node.
