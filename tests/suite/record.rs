@@ -100,3 +100,106 @@ fn the_demo_is_recorded_and_the_bag_opens_in_independent_readers() {
         assert_eq!(rec["steps"], report.steps);
     }
 }
+
+#[test]
+fn a_killed_recorder_loses_at_most_its_flush_interval_and_recover_salvages_the_bag() {
+    let mut p = Procs::new("kill-recorder", 70);
+    p.suite();
+    let bag = p.dir.join("killed");
+    let mut rec = p.command("recorder_node");
+    rec.args(["--ros-args", "-p", "flush_ms:=200", "-p"])
+        .arg(format!("out:={}", bag.display()));
+    p.spawn("recorder", rec);
+    let mut evolve = p.command("evolver_node");
+    evolve
+        .args([
+            "evolve",
+            "--eval",
+            "topics",
+            "--seed",
+            "2",
+            "--max-tournaments",
+            "100000",
+        ])
+        .args(["--ros-args", "-p", "expect_nodes:=4"]);
+    p.spawn("evolver", evolve);
+    let deadline = std::time::Instant::now() + Duration::from_secs(60);
+    while !p.log("evolver").contains("evolving seed 2") {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no run:\n{}",
+            p.log("evolver")
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    std::thread::sleep(Duration::from_millis(2500));
+    p.kill("recorder");
+    let killed_ns = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap()
+        .as_nanos() as u64;
+    p.kill("evolver");
+
+    // metadata.yaml was rewritten whole at every flush: it is valid YAML naming the file.
+    let meta = std::fs::read_to_string(bag.join("metadata.yaml")).unwrap();
+    assert!(
+        meta.starts_with("rosbag2_bagfile_information:\n  version: 8\n"),
+        "{meta}"
+    );
+    assert!(meta.contains("killed_0.mcap"));
+
+    // The truncated file: `bag info` reads what it can and says it is damaged.
+    let info = Command::new(rc_suite_tests::bin("bag"))
+        .arg("info")
+        .arg(&bag)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&info.stdout);
+    assert!(info.status.success() && text.contains("damaged:"), "{text}");
+
+    let fixed = p.dir.join("fixed");
+    let out = Command::new(rc_suite_tests::bin("bag"))
+        .arg("recover")
+        .arg(&bag)
+        .arg(&fixed)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let read = Command::new(&python)
+        .arg(format!("{ROOT}/nodes/recorder/tests/read_bag.py"))
+        .arg(&fixed)
+        .output()
+        .unwrap();
+    assert!(
+        read.status.success(),
+        "rosbags cannot open the recovered bag:\n{}",
+        String::from_utf8_lossy(&read.stderr)
+    );
+    let r: Value = serde_json::from_slice(&read.stdout).unwrap();
+    let total: u64 = r["metadata"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|v| v.as_u64().unwrap())
+        .sum();
+    let decoded: u64 = r["rosbags"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|v| v.as_u64().unwrap())
+        .sum();
+    assert!(total > 1000, "{total} messages recovered");
+    assert_eq!(decoded, total);
+    // Lost: at most the flush interval (200 ms), plus the time the kill took to land.
+    let last = r["last_log_ns"].as_u64().unwrap();
+    let lost_ms = killed_ns.saturating_sub(last) / 1_000_000;
+    assert!(
+        lost_ms <= 200 + 300,
+        "the last recovered message is {lost_ms} ms before the kill"
+    );
+}

@@ -10,6 +10,7 @@
 //! [`BagWriter`] writes into any `Write + Seek`; where the bytes go and what time it is
 //! are the caller's.
 
+pub mod inspect;
 pub mod metadata;
 pub mod writer;
 

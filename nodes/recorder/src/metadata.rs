@@ -12,7 +12,8 @@ pub struct TopicRecord {
     pub name: String,
     /// `pkg/msg/Type`.
     pub type_name: String,
-    pub qos: Qos,
+    /// The offered QoS as rosbag2 stores it ([`offered_qos_yaml`]).
+    pub offered_qos_profiles: String,
     pub message_count: u64,
 }
 
@@ -109,7 +110,7 @@ impl BagMetadata {
             y.push_str("        serialization_format: cdr\n");
             y.push_str(&format!(
                 "        offered_qos_profiles: {}\n",
-                quoted(&offered_qos_yaml(&t.qos))
+                quoted(&t.offered_qos_profiles)
             ));
             y.push_str("        type_description_hash: \"\"\n");
             y.push_str(&format!("      message_count: {}\n", t.message_count));
@@ -146,11 +147,11 @@ mod tests {
             topics: vec![TopicRecord {
                 name: "/world/occupancy".into(),
                 type_name: "nav_msgs/msg/OccupancyGrid".into(),
-                qos: Qos {
+                offered_qos_profiles: offered_qos_yaml(&Qos {
                     reliability: Reliability::Reliable,
                     durability: Durability::TransientLocal,
                     depth: 1,
-                },
+                }),
                 message_count: 3,
             }],
         };

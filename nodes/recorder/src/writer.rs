@@ -61,39 +61,55 @@ impl<W: Write + Seek> BagWriter<W> {
         })
     }
 
-    /// Adds a topic (its schema once per type).
+    /// Adds a topic of a type defined in `msgs/` (its schema once per type).
     pub fn add_topic(
         &mut self,
         name: &str,
         type_name: &str,
         qos: Qos,
     ) -> Result<TopicId, BagError> {
+        let ty =
+            MessageType::parse(type_name).ok_or_else(|| BagError::UnknownType(type_name.into()))?;
+        let text = schema_text(ty).ok_or_else(|| BagError::UnknownType(type_name.into()))?;
+        self.add_topic_with_schema(
+            name,
+            &ty.to_string(),
+            text.as_bytes(),
+            &offered_qos_yaml(&qos),
+        )
+    }
+
+    /// Adds a topic with a given schema text and offered-QoS YAML (as found in another
+    /// bag, when salvaging one).
+    pub fn add_topic_with_schema(
+        &mut self,
+        name: &str,
+        type_name: &str,
+        schema: &[u8],
+        offered_qos_profiles: &str,
+    ) -> Result<TopicId, BagError> {
         if self.topics.iter().any(|t| t.record.name == name) {
             return Err(BagError::DuplicateTopic(name.into()));
         }
-        let ty =
-            MessageType::parse(type_name).ok_or_else(|| BagError::UnknownType(type_name.into()))?;
-        let schema_name = ty.to_string();
-        let schema = match self.schemas.get(&schema_name) {
+        let schema_id = match self.schemas.get(type_name) {
             Some(&id) => id,
             None => {
-                let text =
-                    schema_text(ty).ok_or_else(|| BagError::UnknownType(type_name.into()))?;
-                let id = self
-                    .mcap
-                    .add_schema(&schema_name, "ros2msg", text.as_bytes())?;
-                self.schemas.insert(schema_name.clone(), id);
+                let id = self.mcap.add_schema(type_name, "ros2msg", schema)?;
+                self.schemas.insert(type_name.to_string(), id);
                 id
             }
         };
         let mut meta = BTreeMap::new();
-        meta.insert("offered_qos_profiles".to_string(), offered_qos_yaml(&qos));
-        let channel = self.mcap.add_channel(schema, name, "cdr", &meta)?;
+        meta.insert(
+            "offered_qos_profiles".to_string(),
+            offered_qos_profiles.to_string(),
+        );
+        let channel = self.mcap.add_channel(schema_id, name, "cdr", &meta)?;
         self.topics.push(Topic {
             record: TopicRecord {
                 name: name.into(),
-                type_name: schema_name,
-                qos,
+                type_name: type_name.into(),
+                offered_qos_profiles: offered_qos_profiles.into(),
                 message_count: 0,
             },
             channel,

@@ -47,7 +47,8 @@ def main():
             out["metadata"][conn.topic] = conn.msgcount
             out["types"][conn.topic] = conn.msgtype
         store.register(types)
-        for conn, _, raw in reader.messages():
+        for conn, timestamp, raw in reader.messages():
+            out["last_log_ns"] = max(out.get("last_log_ns", 0), timestamp)
             msg = store.deserialize_cdr(raw, conn.msgtype)
             out["rosbags"][conn.topic] = out["rosbags"].get(conn.topic, 0) + 1
             out["first"].setdefault(conn.topic, plain(msg))
