@@ -203,3 +203,129 @@ fn a_killed_recorder_loses_at_most_its_flush_interval_and_recover_salvages_the_b
         "the last recovered message is {lost_ms} ms before the kill"
     );
 }
+
+#[test]
+fn the_committed_sample_opens_in_independent_readers() {
+    let bag = format!("{ROOT}/bags/sample");
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let out = Command::new(&python)
+        .arg(format!("{ROOT}/nodes/recorder/tests/read_bag.py"))
+        .arg(&bag)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let meta = r["metadata"].as_object().unwrap();
+    assert!(meta.len() >= 12, "{meta:?}");
+    for (topic, n) in meta {
+        for reader in ["rosbags", "mcap"] {
+            assert_eq!(
+                r[reader][topic].as_u64().unwrap_or(0),
+                n.as_u64().unwrap(),
+                "{reader} {topic}"
+            );
+        }
+    }
+    // A champion building a bridge on map 3 and crossing the Fig. 5 map.
+    let results = r["results"].as_array().unwrap();
+    assert_eq!(results.len(), 4);
+    assert!(results.iter().all(|x| x["outcome"] == 0), "{results:?}");
+}
+
+#[test]
+fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories() {
+    use rc_msgs::rc::{Decision, EpisodeResult, EpisodeSpec, NextCell};
+    use rc_planner::{Inputs, Shunting, next_cell};
+    use rc_world::wire::instance_from_spec;
+    use rc_world::{Action, Cell, Episode, Request};
+    use std::collections::HashMap;
+
+    let bytes = std::fs::read(format!("{ROOT}/bags/sample/sample_0.mcap")).unwrap();
+    let mut specs: Vec<EpisodeSpec> = Vec::new();
+    let mut decisions: HashMap<(u64, u32), Decision> = HashMap::new();
+    let mut moves: HashMap<(u64, u32), NextCell> = HashMap::new();
+    let mut results: Vec<EpisodeResult> = Vec::new();
+    let info = rc_recorder::inspect::for_each_message(&bytes, |_, ty, _, cdr| match ty {
+        "rc_msgs/msg/EpisodeSpec" => specs.push(rc_msgs::from_cdr(cdr).unwrap()),
+        "rc_msgs/msg/Decision" => {
+            let d: Decision = rc_msgs::from_cdr(cdr).unwrap();
+            decisions.insert((d.episode_id, d.seq), d);
+        }
+        "rc_msgs/msg/NextCell" => {
+            let n: NextCell = rc_msgs::from_cdr(cdr).unwrap();
+            moves.insert((n.episode_id, n.seq), n);
+        }
+        "rc_msgs/msg/EpisodeResult" => results.push(rc_msgs::from_cdr(cdr).unwrap()),
+        _ => {}
+    });
+    assert!(info.stopped.is_none());
+    assert_eq!(results.len(), 4);
+    let c = MapConfig::default();
+    let params = rc_planner::ShuntingParams::default();
+    let net = Shunting::new(c.width, c.height, params).unwrap();
+    for result in &results {
+        let spec = specs
+            .iter()
+            .find(|s| s.episode_id == result.episode_id)
+            .unwrap();
+        let instance = instance_from_spec(spec, &c).unwrap();
+        let mut ep = Episode::new(
+            &instance,
+            EpisodeRules {
+                step_limit: spec.step_limit,
+            },
+        );
+        let mut path = vec![ep.position()];
+        let mut seq = 0u32;
+        let mut last: Option<Decision> = None;
+        loop {
+            match ep.request() {
+                Request::Decide(_) => {
+                    let d = decisions[&(result.episode_id, seq)].clone();
+                    let action = match d.action {
+                        1 => Action::PickUp,
+                        -1 => Action::PutDown,
+                        _ => Action::None,
+                    };
+                    ep.decide(action).unwrap();
+                    last = Some(d);
+                }
+                Request::Move => {
+                    let d = last.as_ref().unwrap();
+                    let iota = rc_decision::ClassIota {
+                        resource: rc_decision::Iota::from_value(d.iota_resource).unwrap(),
+                        stone: rc_decision::Iota::from_value(d.iota_stone).unwrap(),
+                        water: rc_decision::Iota::from_value(d.iota_water).unwrap(),
+                        trap: rc_decision::Iota::from_value(d.iota_trap).unwrap(),
+                    };
+                    let mut land = net.landscape();
+                    net.settle(&Inputs::from_grid(ep.grid(), &iota, params.e), &mut land);
+                    let to = next_cell(&land, ep.position(), &params);
+                    let recorded = &moves[&(result.episode_id, seq)];
+                    assert_eq!(
+                        Cell::new(recorded.x, recorded.y),
+                        to,
+                        "episode {} seq {seq}",
+                        result.episode_id
+                    );
+                    ep.move_to(to).unwrap();
+                    path.push(to);
+                }
+                Request::Done(_) => break,
+            }
+            seq += 1;
+        }
+        let recorded: Vec<Cell> = result
+            .path_x
+            .iter()
+            .zip(&result.path_y)
+            .map(|(&x, &y)| Cell::new(x, y))
+            .collect();
+        assert_eq!(path, recorded, "episode {}", result.episode_id);
+        assert_eq!(ep.step(), result.steps);
+    }
+}

@@ -114,6 +114,24 @@ fn scan(bytes: &[u8], mut each: impl FnMut(usize, &mcap::Message<'_>)) -> BagInf
     info
 }
 
+/// Calls `each(topic, type, log_ns, cdr)` for every readable message, in file order;
+/// what the file holds.
+pub fn for_each_message(bytes: &[u8], mut each: impl FnMut(&str, &str, u64, &[u8])) -> BagInfo {
+    let mut types: Vec<String> = Vec::new();
+    scan(bytes, |i, m| {
+        if types.len() <= i {
+            types.push(
+                m.channel
+                    .schema
+                    .as_ref()
+                    .map(|s| s.name.clone())
+                    .unwrap_or_default(),
+            );
+        }
+        each(&m.channel.topic, &types[i], m.log_time, &m.data)
+    })
+}
+
 /// What the file holds (never fails: a damaged file reports where reading stopped).
 pub fn read_info(bytes: &[u8]) -> BagInfo {
     scan(bytes, |_, _| {})
