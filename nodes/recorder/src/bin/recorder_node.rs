@@ -5,8 +5,14 @@
 //! Parameters: `out` (the bag directory; default `bags/<UTC date-time>`), `topics`
 //! (comma-separated fully qualified names; empty: every topic discovered, or, for a
 //! recorder in a namespace, every topic in it and `/rosout`), `flush_ms`
-//! (1000), `discover_ms` (how often to look for new topics, 200), `reliable` (false: see
-//! the README on why the suite's readers are best effort).
+//! (1000), `discover_ms` (how often to look for new topics, 200), `reliable` (true).
+//!
+//! Reliable by default, unlike the suite's other readers: best effort loses about 0.5%
+//! of the messages at 50,000 messages/s here (`recorder_bench -- --best-effort`), and a
+//! recorder must not. The price: a recorder killed with SIGKILL stays matched for its
+//! 50 s lease, and RustDDS holds a writer once 8,192 of its messages wait for the dead
+//! reader's acknowledgement, which stalls the suite until the lease ends. Stop it with
+//! SIGINT or SIGTERM (it then says goodbye), or record with `reliable:=false`.
 
 use std::collections::HashSet;
 use std::fs::File;
@@ -49,7 +55,7 @@ impl Default for Settings {
             topics: String::new(),
             flush_ms: 1000,
             discover_ms: 200,
-            reliable: false,
+            reliable: true,
         }
     }
 }
