@@ -329,3 +329,36 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
         assert_eq!(ep.step(), result.steps);
     }
 }
+
+#[test]
+fn bag_play_republishes_the_sample_and_a_recorder_gets_it_all_back() {
+    let mut p = Procs::new("play", 71);
+    let again = p.dir.join("again");
+    let mut rec = p.command("recorder_node");
+    rec.args(["--ros-args", "-p"])
+        .arg(format!("out:={}", again.display()));
+    p.spawn("recorder", rec);
+    let mut play = p.command("bag");
+    play.args(["play", "--rate", "20", "--wait-ms", "1500"])
+        .arg(format!("{ROOT}/bags/sample"));
+    let out = p.run_ok("bag play", play, Duration::from_secs(60));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("played in"));
+    std::thread::sleep(Duration::from_millis(300));
+    let status = p.terminate("recorder", Duration::from_secs(10));
+    assert!(status.success());
+    let count = |bag: &std::path::Path| -> std::collections::BTreeMap<String, u64> {
+        let file = std::fs::read_dir(bag)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .find(|p| p.extension().is_some_and(|x| x == "mcap"))
+            .unwrap();
+        let info = rc_recorder::inspect::read_info(&std::fs::read(file).unwrap());
+        info.topics
+            .into_iter()
+            .filter(|t| t.name != "/rosout" && t.messages > 0)
+            .map(|t| (t.name, t.messages))
+            .collect()
+    };
+    let original = count(std::path::Path::new(&format!("{ROOT}/bags/sample")));
+    assert_eq!(count(&again), original);
+}

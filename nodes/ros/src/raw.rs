@@ -4,7 +4,10 @@
 use std::convert::Infallible;
 
 use ros2_client::dds::rustdds::RepresentationIdentifier;
-use ros2_client::dds::rustdds::no_key::{Decode, DefaultDecoder, DeserializerAdapter};
+use ros2_client::dds::rustdds::bytes::Bytes;
+use ros2_client::dds::rustdds::no_key::{
+    Decode, DefaultDecoder, DeserializerAdapter, SerializerAdapter,
+};
 
 /// A message's payload as it came off the wire, with its 4-byte encapsulation header.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -53,6 +56,22 @@ impl DefaultDecoder<RawCdr> for RawAdapter {
     const DECODER: RawDecoder = RawDecoder;
 }
 
+/// Sends the bytes as they are (for replaying bags): the payload must be little-endian
+/// CDR; its 4-byte encapsulation header is dropped, RustDDS writes its own.
+pub struct RawWriterAdapter;
+
+impl SerializerAdapter<RawCdr> for RawWriterAdapter {
+    type Error = Infallible;
+
+    fn output_encoding() -> RepresentationIdentifier {
+        RepresentationIdentifier::CDR_LE
+    }
+
+    fn to_bytes(value: &RawCdr) -> Result<Bytes, Infallible> {
+        Ok(Bytes::copy_from_slice(value.0.get(4..).unwrap_or(&[])))
+    }
+}
+
 /// An RTPS timestamp (seconds and a 2^-32 fraction) in nanoseconds since the epoch.
 pub fn rtps_nanos(ticks: u64) -> u64 {
     let secs = ticks >> 32;
@@ -65,6 +84,13 @@ pub fn ros_type_name(dds: &str) -> Option<String> {
     let (pkg, rest) = dds.split_once("::msg::dds_::")?;
     let ty = rest.strip_suffix('_')?;
     (!pkg.is_empty() && !ty.is_empty()).then(|| format!("{pkg}/msg/{ty}"))
+}
+
+/// `pkg/msg/Type` as DDS writes it, `pkg::msg::dds_::Type_`.
+pub fn dds_type_name(ros: &str) -> Option<String> {
+    let (pkg, ty) = ros.split_once("/msg/")?;
+    (!pkg.is_empty() && !ty.is_empty() && !ty.contains('/'))
+        .then(|| format!("{pkg}::msg::dds_::{ty}_"))
 }
 
 #[cfg(test)]
@@ -82,6 +108,11 @@ mod tests {
             None
         );
         assert_eq!(ros_type_name("Foo"), None);
+        assert_eq!(
+            dds_type_name("rc_msgs/msg/NextCell").as_deref(),
+            Some("rc_msgs::msg::dds_::NextCell_")
+        );
+        assert_eq!(dds_type_name("rc_msgs/NextCell"), None);
         assert_eq!(rtps_nanos((3 << 32) | (1 << 31)), 3_500_000_000);
         let raw = RawDecoder
             .decode_bytes(&[7, 8], RepresentationIdentifier::CDR_LE)
