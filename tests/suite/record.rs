@@ -362,3 +362,46 @@ fn bag_play_republishes_the_sample_and_a_recorder_gets_it_all_back() {
     let original = count(std::path::Path::new(&format!("{ROOT}/bags/sample")));
     assert_eq!(count(&again), original);
 }
+
+#[test]
+fn bag_export_draws_every_step_of_an_episode() {
+    let p = Procs::new("export", 72);
+    let out = p.dir.join("frames");
+    let run = Command::new(rc_suite_tests::bin("bag"))
+        .args(["export", "--episode", "3", "--out"])
+        .arg(&out)
+        .arg(format!("{ROOT}/bags/sample"))
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    // Map 3 in the sample: 48 moves, a frame each, and the final picture.
+    let mut names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 49);
+    assert_eq!(
+        (names[0].as_str(), names[47].as_str(), names[48].as_str()),
+        ("final.png", "step_046.png", "step_047.png")
+    );
+    for name in ["final.png", "step_000.png"] {
+        let png = std::fs::read(out.join(name)).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+        let width = u32::from_be_bytes(png[16..20].try_into().unwrap());
+        let height = u32::from_be_bytes(png[20..24].try_into().unwrap());
+        assert_eq!((width, height), (2 * 20 * 22 + 10, 20 * 22), "{name}");
+    }
+    let bad = Command::new(rc_suite_tests::bin("bag"))
+        .args(["export", "--episode", "9", "--out"])
+        .arg(&out)
+        .arg(format!("{ROOT}/bags/sample"))
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("no episode 9: the bag has 4"));
+}

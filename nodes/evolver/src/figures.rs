@@ -4,18 +4,15 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use plotters::coord::Shift;
 use plotters::prelude::*;
 use rc_decision::{ClassIota, DecisionTable};
+use rc_draw::{Area, CELL, centre, draw_grid, draw_landscape};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, RunResult, Runner};
-use rc_planner::{Landscape, Shunting};
+use rc_planner::Shunting;
 use rc_world::{Cell, Class, Event, Grid, Instance, MapKind};
 
-const CELL: u32 = 22;
 const FONT: &str = "sans-serif";
-
-type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
 
 fn to_anyhow<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow::anyhow!("{e}")
@@ -35,92 +32,6 @@ pub fn load_font(path: &Path) -> Result<()> {
         .map_err(|_| anyhow::anyhow!("{} is not a font plotters can read", path.display()))
 }
 
-fn class_colour(c: Class) -> RGBColor {
-    match c {
-        Class::Grass => RGBColor(205, 232, 185),
-        Class::Resource => RGBColor(205, 232, 185),
-        Class::Stone => RGBColor(205, 232, 185),
-        Class::Water => RGBColor(80, 140, 225),
-        Class::Trap => RGBColor(205, 232, 185),
-    }
-}
-
-/// Draws a world: coloured cells, a square per stone, a cross per trap, a circle for the
-/// resource, a ring at the start.
-fn draw_grid(area: &Area<'_>, grid: &Grid, start: Option<Cell>) -> Result<()> {
-    for i in 0..grid.len() {
-        let c = grid.cell(i);
-        let (x, y) = (c.x as i32 * CELL as i32, c.y as i32 * CELL as i32);
-        let (w, k) = (CELL as i32, grid.get(c));
-        area.draw(&Rectangle::new(
-            [(x, y), (x + w, y + w)],
-            class_colour(k).filled(),
-        ))
-        .map_err(to_anyhow)?;
-        area.draw(&Rectangle::new(
-            [(x, y), (x + w, y + w)],
-            RGBColor(170, 200, 150),
-        ))
-        .map_err(to_anyhow)?;
-        let (cx, cy) = (x + w / 2, y + w / 2);
-        match k {
-            Class::Stone => area
-                .draw(&Rectangle::new(
-                    [(x + 5, y + 5), (x + w - 5, y + w - 5)],
-                    RGBColor(110, 110, 110).filled(),
-                ))
-                .map_err(to_anyhow)?,
-            Class::Trap => area
-                .draw(&Cross::new(
-                    (cx, cy),
-                    7,
-                    RGBColor(200, 30, 30).stroke_width(3),
-                ))
-                .map_err(to_anyhow)?,
-            Class::Resource => area
-                .draw(&Circle::new((cx, cy), 8, RGBColor(235, 180, 0).filled()))
-                .map_err(to_anyhow)?,
-            Class::Grass | Class::Water => {}
-        }
-    }
-    if let Some(s) = start {
-        area.draw(&Circle::new(centre(s), 7, BLACK.stroke_width(3)))
-            .map_err(to_anyhow)?;
-    }
-    Ok(())
-}
-
-/// A landscape as colour: positive activity on a 12-decade log scale from dark
-/// (1e-12 of the peak and below) to yellow (the peak); negative activity purple; zero
-/// white.
-fn draw_landscape(area: &Area<'_>, land: &Landscape) -> Result<()> {
-    let peak = land.to_vec().iter().copied().fold(0.0f64, f64::max);
-    for y in 0..land.height() {
-        for x in 0..land.width() {
-            let v = land.get(Cell::new(x, y));
-            let colour = if v > 0.0 && peak > 0.0 {
-                let t = ((v / peak).log10() / 12.0 + 1.0).clamp(0.0, 1.0);
-                RGBColor(
-                    (40.0 + 215.0 * t) as u8,
-                    (20.0 + 210.0 * t * t) as u8,
-                    (90.0 * (1.0 - t)) as u8,
-                )
-            } else if v < 0.0 {
-                RGBColor(120, 60, 170)
-            } else {
-                WHITE
-            };
-            let (px, py) = (x as i32 * CELL as i32, y as i32 * CELL as i32);
-            area.draw(&Rectangle::new(
-                [(px, py), (px + CELL as i32, py + CELL as i32)],
-                colour.filled(),
-            ))
-            .map_err(to_anyhow)?;
-        }
-    }
-    Ok(())
-}
-
 /// Pixel size of one titled grid panel.
 fn panel_size(config: &Config) -> (u32, u32) {
     (
@@ -130,13 +41,6 @@ fn panel_size(config: &Config) -> (u32, u32) {
 }
 
 /// Pixel centre of a cell.
-fn centre(c: Cell) -> (i32, i32) {
-    let half = CELL as i32 / 2;
-    (
-        c.x as i32 * CELL as i32 + half,
-        c.y as i32 * CELL as i32 + half,
-    )
-}
 
 fn titled<'a>(area: &Area<'a>, title: &str) -> Result<Area<'a>> {
     let (top, rest) = area.split_vertically(28);

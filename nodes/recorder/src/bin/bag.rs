@@ -1,4 +1,5 @@
-//! Bag tools: `bag info BAG`, `bag recover IN OUT`, `bag play BAG`.
+//! Bag tools: `bag info BAG`, `bag recover IN OUT`, `bag play BAG`,
+//! `bag export BAG --episode N --out DIR`.
 
 use std::fs::File;
 use std::io::BufWriter;
@@ -35,6 +36,16 @@ enum Command {
         /// Wait this long for subscribers to discover the topics before playing.
         #[arg(long, default_value_t = 1000)]
         wait_ms: u64,
+    },
+    /// Draw one episode: a PNG per move (the world with the path so far, and the
+    /// landscape the planner climbed), and the final landscape.
+    Export {
+        bag: PathBuf,
+        /// The episode: its place in `bag info`'s list (from 1), or its id.
+        #[arg(long)]
+        episode: u64,
+        #[arg(long)]
+        out: PathBuf,
     },
     /// Copy every message of the complete chunks of a damaged or truncated bag (a
     /// recorder killed mid-write) into a new bag that opens.
@@ -103,6 +114,12 @@ fn main() -> Result<()> {
             let bytes =
                 std::fs::read(&file).with_context(|| format!("cannot read {}", file.display()))?;
             play(&bytes, rate, Duration::from_millis(wait_ms))?;
+        }
+        Command::Export { bag, episode, out } => {
+            let file = mcap_file(&bag)?;
+            let bytes =
+                std::fs::read(&file).with_context(|| format!("cannot read {}", file.display()))?;
+            export(&bytes, episode, &out)?;
         }
         Command::Recover { input, output } => {
             let file = mcap_file(&input)?;
@@ -214,4 +231,119 @@ fn play(bytes: &[u8], rate: f64, wait: Duration) -> Result<()> {
         println!("played in {:.2} s", start.elapsed().as_secs_f64());
         anyhow::Ok(())
     })
+}
+
+/// Draws an episode of the bag into `out`.
+fn export(bytes: &[u8], which: u64, out: &Path) -> Result<()> {
+    use std::collections::HashMap;
+
+    use plotters::prelude::*;
+    use rc_draw::{CELL, draw_grid, draw_landscape, draw_path};
+    use rc_msgs::from_cdr;
+    use rc_msgs::rc::{ActivityLandscape, AnimatState, EpisodeResult, ObjectGrid};
+    use rc_planner::Landscape;
+    use rc_world::Cell;
+    use rc_world::wire::grid_from_cells;
+
+    let mut results: Vec<EpisodeResult> = Vec::new();
+    let mut grids: HashMap<(u64, u64), ObjectGrid> = HashMap::new();
+    let mut lands: Vec<ActivityLandscape> = Vec::new();
+    let mut moves: HashMap<(u64, u32), AnimatState> = HashMap::new();
+    let info = rc_recorder::inspect::for_each_message(bytes, |_, ty, _, cdr| match ty {
+        "rc_msgs/msg/EpisodeResult" => results.extend(from_cdr::<EpisodeResult>(cdr).ok()),
+        "rc_msgs/msg/ObjectGrid" => {
+            if let Ok(g) = from_cdr::<ObjectGrid>(cdr) {
+                grids.insert((g.episode_id, g.version), g);
+            }
+        }
+        "rc_msgs/msg/ActivityLandscape" => lands.extend(from_cdr::<ActivityLandscape>(cdr).ok()),
+        "rc_msgs/msg/AnimatState" => {
+            if let Ok(s) = from_cdr::<AnimatState>(cdr) {
+                moves.insert((s.episode_id, s.seq), s);
+            }
+        }
+        _ => {}
+    });
+    if let Some(why) = info.stopped {
+        eprintln!("bag export: the file is damaged (reading stopped {why}); using what was read");
+    }
+    let result = match results.iter().find(|r| r.episode_id == which) {
+        Some(r) => r,
+        None => match usize::try_from(which)
+            .ok()
+            .and_then(|i| i.checked_sub(1))
+            .and_then(|i| results.get(i))
+        {
+            Some(r) => r,
+            None => bail!(
+                "no episode {which}: the bag has {} (see `bag info`)",
+                results.len()
+            ),
+        },
+    };
+    let id = result.episode_id;
+    let path: Vec<Cell> = result
+        .path_x
+        .iter()
+        .zip(&result.path_y)
+        .map(|(&x, &y)| Cell::new(x, y))
+        .collect();
+    let mut frames: Vec<&ActivityLandscape> = lands.iter().filter(|l| l.episode_id == id).collect();
+    frames.sort_by_key(|l| l.seq);
+    frames.dedup_by_key(|l| l.seq);
+    if frames.is_empty() {
+        bail!("episode {id} has no recorded landscapes (was /planner/landscape recorded?)");
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let draw = |file: &Path,
+                grid: &ObjectGrid,
+                land: &ActivityLandscape,
+                upto: usize,
+                carrying: bool|
+     -> Result<()> {
+        let g = grid_from_cells("ObjectGrid.cells", grid.width, grid.height, &grid.cells)?;
+        let l = Landscape::from_values(land.width, land.height, &land.activity)
+            .context("a landscape whose size does not match its values")?;
+        let (w, h) = (g.width() as u32 * CELL, g.height() as u32 * CELL);
+        let root = BitMapBackend::new(file, (2 * w + 10, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
+        let (left, right) = root.split_horizontally(w + 10);
+        draw_grid(&left, &g, path.first().copied())?;
+        draw_path(&left, &path[..upto.min(path.len())], carrying)?;
+        draw_landscape(&right, &l)?;
+        root.present()
+            .map_err(|e| anyhow!("cannot write {}: {e}", file.display()))?;
+        Ok(())
+    };
+    let mut written = 0;
+    for (k, land) in frames.iter().enumerate() {
+        let grid = grids.get(&(id, land.grid_version)).with_context(|| {
+            format!(
+                "no object grid version {} for episode {id}",
+                land.grid_version
+            )
+        })?;
+        let carrying = moves.get(&(id, land.seq)).is_some_and(|s| s.carrying);
+        draw(
+            &out.join(format!("step_{k:03}.png")),
+            grid,
+            land,
+            land.step as usize + 1,
+            carrying,
+        )?;
+        written += 1;
+    }
+    let last = frames.last().expect("not empty");
+    let final_grid = grids
+        .iter()
+        .filter(|((e, _), _)| *e == id)
+        .max_by_key(|((_, v), _)| *v)
+        .map(|(_, g)| g)
+        .expect("the frames found grids");
+    draw(&out.join("final.png"), final_grid, last, path.len(), false)?;
+    println!(
+        "episode {id}: {written} steps drawn into {} (step_NNN.png, final.png)",
+        out.display()
+    );
+    Ok(())
 }
