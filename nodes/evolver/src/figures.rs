@@ -40,8 +40,6 @@ fn panel_size(config: &Config) -> (u32, u32) {
     )
 }
 
-/// Pixel centre of a cell.
-
 fn titled<'a>(area: &Area<'a>, title: &str) -> Result<Area<'a>> {
     let (top, rest) = area.split_vertically(28);
     top.draw(&Text::new(
