@@ -10,7 +10,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_decision::{DecisionTable, Genome};
 use rc_evolver::Runner;
-use rc_suite_tests::Procs;
+use rc_suite_tests::{Procs, read_bag};
 use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
 use serde_json::Value;
 
@@ -34,18 +34,7 @@ fn the_demo_is_recorded_and_the_bag_opens_in_independent_readers() {
     .arg(&bag);
     p.run_ok("suite.sh demo", cmd, Duration::from_secs(120));
 
-    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
-    let out = Command::new(&python)
-        .arg(format!("{ROOT}/nodes/recorder/tests/read_bag.py"))
-        .arg(&bag)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "readers failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let r: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r: Value = read_bag(&bag);
     let meta = r["metadata"].as_object().unwrap();
     for topic in ["state", "move", "objects", "occupancy", "animat"] {
         assert!(
@@ -169,18 +158,7 @@ fn a_killed_recorder_loses_at_most_its_flush_interval_and_recover_salvages_the_b
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
-    let read = Command::new(&python)
-        .arg(format!("{ROOT}/nodes/recorder/tests/read_bag.py"))
-        .arg(&fixed)
-        .output()
-        .unwrap();
-    assert!(
-        read.status.success(),
-        "rosbags cannot open the recovered bag:\n{}",
-        String::from_utf8_lossy(&read.stderr)
-    );
-    let r: Value = serde_json::from_slice(&read.stdout).unwrap();
+    let r: Value = read_bag(&fixed);
     let total: u64 = r["metadata"]
         .as_object()
         .unwrap()
@@ -207,18 +185,7 @@ fn a_killed_recorder_loses_at_most_its_flush_interval_and_recover_salvages_the_b
 #[test]
 fn the_committed_sample_opens_in_independent_readers() {
     let bag = format!("{ROOT}/bags/sample");
-    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
-    let out = Command::new(&python)
-        .arg(format!("{ROOT}/nodes/recorder/tests/read_bag.py"))
-        .arg(&bag)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let r: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r: Value = read_bag(std::path::Path::new(&bag));
     let meta = r["metadata"].as_object().unwrap();
     assert!(meta.len() >= 12, "{meta:?}");
     for (topic, n) in meta {

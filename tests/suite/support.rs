@@ -78,26 +78,26 @@ impl Procs {
         }
     }
 
-    /// SIGKILLs one node.
-    pub fn kill(&mut self, label: &str) {
+    /// Takes a background process out of the set (its caller now stops it).
+    fn take(&mut self, label: &str) -> Child {
         let i = self
             .children
             .iter()
             .position(|(l, _)| l == label)
             .unwrap_or_else(|| panic!("no process {label}"));
-        let (_, mut child) = self.children.remove(i);
+        self.children.remove(i).1
+    }
+
+    /// SIGKILLs one node.
+    pub fn kill(&mut self, label: &str) {
+        let mut child = self.take(label);
         child.kill().expect("kill");
         child.wait().expect("reap");
     }
 
     /// Sends SIGTERM to one node and waits (bounded) for it to exit; its status.
     pub fn terminate(&mut self, label: &str, timeout: Duration) -> std::process::ExitStatus {
-        let i = self
-            .children
-            .iter()
-            .position(|(l, _)| l == label)
-            .unwrap_or_else(|| panic!("no process {label}"));
-        let (_, mut child) = self.children.remove(i);
+        let mut child = self.take(label);
         let sent = Command::new("kill")
             .args(["-TERM", &child.id().to_string()])
             .status()
@@ -198,4 +198,26 @@ impl Drop for Procs {
             child.wait().ok();
         }
     }
+}
+
+/// What the independent readers (rosbags, strict; mcap + mcap-ros2-support) made of a
+/// bag: `nodes/recorder/tests/read_bag.py`'s report. Fails with the readers' error.
+pub fn read_bag(bag: &Path) -> serde_json::Value {
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../nodes/recorder/tests/read_bag.py"
+    );
+    let out = Command::new(&python)
+        .arg(script)
+        .arg(bag)
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {python}: {e} (tests/run.sh installs the readers)"));
+    assert!(
+        out.status.success(),
+        "the readers failed on {}:\n{}",
+        bag.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("read_bag.py prints JSON")
 }
