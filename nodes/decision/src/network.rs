@@ -111,6 +111,12 @@ impl DecisionTable {
         DecisionTable { entries }
     }
 
+    /// The same table with one state's decision replaced (to study a strategy).
+    pub fn with(mut self, state: AnimatState, decision: Decision) -> DecisionTable {
+        self.entries[state.index()] = decision;
+        self
+    }
+
     pub fn get(&self, state: AnimatState) -> Decision {
         self.entries[state.index()]
     }

@@ -16,6 +16,7 @@ pub mod ga;
 pub mod remote;
 pub mod runner;
 pub mod stats;
+pub mod strategy;
 pub mod streams;
 pub mod table1;
 

@@ -37,6 +37,22 @@ enum Command {
     /// Draw Figs. 2, 3 and 4 and a champion's path on map 3 as PNG files, from the
     /// model and from the runs of `replicate`.
     Figures(FiguresArgs),
+    /// Classify each run's champion: the paper's "correct" strategy or its "brute
+    /// force" one, from its decision table, with its play on fresh instances.
+    Strategies(StrategiesArgs),
+}
+
+#[derive(clap::Args)]
+struct StrategiesArgs {
+    /// The runs, as written by `replicate` (or `run --runs --json`).
+    #[arg(long, default_value = "results/replicate.json")]
+    runs: PathBuf,
+    /// Where the table goes.
+    #[arg(long, default_value = "results/strategies.md")]
+    out: PathBuf,
+    /// Fresh instances of each training map per champion.
+    #[arg(long, default_value_t = 200)]
+    instances: u32,
 }
 
 #[derive(clap::Args)]
@@ -221,6 +237,7 @@ fn main() -> Result<()> {
         Command::Run(args) => run(args),
         Command::Replicate(args) => replicate(args),
         Command::Figures(args) => figures(args),
+        Command::Strategies(args) => strategies(args),
     }
 }
 
@@ -430,6 +447,66 @@ fn figures(args: FiguresArgs) -> Result<()> {
             "no champion re-routed round the moving wall in 100 instances, so no Fig. 5"
         )?,
     }
+    Ok(())
+}
+
+fn strategies(args: StrategiesArgs) -> Result<()> {
+    use rc_evolver::strategy::classify;
+    let runs = figures::read_runs(&args.runs)?;
+    let mut md = String::from(
+        "# Strategies of the champions\n\n\
+         Made by `evolver strategies` from the runs of `evolver replicate`; rules in \
+         `nodes/evolver/src/strategy.rs`. Entries: seek stones avoiding water and traps / \
+         pick up / carry to the resource ignoring water / put down on water.\n\n\
+         | seed | maps 2-3 reached at | strategy | entries | carrying, attracted to water | \
+         solved of each map | extra bridge cells per success, maps 2 and 3 |\n\
+         |---|---|---|---|---|---|---|\n",
+    );
+    let mut split = std::collections::BTreeMap::<&str, u32>::new();
+    let mut out = std::io::stdout().lock();
+    for run in &runs {
+        let reached = run.reached_80[2].map_or("never".to_string(), |t| t.to_string());
+        let Some(genome) = &run.champion else {
+            md.push_str(&format!(
+                "| {} | {reached} | no champion | | | | |\n",
+                run.seed
+            ));
+            *split.entry("no champion").or_default() += 1;
+            continue;
+        };
+        let c = &run.params;
+        let mut runner = rc_evolver::Runner::new(c.map.width, c.map.height, c.shunting, c.episode)?;
+        let table = rc_decision::DecisionTable::new(genome);
+        let r = classify(&table, &mut runner, &c.map, args.instances, run.seed);
+        let mark = |b: bool| if b { "yes" } else { "no" };
+        let excess = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.2}"));
+        md.push_str(&format!(
+            "| {} | {reached} | **{}** | {} | {} | {} / {} / {} of {} | {} / {} |\n",
+            run.seed,
+            r.strategy.name(),
+            r.correct_entries.map(mark).join(", "),
+            mark(r.carries_to_water),
+            r.solved[0],
+            r.solved[1],
+            r.solved[2],
+            r.instances,
+            excess(r.excess_bridges[0]),
+            excess(r.excess_bridges[1]),
+        ));
+        *split.entry(r.strategy.name()).or_default() += 1;
+        writeln!(out, "seed {}: {}", run.seed, r.strategy.name())?;
+    }
+    md.push_str("\nSplit over the runs: ");
+    md.push_str(
+        &split
+            .iter()
+            .map(|(k, v)| format!("{k} {v}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
+    md.push_str(&format!(" (of {}).\n", runs.len()));
+    write_atomically(&args.out, &md)?;
+    writeln!(out, "wrote {}", args.out.display())?;
     Ok(())
 }
 

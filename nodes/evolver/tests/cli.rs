@@ -259,6 +259,33 @@ fn figures_are_drawn_from_replicated_runs() {
         "{said}"
     );
     assert_eq!(png_size(&out.join("fig5_dynamic.png")), (3 * 440 + 40, 468));
+    // Both champions play the paper's correct strategy (the table's exact rows).
+    let o = evolver(&[
+        "strategies",
+        "--runs",
+        out.join("replicate.json").to_str().unwrap(),
+        "--out",
+        out.join("strategies.md").to_str().unwrap(),
+        "--instances",
+        "20",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        String::from_utf8_lossy(&o.stdout),
+        format!(
+            "seed 2: correct\nseed 3: correct\nwrote {}\n",
+            out.join("strategies.md").display()
+        )
+    );
+    let md = std::fs::read_to_string(out.join("strategies.md")).unwrap();
+    assert!(
+        md.contains("| 3 | 8000 | **correct** | yes, yes, yes, yes | no |"),
+        "{md}"
+    );
+    assert!(
+        md.ends_with("Split over the runs: correct 2 (of 2).\n"),
+        "{md}"
+    );
     let o = evolver(&[
         "figures",
         "--runs",
