@@ -113,20 +113,13 @@ enum Command {
     },
 }
 
+type Received = rc_ros::ros2_client::ReadResult<(EpisodeResult, rc_ros::ros2_client::MessageInfo)>;
+
 /// Episodes over topics: spec out, result in, with a deadline and re-sends.
 struct Remote<'a> {
     node: &'a SuiteNode,
     specs: &'a Publisher<EpisodeSpec>,
-    results: std::pin::Pin<
-        &'a mut (
-                    dyn futures::Stream<
-            Item = rc_ros::ros2_client::ReadResult<(
-                EpisodeResult,
-                rc_ros::ros2_client::MessageInfo,
-            )>,
-        > + 'a
-                ),
-    >,
+    results: std::pin::Pin<&'a mut (dyn futures::Stream<Item = Received> + 'a)>,
     next_id: u64,
     timeout: Duration,
     retries: u32,
@@ -448,8 +441,8 @@ async fn evolve(
     };
     let result: RunResult = evolution.result(stopped, counts);
     remote.node.info(&format!(
-        "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} episodes re-sent",
-        result.stopped, result.tournaments, result.reached_80, remote.resent
+        "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} episodes re-sent, {} late results dropped",
+        result.stopped, result.tournaments, result.reached_80, remote.resent, remote.ignored
     ));
     if let Some(p) = json {
         let text = serde_json::to_string_pretty(&result)?;
