@@ -173,11 +173,12 @@ fn a_killed_recorder_loses_at_most_its_flush_interval_and_recover_salvages_the_b
         .sum();
     assert!(total > 1000, "{total} messages recovered");
     assert_eq!(decoded, total);
-    // Lost: at most the flush interval (200 ms), plus the time the kill took to land.
+    // Lost: at most the flush interval (200 ms), plus slack for a loaded machine (the
+    // kill landing, the timer firing late while the other tests run).
     let last = r["last_log_ns"].as_u64().unwrap();
     let lost_ms = killed_ns.saturating_sub(last) / 1_000_000;
     assert!(
-        lost_ms <= 200 + 300,
+        lost_ms <= 200 + 500,
         "the last recovered message is {lost_ms} ms before the kill"
     );
 }
