@@ -40,7 +40,38 @@ enum Command {
     /// Classify each run's champion: the paper's "correct" strategy or its "brute
     /// force" one, from its decision table, with its play on fresh instances.
     Strategies(StrategiesArgs),
+    /// Regenerate the README's results: `replicate`, `figures` and `strategies` into
+    /// `--out`, and with `--choices` every row of the study of the open choices into
+    /// `<out>/choices/<name>`.
+    Results(ResultsArgs),
 }
+
+#[derive(clap::Args)]
+struct ResultsArgs {
+    /// Also re-run every configuration of the study of the open choices (each as long
+    /// as the main replication).
+    #[arg(long)]
+    choices: bool,
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// Runs per replication (the paper's 15).
+    #[arg(long, default_value_t = 15)]
+    runs: u64,
+    #[arg(long, default_value_t = 500_000)]
+    max_tournaments: u64,
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// The study of the open choices: each row of the README's table, by folder name and
+/// the options that make it.
+const CHOICES: &[(&str, &[&str])] = &[
+    ("plateau-stay", &["--plateau", "stay"]),
+    ("until-failure", &["--evaluation", "until-failure"]),
+    ("weights-distance", &["--weights", "distance"]),
+    ("stones-20", &["--stones", "20"]),
+    ("step-limit-200", &["--step-limit", "200"]),
+];
 
 #[derive(clap::Args)]
 struct StrategiesArgs {
@@ -232,13 +263,72 @@ struct MultiRun<'a> {
 }
 
 fn main() -> Result<()> {
-    let cli = Cli::parse();
+    let command = std::iter::once("evolver".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
+    dispatch(Cli::parse(), command)
+}
+
+/// Runs a parsed command; `command` is its command line, recorded in what it writes.
+fn dispatch(cli: Cli, command: String) -> Result<()> {
     match cli.command {
         Command::Run(args) => run(args),
-        Command::Replicate(args) => replicate(args),
+        Command::Replicate(args) => replicate(args, &command),
         Command::Figures(args) => figures(args),
         Command::Strategies(args) => strategies(args),
+        Command::Results(args) => results(args),
     }
+}
+
+/// Runs one `evolver` command line given as words (the subcommands `results` chains).
+fn sub(words: &[String]) -> Result<()> {
+    let mut argv = vec!["evolver".to_string()];
+    argv.extend(words.iter().cloned());
+    let cli =
+        Cli::try_parse_from(&argv).map_err(|e| anyhow::anyhow!("{}: {e}", words.join(" ")))?;
+    dispatch(cli, argv.join(" "))
+}
+
+fn results(args: ResultsArgs) -> Result<()> {
+    let out = args.out.display().to_string();
+    let replicate = |dir: &str, extra: &[&str]| -> Result<()> {
+        let mut w: Vec<String> = ["replicate", "--out", dir, "--runs", &args.runs.to_string()]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        w.extend([
+            "--max-tournaments".to_string(),
+            args.max_tournaments.to_string(),
+        ]);
+        if args.quiet {
+            w.push("-q".into());
+        }
+        w.extend(extra.iter().map(|s| s.to_string()));
+        sub(&w)
+    };
+    replicate(&out, &[])?;
+    let runs = format!("{out}/replicate.json");
+    sub(&[
+        "figures".into(),
+        "--runs".into(),
+        runs.clone(),
+        "--out".into(),
+        out.clone(),
+    ])?;
+    sub(&[
+        "strategies".into(),
+        "--runs".into(),
+        runs,
+        "--out".into(),
+        format!("{out}/strategies.md"),
+    ])?;
+    if args.choices {
+        for (name, options) in CHOICES {
+            replicate(&format!("{out}/choices/{name}"), options)?;
+        }
+    }
+    Ok(())
 }
 
 fn reached(r: &RunResult) -> String {
@@ -510,7 +600,7 @@ fn strategies(args: StrategiesArgs) -> Result<()> {
     Ok(())
 }
 
-fn replicate(args: ReplicateArgs) -> Result<()> {
+fn replicate(args: ReplicateArgs, command: &str) -> Result<()> {
     let config = args.model.config()?;
     let seeds = seeds(args.seed, args.runs)?;
     let batch = evolve_seeds(&seeds, &config, args.max_tournaments, &args.parallel)?;
@@ -518,12 +608,8 @@ fn replicate(args: ReplicateArgs) -> Result<()> {
     report(&batch, &mut out)?;
     let reached: Vec<_> = batch.results.iter().map(|r| r.reached_80).collect();
     let summary = Summary::of(&reached);
-    let command = std::iter::once("evolver".to_string())
-        .chain(std::env::args().skip(1))
-        .collect::<Vec<_>>()
-        .join(" ");
     let made = table1::Provenance {
-        command: &command,
+        command,
         seconds: batch.seconds,
         threads: batch.jobs,
         cap: args.max_tournaments,

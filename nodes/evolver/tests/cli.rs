@@ -305,3 +305,63 @@ fn figures_are_drawn_from_replicated_runs() {
         stderr(&o)
     );
 }
+
+#[test]
+fn results_regenerates_every_table_and_figure() {
+    let out = scratch("results");
+    let dir = out.to_str().unwrap();
+    let o = evolver(&[
+        "results",
+        "--runs",
+        "3",
+        "--max-tournaments",
+        "9000",
+        "--out",
+        dir,
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "table1.md",
+        "table1.csv",
+        "replicate.json",
+        "fig2_landscapes.png",
+        "fig3_maps.png",
+        "fig4_solves.png",
+        "champion_map3.png",
+        "fig5_dynamic.png",
+        "strategies.md",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let md = std::fs::read_to_string(out.join("strategies.md")).unwrap();
+    assert!(md.contains("| 3 | 8000 | **correct** |"), "{md}");
+    // With --choices, every row of the study gets its own replication.
+    let small = scratch("results-choices");
+    let o = evolver(&[
+        "results",
+        "--runs",
+        "1",
+        "--max-tournaments",
+        "250",
+        "--out",
+        small.to_str().unwrap(),
+        "-q",
+        "--choices",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for name in [
+        "plateau-stay",
+        "until-failure",
+        "weights-distance",
+        "stones-20",
+        "step-limit-200",
+    ] {
+        let table =
+            std::fs::read_to_string(small.join("choices").join(name).join("table1.md")).unwrap();
+        assert!(
+            table.contains("Made by `evolver replicate"),
+            "{name}: {table}"
+        );
+    }
+}
