@@ -71,6 +71,7 @@ const CHOICES: &[(&str, &[&str])] = &[
     ("weights-distance", &["--weights", "distance"]),
     ("stones-20", &["--stones", "20"]),
     ("step-limit-200", &["--step-limit", "200"]),
+    ("traps-5", &["--traps", "5"]),
 ];
 
 #[derive(clap::Args)]
