@@ -72,6 +72,7 @@ const CHOICES: &[(&str, &[&str])] = &[
     ("stones-20", &["--stones", "20"]),
     ("step-limit-200", &["--step-limit", "200"]),
     ("traps-5", &["--traps", "5"]),
+    ("init-range-0.5", &["--init-range", "0.5"]),
 ];
 
 #[derive(clap::Args)]
@@ -197,6 +198,9 @@ struct ModelArgs {
     /// Moves per episode.
     #[arg(long)]
     step_limit: Option<u32>,
+    /// Initial weights are uniform in [-R, R].
+    #[arg(long)]
+    init_range: Option<f64>,
     /// Evaluate all maps every time, or stop at an animat's first failure.
     #[arg(long, value_enum)]
     evaluation: Option<EvaluationArg>,
@@ -236,6 +240,9 @@ impl ModelArgs {
         }
         if let Some(t) = self.traps {
             c.map.traps = t;
+        }
+        if let Some(r) = self.init_range {
+            c.ga.init_range = r;
         }
         if let Some(l) = self.step_limit {
             c.episode.step_limit = l;
