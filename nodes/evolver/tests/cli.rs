@@ -356,6 +356,8 @@ fn results_regenerates_every_table_and_figure() {
         "weights-distance",
         "stones-20",
         "step-limit-200",
+        "traps-5",
+        "init-range-0.5",
     ] {
         let table =
             std::fs::read_to_string(small.join("choices").join(name).join("table1.md")).unwrap();
