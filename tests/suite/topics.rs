@@ -127,7 +127,13 @@ fn in_process_evolution(seed: u64, tournaments: u64) -> RunResult {
     r
 }
 
-fn evolve_over_topics(p: &mut Procs, seed: u64, tournaments: u64, extra: &[&str]) -> RunResult {
+/// `evolver_node evolve --eval topics` with the small windows of [`small_config`];
+/// the command and the JSON file it will write.
+fn evolve_command(
+    p: &Procs,
+    seed: u64,
+    tournaments: u64,
+) -> (std::process::Command, std::path::PathBuf) {
     let out = p.dir.join(format!("evolve-{seed}.json"));
     let mut cmd = p.command("evolver_node");
     cmd.args(["evolve", "--eval", "topics", "--seed", &seed.to_string()])
@@ -139,8 +145,12 @@ fn evolve_over_topics(p: &mut Procs, seed: u64, tournaments: u64, extra: &[&str]
             "config.ga.window:=4",
             "-p",
             "config.ga.solved_threshold:=10",
-        ])
-        .args(extra);
+        ]);
+    (cmd, out)
+}
+
+fn evolve_over_topics(p: &mut Procs, seed: u64, tournaments: u64) -> RunResult {
+    let (cmd, out) = evolve_command(p, seed, tournaments);
     p.run_ok("evolver evolve", cmd, 3 * MINUTE);
     serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap()
 }
@@ -150,7 +160,7 @@ fn an_evolution_over_topics_equals_the_in_process_one() {
     let mut p = Procs::new("evolve", 62);
     p.suite();
     // 16 tournaments: 144 episodes of 40 different random genomes and their children.
-    let got = evolve_over_topics(&mut p, 5, 16, &[]);
+    let got = evolve_over_topics(&mut p, 5, 16);
     let want = in_process_evolution(5, 16);
     assert_eq!(got, want);
     assert_eq!(got.windows.len(), 4);
@@ -165,27 +175,8 @@ fn an_evolution_over_topics_equals_the_in_process_one() {
 fn a_killed_planner_does_not_lose_the_run() {
     let mut p = Procs::new("kill", 63);
     p.suite();
-    let out = p.dir.join("evolve-7.json");
-    let mut cmd = p.command("evolver_node");
-    cmd.args([
-        "evolve",
-        "--eval",
-        "topics",
-        "--seed",
-        "7",
-        "--max-tournaments",
-        "40",
-        "--json",
-    ])
-    .arg(&out)
-    .args([
-        "--ros-args",
-        "-p",
-        "config.ga.window:=4",
-        "-p",
-        "config.ga.solved_threshold:=10",
-    ])
-    .args(["-p", "episode_timeout_ms:=1000"]);
+    let (mut cmd, out) = evolve_command(&p, 7, 40);
+    cmd.args(["-p", "episode_timeout_ms:=1000"]);
     p.spawn("evolver", cmd);
     // Kill the planner once the run is under way, then start a new one.
     let deadline = std::time::Instant::now() + MINUTE;
