@@ -207,7 +207,7 @@ fn the_committed_sample_opens_in_independent_readers() {
 #[test]
 fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories() {
     use rc_msgs::rc::{Decision, EpisodeResult, EpisodeSpec, NextCell};
-    use rc_planner::{Inputs, Shunting, next_cell};
+    use rc_planner::{Shunting, next_cell};
     use rc_world::wire::instance_from_spec;
     use rc_world::{Action, Cell, Episode, Request};
     use std::collections::HashMap;
@@ -241,12 +241,7 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
             .find(|s| s.episode_id == result.episode_id)
             .unwrap();
         let instance = instance_from_spec(spec, &c).unwrap();
-        let mut ep = Episode::new(
-            &instance,
-            EpisodeRules {
-                step_limit: spec.step_limit,
-            },
-        );
+        let mut ep = Episode::new(&instance, EpisodeRules::with_limit(spec.step_limit));
         let mut path = vec![ep.position()];
         let mut seq = 0u32;
         let mut last: Option<Decision> = None;
@@ -271,7 +266,7 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
                         trap: rc_decision::Iota::from_value(d.iota_trap).unwrap(),
                     };
                     let mut land = net.landscape();
-                    net.settle(&Inputs::from_grid(ep.grid(), &iota, params.e), &mut land);
+                    net.settle(&net.inputs(ep.grid(), &iota), &mut land);
                     let to = next_cell(&land, ep.position(), &params);
                     let recorded = &moves[&(result.episode_id, seq)];
                     assert_eq!(

@@ -47,7 +47,10 @@ fn main() {
         MapKind::Dynamic,
     ] {
         let rules = if kind == MapKind::Dynamic {
-            EpisodeRules { step_limit: 300 }
+            EpisodeRules {
+                step_limit: 300,
+                ..config.episode
+            }
         } else {
             config.episode
         };

@@ -18,6 +18,29 @@ pub enum Evaluation {
     UntilFailure,
 }
 
+/// Which of the three maps a tournament plays.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Curriculum {
+    /// All three from the first tournament (the paper: "we exposed the animats to three
+    /// trials of increasing difficulty"). Default.
+    AllAtOnce,
+    /// Map 1 alone until it has been learnt (its first window at the threshold), then
+    /// all three.
+    Staged,
+}
+
+/// Who is replaced when the lowest fitness of a tournament is shared.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Ties {
+    /// One of the tied worst, at random (with all three tied, any of them). Default.
+    Random,
+    /// As `Random`, except that with all three tied there is no worst and nobody is
+    /// replaced.
+    SpareAllTied,
+}
+
 /// The steady-state GA's settings (paper, Sect. 2.2 and 3).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -36,6 +59,8 @@ pub struct GaParams {
     /// Reward per solved map.
     pub fitness_per_map: u32,
     pub evaluation: Evaluation,
+    pub curriculum: Curriculum,
+    pub ties: Ties,
     /// Tournaments per statistics window.
     pub window: u64,
     /// A map counts as learnt when at least this many of a window's evaluations solve it
@@ -54,6 +79,8 @@ impl Default for GaParams {
             weight_bound: 1.0,
             fitness_per_map: 100,
             evaluation: Evaluation::AllMaps,
+            curriculum: Curriculum::AllAtOnce,
+            ties: Ties::Random,
             window: 250,
             solved_threshold: 600,
         }

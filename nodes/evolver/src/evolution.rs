@@ -3,8 +3,9 @@
 //!
 //! A tournament: three distinct animats are drawn; one fresh instance of each training
 //! map is generated and shared by the three; each animat is evaluated on the maps
-//! (fitness = `fitness_per_map` per map solved); the worst (ties broken at random) is
-//! replaced by a child of the other two. Every `window` tournaments the solve counts are
+//! (fitness = `fitness_per_map` per map solved); the worst (ties broken at random, see
+//! [`Ties`]) is replaced by a child of the other two. [`Curriculum`] says which maps are
+//! in play. Every `window` tournaments the solve counts are
 //! closed into a [`Window`]; the run stops at the end of the first window in which at
 //! least `solved_threshold` evaluations solved all maps.
 //!
@@ -19,7 +20,7 @@ use rc_decision::{DecisionTable, Genome};
 use rc_world::{Instance, MapKind};
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Config, ConfigError, Evaluation, TOURNAMENT};
+use crate::config::{Config, ConfigError, Curriculum, Evaluation, TOURNAMENT, Ties};
 use crate::ga::{breed, pick_three, random_genome};
 use crate::runner::Runner;
 use crate::stats::Window;
@@ -69,8 +70,9 @@ pub struct Tournament {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Applied {
     pub fitness: [u32; TOURNAMENT],
-    /// Index into the contestants of the one replaced.
-    pub loser: usize,
+    /// Index into the contestants of the one replaced (`None`: all three tied under
+    /// [`Ties::SpareAllTied`]).
+    pub loser: Option<usize>,
     /// The window this tournament closed, if it closed one.
     pub closed: Option<Window>,
     /// Whether the stopping rule is met.
@@ -186,18 +188,34 @@ impl Evolution {
         }
     }
 
+    /// How many of a tournament's instances (in curriculum order) are played now: all
+    /// three, or under [`Curriculum::Staged`] only map 1 until it has been learnt.
+    pub fn maps_in_play(&self) -> usize {
+        match self.config.ga.curriculum {
+            Curriculum::Staged if self.reached_80[0].is_none() => 1,
+            _ => MapKind::TRAINING.len(),
+        }
+    }
+
+    /// Whether an animat's remaining maps are skipped after it fails one
+    /// ([`Evaluation::UntilFailure`]).
+    pub fn stops_at_failure(&self) -> bool {
+        self.config.ga.evaluation == Evaluation::UntilFailure
+    }
+
     /// Runs a tournament's episodes in process: `solved[c][m]` for contestant `c` and map
-    /// `m`. Under [`Evaluation::UntilFailure`] maps after a failure are not run.
+    /// `m`. Maps out of play, and under [`Evaluation::UntilFailure`] maps after a
+    /// failure, are not run (and count as unsolved).
     pub fn evaluate(&self, t: &Tournament, runner: &mut Runner) -> [[bool; 3]; TOURNAMENT] {
         runner.forget();
         let mut solved = [[false; 3]; TOURNAMENT];
         for (c, &who) in t.contestants.iter().enumerate() {
-            for (m, instance) in t.instances.iter().enumerate() {
+            for (m, instance) in t.instances.iter().take(self.maps_in_play()).enumerate() {
                 solved[c][m] = runner
                     .run(instance, &self.tables[who], None)
                     .outcome
                     .solved();
-                if !solved[c][m] && self.config.ga.evaluation == Evaluation::UntilFailure {
+                if !solved[c][m] && self.stops_at_failure() {
                     break;
                 }
             }
@@ -225,24 +243,28 @@ impl Evolution {
         // The worst, ties broken at random (a draw only when there is a tie).
         let low = *fitness.iter().min().expect("three contestants");
         let tied: Vec<usize> = (0..TOURNAMENT).filter(|&i| fitness[i] == low).collect();
-        let loser = if tied.len() == 1 {
-            tied[0]
+        let loser = if tied.len() == TOURNAMENT && ga.ties == Ties::SpareAllTied {
+            None
+        } else if tied.len() == 1 {
+            Some(tied[0])
         } else {
-            tied[self.select.random_range(0..tied.len())]
+            Some(tied[self.select.random_range(0..tied.len())])
         };
-        let parents: Vec<usize> = (0..TOURNAMENT)
-            .filter(|&i| i != loser)
-            .map(|i| t.contestants[i])
-            .collect();
-        let child = breed(
-            &self.genomes[parents[0]],
-            &self.genomes[parents[1]],
-            &ga,
-            &mut self.breeding,
-        );
-        let replaced = t.contestants[loser];
-        self.tables[replaced] = DecisionTable::new(&child);
-        self.genomes[replaced] = child;
+        if let Some(loser) = loser {
+            let parents: Vec<usize> = (0..TOURNAMENT)
+                .filter(|&i| i != loser)
+                .map(|i| t.contestants[i])
+                .collect();
+            let child = breed(
+                &self.genomes[parents[0]],
+                &self.genomes[parents[1]],
+                &ga,
+                &mut self.breeding,
+            );
+            let replaced = t.contestants[loser];
+            self.tables[replaced] = DecisionTable::new(&child);
+            self.genomes[replaced] = child;
+        }
         self.tournaments += 1;
 
         let mut closed = None;

@@ -297,7 +297,10 @@ pub fn fig5(runs: &[RunResult], config: &Config, path: &Path) -> Result<Option<u
         return Ok(None);
     };
     let table = DecisionTable::new(genome);
-    let rules = rc_world::EpisodeRules { step_limit: 300 };
+    let rules = rc_world::EpisodeRules {
+        step_limit: 300,
+        ..config.episode
+    };
     let mut runner = Runner::new(config.map.width, config.map.height, config.shunting, rules)?;
     let mut rng = stream(1, Purpose::Maps);
     for _ in 0..100 {

@@ -20,7 +20,7 @@ pub mod strategy;
 pub mod streams;
 pub mod table1;
 
-pub use config::{Config, ConfigError, Evaluation, GaParams};
+pub use config::{Config, ConfigError, Curriculum, Evaluation, GaParams, Ties};
 pub use evolution::{Applied, Evolution, Progress, RunResult, StopReason, Tournament, evolve};
 pub use runner::{EpisodeReport, Runner};
 pub use stats::{MapSummary, Summary, Window};

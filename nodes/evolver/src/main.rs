@@ -8,11 +8,12 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 
 mod figures;
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
-use rc_evolver::{Config, Evaluation, RunResult, Summary, evolve, table1};
-use rc_planner::{Plateau, WeightRule};
+use rc_evolver::{Config, Curriculum, Evaluation, RunResult, Summary, Ties, evolve, table1};
+use rc_planner::{Plateau, WeightRule, ZeroIota};
+use rc_world::StepOrder;
 use serde::Serialize;
 
 #[derive(Parser)]
@@ -73,6 +74,10 @@ const CHOICES: &[(&str, &[&str])] = &[
     ("step-limit-200", &["--step-limit", "200"]),
     ("traps-5", &["--traps", "5"]),
     ("init-range-0.5", &["--init-range", "0.5"]),
+    ("iota-zero-insulate", &["--iota-zero", "insulate"]),
+    ("one-decision", &["--step-order", "one-decision"]),
+    ("spare-all-tied", &["--ties", "spare-all-tied"]),
+    ("staged", &["--curriculum", "staged"]),
 ];
 
 #[derive(clap::Args)]
@@ -104,22 +109,12 @@ struct FiguresArgs {
     font: PathBuf,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum PlateauArg {
-    Move,
-    Stay,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum WeightsArg {
-    InverseDistance,
-    Distance,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum EvaluationArg {
-    AllMaps,
-    UntilFailure,
+/// Parses a command-line word into one of the configuration's enums by its JSON name
+/// (`until-failure` or `until_failure`), so that the option's values are the config
+/// file's and are written once, in the library.
+fn choice<T: serde::de::DeserializeOwned>(word: &str) -> Result<T, String> {
+    serde_json::from_value(serde_json::Value::String(word.replace('-', "_")))
+        .map_err(|e| e.to_string())
 }
 
 #[derive(clap::Args)]
@@ -180,12 +175,21 @@ struct ModelArgs {
     /// take their defaults). The options below override it.
     #[arg(long)]
     config: Option<PathBuf>,
-    /// What gradient ascent does when no neighbour is more active.
-    #[arg(long, value_enum)]
-    plateau: Option<PlateauArg>,
-    /// Lateral weight rule: Yang & Meng's mu/d, or the paper's literal "distance".
-    #[arg(long, value_enum)]
-    weights: Option<WeightsArg>,
+    /// What gradient ascent does when no neighbour is more active: move | stay.
+    #[arg(long, value_parser = choice::<Plateau>)]
+    plateau: Option<Plateau>,
+    /// Lateral weight rule: Yang & Meng's mu/d (inverse-distance), or the paper's
+    /// literal "distance".
+    #[arg(long, value_parser = choice::<WeightRule>)]
+    weights: Option<WeightRule>,
+    /// What iota 0 on an object class does: conduct activity like grass, or insulate
+    /// (held at zero activity).
+    #[arg(long, value_parser = choice::<ZeroIota>)]
+    iota_zero: Option<ZeroIota>,
+    /// Which decision steers a step whose action changed the state: act-then-steer (a
+    /// second decision) or one-decision.
+    #[arg(long, value_parser = choice::<StepOrder>)]
+    step_order: Option<StepOrder>,
     /// Passive decay rate A of the shunting equation.
     #[arg(long)]
     decay: Option<f64>,
@@ -201,9 +205,18 @@ struct ModelArgs {
     /// Initial weights are uniform in [-R, R].
     #[arg(long)]
     init_range: Option<f64>,
-    /// Evaluate all maps every time, or stop at an animat's first failure.
-    #[arg(long, value_enum)]
-    evaluation: Option<EvaluationArg>,
+    /// Evaluate all maps every time (all-maps), or stop at an animat's first failure
+    /// (until-failure).
+    #[arg(long, value_parser = choice::<Evaluation>)]
+    evaluation: Option<Evaluation>,
+    /// Play all three maps from the start (all-at-once), or map 1 alone until it is
+    /// learnt (staged).
+    #[arg(long, value_parser = choice::<Curriculum>)]
+    curriculum: Option<Curriculum>,
+    /// With all three contestants tied: replace one at random (random), or nobody
+    /// (spare-all-tied).
+    #[arg(long, value_parser = choice::<Ties>)]
+    ties: Option<Ties>,
     /// Give every neuron a bias weight (the paper has none).
     #[arg(long)]
     biases: bool,
@@ -221,16 +234,16 @@ impl ModelArgs {
             None => Config::default(),
         };
         if let Some(p) = self.plateau {
-            c.shunting.plateau = match p {
-                PlateauArg::Move => Plateau::Move,
-                PlateauArg::Stay => Plateau::Stay,
-            };
+            c.shunting.plateau = p;
         }
         if let Some(w) = self.weights {
-            c.shunting.weights = match w {
-                WeightsArg::InverseDistance => WeightRule::InverseDistance,
-                WeightsArg::Distance => WeightRule::Distance,
-            };
+            c.shunting.weights = w;
+        }
+        if let Some(z) = self.iota_zero {
+            c.shunting.zero_iota = z;
+        }
+        if let Some(o) = self.step_order {
+            c.episode.step_order = o;
         }
         if let Some(a) = self.decay {
             c.shunting.a = a;
@@ -248,10 +261,13 @@ impl ModelArgs {
             c.episode.step_limit = l;
         }
         if let Some(e) = self.evaluation {
-            c.ga.evaluation = match e {
-                EvaluationArg::AllMaps => Evaluation::AllMaps,
-                EvaluationArg::UntilFailure => Evaluation::UntilFailure,
-            };
+            c.ga.evaluation = e;
+        }
+        if let Some(k) = self.curriculum {
+            c.ga.curriculum = k;
+        }
+        if let Some(t) = self.ties {
+            c.ga.ties = t;
         }
         if self.biases {
             c.network.biases = true;

@@ -11,8 +11,8 @@
 use std::collections::HashMap;
 
 use rc_decision::{ClassIota, Decision, DecisionTable};
-use rc_planner::{Inputs, Landscape, ParamError, Shunting, ShuntingParams, next_cell};
-use rc_world::{Cell, Class, Episode, EpisodeRules, Event, Grid, Instance, Outcome, Request};
+use rc_planner::{Inputs, Landscape, ParamError, Shunting, ShuntingParams, class_signs, next_cell};
+use rc_world::{Cell, Episode, EpisodeRules, Event, Grid, Instance, Outcome, Request};
 use serde::{Deserialize, Serialize};
 
 /// What happened in one episode.
@@ -125,7 +125,7 @@ impl Runner {
     }
 
     fn slot(&mut self, grid: &Grid, iota: &ClassIota) -> usize {
-        let per_class = Class::ALL.map(|c| iota.get(c).value());
+        let per_class = class_signs(iota, self.net.params());
         self.signs.clear();
         self.signs
             .extend(grid.cells().iter().map(|c| per_class[c.index()]));

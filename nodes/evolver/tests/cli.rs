@@ -350,14 +350,19 @@ fn results_regenerates_every_table_and_figure() {
         "--choices",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    for name in [
-        "plateau-stay",
-        "until-failure",
-        "weights-distance",
-        "stones-20",
-        "step-limit-200",
-        "traps-5",
-        "init-range-0.5",
+    // Each row's table records the configuration with its one change.
+    for (name, change) in [
+        ("plateau-stay", r#""plateau": "stay""#),
+        ("until-failure", r#""evaluation": "until_failure""#),
+        ("weights-distance", r#""weights": "distance""#),
+        ("stones-20", r#""stones": 20"#),
+        ("step-limit-200", r#""step_limit": 200"#),
+        ("traps-5", r#""traps": 5"#),
+        ("init-range-0.5", r#""init_range": 0.5"#),
+        ("iota-zero-insulate", r#""zero_iota": "insulate""#),
+        ("one-decision", r#""step_order": "one_decision""#),
+        ("spare-all-tied", r#""ties": "spare_all_tied""#),
+        ("staged", r#""curriculum": "staged""#),
     ] {
         let table =
             std::fs::read_to_string(small.join("choices").join(name).join("table1.md")).unwrap();
@@ -365,5 +370,6 @@ fn results_regenerates_every_table_and_figure() {
             table.contains("Made by `evolver replicate"),
             "{name}: {table}"
         );
+        assert!(table.contains(change), "{name} lacks {change}: {table}");
     }
 }

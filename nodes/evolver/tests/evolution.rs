@@ -1,7 +1,7 @@
 //! The steady-state GA end to end: determinism, tournaments, windows and the stopping rule.
 
 use rc_decision::{Genome, NetworkShape};
-use rc_evolver::{Config, Evaluation, Evolution, Runner, StopReason, evolve};
+use rc_evolver::{Config, Curriculum, Evaluation, Evolution, Runner, StopReason, Ties, evolve};
 
 fn config() -> Config {
     Config::default()
@@ -76,10 +76,13 @@ fn the_worst_is_replaced_by_a_child_of_the_other_two() {
             "seed {seed}: the builder failed every map"
         );
         // One of the two (tied) zero genomes goes; the builder stays.
-        assert_ne!(applied.loser, builder);
+        let loser = applied
+            .loser
+            .expect("the builder solved a map, so someone loses");
+        assert_ne!(loser, builder);
         assert_eq!(e.genomes()[0], Genome::bridge_builder());
         // The child: each chromosome whole from a parent, or one cut between them.
-        let child = &e.genomes()[t.contestants[applied.loser]];
+        let child = &e.genomes()[t.contestants[loser]];
         for k in 0..9 {
             let (c, a, z) = (
                 child.chromosome(k),
@@ -120,6 +123,53 @@ fn until_failure_evaluation_never_solves_a_later_map_without_the_earlier_ones() 
         assert_eq!(w.solved_all, w.solved[2]);
     }
     assert!(r.windows.last().unwrap().solved[0] > 0);
+}
+
+#[test]
+fn all_tied_tournaments_replace_nobody_when_spared() {
+    let zero = Genome::new(NetworkShape::default(), vec![0.0; 44]).unwrap();
+    let zeros = vec![zero.clone(), zero.clone(), zero.clone()];
+    for (ties, replaced) in [(Ties::Random, true), (Ties::SpareAllTied, false)] {
+        let mut cfg = config();
+        cfg.ga.ties = ties;
+        cfg.ga.p_mutation = 1.0;
+        let mut e = Evolution::with_population(1, &cfg, zeros.clone()).unwrap();
+        let t = e.draw();
+        // Nobody solves anything: all three tie at 0.
+        let applied = e.apply(&t, &[[false; 3]; 3]);
+        assert_eq!(applied.fitness, [0, 0, 0]);
+        assert_eq!(applied.loser.is_some(), replaced, "{ties:?}");
+        let changed = e.genomes().iter().filter(|g| **g != zero).count();
+        assert_eq!(changed, usize::from(replaced), "{ties:?}");
+        // Two tied worst: one of them goes under either rule.
+        let applied = e.apply(&t, &[[true, false, false], [false; 3], [false; 3]]);
+        assert!(matches!(applied.loser, Some(1 | 2)), "{ties:?}");
+        assert_eq!(e.tournaments(), 2);
+    }
+}
+
+#[test]
+fn a_staged_curriculum_plays_map_1_alone_until_it_is_learnt() {
+    let mut cfg = config();
+    cfg.ga.curriculum = Curriculum::Staged;
+    let mut e = Evolution::new(3, &cfg).unwrap();
+    assert_eq!(e.maps_in_play(), 1);
+    let r = e.run(6000, &mut |_| {}).unwrap();
+    let learnt = r.reached_80[0].expect("seed 3 learns map 1 within 6000 tournaments");
+    for w in &r.windows {
+        if w.tournaments <= learnt {
+            assert_eq!((w.solved[1], w.solved[2]), (0, 0), "{w:?}");
+        }
+    }
+    assert!(
+        r.windows
+            .iter()
+            .any(|w| w.tournaments > learnt && w.solved[1] > 0),
+        "maps 2 and 3 come into play after map 1 is learnt"
+    );
+    assert_eq!(e.maps_in_play(), 3);
+    // The default plays all three from the start.
+    assert_eq!(Evolution::new(3, &config()).unwrap().maps_in_play(), 3);
 }
 
 #[test]

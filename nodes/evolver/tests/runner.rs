@@ -12,7 +12,13 @@ fn corridor(rows: &[&str], start: Cell) -> Instance {
 }
 
 fn runner(w: u16, h: u16, step_limit: u32) -> Runner {
-    Runner::new(w, h, ShuntingParams::default(), EpisodeRules { step_limit }).unwrap()
+    Runner::new(
+        w,
+        h,
+        ShuntingParams::default(),
+        EpisodeRules::with_limit(step_limit),
+    )
+    .unwrap()
 }
 
 fn cells(xs: &[(u16, u16)]) -> Vec<Cell> {
@@ -68,7 +74,7 @@ fn staying_on_a_plateau_stalls_the_episode() {
         plateau: Plateau::Stay,
         ..ShuntingParams::default()
     };
-    let mut r = Runner::new(5, 2, params, EpisodeRules { step_limit: 100 }).unwrap();
+    let mut r = Runner::new(5, 2, params, EpisodeRules::with_limit(100)).unwrap();
     let report = r.run(&i, &zero, None);
     assert_eq!((report.outcome, report.steps), (Outcome::Stalled, 1));
 }

@@ -5,17 +5,36 @@
 //! "outside the world", which never has activity.
 
 use rc_decision::ClassIota;
-use rc_world::{Cell, Grid, NEIGHBOURS};
+use rc_world::{Cell, Class, Grid, NEIGHBOURS};
 use serde::{Deserialize, Serialize};
 
-use crate::params::{ParamError, ShuntingParams};
+use crate::params::{ParamError, ShuntingParams, ZeroIota};
 
-/// The external input `I_i` of every cell (padded).
+/// The sign of a cell held at zero activity ([`ZeroIota::Insulate`]).
+pub const HELD: i8 = 2;
+
+/// The sign each class gets under `iota` (indexed by [`Class::index`]): -1, 0 or +1 for
+/// its external input, or [`HELD`] for an object class of iota 0 under
+/// [`ZeroIota::Insulate`].
+pub fn class_signs(iota: &ClassIota, params: &ShuntingParams) -> [i8; Class::ALL.len()] {
+    Class::ALL.map(|c| {
+        let v = iota.get(c).value();
+        if v == 0 && c != Class::Grass && params.zero_iota == ZeroIota::Insulate {
+            HELD
+        } else {
+            v
+        }
+    })
+}
+
+/// The external input `I_i` of every cell (padded), and the cells held at zero.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Inputs {
     width: u16,
     height: u16,
     values: Vec<f64>,
+    /// Padded indices of the cells held at zero activity.
+    held: Vec<usize>,
     any_positive: bool,
 }
 
@@ -53,44 +72,76 @@ impl Inputs {
             width,
             height,
             values: vec![0.0; stride(width) * (height as usize + 2)],
+            held: Vec::new(),
             any_positive: false,
         }
     }
 
-    /// The RC task's inputs: `iota(class) * E` for each cell's class, grass 0.
-    pub fn from_grid(grid: &Grid, iota: &ClassIota, e: f64) -> Inputs {
+    /// The RC task's inputs: `iota(class) * E` for each cell's class, grass 0, with
+    /// `params.zero_iota` applied.
+    pub fn from_grid(grid: &Grid, iota: &ClassIota, params: &ShuntingParams) -> Inputs {
         let mut inputs = Inputs::zeros(grid.width(), grid.height());
-        inputs.fill_from_grid(grid, iota, e);
+        inputs.fill_from_grid(grid, iota, params);
         inputs
     }
 
     /// As [`Inputs::from_grid`], reusing this buffer (which must have the grid's size).
-    pub fn fill_from_grid(&mut self, grid: &Grid, iota: &ClassIota, e: f64) {
+    pub fn fill_from_grid(&mut self, grid: &Grid, iota: &ClassIota, params: &ShuntingParams) {
         assert_eq!((self.width, self.height), (grid.width(), grid.height()));
-        let signs: Vec<i8> = grid.cells().iter().map(|&c| iota.get(c).value()).collect();
-        self.fill_from_signs(&signs, e);
+        let per_class = class_signs(iota, params);
+        let signs: Vec<i8> = grid.cells().iter().map(|&c| per_class[c.index()]).collect();
+        self.fill_from_signs(&signs, params.e);
     }
 
-    /// Inputs from one sign per cell (row-major): `sign * E`. The sign image is what a
-    /// landscape depends on, so it is also the natural cache key.
+    /// Inputs from one sign per cell (row-major): `sign * E`, or a held cell for
+    /// [`HELD`]. The sign image is what a landscape depends on, so it is also the natural
+    /// cache key.
+    ///
+    /// A held cell gets the input `-E` and its activity is set to 0 after settling: a
+    /// negative cell passes nothing on (only `[x_j]^+` enters Eq. 1), so every other
+    /// cell's steady state is exactly that of a network in which the held cell is pinned
+    /// at 0.
     pub fn fill_from_signs(&mut self, signs: &[i8], e: f64) {
         let w = self.width as usize;
         assert_eq!(signs.len(), w * self.height as usize);
         let mut any = false;
+        self.held.clear();
         for (y, row) in signs.chunks(w).enumerate() {
             let start = (y + 1) * stride(self.width) + 1;
-            for (v, &sign) in self.values[start..start + w].iter_mut().zip(row) {
-                *v = f64::from(sign) * e;
-                any |= sign > 0;
+            for (k, (v, &sign)) in self.values[start..start + w]
+                .iter_mut()
+                .zip(row)
+                .enumerate()
+            {
+                if sign == HELD {
+                    *v = -e;
+                    self.held.push(start + k);
+                } else {
+                    *v = f64::from(sign) * e;
+                    any |= sign > 0;
+                }
             }
         }
         self.any_positive = any;
     }
 
+    /// Gives `cell` the external input `value` (and releases it if it was held).
     pub fn set(&mut self, cell: Cell, value: f64) {
         let i = padded_index(self.width, cell);
         self.values[i] = value;
+        self.held.retain(|&h| h != i);
         self.any_positive = self.any_positive || value > 0.0;
+    }
+
+    /// Whether `cell` is held at zero activity.
+    pub fn is_held(&self, cell: Cell) -> bool {
+        self.held.contains(&padded_index(self.width, cell))
+    }
+
+    fn release_held(&self, x: &mut [f64]) {
+        for &i in &self.held {
+            x[i] = 0.0;
+        }
     }
 
     pub fn get(&self, cell: Cell) -> f64 {
@@ -337,7 +388,7 @@ impl Shunting {
     }
 
     pub fn inputs(&self, grid: &Grid, iota: &ClassIota) -> Inputs {
-        Inputs::from_grid(grid, iota, self.params.e)
+        Inputs::from_grid(grid, iota, &self.params)
     }
 
     fn check(&self, w: u16, h: u16) {
@@ -369,6 +420,7 @@ impl Shunting {
             for (x, i) in out.values.iter_mut().zip(input) {
                 *x = i * self.inv_a;
             }
+            inputs.release_held(&mut out.values);
             return Settle {
                 sweeps: 0,
                 converged: true,
@@ -391,7 +443,9 @@ impl Shunting {
             omega: self.params.relaxation,
             tolerance: self.params.tolerance,
         };
-        sweep_until(&mut buffers, &k, h, self.params.max_sweeps)
+        let settle = sweep_until(&mut buffers, &k, h, self.params.max_sweeps);
+        inputs.release_held(&mut out.values);
+        settle
     }
 
     /// Advances `state` by `steps` explicit Euler steps of length `dt` (model time), to
@@ -424,6 +478,7 @@ impl Shunting {
                     next[i] = x[i] + dt * dx;
                 }
             }
+            inputs.release_held(&mut next);
             std::mem::swap(&mut state.values, &mut next);
         }
         Ok(())
@@ -438,6 +493,9 @@ impl Shunting {
         for y in 0..self.height {
             for x in 0..self.width {
                 let c = Cell::new(x, y);
+                if inputs.is_held(c) {
+                    continue;
+                }
                 let (mut orth, mut diag) = (0.0, 0.0);
                 for (n, v) in state.neighbours(c) {
                     if n.x == c.x || n.y == c.y {
@@ -489,6 +547,55 @@ mod tests {
             // Activity falls off monotonically with distance along a row from the target.
             let row: Vec<f64> = (3..20).map(|x| land.get(Cell::new(x, 4))).collect();
             assert!(row.windows(2).all(|p| p[0] > p[1] && p[1] > 0.0), "{row:?}");
+        }
+    }
+
+    #[test]
+    fn held_cells_are_zero_and_pass_nothing() {
+        // A target left of a wall-to-wall column of water, the far side beyond it.
+        let rows = ["..w..", ".rw..", "..w.."];
+        let grid = Grid::parse(&rows).unwrap();
+        let iota = ClassIota {
+            water: rc_decision::Iota::Zero,
+            ..ClassIota::FIG2_A
+        };
+        let conduct = ShuntingParams::default();
+        let insulate = ShuntingParams {
+            zero_iota: ZeroIota::Insulate,
+            ..conduct
+        };
+        assert_eq!(class_signs(&iota, &conduct)[Class::Water.index()], 0);
+        assert_eq!(class_signs(&iota, &insulate)[Class::Water.index()], HELD);
+        assert_eq!(class_signs(&iota, &insulate)[Class::Grass.index()], 0);
+        let settle = |params: ShuntingParams| {
+            let net = Shunting::new(5, 3, params).unwrap();
+            let inputs = net.inputs(&grid, &iota);
+            let mut land = net.landscape();
+            assert!(net.settle(&inputs, &mut land).converged);
+            assert!(net.residual(&inputs, &land) < 1e-8);
+            land
+        };
+        let (c, i) = (settle(conduct), settle(insulate));
+        let far = Cell::new(4, 1);
+        assert!(c.get(far) > 0.0 && c.get(Cell::new(2, 1)) > 0.0);
+        assert_eq!(i.get(far), 0.0);
+        for y in 0..3 {
+            assert_eq!(i.get(Cell::new(2, y)), 0.0);
+        }
+        // Exactly the landscape of a negative river, with the river itself at 0.
+        let negative = ClassIota {
+            water: rc_decision::Iota::Negative,
+            ..iota
+        };
+        let net = Shunting::new(5, 3, conduct).unwrap();
+        let mut n = net.landscape();
+        net.settle(&net.inputs(&grid, &negative), &mut n);
+        for (k, (a, b)) in i.to_vec().iter().zip(n.to_vec()).enumerate() {
+            if k % 5 == 2 {
+                assert!(b < 0.0 && *a == 0.0);
+            } else {
+                assert_eq!(*a, b);
+            }
         }
     }
 

@@ -17,6 +17,6 @@ pub mod navigate;
 pub mod params;
 pub mod session;
 
-pub use field::{Inputs, Landscape, Settle, Shunting};
+pub use field::{HELD, Inputs, Landscape, Settle, Shunting, class_signs};
 pub use navigate::next_cell;
-pub use params::{ParamError, Plateau, ShuntingParams, WeightRule};
+pub use params::{ParamError, Plateau, ShuntingParams, WeightRule, ZeroIota};

@@ -25,6 +25,19 @@ pub enum Plateau {
     Stay,
 }
 
+/// What an iota of 0 on an object class (resource, stone, water, trap) means for the
+/// landscape. Grass never has external input and always conducts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ZeroIota {
+    /// No external input: the cell conducts activity as grass does (the paper's Fig. 2a,
+    /// where activity from the resource flows through a river of iota 0). Default.
+    Conduct,
+    /// The cell is held at zero activity: it neither attracts nor repels, and passes no
+    /// activity on (the class is "switched off" rather than ignored).
+    Insulate,
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ShuntingParams {
@@ -49,6 +62,7 @@ pub struct ShuntingParams {
     /// this fraction of the larger magnitude (see [`crate::navigate`]). It must be well
     /// above `tolerance`, the settle's own error.
     pub tie_tolerance: f64,
+    pub zero_iota: ZeroIota,
 }
 
 impl Default for ShuntingParams {
@@ -63,6 +77,7 @@ impl Default for ShuntingParams {
             max_sweeps: 10_000,
             plateau: Plateau::Move,
             tie_tolerance: 1e-6,
+            zero_iota: ZeroIota::Conduct,
         }
     }
 }

@@ -227,7 +227,7 @@ impl PlannerNode {
         let (Some((_, grid)), Some(net)) = (self.grid.as_ref(), self.net.as_ref()) else {
             return;
         };
-        let inputs = Inputs::from_grid(grid, &iota, self.params.e);
+        let inputs = Inputs::from_grid(grid, &iota, &self.params);
         let mut land = match self.last.take() {
             Some((_, _, land))
                 if land.width() == grid.width() && land.height() == grid.height() =>

@@ -105,12 +105,39 @@ pub enum Event {
 pub struct EpisodeRules {
     /// Moves before the episode ends with no reward.
     pub step_limit: u32,
+    pub step_order: StepOrder,
 }
 
 impl Default for EpisodeRules {
     fn default() -> Self {
-        EpisodeRules { step_limit: 100 }
+        EpisodeRules {
+            step_limit: 100,
+            step_order: StepOrder::ActThenSteer,
+        }
     }
+}
+
+impl EpisodeRules {
+    /// The default rules with another step limit.
+    pub fn with_limit(step_limit: u32) -> EpisodeRules {
+        EpisodeRules {
+            step_limit,
+            ..EpisodeRules::default()
+        }
+    }
+}
+
+/// Which decision steers a step in which an action changed the animat's state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepOrder {
+    /// Act, then decide again for the new state; that decision steers the move (so an
+    /// animat that picks up a stone leaves with the carrying state's iota values in the
+    /// same step). Default.
+    ActThenSteer,
+    /// One decision per step: the decision made at the start of the step both acts and
+    /// steers, with the iota values of the state before its action.
+    OneDecision,
 }
 
 #[derive(Debug, Error, PartialEq, Eq)]
@@ -248,7 +275,7 @@ impl Episode {
             }
             Phase::Act => {
                 self.acted = self.act(action);
-                self.phase = if self.acted {
+                self.phase = if self.acted && self.rules.step_order == StepOrder::ActThenSteer {
                     Phase::Steer
                 } else {
                     Phase::Move
@@ -390,7 +417,7 @@ mod tests {
     }
 
     fn rules(step_limit: u32) -> EpisodeRules {
-        EpisodeRules { step_limit }
+        EpisodeRules::with_limit(step_limit)
     }
 
     fn state(class: Class, carrying: bool) -> Request {
@@ -474,6 +501,30 @@ mod tests {
         ep.move_to(Cell::new(3, 0)).unwrap();
         assert_eq!(ep.request(), Request::Done(Outcome::Success));
         assert_eq!(ep.step(), 3);
+    }
+
+    #[test]
+    fn one_decision_per_step_acts_and_steers() {
+        let one = EpisodeRules {
+            step_order: StepOrder::OneDecision,
+            ..rules(10)
+        };
+        let mut ep = Episode::new(&instance(&["sw.r"], (0, 0)), one);
+        assert_eq!(ep.request(), state(Class::Stone, false));
+        ep.decide(Action::PickUp).unwrap();
+        assert!(ep.carrying());
+        // No second decision: the move follows straight away.
+        assert_eq!(ep.request(), Request::Move);
+        ep.move_to(Cell::new(1, 0)).unwrap();
+        // Water still asks at once, and the next step starts with a decision.
+        assert_eq!(ep.request(), state(Class::Water, true));
+        ep.decide(Action::PutDown).unwrap();
+        assert_eq!(ep.request(), state(Class::Grass, false));
+        // A stay after an action is not a stall in either order.
+        let mut ep = Episode::new(&instance(&["s.r"], (0, 0)), one);
+        ep.decide(Action::PickUp).unwrap();
+        ep.move_to(Cell::new(0, 0)).unwrap();
+        assert_eq!(ep.request(), state(Class::Grass, true));
     }
 
     #[test]

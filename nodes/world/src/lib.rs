@@ -20,6 +20,7 @@ pub mod wire;
 
 pub use episode::{
     Action, AnimatState, Episode, EpisodeError, EpisodeRules, Event, Outcome, Phase, Request,
+    StepOrder,
 };
 pub use grid::{Cell, Class, Grid, GridError, NEIGHBOURS};
 pub use maps::{Instance, MapConfig, MapError, MapKind, WallConfig, WallTrigger};

@@ -175,8 +175,10 @@ impl World {
         let rules = if spec.step_limit == 0 {
             self.settings.episode
         } else {
+            // The step order is the node's own parameter, like the map's.
             EpisodeRules {
                 step_limit: spec.step_limit,
+                ..self.settings.episode
             }
         };
         Ok(self.begin(spec.episode_id, &instance, rules))

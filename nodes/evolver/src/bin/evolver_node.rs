@@ -19,7 +19,7 @@ use rand_chacha::ChaCha8Rng;
 use rc_decision::Genome;
 use rc_evolver::config::TOURNAMENT;
 use rc_evolver::remote::{report_of, spec_for};
-use rc_evolver::{Config, Evaluation, Evolution, RunResult, Runner, StopReason};
+use rc_evolver::{Config, Evolution, RunResult, Runner, StopReason};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec, WindowStats};
 use rc_msgs::standard::std_msgs::Header;
@@ -376,7 +376,12 @@ async fn evolve(
             Eval::Topics => {
                 let mut solved = [[false; 3]; TOURNAMENT];
                 for (c, &who) in t.contestants.iter().enumerate() {
-                    for (m, instance) in t.instances.iter().enumerate() {
+                    for (m, instance) in t
+                        .instances
+                        .iter()
+                        .take(evolution.maps_in_play())
+                        .enumerate()
+                    {
                         let genome = &evolution.genomes()[who];
                         let r = remote
                             .run(spec_for(0, instance, genome, config.episode))
@@ -386,7 +391,7 @@ async fn evolve(
                             .0
                             .outcome
                             .solved();
-                        if !solved[c][m] && config.ga.evaluation == Evaluation::UntilFailure {
+                        if !solved[c][m] && evolution.stops_at_failure() {
                             break;
                         }
                     }
