@@ -133,12 +133,14 @@ fn evolve_command(
     p: &Procs,
     seed: u64,
     tournaments: u64,
+    extra: &[&std::ffi::OsStr],
 ) -> (std::process::Command, std::path::PathBuf) {
     let out = p.dir.join(format!("evolve-{seed}.json"));
     let mut cmd = p.command("evolver_node");
     cmd.args(["evolve", "--eval", "topics", "--seed", &seed.to_string()])
         .args(["--max-tournaments", &tournaments.to_string(), "--json"])
         .arg(&out)
+        .args(extra)
         .args([
             "--ros-args",
             "-p",
@@ -150,7 +152,7 @@ fn evolve_command(
 }
 
 fn evolve_over_topics(p: &mut Procs, seed: u64, tournaments: u64) -> RunResult {
-    let (cmd, out) = evolve_command(p, seed, tournaments);
+    let (cmd, out) = evolve_command(p, seed, tournaments, &[]);
     p.run_ok("evolver evolve", cmd, 3 * MINUTE);
     serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap()
 }
@@ -171,42 +173,99 @@ fn an_evolution_over_topics_equals_the_in_process_one() {
     );
 }
 
-#[test]
-fn a_killed_planner_does_not_lose_the_run() {
-    let mut p = Procs::new("kill", 63);
-    p.suite();
-    let (mut cmd, out) = evolve_command(&p, 7, 40);
-    cmd.args(["-p", "episode_timeout_ms:=1000"]);
-    p.spawn("evolver", cmd);
-    // Kill the planner once the run is under way, then start a new one.
-    let deadline = std::time::Instant::now() + MINUTE;
-    while !p.log("evolver").contains("tournaments: solved") {
+/// Waits (bounded) until the evolver's log shows a closed window, or `file` exists.
+fn wait_for(p: &Procs, what: &str, done: &dyn Fn() -> bool, limit: Duration) {
+    let deadline = std::time::Instant::now() + limit;
+    while !done() {
         assert!(
             std::time::Instant::now() < deadline,
-            "the run never got going:\n{}",
+            "{what} within {limit:?}:\n{}",
             p.log("evolver")
         );
         std::thread::sleep(Duration::from_millis(20));
     }
-    p.kill("planner");
-    std::thread::sleep(Duration::from_millis(1500));
-    let planner = p.command("planner_node");
-    p.spawn("planner2", planner);
-    let deadline = std::time::Instant::now() + 3 * MINUTE;
-    while !out.exists() {
-        assert!(
-            std::time::Instant::now() < deadline,
-            "the run did not finish:\n{}",
-            p.log("evolver")
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    std::thread::sleep(Duration::from_millis(100));
-    let log = p.log("evolver");
-    assert!(
-        log.contains("re-sending"),
-        "the evolver never noticed the dead planner:\n{log}"
+}
+
+/// SIGKILLs one node of the suite once an evolution over topics is under way, starts a
+/// new one, and checks that the run ends exactly as an undisturbed one.
+fn a_killed_node_does_not_lose_the_run(label: &str, binary: &str, domain: u16) {
+    let mut p = Procs::new(&format!("kill-{label}"), domain);
+    p.suite();
+    let (mut cmd, out) = evolve_command(&p, 7, 40, &[]);
+    cmd.args(["-p", "episode_timeout_ms:=1000"]);
+    p.spawn("evolver", cmd);
+    wait_for(
+        &p,
+        "the run never got going",
+        &|| p.log("evolver").contains("tournaments: solved"),
+        MINUTE,
     );
+    p.kill(label);
+    std::thread::sleep(Duration::from_millis(1500));
+    let again = p.command(binary);
+    p.spawn(&format!("{label}2"), again);
+    wait_for(&p, "the run did not finish", &|| out.exists(), 3 * MINUTE);
+    let log = p.log("evolver");
+    // Noticed within the deadline: the first re-send comes one timeout after the kill.
+    assert!(
+        log.contains("no result within 1s (attempt 1); re-sending"),
+        "the evolver never noticed the dead {label}:\n{log}"
+    );
+    let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(
+        got,
+        in_process_evolution(7, 40),
+        "after killing the {label}"
+    );
+}
+
+#[test]
+fn a_killed_planner_does_not_lose_the_run() {
+    a_killed_node_does_not_lose_the_run("planner", "planner_node", 63);
+}
+
+#[test]
+fn a_killed_world_does_not_lose_the_run() {
+    a_killed_node_does_not_lose_the_run("world", "world_node", 69);
+}
+
+#[test]
+fn a_killed_decision_node_does_not_lose_the_run() {
+    a_killed_node_does_not_lose_the_run("decision", "decision_node", 70);
+}
+
+#[test]
+fn a_killed_evolver_resumes_from_its_checkpoint_with_the_same_result() {
+    let mut p = Procs::new("kill-evolver", 71);
+    p.suite();
+    let ck = p.dir.join("evolve.ck.json");
+    // Checkpoint every 2 windows of 4 tournaments.
+    let (cmd, out) = evolve_command(
+        &p,
+        7,
+        40,
+        &[
+            "--checkpoint".as_ref(),
+            ck.as_ref(),
+            "--checkpoint-every".as_ref(),
+            "2".as_ref(),
+        ],
+    );
+    let _ = std::fs::remove_file(&ck);
+    p.spawn("evolver", cmd);
+    wait_for(&p, "no checkpoint", &|| ck.exists(), MINUTE);
+    p.kill("evolver");
+    assert!(!out.exists(), "the run finished before it was killed");
+    let at: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&ck).unwrap()).unwrap();
+    assert!(at["tournaments"].as_u64().unwrap().is_multiple_of(8));
+    let mut resume = p.command("evolver_node");
+    resume
+        .args(["evolve", "--eval", "topics", "--resume"])
+        .arg(&ck)
+        .arg("--json")
+        .arg(&out);
+    p.run_ok("evolver --resume", resume, 3 * MINUTE);
     let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(got, in_process_evolution(7, 40));
 }

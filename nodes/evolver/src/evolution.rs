@@ -105,6 +105,50 @@ pub struct Evolution {
     reached_80: [Option<u64>; 3],
     reached_all: Option<u64>,
     champion: Option<Genome>,
+    /// Settles and sweeps done before a resume (added to the evaluator's own counts).
+    settle_base: (u64, u64),
+}
+
+/// Everything an evolution needs to go on exactly where it was: the population, the
+/// random streams' positions and the statistics so far. Its JSON is the file
+/// `--checkpoint` writes and `--resume` reads.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Checkpoint {
+    /// The file's format; [`Checkpoint::FORMAT`].
+    pub format: u32,
+    pub seed: u64,
+    pub config: Config,
+    /// The run's tournament limit, so that a resumed run stops where the original would.
+    pub max_tournaments: u64,
+    pub tournaments: u64,
+    pub genomes: Vec<Genome>,
+    pub select: ChaCha8Rng,
+    pub maps: ChaCha8Rng,
+    pub breeding: ChaCha8Rng,
+    pub windows: Vec<Window>,
+    pub current: Window,
+    pub reached_80: [Option<u64>; 3],
+    pub reached_all: Option<u64>,
+    pub champion: Option<Genome>,
+    /// Settles and sweep pairs so far.
+    pub settles: u64,
+    pub settle_sweeps: u64,
+}
+
+impl Checkpoint {
+    pub const FORMAT: u32 = 1;
+}
+
+/// Why a checkpoint cannot be resumed.
+#[derive(Debug, thiserror::Error)]
+pub enum ResumeError {
+    #[error("checkpoint format {0} is not {FORMAT} (written by another version)", FORMAT = Checkpoint::FORMAT)]
+    Format(u32),
+    #[error("checkpoint configuration: {0}")]
+    Config(#[from] ConfigError),
+    #[error("checkpoint is inconsistent: {0}")]
+    Inconsistent(String),
 }
 
 impl Evolution {
@@ -148,11 +192,90 @@ impl Evolution {
             reached_80: [None; 3],
             reached_all: None,
             champion: None,
+            settle_base: (0, 0),
         })
+    }
+
+    /// The state after the last applied tournament; `settle_counts` are the evaluator's
+    /// since this evolution was made or resumed (as for [`Evolution::result`]).
+    pub fn checkpoint(&self, max_tournaments: u64, settle_counts: (u64, u64)) -> Checkpoint {
+        let (settles, settle_sweeps) = self.settle_total(settle_counts);
+        Checkpoint {
+            format: Checkpoint::FORMAT,
+            seed: self.seed,
+            config: self.config.clone(),
+            max_tournaments,
+            tournaments: self.tournaments,
+            genomes: self.genomes.clone(),
+            select: self.select.clone(),
+            maps: self.maps.clone(),
+            breeding: self.breeding.clone(),
+            windows: self.windows.clone(),
+            current: self.current,
+            reached_80: self.reached_80,
+            reached_all: self.reached_all,
+            champion: self.champion.clone(),
+            settles,
+            settle_sweeps,
+        }
+    }
+
+    /// Goes on from a checkpoint: the rest of the run is the one the checkpointed run
+    /// would have had.
+    pub fn resume(c: Checkpoint) -> Result<Evolution, ResumeError> {
+        if c.format != Checkpoint::FORMAT {
+            return Err(ResumeError::Format(c.format));
+        }
+        let bad = |why: String| Err(ResumeError::Inconsistent(why));
+        if c.genomes.len() != c.config.ga.population {
+            return bad(format!(
+                "{} genomes for a population of {}",
+                c.genomes.len(),
+                c.config.ga.population
+            ));
+        }
+        if c.windows.len() as u64 != c.tournaments / c.config.ga.window.max(1) {
+            return bad(format!(
+                "{} windows after {} tournaments of windows of {}",
+                c.windows.len(),
+                c.tournaments,
+                c.config.ga.window
+            ));
+        }
+        let mut e = Evolution::with_population(c.seed, &c.config, c.genomes)?;
+        e.select = c.select;
+        e.maps = c.maps;
+        e.breeding = c.breeding;
+        e.tournaments = c.tournaments;
+        e.windows = c.windows;
+        e.current = c.current;
+        e.reached_80 = c.reached_80;
+        e.reached_all = c.reached_all;
+        e.champion = c.champion;
+        e.settle_base = (c.settles, c.settle_sweeps);
+        Ok(e)
+    }
+
+    fn settle_total(&self, (settles, sweeps): (u64, u64)) -> (u64, u64) {
+        (self.settle_base.0 + settles, self.settle_base.1 + sweeps)
+    }
+
+    /// Whether the stopping rule has been met (a resumed finished run has nothing to do).
+    pub fn done(&self) -> bool {
+        self.reached_all.is_some()
     }
 
     pub fn config(&self) -> &Config {
         &self.config
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The windows closed so far.
+    pub fn windows(&self) -> &[Window] {
+        &self.windows
     }
 
     pub fn genomes(&self) -> &[Genome] {
@@ -303,7 +426,7 @@ impl Evolution {
     /// The run's result; `settle_counts` are the evaluator's (settles, sweep pairs), as
     /// [`Runner::settle_counts`] gives them (zero when episodes ran elsewhere).
     pub fn result(&self, stopped: StopReason, settle_counts: (u64, u64)) -> RunResult {
-        let (settles, settle_sweeps) = settle_counts;
+        let (settles, settle_sweeps) = self.settle_total(settle_counts);
         RunResult {
             seed: self.seed,
             params: self.config.clone(),
@@ -325,21 +448,58 @@ impl Evolution {
         max_tournaments: u64,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<RunResult, ConfigError> {
+        self.run_checkpointed(max_tournaments, progress, 0, &mut |_| Ok(()))
+            .map_err(|e| match e {
+                RunError::Config(c) => c,
+                RunError::Checkpoint(_) => unreachable!("the no-op saver never fails"),
+            })
+    }
+
+    /// As [`Evolution::run`], handing `save` a checkpoint after every `every` closed
+    /// windows (never when `every` is 0). A run resumed from one of them ends with the
+    /// same result as this one.
+    pub fn run_checkpointed(
+        &mut self,
+        max_tournaments: u64,
+        progress: &mut dyn FnMut(&Progress),
+        every: u64,
+        save: &mut dyn FnMut(&Checkpoint) -> Result<(), String>,
+    ) -> Result<RunResult, RunError> {
         let c = &self.config;
-        let mut runner = Runner::new(c.map.width, c.map.height, c.shunting, c.episode)?;
-        let mut stopped = StopReason::Limit;
-        while self.tournaments < max_tournaments {
+        let mut runner = Runner::new(c.map.width, c.map.height, c.shunting, c.episode)
+            .map_err(|e| RunError::Config(e.into()))?;
+        let mut stopped = if self.done() {
+            StopReason::Criterion
+        } else {
+            StopReason::Limit
+        };
+        while !self.done() && self.tournaments < max_tournaments {
             let t = self.draw();
             let solved = self.evaluate(&t, &mut runner);
             let applied = self.apply(&t, &solved);
             progress(&self.progress());
             if applied.done {
                 stopped = StopReason::Criterion;
-                break;
+            }
+            if applied.closed.is_some()
+                && every > 0
+                && (self.windows.len() as u64).is_multiple_of(every)
+            {
+                save(&self.checkpoint(max_tournaments, runner.settle_counts()))
+                    .map_err(RunError::Checkpoint)?;
             }
         }
         Ok(self.result(stopped, runner.settle_counts()))
     }
+}
+
+/// Why an in-process run stopped early.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    #[error("writing a checkpoint: {0}")]
+    Checkpoint(String),
 }
 
 /// One in-process evolution from a random population.

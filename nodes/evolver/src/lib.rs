@@ -21,6 +21,9 @@ pub mod streams;
 pub mod table1;
 
 pub use config::{Config, ConfigError, Curriculum, Evaluation, GaParams, Ties};
-pub use evolution::{Applied, Evolution, Progress, RunResult, StopReason, Tournament, evolve};
+pub use evolution::{
+    Applied, Checkpoint, Evolution, Progress, ResumeError, RunError, RunResult, StopReason,
+    Tournament, evolve,
+};
 pub use runner::{EpisodeReport, Runner};
 pub use stats::{MapSummary, Summary, Window};

@@ -1,17 +1,22 @@
 //! `evolver`: evolves decision networks for the river-crossing task, in process.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 
 mod figures;
+#[path = "cli/files.rs"]
+mod files;
 use clap::{Parser, Subcommand};
+use files::{read_checkpoint, write_atomically, write_checkpoint};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
-use rc_evolver::{Config, Curriculum, Evaluation, RunResult, Summary, Ties, evolve, table1};
+use rc_evolver::{
+    Checkpoint, Config, Curriculum, Evaluation, Evolution, RunResult, Summary, Ties, table1,
+};
 use rc_planner::{Plateau, WeightRule, ZeroIota};
 use rc_world::StepOrder;
 use serde::Serialize;
@@ -58,7 +63,7 @@ struct ResultsArgs {
     /// Runs per replication (the paper's 15).
     #[arg(long, default_value_t = 15)]
     runs: u64,
-    #[arg(long, default_value_t = 500_000)]
+    #[arg(long, default_value_t = DEFAULT_MAX_TOURNAMENTS)]
     max_tournaments: u64,
     #[arg(long, short)]
     quiet: bool,
@@ -120,11 +125,24 @@ fn choice<T: serde::de::DeserializeOwned>(word: &str) -> Result<T, String> {
 #[derive(clap::Args)]
 struct RunArgs {
     /// Seed of the (first) run.
+    #[arg(long, required_unless_present = "resume", conflicts_with = "resume")]
+    seed: Option<u64>,
+    /// Stop a run after this many tournaments if the criterion was not met [default:
+    /// 500000, or a resumed run's own limit].
     #[arg(long)]
-    seed: u64,
-    /// Stop a run after this many tournaments if the criterion was not met.
-    #[arg(long, default_value_t = 500_000)]
-    max_tournaments: u64,
+    max_tournaments: Option<u64>,
+    /// Save the run's state here (atomically) every `--checkpoint-every` windows, for
+    /// `--resume`. One run only.
+    #[arg(long, conflicts_with = "runs")]
+    checkpoint: Option<PathBuf>,
+    /// Closed windows between checkpoints.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    checkpoint_every: u64,
+    /// Go on from a checkpoint (its seed, configuration and limit), saving further
+    /// checkpoints to the same file unless `--checkpoint` says otherwise. The result is
+    /// the one the interrupted run would have had.
+    #[arg(long, conflicts_with = "runs")]
+    resume: Option<PathBuf>,
     /// Write the result as JSON here.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -147,7 +165,7 @@ struct ReplicateArgs {
     #[arg(long, default_value_t = 15)]
     runs: u64,
     /// Stop a run after this many tournaments if the criterion was not met.
-    #[arg(long, default_value_t = 500_000)]
+    #[arg(long, default_value_t = DEFAULT_MAX_TOURNAMENTS)]
     max_tournaments: u64,
     /// Folder for table1.md, table1.csv and replicate.json.
     #[arg(long, default_value = "results")]
@@ -277,6 +295,9 @@ impl ModelArgs {
     }
 }
 
+/// A run's tournament limit unless told otherwise.
+const DEFAULT_MAX_TOURNAMENTS: u64 = 500_000;
+
 /// More runs than anyone needs, few enough that their seeds and results fit in memory.
 const MAX_RUNS: u64 = 100_000;
 
@@ -385,11 +406,20 @@ fn seeds(first: u64, runs: u64) -> Result<Vec<u64>> {
 
 /// Evolves every seed in process, `jobs` at a time, with a progress bar on a terminal.
 /// Results come back in seed order, whatever the scheduling.
+/// A single run's checkpoints: where they go, how often, and the one it starts from.
+#[derive(Default)]
+struct Checkpointing {
+    path: Option<PathBuf>,
+    every: u64,
+    resume: Option<Checkpoint>,
+}
+
 fn evolve_seeds(
     seeds: &[u64],
     config: &Config,
     max_tournaments: u64,
     parallel: &ParallelArgs,
+    checkpointing: &Checkpointing,
 ) -> Result<Batch> {
     if max_tournaments == 0 {
         bail!("--max-tournaments must be at least 1");
@@ -425,13 +455,28 @@ fn evolve_seeds(
         seeds
             .par_iter()
             .map(|&seed| {
-                let mut done = 0u64;
-                let result = evolve(seed, config, max_tournaments, &mut |p| {
+                let mut evolution = match &checkpointing.resume {
+                    Some(c) => Evolution::resume(c.clone()).context("resuming")?,
+                    None => Evolution::new(seed, config)?,
+                };
+                let mut done = evolution.tournaments();
+                ran.fetch_add(done, Ordering::Relaxed);
+                bar.inc(done);
+                let mut save = |c: &Checkpoint| match &checkpointing.path {
+                    Some(path) => write_checkpoint(path, c).map_err(|e| format!("{e:#}")),
+                    None => Ok(()),
+                };
+                let every = if checkpointing.path.is_some() {
+                    checkpointing.every
+                } else {
+                    0
+                };
+                let progress = &mut |p: &rc_evolver::Progress| {
                     let step = p.tournaments - done;
                     let total = ran.fetch_add(step, Ordering::Relaxed) + step;
                     bar.inc(step);
                     done = p.tournaments;
-                    if p.tournaments % 50 == 0 {
+                    if p.tournaments.is_multiple_of(50) {
                         let rate = total as f64 / start.elapsed().as_secs_f64().max(1e-9);
                         let w = p.last.unwrap_or(p.current);
                         bar.set_message(if runs == 1 {
@@ -444,8 +489,10 @@ fn evolve_seeds(
                             format!("| {rate:.0}/s | {f}/{runs} runs done")
                         });
                     }
-                })
-                .with_context(|| format!("run with seed {seed}"))?;
+                };
+                let result = evolution
+                    .run_checkpointed(max_tournaments, progress, every, &mut save)
+                    .with_context(|| format!("run with seed {seed}"))?;
                 finished.fetch_add(1, Ordering::Relaxed);
                 // A run that met the criterion early frees its share of the bar.
                 bar.inc(max_tournaments - done);
@@ -509,8 +556,40 @@ fn multi_run_json(results: &[RunResult]) -> Result<String> {
 
 fn run(args: RunArgs) -> Result<()> {
     let config = args.model.config()?;
-    let seeds = seeds(args.seed, args.runs.unwrap_or(1))?;
-    let batch = evolve_seeds(&seeds, &config, args.max_tournaments, &args.parallel)?;
+    let mut checkpointing = Checkpointing {
+        path: args.checkpoint.clone(),
+        every: args.checkpoint_every,
+        resume: None,
+    };
+    let (seeds, max_tournaments) = match &args.resume {
+        Some(path) => {
+            let c = read_checkpoint(path)?;
+            if config != Config::default() && config != c.config {
+                bail!(
+                    "--resume takes its configuration from the checkpoint; drop the options that change it"
+                );
+            }
+            checkpointing.path.get_or_insert_with(|| path.clone());
+            let limit = args.max_tournaments.unwrap_or(c.max_tournaments);
+            let seed = c.seed;
+            checkpointing.resume = Some(c);
+            (vec![seed], limit)
+        }
+        None => (
+            seeds(
+                args.seed.expect("clap requires --seed without --resume"),
+                args.runs.unwrap_or(1),
+            )?,
+            args.max_tournaments.unwrap_or(DEFAULT_MAX_TOURNAMENTS),
+        ),
+    };
+    let batch = evolve_seeds(
+        &seeds,
+        &config,
+        max_tournaments,
+        &args.parallel,
+        &checkpointing,
+    )?;
     let mut out = std::io::stdout().lock();
     report(&batch, &mut out)?;
     if let Some(path) = &args.json {
@@ -627,7 +706,13 @@ fn strategies(args: StrategiesArgs) -> Result<()> {
 fn replicate(args: ReplicateArgs, command: &str) -> Result<()> {
     let config = args.model.config()?;
     let seeds = seeds(args.seed, args.runs)?;
-    let batch = evolve_seeds(&seeds, &config, args.max_tournaments, &args.parallel)?;
+    let batch = evolve_seeds(
+        &seeds,
+        &config,
+        args.max_tournaments,
+        &args.parallel,
+        &Checkpointing::default(),
+    )?;
     let mut out = std::io::stdout().lock();
     report(&batch, &mut out)?;
     let reached: Vec<_> = batch.results.iter().map(|r| r.reached_80).collect();
@@ -651,19 +736,5 @@ fn replicate(args: ReplicateArgs, command: &str) -> Result<()> {
         write_atomically(&path, &text)?;
         writeln!(out, "wrote {}", path.display())?;
     }
-    Ok(())
-}
-
-/// Writes via a temporary file and a rename, so a reader never sees half a file.
-fn write_atomically(path: &Path, text: &str) -> Result<()> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    }
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = PathBuf::from(tmp);
-    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path)
-        .with_context(|| format!("renaming {} to {}", tmp.display(), path.display()))?;
     Ok(())
 }

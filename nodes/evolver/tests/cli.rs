@@ -373,3 +373,78 @@ fn results_regenerates_every_table_and_figure() {
         assert!(table.contains(change), "{name} lacks {change}: {table}");
     }
 }
+
+#[test]
+fn a_killed_run_resumed_from_its_checkpoint_ends_as_the_undisturbed_run() {
+    let args = |json: &PathBuf| {
+        vec![
+            "run".to_string(),
+            "--seed".into(),
+            "3".into(),
+            "--max-tournaments".into(),
+            "6000".into(),
+            "--json".into(),
+            json.to_str().unwrap().into(),
+            "-q".into(),
+        ]
+    };
+    let whole = scratch("whole.json");
+    let o = evolver(&args(&whole).iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The same run, checkpointed every 2 windows, SIGKILLed once a checkpoint exists.
+    let (ck, resumed) = (scratch("run.ck.json"), scratch("resumed.json"));
+    let _ = std::fs::remove_file(&ck);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_evolver"))
+        .args(args(&resumed))
+        .args([
+            "--checkpoint",
+            ck.to_str().unwrap(),
+            "--checkpoint-every",
+            "2",
+        ])
+        .spawn()
+        .unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while !ck.exists() {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no checkpoint within 60 s"
+        );
+        if let Some(status) = child.try_wait().unwrap() {
+            panic!("the run ended ({status}) before it was killed");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(!resumed.exists(), "killed before it finished");
+    let at: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&ck).unwrap()).unwrap();
+    let at = at["tournaments"].as_u64().unwrap();
+    assert!(at > 0 && at < 6000 && at.is_multiple_of(500), "checkpoint at {at}");
+    let o = evolver(&[
+        "run",
+        "--resume",
+        ck.to_str().unwrap(),
+        "--json",
+        resumed.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read_to_string(&resumed).unwrap(),
+        std::fs::read_to_string(&whole).unwrap()
+    );
+    // Resuming is refused with the reason when the options would change the run.
+    let o = evolver(&["run", "--resume", ck.to_str().unwrap(), "--stones", "20"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--resume takes its configuration from the checkpoint"));
+    let o = evolver(&["run", "--resume", "/nonexistent/ck.json"]);
+    assert!(
+        stderr(&o).contains("reading checkpoint /nonexistent/ck.json"),
+        "{}",
+        stderr(&o)
+    );
+    let o = evolver(&["run", "--resume", ck.to_str().unwrap(), "--seed", "4"]);
+    assert!(stderr(&o).contains("cannot be used with"), "{}", stderr(&o));
+}

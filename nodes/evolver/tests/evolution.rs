@@ -1,7 +1,9 @@
 //! The steady-state GA end to end: determinism, tournaments, windows and the stopping rule.
 
 use rc_decision::{Genome, NetworkShape};
-use rc_evolver::{Config, Curriculum, Evaluation, Evolution, Runner, StopReason, Ties, evolve};
+use rc_evolver::{
+    Checkpoint, Config, Curriculum, Evaluation, Evolution, Runner, StopReason, Ties, evolve,
+};
 
 fn config() -> Config {
     Config::default()
@@ -198,4 +200,52 @@ fn seed_3_reproduces_the_readme_run_bit_for_bit() {
     assert_eq!((r.tournaments, r.stopped), (8000, StopReason::Criterion));
     let last = r.windows.last().unwrap();
     assert!(last.solved_all >= 600, "{last:?}");
+}
+
+#[test]
+fn a_run_resumed_from_any_checkpoint_ends_as_the_undisturbed_run() {
+    let mut cfg = config();
+    cfg.ga.window = 50;
+    cfg.ga.solved_threshold = 120;
+    let limit = 900;
+    let mut saved = Vec::new();
+    let whole = Evolution::new(3, &cfg)
+        .unwrap()
+        .run_checkpointed(limit, &mut |_| {}, 4, &mut |c| {
+            // Through the file format: JSON, read back.
+            saved.push(serde_json::to_string(c).map_err(|e| e.to_string())?);
+            Ok(())
+        })
+        .unwrap();
+    assert_eq!(whole, evolve(3, &cfg, limit, &mut |_| {}).unwrap());
+    // Every 4th window of 50 tournaments: after 200, 400, 600 and 800.
+    let at: Vec<u64> = saved
+        .iter()
+        .map(|s| serde_json::from_str::<Checkpoint>(s).unwrap().tournaments)
+        .collect();
+    assert_eq!(at, vec![200, 400, 600, 800]);
+    for text in &saved {
+        let c: Checkpoint = serde_json::from_str(text).unwrap();
+        assert_eq!(c.max_tournaments, limit);
+        let mut e = Evolution::resume(c).unwrap();
+        let resumed = e.run(limit, &mut |_| {}).unwrap();
+        assert_eq!(resumed, whole);
+    }
+    // A checkpoint that does not add up is refused with the reason.
+    let mut c: Checkpoint = serde_json::from_str(&saved[0]).unwrap();
+    c.genomes.pop();
+    let e = Evolution::resume(c).err().unwrap().to_string();
+    assert_eq!(
+        e,
+        "checkpoint is inconsistent: 249 genomes for a population of 250"
+    );
+    let mut c: Checkpoint = serde_json::from_str(&saved[0]).unwrap();
+    c.format = 7;
+    assert!(
+        Evolution::resume(c)
+            .err()
+            .unwrap()
+            .to_string()
+            .contains("format 7")
+    );
 }

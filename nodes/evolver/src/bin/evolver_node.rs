@@ -19,7 +19,7 @@ use rand_chacha::ChaCha8Rng;
 use rc_decision::Genome;
 use rc_evolver::config::TOURNAMENT;
 use rc_evolver::remote::{report_of, spec_for};
-use rc_evolver::{Config, Evolution, RunResult, Runner, StopReason};
+use rc_evolver::{Checkpoint, Config, Evolution, RunResult, Runner, StopReason};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec, WindowStats};
 use rc_msgs::standard::std_msgs::Header;
@@ -27,6 +27,9 @@ use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
 use rc_ros::ros2_client::{Publisher, Subscription};
 use rc_world::{Instance, MapKind};
 use serde::{Deserialize, Serialize};
+
+#[path = "../cli/files.rs"]
+mod files;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ValueEnum)]
 #[serde(rename_all = "snake_case")]
@@ -58,6 +61,9 @@ struct Settings {
     /// evolver's ids are above any earlier run's (nodes never go back to a lower id).
     first_episode_id: u64,
     config: Config,
+    /// `--max-tournaments` as given on the command line (it overrides a resumed run's).
+    #[serde(skip)]
+    max_override: Option<u64>,
 }
 
 impl Default for Settings {
@@ -73,6 +79,7 @@ impl Default for Settings {
             expect_nodes: 3,
             first_episode_id: 0,
             config: Config::default(),
+            max_override: None,
         }
     }
 }
@@ -98,6 +105,17 @@ enum Command {
         /// Write the run's result (as `evolver run --json` does) here.
         #[arg(long)]
         json: Option<std::path::PathBuf>,
+        /// Save the run's state here (atomically) every `--checkpoint-every` windows.
+        #[arg(long)]
+        checkpoint: Option<std::path::PathBuf>,
+        /// Closed windows between checkpoints.
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+        checkpoint_every: u64,
+        /// Go on from a checkpoint (its seed, configuration and limit; `--max-tournaments`
+        /// overrides the limit), checkpointing to the same file unless `--checkpoint`
+        /// says otherwise. The result is the one the interrupted run would have had.
+        #[arg(long, conflicts_with = "seed")]
+        resume: Option<std::path::PathBuf>,
     },
     /// Play a genome on one instance of maps 1, 2, 3 and the Fig. 5 map through the nodes.
     Demo {
@@ -217,6 +235,7 @@ async fn run() -> Result<()> {
         settings.eval = eval.unwrap_or(settings.eval);
         settings.seed = seed.unwrap_or(settings.seed);
         settings.max_tournaments = max_tournaments.unwrap_or(settings.max_tournaments);
+        settings.max_override = *max_tournaments;
     }
     settings.config.validate()?;
     let mut node = SuiteNode::new("evolver", &ros, &settings)?;
@@ -270,8 +289,27 @@ async fn run() -> Result<()> {
                 )
                 .await?
             }
-            Command::Evolve { json, .. } => {
-                evolve(&mut remote, &windows, &settings, json.as_deref()).await?
+            Command::Evolve {
+                json,
+                checkpoint,
+                checkpoint_every,
+                resume,
+                ..
+            } => {
+                let saving = Saving {
+                    path: checkpoint.clone().or_else(|| resume.clone()),
+                    every: *checkpoint_every,
+                };
+                let start = resume.as_deref().map(files::read_checkpoint).transpose()?;
+                evolve(
+                    &mut remote,
+                    &windows,
+                    &settings,
+                    start,
+                    &saving,
+                    json.as_deref(),
+                )
+                .await?
             }
         }
         anyhow::Ok((remote.episodes, remote.steps))
@@ -349,27 +387,58 @@ async fn demo(
     Ok(())
 }
 
+/// Where an evolution's checkpoints go, and how often (in closed windows).
+struct Saving {
+    path: Option<std::path::PathBuf>,
+    every: u64,
+}
+
 async fn evolve(
     remote: &mut Remote<'_>,
     windows: &Publisher<WindowStats>,
     settings: &Settings,
+    start: Option<Checkpoint>,
+    saving: &Saving,
     json: Option<&std::path::Path>,
 ) -> Result<()> {
-    let config = &settings.config;
-    let mut evolution = Evolution::new(settings.seed, config)?;
+    let (mut evolution, max_tournaments) = match start {
+        Some(c) => {
+            let limit = c.max_tournaments;
+            let e = Evolution::resume(c).context("resuming")?;
+            remote.node.info(&format!(
+                "resuming seed {} after {} tournaments",
+                e.seed(),
+                e.tournaments()
+            ));
+            (e, limit)
+        }
+        None => (
+            Evolution::new(settings.seed, &settings.config)?,
+            settings.max_tournaments,
+        ),
+    };
+    // A resumed run's limit and configuration are its checkpoint's, unless the command
+    // line gave a limit.
+    let max_tournaments = settings.max_override.unwrap_or(max_tournaments);
+    let config = &evolution.config().clone();
+    let seed = evolution.seed();
     let mut runner = Runner::new(
         config.map.width,
         config.map.height,
         config.shunting,
         config.episode,
     )?;
-    let mut stopped = StopReason::Limit;
-    let mut closed = 0u32;
+    let mut stopped = if evolution.done() {
+        StopReason::Criterion
+    } else {
+        StopReason::Limit
+    };
+    let mut closed = evolution.windows().len() as u32;
     remote.node.info(&format!(
-        "evolving seed {} with episodes {:?}",
-        settings.seed, settings.eval
+        "evolving seed {seed} with episodes {:?}",
+        settings.eval
     ));
-    while evolution.tournaments() < settings.max_tournaments {
+    while !evolution.done() && evolution.tournaments() < max_tournaments {
         let t = evolution.draw();
         let solved = match settings.eval {
             Eval::Local => evolution.evaluate(&t, &mut runner),
@@ -403,7 +472,7 @@ async fn evolve(
         if let Some(w) = applied.closed {
             let msg = WindowStats {
                 header: Header::default(),
-                seed: settings.seed,
+                seed,
                 window: closed,
                 tournaments: w.tournaments,
                 evaluations: (config.ga.window * TOURNAMENT as u64).min(u32::MAX as u64) as u32,
@@ -431,19 +500,20 @@ async fn evolve(
                 && settings.champion_every > 0
                 && closed.is_multiple_of(settings.champion_every)
             {
-                show_champion(remote, &evolution, config, settings.seed, closed).await?;
+                show_champion(remote, &evolution, config, seed, closed).await?;
+            }
+            if let Some(path) = &saving.path
+                && u64::from(closed).is_multiple_of(saving.every)
+            {
+                let c = evolution.checkpoint(max_tournaments, counts(settings, &runner));
+                files::write_checkpoint(path, &c)?;
             }
         }
         if applied.done {
             stopped = StopReason::Criterion;
-            break;
         }
     }
-    let counts = if settings.eval == Eval::Local {
-        runner.settle_counts()
-    } else {
-        (0, 0)
-    };
+    let counts = counts(settings, &runner);
     let result: RunResult = evolution.result(stopped, counts);
     remote.node.info(&format!(
         "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} episodes re-sent, {} late results dropped",
@@ -451,9 +521,19 @@ async fn evolve(
     ));
     if let Some(p) = json {
         let text = serde_json::to_string_pretty(&result)?;
-        std::fs::write(p, text + "\n").with_context(|| format!("cannot write {}", p.display()))?;
+        files::write_atomically(p, &(text + "\n"))?;
     }
     Ok(())
+}
+
+/// The settles to report: the in-process runner's in local mode (over topics the
+/// planner node settles, and the run reports none).
+fn counts(settings: &Settings, runner: &Runner) -> (u64, u64) {
+    if settings.eval == Eval::Local {
+        runner.settle_counts()
+    } else {
+        (0, 0)
+    }
 }
 
 /// The latest champion on a fresh instance of each training map, through the nodes.
