@@ -221,6 +221,22 @@ impl From<Genome> for GenomeFile {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_wire_layout_of_a_genome_is_this_shape() {
+        for hidden in 1..=20u8 {
+            for biases in [false, true] {
+                let shape = super::NetworkShape {
+                    hidden: hidden as usize,
+                    biases,
+                };
+                assert_eq!(
+                    rc_world::wire::genome_len(hidden, biases),
+                    shape.weights(),
+                    "{shape:?}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn json_round_trips_every_weight_bit_for_bit() {

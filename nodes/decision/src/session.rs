@@ -57,6 +57,13 @@ impl DecisionNode {
     pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<DecisionMsg>, Dropped> {
         let mut gate = self.gate;
         gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
+        if let Err(e) = rc_world::wire::check_spec(spec) {
+            let d = Dropped::new(
+                DropReason::Invalid,
+                format!("spec {}: {e}", spec.episode_id),
+            );
+            return Err(self.drop(d));
+        }
         let table = if spec.genome.is_empty() {
             match &self.own {
                 Some(t) => *t,
@@ -71,12 +78,6 @@ impl DecisionNode {
                     return Err(self.drop(d));
                 }
             }
-        } else if let Some(w) = spec.genome.iter().find(|w| !w.is_finite()) {
-            let d = Dropped::new(
-                DropReason::Invalid,
-                format!("spec {}: genome weight {w} is not finite", spec.episode_id),
-            );
-            return Err(self.drop(d));
         } else {
             let shape = NetworkShape {
                 hidden: spec.hidden as usize,

@@ -421,7 +421,10 @@ fn a_killed_run_resumed_from_its_checkpoint_ends_as_the_undisturbed_run() {
     let at: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&ck).unwrap()).unwrap();
     let at = at["tournaments"].as_u64().unwrap();
-    assert!(at > 0 && at < 6000 && at.is_multiple_of(500), "checkpoint at {at}");
+    assert!(
+        at > 0 && at < 6000 && at.is_multiple_of(500),
+        "checkpoint at {at}"
+    );
     let o = evolver(&[
         "run",
         "--resume",

@@ -34,6 +34,77 @@ struct Bus {
     rng: ChaCha8Rng,
     duplicate_every: u32,
     lose_every: u32,
+    /// Before one delivery in this many, a corrupted copy of the message goes first.
+    junk_every: u32,
+}
+
+/// A copy of `msg` that every node must refuse: a foreign or stale episode id, an enum
+/// out of range, a cell outside the grid or not next to the animat, sizes that do not
+/// add up, a genome that is not finite or of the wrong length. (A well-formed message
+/// with the right ids and wrong content would be a forgery, which no check can catch.)
+fn corrupt(msg: &Msg, rng: &mut ChaCha8Rng) -> Msg {
+    // Older ids, or newer ones that no episode will have (episodes are 10 apart). A
+    // message with the id of a future episode is indistinguishable from one that
+    // overtook its spec, and is kept for that episode by design.
+    let foreign = |id: u64, rng: &mut ChaCha8Rng| {
+        if id > 1 && rng.random_bool(0.5) {
+            id - rng.random_range(1..id.min(50))
+        } else {
+            id + rng.random_range(2..10)
+        }
+    };
+    let mut m = msg.clone();
+    let pick = rng.random_range(0..4u8);
+    match &mut m {
+        Msg::Spec(s) => match pick {
+            // Stale (the current episode is at or above this id).
+            0 => s.episode_id = s.episode_id.saturating_sub(rng.random_range(0..5)),
+            1 => {
+                s.episode_id += 1;
+                s.cells.pop();
+            }
+            2 => {
+                s.episode_id += 1;
+                let i = rng.random_range(0..s.genome.len());
+                s.genome[i] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY][rng.random_range(0..3)];
+            }
+            _ => {
+                s.episode_id += 1;
+                s.genome.push(0.5);
+            }
+        },
+        Msg::Objects(g) => match pick {
+            0 => g.episode_id = foreign(g.episode_id, rng),
+            1 => {
+                g.cells.pop();
+            }
+            2 => g.width = g.width.wrapping_add(rng.random_range(1..100)),
+            _ => {
+                let i = rng.random_range(0..g.cells.len());
+                g.cells[i] = rng.random_range(5..=255);
+            }
+        },
+        Msg::State(st) => match pick {
+            0 => st.episode_id = foreign(st.episode_id, rng),
+            1 => st.underfoot = rng.random_range(5..=255),
+            2 => st.phase = rng.random_range(4..=255),
+            _ => st.x = st.x.wrapping_add(rng.random_range(100..60000)),
+        },
+        Msg::Decision(d) => match pick {
+            0 => d.episode_id = foreign(d.episode_id, rng),
+            1 => d.action = [2, -2, 100, -128][rng.random_range(0..4)],
+            2 => d.iota_water = [2, -2, 7, 127][rng.random_range(0..4)],
+            _ => d.iota_trap = [3, -3][rng.random_range(0..2)],
+        },
+        Msg::Next(n) => match pick {
+            0 => n.episode_id = foreign(n.episode_id, rng),
+            // At least two columns off: never a neighbour of the animat.
+            1 => n.x = n.x.wrapping_add(rng.random_range(3..10)),
+            2 => n.y = n.y.wrapping_add(rng.random_range(100..60000)),
+            _ => n.x = u16::MAX,
+        },
+    }
+    m
 }
 
 struct Nodes {
@@ -49,14 +120,29 @@ fn run_over_bus(
     duplicate_every: u32,
     lose_every: u32,
 ) -> (EpisodeResult, u64) {
+    run_over_noisy_bus(nodes, spec, seed, duplicate_every, lose_every, 0).0
+}
+
+/// As [`run_over_bus`], with corrupted copies injected; also returns how many.
+fn run_over_noisy_bus(
+    nodes: &mut Nodes,
+    spec: EpisodeSpec,
+    seed: u64,
+    duplicate_every: u32,
+    lose_every: u32,
+    junk_every: u32,
+) -> ((EpisodeResult, u64), u64) {
     let mut bus = Bus {
         queues: Default::default(),
         rng: ChaCha8Rng::seed_from_u64(seed),
         duplicate_every,
         lose_every,
+        junk_every,
     };
+    let mut junk = 0u64;
     bus.queues[0].push_back(Msg::Spec(spec.clone()));
     // Every node gets the spec; the world's first request may overtake it elsewhere.
+    let genuine = spec.clone();
     let mut spec_for_others = Some(spec);
     let mut duplicates = 0u64;
     let mut result = None;
@@ -78,21 +164,34 @@ fn run_over_bus(
             continue;
         }
         let twice = bus.duplicate_every > 0 && bus.rng.random_ratio(1, bus.duplicate_every);
-        let rounds = if twice { 2 } else { 1 };
-        for round in 0..rounds {
-            if round == 1 {
-                duplicates += 1;
-            }
+        let bad = bus.junk_every > 0 && bus.rng.random_ratio(1, bus.junk_every);
+        let mut deliveries = Vec::new();
+        if bad {
+            junk += 1;
+            deliveries.push(corrupt(&msg, &mut bus.rng));
+        }
+        deliveries.push(msg.clone());
+        if twice {
+            duplicates += 1;
+            deliveries.push(msg);
+        }
+        for msg in deliveries {
             match &msg {
                 Msg::Spec(s) => {
                     for out in nodes.world.on_spec(s).into_iter().flatten() {
                         route(&mut bus, 1, out, &mut result);
                     }
-                    if let Some(s) = spec_for_others.take() {
-                        for d in nodes.decision.on_spec(&s).unwrap() {
+                    // The others get the genuine spec once, and every corrupted one.
+                    let other = if *s == genuine {
+                        spec_for_others.take()
+                    } else {
+                        Some(s.clone())
+                    };
+                    if let Some(s) = other {
+                        for d in nodes.decision.on_spec(&s).into_iter().flatten() {
                             bus.queues[2].push_back(Msg::Decision(d));
                         }
-                        for (_, n) in nodes.planner.on_spec(&s).unwrap() {
+                        for (_, n) in nodes.planner.on_spec(&s).into_iter().flatten() {
                             bus.queues[3].push_back(Msg::Next(n));
                         }
                     }
@@ -126,7 +225,7 @@ fn run_over_bus(
             }
         }
     }
-    (result.expect("the episode ended"), duplicates)
+    ((result.expect("the episode ended"), duplicates), junk)
 }
 
 fn route(bus: &mut Bus, q: usize, out: Out, result: &mut Option<EpisodeResult>) {
@@ -216,6 +315,55 @@ fn episodes_over_the_protocol_equal_the_in_process_runs() {
         dropped >= total_duplicates,
         "{dropped} drops for {total_duplicates} duplicates"
     );
+}
+
+#[test]
+fn corrupted_messages_are_refused_and_change_no_episode() {
+    let mut n = nodes();
+    let config = Config::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let mut genomes = vec![Genome::bridge_builder()];
+    genomes.extend((0..3).map(|_| random_genome(config.network, &config.ga, &mut rng)));
+    let (mut id, mut junk, mut episodes) = (1000, 0, 0);
+    for (g, genome) in genomes.iter().enumerate() {
+        for kind in [MapKind::Narrow, MapKind::Wide, MapKind::Dynamic] {
+            for seed in 0..3u64 {
+                let inst = instance(kind, seed * 17 + g as u64);
+                let (want, want_path) = in_process(&inst, genome);
+                // Ids 10 apart leave room for the corrupted ones.
+                id += 10;
+                let spec = spec_for(id, &inst, genome, EpisodeRules::default());
+                let ((result, _), bad) = run_over_noisy_bus(&mut n, spec, id, 5, 7, 3);
+                junk += bad;
+                episodes += 1;
+                let (got, got_path) = report_of(&result).unwrap();
+                assert_eq!(
+                    (got, got_path),
+                    (want, want_path),
+                    "genome {g} {kind:?} {seed}"
+                );
+                assert_eq!(result.episode_id, id);
+            }
+        }
+    }
+    // Every corrupted copy was refused by each node it reached, and counted.
+    let invalid = n.world.drops().get(rc_msgs::lockstep::DropReason::Invalid)
+        + n.decision
+            .drops()
+            .get(rc_msgs::lockstep::DropReason::Invalid)
+        + n.planner
+            .drops()
+            .get(rc_msgs::lockstep::DropReason::Invalid);
+    let total = n.world.drops().total() + n.decision.drops().total() + n.planner.drops().total();
+    eprintln!(
+        "{junk} corrupted copies in {episodes} episodes: {invalid} invalid, {total} dropped in all"
+    );
+    assert!(junk > 500, "{junk} corrupted copies in {episodes} episodes");
+    assert!(
+        invalid > junk / 4,
+        "{invalid} invalid drops for {junk} corrupted copies"
+    );
+    assert!(total >= junk, "{total} drops for {junk} corrupted copies");
 }
 
 #[test]

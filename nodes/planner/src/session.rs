@@ -89,7 +89,18 @@ impl PlannerNode {
     }
 
     pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<Answer>, Dropped> {
-        self.gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
+        // Refused by the same rule as in the world and the decision node, so that all
+        // three start the same episodes.
+        let mut gate = self.gate;
+        gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
+        if let Err(e) = rc_world::wire::check_spec(spec) {
+            let d = Dropped::new(
+                DropReason::Invalid,
+                format!("spec {}: {e}", spec.episode_id),
+            );
+            return Err(self.drop(d));
+        }
+        self.gate = gate;
         self.grid = None;
         self.decisions.clear();
         self.request = None;

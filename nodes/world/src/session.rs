@@ -20,7 +20,9 @@ use serde::{Deserialize, Serialize};
 use crate::episode::{Action, Episode, EpisodeRules, Event, Phase, Request};
 use crate::grid::{Cell, Class, Grid};
 use crate::maps::{Instance, MapConfig};
-use crate::wire::{class_code, event_msg, instance_from_spec, object_grid, outcome_code};
+use crate::wire::{
+    check_genome, class_code, event_msg, instance_from_spec, object_grid, outcome_code,
+};
 
 /// The world node's settings (its ROS parameters).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -161,16 +163,17 @@ impl World {
         if let Err(d) = gate.start(spec.episode_id) {
             return Err(self.drop(d));
         }
-        let instance = match instance_from_spec(spec, &self.settings.map) {
-            Ok(i) => i,
-            Err(e) => {
-                let d = Dropped::new(
-                    DropReason::Invalid,
-                    format!("spec {}: {e}", spec.episode_id),
-                );
-                return Err(self.drop(d));
-            }
-        };
+        let instance =
+            match check_genome(spec).and_then(|()| instance_from_spec(spec, &self.settings.map)) {
+                Ok(i) => i,
+                Err(e) => {
+                    let d = Dropped::new(
+                        DropReason::Invalid,
+                        format!("spec {}: {e}", spec.episode_id),
+                    );
+                    return Err(self.drop(d));
+                }
+            };
         self.gate = gate;
         let rules = if spec.step_limit == 0 {
             self.settings.episode

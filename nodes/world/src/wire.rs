@@ -11,7 +11,7 @@ use crate::episode::{Event, Outcome};
 use crate::grid::{Cell, Class, Grid};
 use crate::maps::{Instance, MapConfig, MapError, MapKind, Wall, WallTrigger};
 
-#[derive(Debug, Error, PartialEq, Eq)]
+#[derive(Debug, Error, PartialEq)]
 pub enum WireError {
     #[error("map_kind {0} is not a map (0 custom, 1-3 training maps, 4 the Fig. 5 map)")]
     MapKind(u8),
@@ -36,6 +36,67 @@ pub enum WireError {
     WallOutside { column: u16, top: u16, end: u32 },
     #[error(transparent)]
     Map(#[from] MapError),
+    #[error("genome weight {index} is {value}, not a finite number")]
+    GenomeWeight { index: usize, value: f64 },
+    #[error("genome has {len} weights; {hidden} hidden neurons{with} need {expected}")]
+    GenomeLength {
+        len: usize,
+        hidden: u8,
+        with: &'static str,
+        expected: usize,
+    },
+    #[error("hidden = 0: the decision network needs at least one hidden neuron")]
+    NoHidden,
+}
+
+/// Inputs and outputs of the decision network (class one-hot and carrying; P, R, S, W,
+/// T): the layout of `EpisodeSpec.genome`, which `rc_decision::NetworkShape::weights`
+/// must agree with (tested there).
+pub const GENOME_INPUTS: usize = 6;
+pub const GENOME_OUTPUTS: usize = 5;
+
+/// The number of weights a spec's genome has for `hidden` neurons (and biases).
+pub fn genome_len(hidden: u8, biases: bool) -> usize {
+    let (h, b) = (hidden as usize, usize::from(biases));
+    h * (GENOME_INPUTS + b) + GENOME_OUTPUTS * (h + b)
+}
+
+/// Whether every node of the suite can take this spec: the same check in each, so that
+/// a spec one node refuses does not start an episode in the others (which would leave
+/// them on an episode the world never plays). Generated instances are checked by their
+/// map kind only: the world's map parameters were validated when it started.
+pub fn check_spec(spec: &EpisodeSpec) -> Result<(), WireError> {
+    check_genome(spec)?;
+    if spec.cells.is_empty() {
+        return match map_kind(spec.map_kind)? {
+            MapKind::Custom => Err(WireError::CustomWithoutCells),
+            _ => Ok(()),
+        };
+    }
+    instance_from_spec(spec, &MapConfig::default()).map(|_| ())
+}
+
+/// The genome part of [`check_spec`] (an empty genome means the decision node's own).
+pub fn check_genome(spec: &EpisodeSpec) -> Result<(), WireError> {
+    if !spec.genome.is_empty() {
+        if spec.hidden == 0 {
+            return Err(WireError::NoHidden);
+        }
+        if let Some((index, &value)) = spec.genome.iter().enumerate().find(|(_, w)| !w.is_finite())
+        {
+            return Err(WireError::GenomeWeight { index, value });
+        }
+        let expected = genome_len(spec.hidden, spec.biases);
+        if spec.genome.len() != expected {
+            return Err(WireError::GenomeLength {
+                len: spec.genome.len(),
+                hidden: spec.hidden,
+                with: if spec.biases { " with biases" } else { "" },
+                expected,
+            });
+        }
+    }
+    Ok(())
 }
 
 pub fn map_kind_code(kind: MapKind) -> u8 {
