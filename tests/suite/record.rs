@@ -137,14 +137,17 @@ fn a_killed_recorder_loses_at_most_its_flush_interval_and_recover_salvages_the_b
     );
     assert!(meta.contains("killed_0.mcap"));
 
-    // The truncated file: `bag info` reads what it can and says it is damaged.
+    // The truncated file: `bag info` reads what it can, says it is damaged, and exits 2.
     let info = Command::new(rc_suite_tests::bin("bag"))
         .arg("info")
         .arg(&bag)
         .output()
         .unwrap();
     let text = String::from_utf8_lossy(&info.stdout);
-    assert!(info.status.success() && text.contains("damaged:"), "{text}");
+    assert!(
+        info.status.code() == Some(2) && text.contains("damaged:"),
+        "{text}"
+    );
 
     let fixed = p.dir.join("fixed");
     let out = Command::new(rc_suite_tests::bin("bag"))

@@ -102,10 +102,12 @@ pub struct Config {
 
 #[derive(Debug, Error)]
 pub enum ConfigError {
+    // Not `#[from]`: that would also make the inner error the source, and a report
+    // would print its message twice.
     #[error("map: {0}")]
-    Map(#[from] MapError),
+    Map(MapError),
     #[error("shunting: {0}")]
-    Shunting(#[from] ParamError),
+    Shunting(ParamError),
     #[error("ga.{name} = {value} is invalid: {why}")]
     Ga {
         name: &'static str,
@@ -114,6 +116,18 @@ pub enum ConfigError {
     },
     #[error("network.hidden must be at least 1")]
     NoHidden,
+}
+
+impl From<MapError> for ConfigError {
+    fn from(e: MapError) -> Self {
+        ConfigError::Map(e)
+    }
+}
+
+impl From<ParamError> for ConfigError {
+    fn from(e: ParamError) -> Self {
+        ConfigError::Shunting(e)
+    }
 }
 
 impl Config {

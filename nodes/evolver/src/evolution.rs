@@ -145,7 +145,7 @@ impl Checkpoint {
 pub enum ResumeError {
     #[error("checkpoint format {0} is not {FORMAT} (written by another version)", FORMAT = Checkpoint::FORMAT)]
     Format(u32),
-    #[error("checkpoint configuration: {0}")]
+    #[error("checkpoint configuration")]
     Config(#[from] ConfigError),
     #[error("checkpoint is inconsistent: {0}")]
     Inconsistent(String),

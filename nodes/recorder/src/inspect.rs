@@ -4,7 +4,8 @@
 use std::collections::BTreeMap;
 use std::io::{Seek, Write};
 
-use mcap::read::{MessageStream, Options};
+use mcap::records::Record;
+use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 use rc_msgs::from_cdr;
 use rc_msgs::rc::EpisodeResult;
 
@@ -41,8 +42,10 @@ pub struct BagInfo {
     pub end_ns: u64,
     pub episodes: Vec<EpisodeInfo>,
     /// Why reading stopped before the end of the file (a truncated or corrupt file),
-    /// after how many messages.
+    /// after how many messages and where: the last message read.
     pub stopped: Option<String>,
+    /// The last message read: its topic and log time.
+    pub last: Option<(String, u64)>,
 }
 
 fn outcome_name(code: u8) -> &'static str {
@@ -56,38 +59,117 @@ fn outcome_name(code: u8) -> &'static str {
     }
 }
 
-/// Reads every message it can, calling `each` with the topic index and the message.
-fn scan(bytes: &[u8], mut each: impl FnMut(usize, &mcap::Message<'_>)) -> BagInfo {
-    let mut info = BagInfo::default();
-    let mut index: BTreeMap<u16, usize> = BTreeMap::new();
-    let stream = match MessageStream::new_with_options(bytes, Options::IgnoreEndMagic.into()) {
-        Ok(s) => s,
-        Err(e) => {
-            info.stopped = Some(format!("not an MCAP file: {e}"));
-            return info;
-        }
-    };
-    for m in stream {
-        let m = match m {
-            Ok(m) => m,
-            Err(e) => {
-                info.stopped = Some(format!("after {} messages: {e}", info.messages));
-                break;
+/// The largest record the reader takes (a message, or a chunk's uncompressed content).
+/// Lengths come from the file: a corrupt one must be refused, not allocated. (The mcap
+/// crate's own message stream sets no limit inside chunks, and a flipped byte there made
+/// it try to allocate 2 EB; found by `tests/damaged.rs`.)
+const RECORD_LIMIT: usize = 1 << 30;
+
+/// A channel as the file declares it.
+struct Channel {
+    topic: String,
+    schema_name: String,
+    schema_data: Vec<u8>,
+    qos: String,
+}
+
+/// One message read, with its channel.
+struct Read<'a> {
+    channel: &'a Channel,
+    log_time: u64,
+    publish_time: u64,
+    data: &'a [u8],
+}
+
+/// Walks the file's records (chunks flattened, CRCs checked), calling `each` per
+/// message in file order; the error that stopped it, if any.
+fn walk(bytes: &[u8], mut each: impl FnMut(u16, Read<'_>)) -> Result<(), String> {
+    let mut reader = LinearReader::new_with_options(
+        LinearReaderOptions::default()
+            .with_skip_end_magic(true)
+            .with_validate_chunk_crcs(true)
+            .with_record_length_limit(RECORD_LIMIT),
+    );
+    let mut rest = bytes;
+    let mut header = false;
+    let mut schemas: BTreeMap<u16, (String, Vec<u8>)> = BTreeMap::new();
+    let mut channels: BTreeMap<u16, Channel> = BTreeMap::new();
+    while let Some(event) = reader.next_event() {
+        let (opcode, data) = match event.map_err(|e| e.to_string())? {
+            LinearReadEvent::ReadRequest(need) => {
+                let n = need.min(rest.len());
+                reader.insert(n).copy_from_slice(&rest[..n]);
+                reader.notify_read(n);
+                rest = &rest[n..];
+                continue;
             }
+            LinearReadEvent::Record { opcode, data } => (opcode, data),
         };
-        let i = *index.entry(m.channel.id).or_insert_with(|| {
-            let schema = m.channel.schema.as_ref();
+        let record = mcap::read::parse_record(opcode, data).map_err(|e| e.to_string())?;
+        if !header && !matches!(record, Record::Header(_)) {
+            return Err("the first record is not the MCAP header".into());
+        }
+        match record {
+            Record::Header(_) => header = true,
+            Record::Schema { header, data } => {
+                schemas.insert(header.id, (header.name, data.into_owned()));
+            }
+            Record::Channel(c) => {
+                let (schema_name, schema_data) =
+                    schemas.get(&c.schema_id).cloned().unwrap_or_default();
+                let qos = c.metadata.get("offered_qos_profiles").cloned();
+                channels.insert(
+                    c.id,
+                    Channel {
+                        topic: c.topic,
+                        schema_name,
+                        schema_data,
+                        qos: qos.unwrap_or_default(),
+                    },
+                );
+            }
+            Record::Message { header, data } => {
+                let Some(channel) = channels.get(&header.channel_id) else {
+                    return Err(format!(
+                        "message {} names channel {}, which the file never declared",
+                        header.sequence, header.channel_id
+                    ));
+                };
+                each(
+                    header.channel_id,
+                    Read {
+                        channel,
+                        log_time: header.log_time,
+                        publish_time: header.publish_time,
+                        data: &data,
+                    },
+                );
+            }
+            _ => {}
+        }
+    }
+    if !header {
+        return Err("the file ends before the MCAP header record".into());
+    }
+    Ok(())
+}
+
+/// Reads every message it can, calling `each` with the topic index and the message.
+fn scan(bytes: &[u8], mut each: impl FnMut(usize, &Read<'_>)) -> BagInfo {
+    let mut info = BagInfo::default();
+    if bytes.len() < 8 || &bytes[..8] != b"\x89MCAP0\r\n" {
+        info.stopped = Some("before any message: not an MCAP file (no MCAP magic)".into());
+        return info;
+    }
+    let mut index: BTreeMap<u16, usize> = BTreeMap::new();
+    let r = walk(bytes, |channel_id, m| {
+        let i = *index.entry(channel_id).or_insert_with(|| {
             info.topics.push(TopicInfo {
                 name: m.channel.topic.clone(),
-                type_name: schema.map(|s| s.name.clone()).unwrap_or_default(),
+                type_name: m.channel.schema_name.clone(),
                 messages: 0,
-                schema: schema.map(|s| s.data.to_vec()).unwrap_or_default(),
-                offered_qos_profiles: m
-                    .channel
-                    .metadata
-                    .get("offered_qos_profiles")
-                    .cloned()
-                    .unwrap_or_default(),
+                schema: m.channel.schema_data.clone(),
+                offered_qos_profiles: m.channel.qos.clone(),
             });
             info.topics.len() - 1
         });
@@ -98,8 +180,9 @@ fn scan(bytes: &[u8], mut each: impl FnMut(usize, &mcap::Message<'_>)) -> BagInf
         info.start_ns = info.start_ns.min(m.log_time);
         info.end_ns = info.end_ns.max(m.log_time);
         info.messages += 1;
+        info.last = Some((m.channel.topic.clone(), m.log_time));
         if info.topics[i].type_name == "rc_msgs/msg/EpisodeResult"
-            && let Ok(r) = from_cdr::<EpisodeResult>(&m.data)
+            && let Ok(r) = from_cdr::<EpisodeResult>(m.data)
         {
             info.episodes.push(EpisodeInfo {
                 topic: m.channel.topic.clone(),
@@ -110,6 +193,13 @@ fn scan(bytes: &[u8], mut each: impl FnMut(usize, &mcap::Message<'_>)) -> BagInf
             });
         }
         each(i, &m);
+    });
+    if let Err(e) = r {
+        let at = match &info.last {
+            Some((topic, ns)) => format!(" (the last read: {topic} at log time {ns} ns)"),
+            None => String::new(),
+        };
+        info.stopped = Some(format!("after {} messages{at}: {e}", info.messages));
     }
     info
 }
@@ -117,18 +207,8 @@ fn scan(bytes: &[u8], mut each: impl FnMut(usize, &mcap::Message<'_>)) -> BagInf
 /// Calls `each(topic, type, log_ns, cdr)` for every readable message, in file order;
 /// what the file holds.
 pub fn for_each_message(bytes: &[u8], mut each: impl FnMut(&str, &str, u64, &[u8])) -> BagInfo {
-    let mut types: Vec<String> = Vec::new();
-    scan(bytes, |i, m| {
-        if types.len() <= i {
-            types.push(
-                m.channel
-                    .schema
-                    .as_ref()
-                    .map(|s| s.name.clone())
-                    .unwrap_or_default(),
-            );
-        }
-        each(&m.channel.topic, &types[i], m.log_time, &m.data)
+    scan(bytes, |_, m| {
+        each(&m.channel.topic, &m.channel.schema_name, m.log_time, m.data)
     })
 }
 
@@ -154,19 +234,12 @@ pub fn salvage<W: Write + Seek>(
         let r = (|| {
             while ids.len() <= i {
                 // Topics appear in first-message order, so `i` is at most ids.len().
-                let t = &m.channel;
-                let schema = t.schema.as_ref();
-                let id = bag.add_topic_with_schema(
-                    &t.topic,
-                    &schema.map(|s| s.name.clone()).unwrap_or_default(),
-                    &schema.map(|s| s.data.to_vec()).unwrap_or_default(),
-                    t.metadata
-                        .get("offered_qos_profiles")
-                        .map_or("", String::as_str),
-                )?;
+                let t = m.channel;
+                let id =
+                    bag.add_topic_with_schema(&t.topic, &t.schema_name, &t.schema_data, &t.qos)?;
                 ids.push(id);
             }
-            bag.write(ids[i], m.log_time, m.publish_time, &m.data)
+            bag.write(ids[i], m.log_time, m.publish_time, m.data)
         })();
         if let Err(e) = r {
             error = Some(e);

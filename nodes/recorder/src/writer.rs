@@ -19,8 +19,16 @@ pub enum BagError {
     DuplicateTopic(String),
     #[error("no topic with id {0}")]
     UnknownTopic(usize),
+    /// (No `#[from]`, which would make the MCAP error the source too: a report would
+    /// print its message twice.)
     #[error("MCAP: {0}")]
-    Mcap(#[from] mcap::McapError),
+    Mcap(mcap::McapError),
+}
+
+impl From<mcap::McapError> for BagError {
+    fn from(e: mcap::McapError) -> Self {
+        BagError::Mcap(e)
+    }
 }
 
 /// A topic's index in the bag.

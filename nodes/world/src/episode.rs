@@ -148,7 +148,7 @@ pub enum EpisodeError {
     ExpectsDecision,
     #[error("the episode expects a move, not a decision")]
     ExpectsMove,
-    #[error("move from {from:?} to {to:?} is not to an 8-neighbour inside the grid or a stay")]
+    #[error("move from {from} to {to} is not to an 8-neighbour inside the grid or a stay")]
     BadMove { from: Cell, to: Cell },
 }
 

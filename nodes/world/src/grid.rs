@@ -47,6 +47,13 @@ pub struct Cell {
     pub y: u16,
 }
 
+/// `(x, y)`, as messages and errors show a cell.
+impl std::fmt::Display for Cell {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "({}, {})", self.x, self.y)
+    }
+}
+
 impl Cell {
     pub const fn new(x: u16, y: u16) -> Cell {
         Cell { x, y }

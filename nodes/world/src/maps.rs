@@ -124,7 +124,7 @@ impl Default for MapConfig {
 pub enum MapError {
     #[error(transparent)]
     Grid(#[from] GridError),
-    #[error("{what} ({value}) is outside the {width}x{height} grid")]
+    #[error("{what} = {value} is outside the {width}x{height} grid")]
     Outside {
         what: &'static str,
         value: String,
@@ -155,7 +155,7 @@ pub enum MapError {
         free: usize,
         left_free: usize,
     },
-    #[error("the start {start:?} is outside the {width}x{height} grid")]
+    #[error("the start {start} is outside the {width}x{height} grid")]
     StartOutside {
         start: Cell,
         width: u16,
@@ -225,7 +225,7 @@ impl MapConfig {
             height: self.height,
         };
         if self.resource.x >= self.width || self.resource.y >= self.height {
-            return Err(outside("resource", format!("{:?}", self.resource)));
+            return Err(outside("resource", self.resource.to_string()));
         }
         if self.bridge_row >= self.height {
             return Err(outside("bridge_row", self.bridge_row.to_string()));
@@ -563,7 +563,7 @@ mod tests {
             Instance::custom(g, Cell::new(5, 0))
                 .unwrap_err()
                 .to_string(),
-            "the start Cell { x: 5, y: 0 } is outside the 5x2 grid"
+            "the start (5, 0) is outside the 5x2 grid"
         );
         let none = Grid::parse(&["..w.."]).unwrap();
         assert_eq!(

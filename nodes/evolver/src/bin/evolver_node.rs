@@ -238,6 +238,17 @@ async fn run() -> Result<()> {
         settings.max_override = *max_tournaments;
     }
     settings.config.validate()?;
+    // Files first: a bad one is reported at once, not after waiting for the suite.
+    let genome = match &cli.command {
+        Command::Demo { genome, .. } => Some(load_genome(genome.as_deref())?),
+        Command::Evolve { .. } => None,
+    };
+    let start = match &cli.command {
+        Command::Evolve {
+            resume: Some(path), ..
+        } => Some(files::read_checkpoint(path)?),
+        _ => None,
+    };
     let mut node = SuiteNode::new("evolver", &ros, &settings)?;
     let specs = node.publisher::<EpisodeSpec>(Topic::Spec)?;
     let windows = node.publisher::<WindowStats>(Topic::Window)?;
@@ -279,15 +290,9 @@ async fn run() -> Result<()> {
     let stop = pin!(shutdown_signal());
     let work = async {
         match &cli.command {
-            Command::Demo { genome, seed, json } => {
-                demo(
-                    &mut remote,
-                    &settings,
-                    genome.as_deref(),
-                    *seed,
-                    json.as_deref(),
-                )
-                .await?
+            Command::Demo { seed, json, .. } => {
+                let genome = genome.as_ref().expect("loaded above for a demo");
+                demo(&mut remote, &settings, genome, *seed, json.as_deref()).await?
             }
             Command::Evolve {
                 json,
@@ -300,12 +305,11 @@ async fn run() -> Result<()> {
                     path: checkpoint.clone().or_else(|| resume.clone()),
                     every: *checkpoint_every,
                 };
-                let start = resume.as_deref().map(files::read_checkpoint).transpose()?;
                 evolve(
                     &mut remote,
                     &windows,
                     &settings,
-                    start,
+                    start.clone(),
                     &saving,
                     json.as_deref(),
                 )
@@ -350,11 +354,10 @@ fn load_genome(path: Option<&std::path::Path>) -> Result<Genome> {
 async fn demo(
     remote: &mut Remote<'_>,
     settings: &Settings,
-    genome: Option<&std::path::Path>,
+    genome: &Genome,
     seed: u64,
     json: Option<&std::path::Path>,
 ) -> Result<()> {
-    let genome = load_genome(genome)?;
     let config = &settings.config;
     let mut lines = String::new();
     for kind in [
@@ -366,7 +369,7 @@ async fn demo(
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let instance = Instance::generate(kind, &config.map, &mut rng)?;
         let result = remote
-            .run(spec_for(0, &instance, &genome, config.episode))
+            .run(spec_for(0, &instance, genome, config.episode))
             .await?;
         let (report, path) = report_of(&result).map_err(anyhow::Error::msg)?;
         remote.node.info(&format!(

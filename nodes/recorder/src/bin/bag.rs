@@ -75,6 +75,36 @@ fn mcap_file(bag: &Path) -> Result<PathBuf> {
     }
 }
 
+/// What a bag directory's metadata.yaml says against the file, if it disagrees (a
+/// recorder killed between flushes leaves one that lags the file).
+fn metadata_note(bag: &Path, messages: u64) -> Option<String> {
+    let path = bag.join("metadata.yaml");
+    if !bag.is_dir() {
+        return None;
+    }
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Some(format!(
+            "{} is missing or unreadable (`bag recover` writes one)",
+            path.display()
+        ));
+    };
+    let count = text
+        .lines()
+        .find_map(|l| l.strip_prefix("  message_count: "))
+        .and_then(|n| n.trim().parse::<u64>().ok());
+    match count {
+        None => Some(format!(
+            "{} has no message_count: it is not rosbag2 metadata (`bag recover` writes one)",
+            path.display()
+        )),
+        Some(n) if n != messages => Some(format!(
+            "{} says {n} messages, the file holds {messages} that can be read",
+            path.display()
+        )),
+        Some(_) => None,
+    }
+}
+
 fn main() -> Result<()> {
     match Cli::parse().command {
         Command::Info { bag } => {
@@ -102,8 +132,16 @@ fn main() -> Result<()> {
                     );
                 }
             }
+            if let Some(note) = metadata_note(&bag, info.messages) {
+                println!("note:     {note}");
+            }
             if let Some(why) = info.stopped {
-                println!("damaged:  reading stopped {why}; `bag recover` salvages what was read");
+                println!(
+                    "damaged:  reading stopped {why}, in a file of {} bytes; `bag recover` salvages what was read",
+                    bytes.len()
+                );
+                // Damaged, and said so: not a failure to read, not a clean bill either.
+                std::process::exit(2);
             }
         }
         Command::Play { bag, rate, wait_ms } => {
