@@ -75,7 +75,8 @@ planner="${planner:-$bin/planner_node}"
 export ROS_DOMAIN_ID="$domain"
 ros_args=()
 [ -n "$ns" ] && ros_args=(--ros-args -r "__ns:=$ns")
-logs="$root/target/suite-logs/$(date +%Y%m%d-%H%M%S)"
+# The process id keeps two suites started in the same second apart.
+logs="$root/target/suite-logs/$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$logs"
 
 pids=()

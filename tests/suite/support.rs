@@ -6,13 +6,14 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-/// A node binary of this workspace, next to the test executable's directory.
+/// A node binary of this workspace: in `target/<profile>/`, beside this executable (a
+/// bench binary) or above it (a test, in `target/<profile>/deps/`).
 pub fn bin(name: &str) -> PathBuf {
     let exe = std::env::current_exe().expect("the test knows where it is");
-    let dir = exe
-        .parent()
-        .and_then(Path::parent)
-        .expect("test executables live in target/<profile>/deps");
+    let mut dir = exe.parent().expect("an executable lives in a directory");
+    if dir.file_name().is_some_and(|d| d == "deps") {
+        dir = dir.parent().expect("deps lives in target/<profile>");
+    }
     let path = dir.join(name);
     assert!(
         path.exists(),
@@ -76,6 +77,22 @@ impl Procs {
             let cmd = self.command(binary);
             self.spawn(label, cmd);
         }
+    }
+
+    /// The process id of a background process.
+    pub fn pid(&self, label: &str) -> Option<u32> {
+        self.children
+            .iter()
+            .find(|(l, _)| l == label)
+            .map(|(_, c)| c.id())
+    }
+
+    /// Whether a background process has exited.
+    pub fn exited(&mut self, label: &str) -> bool {
+        self.children
+            .iter_mut()
+            .find(|(l, _)| l == label)
+            .is_some_and(|(_, c)| c.try_wait().ok().flatten().is_some())
     }
 
     /// Takes a background process out of the set (its caller now stops it).

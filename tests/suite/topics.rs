@@ -429,3 +429,19 @@ fn nodes_exit_cleanly_on_sigterm() {
         );
     }
 }
+
+#[test]
+fn a_short_soak_loses_no_episode() {
+    // The soak binary's own check, at CI size: 50 tournaments over topics equal the
+    // in-process run (`cargo run --release -p rc-suite-tests --bin soak` is the long one).
+    let mut p = Procs::new("soak", 76);
+    let mut cmd = std::process::Command::new(rc_suite_tests::bin("soak"));
+    cmd.args(["--episodes", "450"]).env("ROS_DOMAIN_ID", "76");
+    let out = p.run_ok("soak", cmd, 3 * MINUTE);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("soak: 450 episodes over topics")
+            && text.contains("result: identical to the in-process evolution"),
+        "{text}"
+    );
+}

@@ -47,8 +47,8 @@ enum Command {
     /// force" one, from its decision table, with its play on fresh instances.
     Strategies(StrategiesArgs),
     /// Regenerate the README's results: `replicate`, `figures` and `strategies` into
-    /// `--out`, and with `--choices` every row of the study of the open choices into
-    /// `<out>/choices/<name>`.
+    /// `--out`, and with `--choices` every row of the study of the open choices (its
+    /// replication and strategy table) into `<out>/choices/<name>`.
     Results(ResultsArgs),
 }
 
@@ -83,7 +83,14 @@ const CHOICES: &[(&str, &[&str])] = &[
     ("one-decision", &["--step-order", "one-decision"]),
     ("spare-all-tied", &["--ties", "spare-all-tied"]),
     ("staged", &["--curriculum", "staged"]),
+    (
+        "iota-zero-insulate-plateau-stay",
+        &["--iota-zero", "insulate", "--plateau", "stay"],
+    ),
 ];
+
+/// Rows of the study whose figures are drawn too (the README shows their champion).
+const DRAWN: &[&str] = &["iota-zero-insulate"];
 
 #[derive(clap::Args)]
 struct StrategiesArgs {
@@ -352,25 +359,33 @@ fn results(args: ResultsArgs) -> Result<()> {
         w.extend(extra.iter().map(|s| s.to_string()));
         sub(&w)
     };
+    // The figures and the strategy table of the runs in `dir`.
+    let analyse = |dir: &str, figures: bool| -> Result<()> {
+        let runs = format!("{dir}/replicate.json");
+        if figures {
+            sub(&[
+                "figures".into(),
+                "--runs".into(),
+                runs.clone(),
+                "--out".into(),
+                dir.to_string(),
+            ])?;
+        }
+        sub(&[
+            "strategies".into(),
+            "--runs".into(),
+            runs,
+            "--out".into(),
+            format!("{dir}/strategies.md"),
+        ])
+    };
     replicate(&out, &[])?;
-    let runs = format!("{out}/replicate.json");
-    sub(&[
-        "figures".into(),
-        "--runs".into(),
-        runs.clone(),
-        "--out".into(),
-        out.clone(),
-    ])?;
-    sub(&[
-        "strategies".into(),
-        "--runs".into(),
-        runs,
-        "--out".into(),
-        format!("{out}/strategies.md"),
-    ])?;
+    analyse(&out, true)?;
     if args.choices {
         for (name, options) in CHOICES {
-            replicate(&format!("{out}/choices/{name}"), options)?;
+            let dir = format!("{out}/choices/{name}");
+            replicate(&dir, options)?;
+            analyse(&dir, DRAWN.contains(name))?;
         }
     }
     Ok(())

@@ -363,6 +363,10 @@ fn results_regenerates_every_table_and_figure() {
         ("one-decision", r#""step_order": "one_decision""#),
         ("spare-all-tied", r#""ties": "spare_all_tied""#),
         ("staged", r#""curriculum": "staged""#),
+        (
+            "iota-zero-insulate-plateau-stay",
+            r#""zero_iota": "insulate""#,
+        ),
     ] {
         let table =
             std::fs::read_to_string(small.join("choices").join(name).join("table1.md")).unwrap();
@@ -371,6 +375,16 @@ fn results_regenerates_every_table_and_figure() {
             "{name}: {table}"
         );
         assert!(table.contains(change), "{name} lacks {change}: {table}");
+        let dir = small.join("choices").join(name);
+        assert!(
+            dir.join("strategies.md").is_file(),
+            "{name}: no strategies.md"
+        );
+        assert_eq!(
+            dir.join("fig4_solves.png").exists(),
+            name == "iota-zero-insulate",
+            "{name}: figures"
+        );
     }
 }
 

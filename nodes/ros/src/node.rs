@@ -152,13 +152,21 @@ impl SuiteNode {
             .map_err(|e| anyhow!("cannot subscribe to {}: {e:?}", self.topic_name(topic)))
     }
 
-    /// Logs to the terminal (tracing) and to `/rosout`.
+    /// Logs to the terminal (tracing) and to `/rosout`. Debug messages go to `/rosout`
+    /// only when debug logging is on (as in rcl, where the logger level filters both):
+    /// `/rosout` is transient local, and RustDDS keeps up to 8,192 samples of such a
+    /// writer, so a debug line per message would grow every node by megabytes.
     pub fn log(&self, level: LogLevel, message: &str) {
         match level {
             LogLevel::Fatal | LogLevel::Error => tracing::error!("{message}"),
             LogLevel::Warn => tracing::warn!("{message}"),
             LogLevel::Info => tracing::info!("{message}"),
-            LogLevel::Debug => tracing::debug!("{message}"),
+            LogLevel::Debug => {
+                tracing::debug!("{message}");
+                if !tracing::enabled!(tracing::Level::DEBUG) {
+                    return;
+                }
+            }
         }
         self.node.rosout_raw(
             ros2_client::builtin_interfaces::Time::now(),
@@ -173,6 +181,10 @@ impl SuiteNode {
 
     pub fn info(&self, message: &str) {
         self.log(LogLevel::Info, message);
+    }
+
+    pub fn debug(&self, message: &str) {
+        self.log(LogLevel::Debug, message);
     }
 
     pub fn warn(&self, message: &str) {

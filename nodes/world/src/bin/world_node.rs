@@ -25,6 +25,11 @@ struct Cli {}
 
 struct Pubs {
     occupancy: Publisher<OccupancyGrid>,
+    /// The latest occupancy grid, held back while nobody subscribes: the topic is
+    /// transient local (a viewer joining late gets the map, as from a map server), and
+    /// RustDDS keeps up to 8,192 samples of such a writer that no reader has acked.
+    /// Sent when a subscriber appears.
+    held: Option<OccupancyGrid>,
     objects: Publisher<ObjectGrid>,
     state: Publisher<AnimatState>,
     moves: Publisher<AnimatState>,
@@ -34,10 +39,14 @@ struct Pubs {
 }
 
 impl Pubs {
-    fn send(&self, node: &SuiteNode, outs: Vec<Out>) {
+    fn send(&mut self, node: &SuiteNode, outs: Vec<Out>) {
         for out in outs {
             let r = match out {
-                Out::Occupancy(m) => self.occupancy.publish(m).map_err(|e| format!("{e:?}")),
+                Out::Occupancy(m) => {
+                    self.held = Some(m);
+                    self.occupancy_if_watched(node);
+                    Ok(())
+                }
                 Out::Objects(m) => self.objects.publish(m).map_err(|e| format!("{e:?}")),
                 Out::State(m) if m.phase == AnimatState::PHASE_MOVE => {
                     self.moves.publish(m).map_err(|e| format!("{e:?}"))
@@ -46,7 +55,8 @@ impl Pubs {
                 Out::Animat(m) => self.animat.publish(m).map_err(|e| format!("{e:?}")),
                 Out::Clock(m) => self.clock.publish(m).map_err(|e| format!("{e:?}")),
                 Out::Result(m) => {
-                    node.info(&format!(
+                    // Per episode: debug (an evolution runs hundreds of thousands).
+                    node.debug(&format!(
                         "episode {} ended: outcome {} after {} steps",
                         m.episode_id, m.outcome, m.steps
                     ));
@@ -55,6 +65,16 @@ impl Pubs {
             };
             if let Err(e) = r {
                 node.warn(&format!("publish failed: {e}"));
+            }
+        }
+    }
+
+    /// Publishes the held occupancy grid if anyone subscribes to it.
+    fn occupancy_if_watched(&mut self, node: &SuiteNode) {
+        if self.held.is_some() && self.occupancy.get_subscription_count(node.node()) > 0 {
+            let m = self.held.take().expect("checked");
+            if let Err(e) = self.occupancy.publish(m) {
+                node.warn(&format!("publish failed: {e:?}"));
             }
         }
     }
@@ -72,8 +92,9 @@ async fn run() -> Result<()> {
     let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
     let decisions = node.subscription::<Decision>(Topic::Decision)?;
     let next_cells = node.subscription::<NextCell>(Topic::NextCell)?;
-    let pubs = Pubs {
+    let mut pubs = Pubs {
         occupancy: node.publisher(Topic::Occupancy)?,
+        held: None,
         objects: node.publisher(Topic::Objects)?,
         state: node.publisher(Topic::State)?,
         moves: node.publisher(Topic::Move)?,
@@ -90,11 +111,17 @@ async fn run() -> Result<()> {
     let mut decisions = pin!(decisions.async_stream());
     let mut next_cells = pin!(next_cells.async_stream());
     let mut stop = pin!(shutdown_signal());
+    // How often a held occupancy grid looks for a subscriber.
+    let mut watch = tokio::time::interval(std::time::Duration::from_millis(250));
     node.info("world ready");
     loop {
         let waiting = world.request().is_some();
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
+            _ = watch.tick(), if pubs.held.is_some() => {
+                pubs.occupancy_if_watched(&node);
+                continue;
+            }
             _ = tokio::time::sleep_until(last_progress + resend), if waiting => {
                 resends += 1;
                 Ok(Ok(world.resend()))
