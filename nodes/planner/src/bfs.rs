@@ -53,6 +53,49 @@ pub fn distances(
     dist
 }
 
+/// Shortest 8-connected path lengths to `target` (orthogonal steps 1, diagonal steps
+/// sqrt 2, any move between free cells allowed, as the animat moves) on a row-major
+/// grid of `blocked` flags; `f64::INFINITY` where unreachable. Dijkstra: the exact
+/// reference for path lengths.
+pub fn octile_distances(width: u16, height: u16, blocked: &[bool], target: Cell) -> Vec<f64> {
+    use std::cmp::Reverse;
+    let (w, h) = (width as i32, height as i32);
+    assert_eq!(blocked.len(), (w * h) as usize, "one flag per cell");
+    let mut dist = vec![f64::INFINITY; blocked.len()];
+    let mut heap = std::collections::BinaryHeap::new();
+    let t = (target.y as i32 * w + target.x as i32) as usize;
+    dist[t] = 0.0;
+    // Distances are non-negative, so their bits order like the numbers.
+    heap.push(Reverse((0f64.to_bits(), t)));
+    while let Some(Reverse((bits, i))) = heap.pop() {
+        let d = f64::from_bits(bits);
+        if d > dist[i] {
+            continue;
+        }
+        let (x, y) = ((i as i32) % w, (i as i32) / w);
+        for &(dx, dy) in &NEIGHBOURS {
+            let (nx, ny) = (x + dx as i32, y + dy as i32);
+            if nx < 0 || ny < 0 || nx >= w || ny >= h {
+                continue;
+            }
+            let j = (ny * w + nx) as usize;
+            if blocked[j] {
+                continue;
+            }
+            let step = if dx != 0 && dy != 0 {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            };
+            if d + step < dist[j] {
+                dist[j] = d + step;
+                heap.push(Reverse(((d + step).to_bits(), j)));
+            }
+        }
+    }
+    dist
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -68,5 +111,19 @@ mod tests {
             2, 2, 2, 3, 4,
         ];
         assert_eq!(d, expect);
+    }
+
+    #[test]
+    fn octile_distances_count_diagonals_as_sqrt_2() {
+        // . . #
+        // . # .
+        // . . .
+        let blocked = [false, false, true, false, true, false, false, false, false];
+        let d = octile_distances(3, 3, &blocked, Cell::new(0, 0));
+        let r2 = std::f64::consts::SQRT_2;
+        assert_eq!(d[1], 1.0);
+        assert_eq!(d[2], f64::INFINITY);
+        assert_eq!(d[5], 1.0 + 2.0 * r2);
+        assert_eq!(d[8], 2.0 + r2);
     }
 }

@@ -8,15 +8,18 @@
 //! - [`params`]: A, E, the weight rule and the convergence rule, validated so that a
 //!   setting whose activity would diverge is refused with the reason.
 //! - [`field`]: the landscape: settling to the steady state and integrating in time.
+//! - [`logfield`]: the same steady state as log-activities, for grids of any size.
 //! - [`navigate`]: gradient ascent, with the tie and plateau rules.
 //! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
 
 pub mod bfs;
 pub mod field;
+pub mod logfield;
 pub mod navigate;
 pub mod params;
 pub mod session;
 
 pub use field::{HELD, Inputs, Landscape, Settle, Shunting, class_signs};
+pub use logfield::{Activity, LogField, LogSettle};
 pub use navigate::next_cell;
 pub use params::{ParamError, Plateau, ShuntingParams, WeightRule, ZeroIota};
