@@ -123,7 +123,8 @@ mod tests {
         let r2 = std::f64::consts::SQRT_2;
         assert_eq!(d[1], 1.0);
         assert_eq!(d[2], f64::INFINITY);
-        assert_eq!(d[5], 1.0 + 2.0 * r2);
+        // Corners may be cut, as the animat moves: (1, 0) to (2, 1) is one diagonal.
+        assert_eq!(d[5], 1.0 + r2);
         assert_eq!(d[8], 2.0 + r2);
     }
 }
