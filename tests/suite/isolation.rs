@@ -6,12 +6,7 @@ use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use rc_decision::{DecisionTable, Genome};
-use rc_evolver::Runner;
 use rc_suite_tests::{read_bag, scratch};
-use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
 use serde_json::Value;
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
@@ -72,34 +67,10 @@ fn finish(mut children: Vec<(Child, &Path)>) {
 
 /// The champion's paths on seed `seed`'s instances of maps 1-3 and Fig. 5, in process.
 fn paths(seed: u64) -> Vec<Value> {
-    let champion: Genome = serde_json::from_str(
-        &std::fs::read_to_string(format!("{ROOT}/launch_scripts/champion.json")).unwrap(),
-    )
-    .unwrap();
-    let c = MapConfig::default();
-    let mut runner = Runner::new(
-        c.width,
-        c.height,
-        Default::default(),
-        EpisodeRules::default(),
-    )
-    .unwrap();
-    let table = DecisionTable::new(&champion);
-    [
-        MapKind::Bridged,
-        MapKind::Narrow,
-        MapKind::Wide,
-        MapKind::Dynamic,
-    ]
-    .iter()
-    .map(|&kind| {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let instance = Instance::generate(kind, &c, &mut rng).unwrap();
-        let mut path = Vec::new();
-        runner.run(&instance, &table, Some(&mut path));
-        Value::Array(path.iter().map(|c| serde_json::json!([c.x, c.y])).collect())
-    })
-    .collect()
+    rc_suite_tests::demo_in_process(&rc_suite_tests::champion(), seed)
+        .iter()
+        .map(|(_, _, path)| rc_suite_tests::path_json(path))
+        .collect()
 }
 
 /// The bag holds exactly its own suite's four episodes, under its namespace only.

@@ -6,12 +6,8 @@
 use std::process::Command;
 use std::time::Duration;
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use rc_decision::{DecisionTable, Genome};
-use rc_evolver::Runner;
 use rc_suite_tests::{Procs, read_bag};
-use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
+use rc_world::{EpisodeRules, MapConfig};
 use serde_json::Value;
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
@@ -57,35 +53,10 @@ fn the_demo_is_recorded_and_the_bag_opens_in_independent_readers() {
     assert!(r["metadata"]["/rec/planner/landscape"].as_u64().unwrap() > 100);
 
     // The recorded episodes are the champion's in-process ones (seed 1 instances).
-    let champion: Genome = serde_json::from_str(
-        &std::fs::read_to_string(format!("{ROOT}/launch_scripts/champion.json")).unwrap(),
-    )
-    .unwrap();
-    let c = MapConfig::default();
-    let mut runner = Runner::new(
-        c.width,
-        c.height,
-        Default::default(),
-        EpisodeRules::default(),
-    )
-    .unwrap();
-    let table = DecisionTable::new(&champion);
     let results = r["results"].as_array().unwrap();
-    for (kind, rec) in [
-        MapKind::Bridged,
-        MapKind::Narrow,
-        MapKind::Wide,
-        MapKind::Dynamic,
-    ]
-    .iter()
-    .zip(results)
-    {
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
-        let instance = Instance::generate(*kind, &c, &mut rng).unwrap();
-        let mut path = Vec::new();
-        let report = runner.run(&instance, &table, Some(&mut path));
-        let want: Vec<Value> = path.iter().map(|c| serde_json::json!([c.x, c.y])).collect();
-        assert_eq!(rec["path"], Value::Array(want), "{kind:?}");
+    let want = rc_suite_tests::demo_in_process(&rc_suite_tests::champion(), 1);
+    for ((kind, report, path), rec) in want.iter().zip(results) {
+        assert_eq!(rec["path"], rc_suite_tests::path_json(path), "{kind:?}");
         assert_eq!(rec["steps"], report.steps);
     }
 }

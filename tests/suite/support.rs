@@ -238,3 +238,57 @@ pub fn read_bag(bag: &Path) -> serde_json::Value {
     );
     serde_json::from_slice(&out.stdout).expect("read_bag.py prints JSON")
 }
+
+/// The demo's episodes in process: `genome` on seed `seed`'s instance of maps 1, 2, 3
+/// and the Fig. 5 map (what `evolver_node demo --seed` plays through the nodes), each
+/// with its report and path (the start cell, then the cell after every move).
+pub fn demo_in_process(
+    genome: &rc_decision::Genome,
+    seed: u64,
+) -> Vec<(
+    rc_world::MapKind,
+    rc_evolver::EpisodeReport,
+    Vec<rc_world::Cell>,
+)> {
+    use rand::SeedableRng;
+    use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
+    let c = MapConfig::default();
+    let mut runner = rc_evolver::Runner::new(
+        c.width,
+        c.height,
+        Default::default(),
+        EpisodeRules::default(),
+    )
+    .expect("default parameters are valid");
+    let table = rc_decision::DecisionTable::new(genome);
+    [
+        MapKind::Bridged,
+        MapKind::Narrow,
+        MapKind::Wide,
+        MapKind::Dynamic,
+    ]
+    .into_iter()
+    .map(|kind| {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let instance = Instance::generate(kind, &c, &mut rng).expect("default maps");
+        let mut path = Vec::new();
+        let report = runner.run(&instance, &table, Some(&mut path));
+        (kind, report, path)
+    })
+    .collect()
+}
+
+/// The committed champion genome (`launch_scripts/champion.json`).
+pub fn champion() -> rc_decision::Genome {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../launch_scripts/champion.json"
+    ))
+    .expect("the committed champion");
+    serde_json::from_str(&text).expect("the champion parses")
+}
+
+/// A path as the bag readers report it: `[[x, y], ...]`.
+pub fn path_json(path: &[rc_world::Cell]) -> serde_json::Value {
+    serde_json::Value::Array(path.iter().map(|c| serde_json::json!([c.x, c.y])).collect())
+}

@@ -6,39 +6,20 @@ use std::time::Duration;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_decision::{DecisionTable, Genome};
-use rc_evolver::{Config, Evolution, RunResult, Runner};
+use rc_evolver::{Config, Evolution, RunResult};
 use rc_suite_tests::Procs;
-use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
 use serde_json::Value;
 
 const MINUTE: Duration = Duration::from_secs(60);
 
 /// What `evolver_node demo` must print for a genome: the in-process runs.
 fn in_process_demo(genome: &Genome, seed: u64) -> Vec<Value> {
-    let c = MapConfig::default();
-    let mut runner = Runner::new(
-        c.width,
-        c.height,
-        Default::default(),
-        EpisodeRules::default(),
-    )
-    .unwrap();
-    let table = DecisionTable::new(genome);
-    [
-        MapKind::Bridged,
-        MapKind::Narrow,
-        MapKind::Wide,
-        MapKind::Dynamic,
-    ]
-    .iter()
-    .map(|&kind| {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let instance = Instance::generate(kind, &c, &mut rng).unwrap();
-        let mut path = Vec::new();
-        let report = runner.run(&instance, &table, Some(&mut path));
-        serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path })
-    })
-    .collect()
+    rc_suite_tests::demo_in_process(genome, seed)
+        .into_iter()
+        .map(|(kind, report, path)| {
+            serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path })
+        })
+        .collect()
 }
 
 fn lines(path: &std::path::Path) -> Vec<Value> {
@@ -81,12 +62,7 @@ fn several_genomes_over_topics_play_exactly_as_in_process() {
     let mut genomes: Vec<Genome> = (0..3)
         .map(|_| rc_evolver::ga::random_genome(config.network, &config.ga, &mut rng))
         .collect();
-    let champion = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../launch_scripts/champion.json"
-    ))
-    .unwrap();
-    genomes.push(serde_json::from_str(&champion).unwrap());
+    genomes.push(rc_suite_tests::champion());
     let mut outcomes = Vec::new();
     for (i, genome) in genomes.iter().enumerate() {
         let file = p.dir.join(format!("genome-{i}.json"));

@@ -57,13 +57,7 @@ impl DecisionNode {
     pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<DecisionMsg>, Dropped> {
         let mut gate = self.gate;
         gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
-        if let Err(e) = rc_world::wire::check_spec(spec) {
-            let d = Dropped::new(
-                DropReason::Invalid,
-                format!("spec {}: {e}", spec.episode_id),
-            );
-            return Err(self.drop(d));
-        }
+        rc_world::wire::admit_spec(spec).map_err(|d| self.drop(d))?;
         let table = if spec.genome.is_empty() {
             match &self.own {
                 Some(t) => *t,

@@ -93,13 +93,7 @@ impl PlannerNode {
         // three start the same episodes.
         let mut gate = self.gate;
         gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
-        if let Err(e) = rc_world::wire::check_spec(spec) {
-            let d = Dropped::new(
-                DropReason::Invalid,
-                format!("spec {}: {e}", spec.episode_id),
-            );
-            return Err(self.drop(d));
-        }
+        rc_world::wire::admit_spec(spec).map_err(|d| self.drop(d))?;
         self.gate = gate;
         self.grid = None;
         self.decisions.clear();

@@ -76,6 +76,17 @@ pub fn check_spec(spec: &EpisodeSpec) -> Result<(), WireError> {
     instance_from_spec(spec, &MapConfig::default()).map(|_| ())
 }
 
+/// [`check_spec`] as a node reports it: a refused spec is dropped as invalid, with the
+/// reason.
+pub fn admit_spec(spec: &EpisodeSpec) -> Result<(), rc_msgs::lockstep::Dropped> {
+    check_spec(spec).map_err(|e| {
+        rc_msgs::lockstep::Dropped::new(
+            rc_msgs::lockstep::DropReason::Invalid,
+            format!("spec {}: {e}", spec.episode_id),
+        )
+    })
+}
+
 /// The genome part of [`check_spec`] (an empty genome means the decision node's own).
 pub fn check_genome(spec: &EpisodeSpec) -> Result<(), WireError> {
     if !spec.genome.is_empty() {
