@@ -48,9 +48,10 @@
 //! `examples/large_settle.rs` on random maps with 10% obstacles: 44, 70, 118, 211 and
 //! 363 sweep pairs at 64, 128, 256, 512 and 1024 cells a side; 43-49 s at 1024 on one
 //! core of this machine, where gradient ascent then crosses the map along a path 1.0055
-//! times the shortest: `tests/large.rs`). Neither the settle order nor a steeper seed changed that;
-//! over-relaxation (1.4) cut it to 12 sweep pairs at 256 and 512 but ran away on some
-//! RC landscapes. A settle fast enough for real-size maps is still to come.
+//! times the shortest: `tests/large.rs`). Neither visiting cells in the field's own
+//! order, nor a seed with the open-space decay rate, nor over-relaxation (capped or
+//! not: the uncapped runs that seemed to converge in 12 sweeps had gone NaN) changed
+//! that. A settle fast enough for real-size maps is still to come.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -257,7 +258,9 @@ impl LogField {
             }
             let mut change = 0.0f64;
             for &i in order.iter().rev() {
-                change = change.max(update(&mut log, &mut negative, i));
+                let c = update(&mut log, &mut negative, i);
+                // A NaN would slip through `max`: it must never count as converged.
+                change = if c.is_nan() { f64::INFINITY } else { change.max(c) };
             }
             settle.sweeps = sweep;
             if change <= params.tolerance {
