@@ -8,13 +8,17 @@
 //! - [`params`]: A, E, the weight rule and the convergence rule, validated so that a
 //!   setting whose activity would diverge is refused with the reason.
 //! - [`field`]: the landscape: settling to the steady state and integrating in time.
+//! - [`grid_plan`]: start-to-goal paths on a general grid, by the field or a wavefront.
 //! - [`logfield`]: the same steady state as log-activities, for grids of any size.
+//! - [`movingai`]: the Moving AI `.map`/`.scen` formats and a map and scenario generator.
 //! - [`navigate`]: gradient ascent, with the tie and plateau rules.
 //! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
 
 pub mod bfs;
 pub mod field;
+pub mod grid_plan;
 pub mod logfield;
+pub mod movingai;
 pub mod navigate;
 pub mod params;
 pub mod session;

@@ -260,7 +260,11 @@ impl LogField {
             for &i in order.iter().rev() {
                 let c = update(&mut log, &mut negative, i);
                 // A NaN would slip through `max`: it must never count as converged.
-                change = if c.is_nan() { f64::INFINITY } else { change.max(c) };
+                change = if c.is_nan() {
+                    f64::INFINITY
+                } else {
+                    change.max(c)
+                };
             }
             settle.sweeps = sweep;
             if change <= params.tolerance {

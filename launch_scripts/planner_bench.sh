@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The planner comparison of the README: generates Moving AI maps and scenarios (seed 1)
+# and runs `planner bench` with both planners on each, printing one summary line a run.
+# Maps and JSON results go to target/planner-bench/.
+#
+#   launch_scripts/planner_bench.sh [--no-build]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+[ "${1:-}" = --no-build ] || (cd "$root" && cargo build --release --quiet -p rc-planner --bin planner)
+p="$root/target/release/planner"
+out="$root/target/planner-bench"
+mkdir -p "$out"
+"$p" generate --kind rc --scenarios 30 --out "$out/rc"
+"$p" generate --kind random --size 64 --scenarios 20 --out "$out/random-64"
+"$p" generate --kind maze --size 63 --scenarios 20 --out "$out/maze-63"
+"$p" generate --kind rooms --size 64 --scenarios 20 --out "$out/rooms-64"
+"$p" generate --kind random --size 256 --scenarios 5 --out "$out/random-256"
+"$p" generate --kind rooms --size 256 --room 16 --scenarios 5 --out "$out/rooms-256"
+for m in rc random-64 maze-63 rooms-64 random-256 rooms-256; do
+    for planner in shunting wavefront; do
+        "$p" bench --map "$out/$m.map" --scen "$out/$m.map.scen" --planner "$planner" \
+            --json "$out/$m-$planner.json" 2>/dev/null
+    done
+done

@@ -1,0 +1,143 @@
+//! Planning on a general grid (a Moving AI map, an occupancy grid): from a start to a
+//! goal, by the shunting field or by a wavefront, as a path of cells.
+
+use rc_world::{Cell, NEIGHBOURS};
+
+use crate::bfs::octile_distances;
+use crate::logfield::LogField;
+use crate::movingai::GridMap;
+use crate::params::{ParamError, ShuntingParams};
+
+/// Which planner.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlannerKind {
+    /// Gradient ascent on Eq. 1's steady state (log space, any size), the goal the
+    /// only target and blocked cells obstacles.
+    Shunting,
+    /// Descent on the exact path-length map from the goal (Dijkstra): the wavefront
+    /// planner, optimal by construction.
+    Wavefront,
+}
+
+/// A planned path.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Start, then every cell moved to.
+    pub path: Vec<Cell>,
+    pub reached: bool,
+    /// Orthogonal steps 1, diagonal sqrt 2.
+    pub length: f64,
+}
+
+fn step_length(a: Cell, b: Cell) -> f64 {
+    if a.x != b.x && a.y != b.y {
+        std::f64::consts::SQRT_2
+    } else if a == b {
+        0.0
+    } else {
+        1.0
+    }
+}
+
+/// Follows `next` from `start` until `goal`, a stay, or `limit` moves.
+fn follow(start: Cell, goal: Cell, limit: usize, mut next: impl FnMut(Cell) -> Cell) -> Plan {
+    let mut path = vec![start];
+    let mut length = 0.0;
+    let mut at = start;
+    while at != goal && path.len() <= limit {
+        let n = next(at);
+        if n == at {
+            break;
+        }
+        length += step_length(at, n);
+        path.push(n);
+        at = n;
+    }
+    Plan {
+        reached: at == goal,
+        path,
+        length,
+    }
+}
+
+/// Plans from `start` to `goal` on `map`, at most `limit` moves.
+pub fn plan(
+    kind: PlannerKind,
+    map: &GridMap,
+    start: Cell,
+    goal: Cell,
+    params: &ShuntingParams,
+    limit: usize,
+) -> Result<Plan, ParamError> {
+    let w = map.width as usize;
+    match kind {
+        PlannerKind::Shunting => {
+            let signs: Vec<i8> = (0..map.blocked.len())
+                .map(|i| {
+                    if i == goal.y as usize * w + goal.x as usize {
+                        1
+                    } else if map.blocked[i] {
+                        -1
+                    } else {
+                        0
+                    }
+                })
+                .collect();
+            let (field, _) = LogField::settle(params, map.width, map.height, &signs)?;
+            Ok(follow(start, goal, limit, |at| field.next_cell(at, params)))
+        }
+        PlannerKind::Wavefront => {
+            let dist = octile_distances(map.width, map.height, &map.blocked, goal);
+            Ok(follow(start, goal, limit, |at| {
+                // The neighbour nearest the goal; ties to the first clockwise from north.
+                let mut best = (at, f64::INFINITY);
+                for &(dx, dy) in &NEIGHBOURS {
+                    let (x, y) = (at.x as i32 + dx as i32, at.y as i32 + dy as i32);
+                    if x < 0 || y < 0 || x >= map.width as i32 || y >= map.height as i32 {
+                        continue;
+                    }
+                    let c = Cell::new(x as u16, y as u16);
+                    let d = dist[y as usize * w + x as usize] + step_length(at, c);
+                    if d < best.1 - 1e-9 && !map.is_blocked(c) {
+                        best = (c, d);
+                    }
+                }
+                // On a shortest path the best neighbour accounts for all of the distance.
+                if best.1 <= dist[at.y as usize * w + at.x as usize] + 1e-9 {
+                    best.0
+                } else {
+                    at
+                }
+            }))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::movingai::generate_scenarios;
+    use rand::SeedableRng;
+
+    #[test]
+    fn both_planners_reach_the_goal_and_the_wavefront_is_optimal() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let map = GridMap::random(40, 30, 0.2, &mut rng);
+        let p = ShuntingParams::default();
+        for sc in generate_scenarios(&map, "r.map", 10, &mut rng) {
+            let wave = plan(PlannerKind::Wavefront, &map, sc.start, sc.goal, &p, 10_000).unwrap();
+            assert!(wave.reached);
+            assert!(
+                (wave.length - sc.optimal).abs() < 1e-9,
+                "{} vs {}",
+                wave.length,
+                sc.optimal
+            );
+            let field = plan(PlannerKind::Shunting, &map, sc.start, sc.goal, &p, 10_000).unwrap();
+            assert!(field.reached, "{:?} to {:?}", sc.start, sc.goal);
+            assert!(field.length >= sc.optimal - 1e-9);
+            assert!(field.path.iter().all(|&c| !map.is_blocked(c)));
+        }
+    }
+}
