@@ -16,8 +16,10 @@
 # OPTIONS
 #   --domain N      ROS_DOMAIN_ID (default: $ROS_DOMAIN_ID, else 0)
 #   --ns /NAME      run every node in this namespace (topics become /NAME/world/...)
-#   --planner CMD   the planner to start (default: planner_node); any program that
-#                   honours msgs/topics.json serves; ROS arguments are appended to it
+#   --planner P     the planner: shunting (default) or wavefront, both served by
+#                   planner_node (-p method:=P) and also used by the evolver's own
+#                   in-process episodes (-p config.planner:=P); or any other command
+#                   that honours msgs/topics.json (ROS arguments are appended to it)
 #   --record DIR    record every topic into the rosbag2 bag DIR (default: bags/<UTC date-time>)
 #   --no-record     record nothing
 #   --debug         use debug builds (default: release)
@@ -70,7 +72,10 @@ bin="$root/target/$profile"
 for b in world_node decision_node planner_node evolver_node recorder_node; do
     [ -x "$bin/$b" ] || { echo "suite.sh: $bin/$b is missing (run without --no-build)" >&2; exit 1; }
 done
-planner="${planner:-$bin/planner_node}"
+method=""
+case "${planner:-shunting}" in
+    shunting | wavefront) method="${planner:-shunting}"; planner="$bin/planner_node --ros-args -p method:=$method" ;;
+esac
 
 export ROS_DOMAIN_ID="$domain"
 ros_args=()
@@ -106,7 +111,8 @@ start() {
 [ "$record" = default ] && record="$root/bags/$(date -u +%Y%m%d-%H%M%S)"
 evolver_ros=(--ros-args)
 [ -n "$ns" ] && evolver_ros+=(-r "__ns:=$ns")
-echo "== starting the suite on domain $domain${ns:+ in namespace $ns}"
+[ -n "$method" ] && evolver_ros+=(-p "config.planner:=$method")
+echo "== starting the suite on domain $domain${ns:+ in namespace $ns}, planner ${method:-$planner}"
 if [ -n "$record" ]; then
     start recorder "$bin/recorder_node" --ros-args -p "out:=$record" ${ns:+-r "__ns:=$ns"}
     # The evolver waits for the recorder too (it subscribes to the episode specs).

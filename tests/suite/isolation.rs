@@ -67,10 +67,14 @@ fn finish(mut children: Vec<(Child, &Path)>) {
 
 /// The champion's paths on seed `seed`'s instances of maps 1-3 and Fig. 5, in process.
 fn paths(seed: u64) -> Vec<Value> {
-    rc_suite_tests::demo_in_process(&rc_suite_tests::champion(), seed)
-        .iter()
-        .map(|(_, _, path)| rc_suite_tests::path_json(path))
-        .collect()
+    rc_suite_tests::demo_in_process(
+        &rc_suite_tests::champion(),
+        seed,
+        rc_planner::PlannerKind::Shunting,
+    )
+    .iter()
+    .map(|(_, _, path)| rc_suite_tests::path_json(path))
+    .collect()
 }
 
 /// The bag holds exactly its own suite's four episodes, under its namespace only.

@@ -1,26 +1,31 @@
 //! The launch scripts: `suite.sh demo` runs the committed champion through the nodes
-//! and exits 0; the ROS 2 launch file starts binaries this workspace builds, with ROS
+//! (here steered by the wavefront planner) and exits 0; the ROS 2 launch file starts binaries this workspace builds, with ROS
 //! arguments the nodes accept.
 
 use std::time::Duration;
 
-use rc_suite_tests::{Procs, bin};
+use rc_planner::PlannerKind;
+use rc_suite_tests::{Procs, bin, champion, demo_in_process, path_json, read_bag};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
 #[test]
 fn suite_sh_demo_plays_the_champion_and_exits_0() {
     let mut p = Procs::new("suite-sh", 66);
+    let bag = p.dir.join("bag");
     let mut cmd = std::process::Command::new(format!("{ROOT}/launch_scripts/suite.sh"));
     cmd.args([
         "demo",
         "--debug",
         "--no-build",
-        "--no-record",
+        "--record",
+        bag.to_str().unwrap(),
         "--domain",
         "66",
         "--ns",
         "/launch_test",
+        "--planner",
+        "wavefront",
     ]);
     let out = p.run_ok("suite.sh demo", cmd, Duration::from_secs(120));
     let text = String::from_utf8_lossy(&out.stdout);
@@ -31,10 +36,27 @@ fn suite_sh_demo_plays_the_champion_and_exits_0() {
         );
     }
     assert!(text.contains("/launch_test/world/occupancy"), "{text}");
+    assert!(text.contains("planner wavefront"), "{text}");
     assert!(
         text.contains("== stopping"),
         "the script did not stop its nodes:\n{text}"
     );
+    // The recorder took the wavefront's episodes: the independent readers find the
+    // paths the wavefront steers in process, which are not the shunting field's.
+    let paths = |planner| -> Vec<serde_json::Value> {
+        demo_in_process(&champion(), 1, planner)
+            .iter()
+            .map(|(_, _, path)| path_json(path))
+            .collect()
+    };
+    let recorded: Vec<serde_json::Value> = read_bag(&bag)["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["path"].clone())
+        .collect();
+    assert_eq!(recorded, paths(PlannerKind::Wavefront));
+    assert_ne!(recorded, paths(PlannerKind::Shunting));
 }
 
 /// `$(var name)` substituted with the launch file's defaults.
@@ -98,5 +120,14 @@ fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
         ]
     );
     assert!(cmds[3].contains("demo --genome launch_scripts/champion.json"));
+    // One argument chooses the planner for the planner node and the evolver alike.
+    let params = |cmd: &str| {
+        let words = cmd.split_whitespace().map(String::from);
+        rc_ros::RosArgs::split(words).unwrap().1.params
+    };
+    let method = ("method".to_string(), "shunting".to_string());
+    assert_eq!(params(&cmds[2]), [method]);
+    let planner = ("config.planner".to_string(), "shunting".to_string());
+    assert_eq!(params(&cmds[3]), [planner]);
     assert!(std::path::Path::new(&format!("{ROOT}/launch_scripts/champion.json")).exists());
 }

@@ -54,7 +54,11 @@ fn the_demo_is_recorded_and_the_bag_opens_in_independent_readers() {
 
     // The recorded episodes are the champion's in-process ones (seed 1 instances).
     let results = r["results"].as_array().unwrap();
-    let want = rc_suite_tests::demo_in_process(&rc_suite_tests::champion(), 1);
+    let want = rc_suite_tests::demo_in_process(
+        &rc_suite_tests::champion(),
+        1,
+        rc_planner::PlannerKind::Shunting,
+    );
     for ((kind, report, path), rec) in want.iter().zip(results) {
         assert_eq!(rec["path"], rc_suite_tests::path_json(path), "{kind:?}");
         assert_eq!(rec["steps"], report.steps);

@@ -69,14 +69,19 @@ impl Procs {
 
     /// Starts the world, decision and planner nodes.
     pub fn suite(&mut self) {
-        for (label, binary) in [
-            ("world", "world_node"),
-            ("decision", "decision_node"),
-            ("planner", "planner_node"),
-        ] {
+        self.suite_with(&[]);
+    }
+
+    /// Starts the world, decision and planner nodes, the planner with these arguments
+    /// (`["--ros-args", "-p", "method:=wavefront"]`).
+    pub fn suite_with(&mut self, planner_args: &[&str]) {
+        for (label, binary) in [("world", "world_node"), ("decision", "decision_node")] {
             let cmd = self.command(binary);
             self.spawn(label, cmd);
         }
+        let mut planner = self.command("planner_node");
+        planner.args(planner_args);
+        self.spawn("planner", planner);
     }
 
     /// The process id of a background process.
@@ -240,11 +245,12 @@ pub fn read_bag(bag: &Path) -> serde_json::Value {
 }
 
 /// The demo's episodes in process: `genome` on seed `seed`'s instance of maps 1, 2, 3
-/// and the Fig. 5 map (what `evolver_node demo --seed` plays through the nodes), each
-/// with its report and path (the start cell, then the cell after every move).
+/// and the Fig. 5 map (what `evolver_node demo --seed` plays through the nodes) steered
+/// by `planner`, each with its report and path (the start cell, then the cell after every move).
 pub fn demo_in_process(
     genome: &rc_decision::Genome,
     seed: u64,
+    planner: rc_planner::PlannerKind,
 ) -> Vec<(
     rc_world::MapKind,
     rc_evolver::EpisodeReport,
@@ -253,7 +259,8 @@ pub fn demo_in_process(
     use rand::SeedableRng;
     use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
     let c = MapConfig::default();
-    let mut runner = rc_evolver::Runner::new(
+    let mut runner = rc_evolver::Runner::with_planner(
+        planner,
         c.width,
         c.height,
         Default::default(),

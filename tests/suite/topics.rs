@@ -14,7 +14,7 @@ const MINUTE: Duration = Duration::from_secs(60);
 
 /// What `evolver_node demo` must print for a genome: the in-process runs.
 fn in_process_demo(genome: &Genome, seed: u64) -> Vec<Value> {
-    rc_suite_tests::demo_in_process(genome, seed)
+    rc_suite_tests::demo_in_process(genome, seed, rc_planner::PlannerKind::Shunting)
         .into_iter()
         .map(|(kind, report, path)| {
             serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path })
@@ -147,6 +147,33 @@ fn an_evolution_over_topics_equals_the_in_process_one() {
         "{:?}",
         got.windows
     );
+}
+
+#[test]
+fn an_evolution_with_the_wavefront_planner_over_topics_equals_the_in_process_one() {
+    let mut p = Procs::new("evolve-wavefront", 80);
+    p.suite_with(&["--ros-args", "-p", "method:=wavefront"]);
+    let (cmd, out) = evolve_command(
+        &p,
+        4,
+        16,
+        &[
+            "--ros-args".as_ref(),
+            "-p".as_ref(),
+            "config.planner:=wavefront".as_ref(),
+        ],
+    );
+    p.run_ok("evolver evolve", cmd, 3 * MINUTE);
+    let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let mut config = small_config();
+    config.planner = rc_planner::PlannerKind::Wavefront;
+    let mut e = Evolution::new(4, &config).unwrap();
+    let mut want = e.run(16, &mut |_| {}).unwrap();
+    (want.settles, want.settle_sweeps) = (0, 0);
+    assert_eq!(got, want);
+    // The planner matters: with the shunting field this seed solves map 1 3 times in
+    // the second window, not 4.
+    assert_ne!(got.windows, in_process_evolution(4, 16).windows);
 }
 
 /// Waits (bounded) until the evolver's log shows a closed window, or `file` exists.

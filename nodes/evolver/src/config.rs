@@ -2,7 +2,7 @@
 //! and the `--config` file the evolver reads; defaults live here and nowhere else.
 
 use rc_decision::NetworkShape;
-use rc_planner::{ParamError, ShuntingParams};
+use rc_planner::{ParamError, PlannerKind, ShuntingParams};
 use rc_world::{EpisodeRules, MapConfig, MapError};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -95,6 +95,8 @@ pub const TOURNAMENT: usize = 3;
 pub struct Config {
     pub map: MapConfig,
     pub episode: EpisodeRules,
+    /// The planner the animat steers by (the paper's shunting field by default).
+    pub planner: PlannerKind,
     pub shunting: ShuntingParams,
     pub network: NetworkShape,
     pub ga: GaParams,

@@ -466,8 +466,8 @@ impl Evolution {
         save: &mut dyn FnMut(&Checkpoint) -> Result<(), String>,
     ) -> Result<RunResult, RunError> {
         let c = &self.config;
-        let mut runner = Runner::new(c.map.width, c.map.height, c.shunting, c.episode)
-            .map_err(|e| RunError::Config(e.into()))?;
+        let mut runner =
+            Runner::for_config(c, c.episode).map_err(|e| RunError::Config(e.into()))?;
         let mut stopped = if self.done() {
             StopReason::Criterion
         } else {

@@ -209,12 +209,7 @@ pub fn champion_path(runs: &[RunResult], config: &Config, path: &Path) -> Result
         return Ok(None);
     };
     let table = DecisionTable::new(genome);
-    let mut runner = Runner::new(
-        config.map.width,
-        config.map.height,
-        config.shunting,
-        config.episode,
-    )?;
+    let mut runner = Runner::for_config(config, config.episode)?;
     // The first map-3 instance (from seed 1's map stream) that the champion solves.
     let mut rng = stream(1, Purpose::Maps);
     for _ in 0..100 {
@@ -301,7 +296,7 @@ pub fn fig5(runs: &[RunResult], config: &Config, path: &Path) -> Result<Option<u
         step_limit: 300,
         ..config.episode
     };
-    let mut runner = Runner::new(config.map.width, config.map.height, config.shunting, rules)?;
+    let mut runner = Runner::for_config(config, rules)?;
     let mut rng = stream(1, Purpose::Maps);
     for _ in 0..100 {
         let i = Instance::generate(MapKind::Dynamic, &config.map, &mut rng)?;

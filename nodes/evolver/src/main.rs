@@ -17,7 +17,7 @@ use rayon::prelude::*;
 use rc_evolver::{
     Checkpoint, Config, Curriculum, Evaluation, Evolution, RunResult, Summary, Ties, table1,
 };
-use rc_planner::{Plateau, WeightRule, ZeroIota};
+use rc_planner::{PlannerKind, Plateau, WeightRule, ZeroIota};
 use rc_world::StepOrder;
 use serde::Serialize;
 
@@ -200,6 +200,9 @@ struct ModelArgs {
     /// take their defaults). The options below override it.
     #[arg(long)]
     config: Option<PathBuf>,
+    /// The planner the animat steers by: shunting (the paper's) | wavefront.
+    #[arg(long, value_parser = choice::<PlannerKind>)]
+    planner: Option<PlannerKind>,
     /// What gradient ascent does when no neighbour is more active: move | stay.
     #[arg(long, value_parser = choice::<Plateau>)]
     plateau: Option<Plateau>,
@@ -258,6 +261,9 @@ impl ModelArgs {
             }
             None => Config::default(),
         };
+        if let Some(k) = self.planner {
+            c.planner = k;
+        }
         if let Some(p) = self.plateau {
             c.shunting.plateau = p;
         }
@@ -683,7 +689,7 @@ fn strategies(args: StrategiesArgs) -> Result<()> {
             continue;
         };
         let c = &run.params;
-        let mut runner = rc_evolver::Runner::new(c.map.width, c.map.height, c.shunting, c.episode)?;
+        let mut runner = rc_evolver::Runner::for_config(c, c.episode)?;
         let table = rc_decision::DecisionTable::new(genome);
         let r = classify(&table, &mut runner, &c.map, args.instances, run.seed);
         let mark = |b: bool| if b { "yes" } else { "no" };

@@ -11,7 +11,9 @@
 use std::collections::HashMap;
 
 use rc_decision::{ClassIota, Decision, DecisionTable};
-use rc_planner::{Inputs, Landscape, ParamError, Shunting, ShuntingParams, class_signs, next_cell};
+use rc_planner::{
+    Inputs, Landscape, ParamError, Planner, PlannerKind, ShuntingParams, class_signs, next_cell,
+};
 use rc_world::{Cell, Episode, EpisodeRules, Event, Grid, Instance, Outcome, Request};
 use serde::{Deserialize, Serialize};
 
@@ -68,7 +70,7 @@ fn signs_hash(signs: &[i8]) -> u64 {
 
 /// An in-process episode runner for one grid size and one set of planner parameters.
 pub struct Runner {
-    net: Shunting,
+    net: Planner,
     rules: EpisodeRules,
     inputs: Inputs,
     signs: Vec<i8>,
@@ -79,14 +81,31 @@ pub struct Runner {
 }
 
 impl Runner {
+    /// A runner with the shunting planner.
     pub fn new(
         width: u16,
         height: u16,
         shunting: ShuntingParams,
         rules: EpisodeRules,
     ) -> Result<Runner, ParamError> {
+        Runner::with_planner(PlannerKind::Shunting, width, height, shunting, rules)
+    }
+
+    /// A runner for `config`'s grid, planner and parameters, under `rules`.
+    pub fn for_config(config: &crate::Config, rules: EpisodeRules) -> Result<Runner, ParamError> {
+        let m = &config.map;
+        Runner::with_planner(config.planner, m.width, m.height, config.shunting, rules)
+    }
+
+    pub fn with_planner(
+        kind: PlannerKind,
+        width: u16,
+        height: u16,
+        shunting: ShuntingParams,
+        rules: EpisodeRules,
+    ) -> Result<Runner, ParamError> {
         Ok(Runner {
-            net: Shunting::new(width, height, shunting)?,
+            net: Planner::new(kind, width, height, shunting)?,
             rules,
             inputs: Inputs::zeros(width, height),
             signs: Vec::with_capacity(width as usize * height as usize),

@@ -58,15 +58,27 @@ pub fn distances(
 /// grid of `blocked` flags; `f64::INFINITY` where unreachable. Dijkstra: the exact
 /// reference for path lengths.
 pub fn octile_distances(width: u16, height: u16, blocked: &[bool], target: Cell) -> Vec<f64> {
+    octile_distances_from(width, height, blocked, [target])
+}
+
+/// As [`octile_distances`], to the nearest of several targets (which count as free).
+pub fn octile_distances_from(
+    width: u16,
+    height: u16,
+    blocked: &[bool],
+    targets: impl IntoIterator<Item = Cell>,
+) -> Vec<f64> {
     use std::cmp::Reverse;
     let (w, h) = (width as i32, height as i32);
     assert_eq!(blocked.len(), (w * h) as usize, "one flag per cell");
     let mut dist = vec![f64::INFINITY; blocked.len()];
     let mut heap = std::collections::BinaryHeap::new();
-    let t = (target.y as i32 * w + target.x as i32) as usize;
-    dist[t] = 0.0;
-    // Distances are non-negative, so their bits order like the numbers.
-    heap.push(Reverse((0f64.to_bits(), t)));
+    for target in targets {
+        let t = (target.y as i32 * w + target.x as i32) as usize;
+        dist[t] = 0.0;
+        // Distances are non-negative, so their bits order like the numbers.
+        heap.push(Reverse((0f64.to_bits(), t)));
+    }
     while let Some(Reverse((bits, i))) = heap.pop() {
         let d = f64::from_bits(bits);
         if d > dist[i] {

@@ -30,11 +30,11 @@ pub fn class_signs(iota: &ClassIota, params: &ShuntingParams) -> [i8; Class::ALL
 /// The external input `I_i` of every cell (padded), and the cells held at zero.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Inputs {
-    width: u16,
-    height: u16,
-    values: Vec<f64>,
+    pub(crate) width: u16,
+    pub(crate) height: u16,
+    pub(crate) values: Vec<f64>,
     /// Padded indices of the cells held at zero activity.
-    held: Vec<usize>,
+    pub(crate) held: Vec<usize>,
     any_positive: bool,
 }
 
@@ -43,7 +43,7 @@ pub struct Inputs {
 pub struct Landscape {
     width: u16,
     height: u16,
-    values: Vec<f64>,
+    pub(crate) values: Vec<f64>,
     /// Settling's working space: `[x]^+` of every cell, and one row.
     positive: Vec<f64>,
     scratch: Vec<f64>,
@@ -57,11 +57,11 @@ pub struct Settle {
     pub converged: bool,
 }
 
-fn stride(width: u16) -> usize {
+pub(crate) fn stride(width: u16) -> usize {
     width as usize + 2
 }
 
-fn padded_index(width: u16, cell: Cell) -> usize {
+pub(crate) fn padded_index(width: u16, cell: Cell) -> usize {
     (cell.y as usize + 1) * stride(width) + cell.x as usize + 1
 }
 

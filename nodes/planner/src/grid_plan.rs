@@ -5,20 +5,9 @@ use rc_world::{Cell, NEIGHBOURS};
 
 use crate::bfs::octile_distances;
 use crate::logfield::LogField;
+use crate::method::PlannerKind;
 use crate::movingai::GridMap;
 use crate::params::{ParamError, ShuntingParams};
-
-/// Which planner.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PlannerKind {
-    /// Gradient ascent on Eq. 1's steady state (log space, any size), the goal the
-    /// only target and blocked cells obstacles.
-    Shunting,
-    /// Descent on the exact path-length map from the goal (Dijkstra): the wavefront
-    /// planner, optimal by construction.
-    Wavefront,
-}
 
 /// A planned path.
 #[derive(Clone, Debug, PartialEq)]

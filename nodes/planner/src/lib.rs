@@ -9,6 +9,8 @@
 //!   setting whose activity would diverge is refused with the reason.
 //! - [`field`]: the landscape: settling to the steady state and integrating in time.
 //! - [`grid_plan`]: start-to-goal paths on a general grid, by the field or a wavefront.
+//! - [`wavefront`]: a second planner (exact path lengths) with the same contract.
+//! - [`method`]: one type for either planner.
 //! - [`logfield`]: the same steady state as log-activities, for grids of any size.
 //! - [`movingai`]: the Moving AI `.map`/`.scen` formats and a map and scenario generator.
 //! - [`navigate`]: gradient ascent, with the tie and plateau rules.
@@ -18,12 +20,16 @@ pub mod bfs;
 pub mod field;
 pub mod grid_plan;
 pub mod logfield;
+pub mod method;
 pub mod movingai;
 pub mod navigate;
 pub mod params;
 pub mod session;
+pub mod wavefront;
 
 pub use field::{HELD, Inputs, Landscape, Settle, Shunting, class_signs};
 pub use logfield::{Activity, LogField, LogSettle};
+pub use method::{Planner, PlannerKind};
 pub use navigate::next_cell;
 pub use params::{ParamError, Plateau, ShuntingParams, WeightRule, ZeroIota};
+pub use wavefront::Wavefront;

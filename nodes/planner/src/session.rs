@@ -14,7 +14,8 @@ use rc_msgs::rc::{
 use rc_world::{Cell, Grid};
 use serde::{Deserialize, Serialize};
 
-use crate::field::{Inputs, Landscape, Shunting};
+use crate::field::{Inputs, Landscape};
+use crate::method::{Planner, PlannerKind};
 use crate::navigate::next_cell;
 use crate::params::{ParamError, ShuntingParams};
 
@@ -22,6 +23,9 @@ use crate::params::{ParamError, ShuntingParams};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSettings {
+    /// Which planner answers: `-p method:=wavefront` makes this node the wavefront
+    /// planner.
+    pub method: PlannerKind,
     pub shunting: ShuntingParams,
 }
 
@@ -37,7 +41,8 @@ enum Early {
 
 pub struct PlannerNode {
     params: ShuntingParams,
-    net: Option<Shunting>,
+    method: PlannerKind,
+    net: Option<Planner>,
     gate: EpisodeGate,
     grid: Option<(u64, Grid)>,
     /// Recent decisions of the current episode: (seq, iota).
@@ -61,6 +66,7 @@ impl PlannerNode {
         settings.shunting.validate()?;
         Ok(PlannerNode {
             params: settings.shunting,
+            method: settings.method,
             net: None,
             gate: EpisodeGate::default(),
             grid: None,
@@ -163,7 +169,7 @@ impl PlannerNode {
             .as_ref()
             .is_none_or(|n| n.size() != (g.width, g.height))
         {
-            let net = Shunting::new(g.width, g.height, self.params)
+            let net = Planner::new(self.method, g.width, g.height, self.params)
                 .expect("parameters validated at start");
             self.net = Some(net);
         }

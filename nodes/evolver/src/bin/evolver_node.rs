@@ -425,12 +425,7 @@ async fn evolve(
     let max_tournaments = settings.max_override.unwrap_or(max_tournaments);
     let config = &evolution.config().clone();
     let seed = evolution.seed();
-    let mut runner = Runner::new(
-        config.map.width,
-        config.map.height,
-        config.shunting,
-        config.episode,
-    )?;
+    let mut runner = Runner::for_config(config, config.episode)?;
     let mut stopped = if evolution.done() {
         StopReason::Criterion
     } else {

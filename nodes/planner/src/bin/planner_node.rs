@@ -1,8 +1,10 @@
-//! The shunting planner node: answers the world's move requests with gradient ascent
-//! on the settled shunting landscape, and publishes the landscape it climbed.
+//! The planner node: answers the world's move requests with gradient ascent on the
+//! settled shunting landscape (or, with `-p method:=wavefront`, the wavefront's), and
+//! publishes the landscape it climbed.
 //!
-//! Parameters: the fields of `ShuntingParams` under `shunting.` (`shunting.a`,
-//! `shunting.e`, `shunting.mu`, `shunting.weights`, `shunting.plateau`, ...).
+//! Parameters: `method` (`shunting` | `wavefront`), and the fields of `ShuntingParams`
+//! under `shunting.` (`shunting.a`, `shunting.e`, `shunting.mu`, `shunting.weights`,
+//! `shunting.plateau`, ...).
 
 use std::pin::pin;
 
@@ -19,6 +21,14 @@ use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
 #[derive(Parser)]
 #[command(name = "planner_node", version)]
 struct Cli {}
+
+/// The method's parameter value (`shunting`, `wavefront`).
+fn settings_method(settings: &PlannerSettings) -> String {
+    serde_json::to_value(settings.method)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default()
+}
 
 fn main() -> std::process::ExitCode {
     run_main("planner_node", run)
@@ -41,7 +51,7 @@ async fn run() -> Result<()> {
     let mut decisions = pin!(decisions.async_stream());
     let mut states = pin!(states.async_stream());
     let mut stop = pin!(shutdown_signal());
-    node.info("planner ready");
+    node.info(&format!("planner ready ({})", settings_method(&settings)));
     loop {
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
