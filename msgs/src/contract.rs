@@ -77,10 +77,15 @@ pub enum Topic {
     Landscape,
     NextCell,
     Window,
+    Map,
+    Goal,
+    Start,
+    Plan,
+    MapLandscape,
 }
 
 impl Topic {
-    pub const ALL: [Topic; 12] = [
+    pub const ALL: [Topic; 17] = [
         Topic::Spec,
         Topic::Result,
         Topic::Occupancy,
@@ -93,6 +98,11 @@ impl Topic {
         Topic::Landscape,
         Topic::NextCell,
         Topic::Window,
+        Topic::Map,
+        Topic::Goal,
+        Topic::Start,
+        Topic::Plan,
+        Topic::MapLandscape,
     ];
 
     /// The contract's key for this topic.
@@ -110,6 +120,11 @@ impl Topic {
             Topic::Landscape => "landscape",
             Topic::NextCell => "next_cell",
             Topic::Window => "window",
+            Topic::Map => "map",
+            Topic::Goal => "goal",
+            Topic::Start => "start",
+            Topic::Plan => "plan",
+            Topic::MapLandscape => "map_landscape",
         }
     }
 

@@ -232,3 +232,111 @@ pub mod visualization_msgs {
         pub markers: Vec<Marker>,
     }
 }
+
+/// nav2's planner interface (Jazzy): the `nav2_msgs/action/ComputePathToPose` action,
+/// defined in `msgs/std/nav2_msgs/action/ComputePathToPose.action`.
+pub mod nav2_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::builtin_interfaces::Duration;
+    use super::geometry_msgs::PoseStamped;
+    use super::nav_msgs::Path;
+
+    /// The action's type name.
+    pub const COMPUTE_PATH_TO_POSE: (&str, &str) = ("nav2_msgs", "ComputePathToPose");
+    /// nav2's planner server's name for it, relative (so `/compute_path_to_pose` in the
+    /// root namespace).
+    pub const COMPUTE_PATH_TO_POSE_NAME: &str = "compute_path_to_pose";
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct ComputePathToPoseGoal {
+        pub goal: PoseStamped,
+        pub start: PoseStamped,
+        pub planner_id: String,
+        /// If false, plan from the robot's current pose instead of `start`.
+        pub use_start: bool,
+    }
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct ComputePathToPoseResult {
+        pub path: Path,
+        pub planning_time: Duration,
+        pub error_code: u16,
+        pub error_msg: String,
+    }
+
+    impl ComputePathToPoseResult {
+        pub const NONE: u16 = 0;
+        pub const UNKNOWN: u16 = 200;
+        pub const INVALID_PLANNER: u16 = 201;
+        pub const TF_ERROR: u16 = 202;
+        pub const START_OUTSIDE_MAP: u16 = 203;
+        pub const GOAL_OUTSIDE_MAP: u16 = 204;
+        pub const START_OCCUPIED: u16 = 205;
+        pub const GOAL_OCCUPIED: u16 = 206;
+        pub const TIMEOUT: u16 = 207;
+        pub const NO_VALID_PATH: u16 = 208;
+    }
+
+    /// The feedback has no fields; rosidl gives an empty structure this one byte.
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct ComputePathToPoseFeedback {
+        pub structure_needs_at_least_one_member: u8,
+    }
+
+    /// The action's definition text.
+    pub const COMPUTE_PATH_TO_POSE_ACTION: &str =
+        include_str!("../std/nav2_msgs/action/ComputePathToPose.action");
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+
+        /// Field names of one section of the `.action` text, in order.
+        fn fields(section: &str) -> Vec<String> {
+            section
+                .lines()
+                .map(|l| l.split('#').next().unwrap_or("").trim())
+                .filter(|l| !l.is_empty() && !l.contains('='))
+                .map(|l| l.split_whitespace().nth(1).unwrap().to_string())
+                .collect()
+        }
+
+        fn keys<T: Serialize + Default>() -> Vec<String> {
+            match serde_json::to_value(T::default()).unwrap() {
+                serde_json::Value::Object(m) => m.keys().cloned().collect(),
+                _ => unreachable!(),
+            }
+        }
+
+        #[test]
+        fn the_mirror_has_the_definitions_fields_and_error_codes() {
+            let parts: Vec<&str> = COMPUTE_PATH_TO_POSE_ACTION.split("---").collect();
+            assert_eq!(parts.len(), 3);
+            assert_eq!(fields(parts[0]), keys::<ComputePathToPoseGoal>());
+            assert_eq!(fields(parts[1]), keys::<ComputePathToPoseResult>());
+            assert!(fields(parts[2]).is_empty());
+            let codes: Vec<(String, u16)> = parts[1]
+                .lines()
+                .filter_map(|l| l.strip_prefix("uint16 "))
+                .filter_map(|l| l.split_once('='))
+                .map(|(n, v)| (n.to_string(), v.trim().parse().unwrap()))
+                .collect();
+            type R = ComputePathToPoseResult;
+            let ours = [
+                ("NONE", R::NONE),
+                ("UNKNOWN", R::UNKNOWN),
+                ("INVALID_PLANNER", R::INVALID_PLANNER),
+                ("TF_ERROR", R::TF_ERROR),
+                ("START_OUTSIDE_MAP", R::START_OUTSIDE_MAP),
+                ("GOAL_OUTSIDE_MAP", R::GOAL_OUTSIDE_MAP),
+                ("START_OCCUPIED", R::START_OCCUPIED),
+                ("GOAL_OCCUPIED", R::GOAL_OCCUPIED),
+                ("TIMEOUT", R::TIMEOUT),
+                ("NO_VALID_PATH", R::NO_VALID_PATH),
+            ];
+            let ours: Vec<(String, u16)> = ours.iter().map(|&(n, v)| (n.to_string(), v)).collect();
+            assert_eq!(codes, ours);
+        }
+    }
+}

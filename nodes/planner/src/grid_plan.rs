@@ -50,45 +50,101 @@ fn follow(start: Cell, goal: Cell, limit: usize, mut next: impl FnMut(Cell) -> C
     }
 }
 
-/// Plans from `start` to `goal` on `map`, at most `limit` moves.
-pub fn plan(
-    kind: PlannerKind,
-    map: &GridMap,
-    start: Cell,
-    goal: Cell,
-    params: &ShuntingParams,
-    limit: usize,
-) -> Result<Plan, ParamError> {
-    let w = map.width as usize;
-    match kind {
-        PlannerKind::Shunting => {
-            let signs: Vec<i8> = (0..map.blocked.len())
-                .map(|i| {
-                    if i == goal.y as usize * w + goal.x as usize {
-                        1
-                    } else if map.blocked[i] {
-                        -1
-                    } else {
-                        0
-                    }
-                })
-                .collect();
-            let (field, _) = LogField::settle(params, map.width, map.height, &signs)?;
-            Ok(follow(start, goal, limit, |at| field.next_cell(at, params)))
+/// A planner's field towards one goal on a general grid, settled once for any number of
+/// starts.
+pub enum GoalField {
+    Shunting {
+        field: LogField,
+        params: ShuntingParams,
+    },
+    Wavefront {
+        width: u16,
+        height: u16,
+        blocked: Vec<bool>,
+        dist: Vec<f64>,
+    },
+}
+
+impl GoalField {
+    /// Settles `kind`'s field on `map` with `goal` the only target and blocked cells
+    /// obstacles.
+    pub fn settle(
+        kind: PlannerKind,
+        map: &GridMap,
+        goal: Cell,
+        params: &ShuntingParams,
+    ) -> Result<GoalField, ParamError> {
+        let w = map.width as usize;
+        let goal_index = goal.y as usize * w + goal.x as usize;
+        Ok(match kind {
+            PlannerKind::Shunting => {
+                let signs: Vec<i8> = (0..map.blocked.len())
+                    .map(|i| {
+                        if i == goal_index {
+                            1
+                        } else if map.blocked[i] {
+                            -1
+                        } else {
+                            0
+                        }
+                    })
+                    .collect();
+                let (field, _) = LogField::settle(params, map.width, map.height, &signs)?;
+                GoalField::Shunting {
+                    field,
+                    params: *params,
+                }
+            }
+            PlannerKind::Wavefront => {
+                params.validate()?;
+                GoalField::Wavefront {
+                    width: map.width,
+                    height: map.height,
+                    blocked: map.blocked.clone(),
+                    dist: octile_distances(map.width, map.height, &map.blocked, goal),
+                }
+            }
+        })
+    }
+
+    /// How strongly `cell` is drawn to the goal, in an order that gradient ascent
+    /// climbs (the log-activity, or minus the path length); `None` where the goal's
+    /// pull does not reach.
+    pub fn pull(&self, cell: Cell) -> Option<f64> {
+        match self {
+            GoalField::Shunting { field, .. } => match field.get(cell) {
+                crate::Activity::Positive { log } => Some(log),
+                _ => None,
+            },
+            GoalField::Wavefront { width, dist, .. } => {
+                let d = dist[cell.y as usize * *width as usize + cell.x as usize];
+                d.is_finite().then_some(-d)
+            }
         }
-        PlannerKind::Wavefront => {
-            let dist = octile_distances(map.width, map.height, &map.blocked, goal);
-            Ok(follow(start, goal, limit, |at| {
+    }
+
+    /// The next cell from `at`.
+    pub fn next_cell(&self, at: Cell) -> Cell {
+        match self {
+            GoalField::Shunting { field, params } => field.next_cell(at, params),
+            GoalField::Wavefront {
+                width,
+                height,
+                blocked,
+                dist,
+            } => {
+                let w = *width as usize;
                 // The neighbour nearest the goal; ties to the first clockwise from north.
                 let mut best = (at, f64::INFINITY);
                 for &(dx, dy) in &NEIGHBOURS {
                     let (x, y) = (at.x as i32 + dx as i32, at.y as i32 + dy as i32);
-                    if x < 0 || y < 0 || x >= map.width as i32 || y >= map.height as i32 {
+                    if x < 0 || y < 0 || x >= *width as i32 || y >= *height as i32 {
                         continue;
                     }
                     let c = Cell::new(x as u16, y as u16);
-                    let d = dist[y as usize * w + x as usize] + step_length(at, c);
-                    if d < best.1 - 1e-9 && !map.is_blocked(c) {
+                    let i = y as usize * w + x as usize;
+                    let d = dist[i] + step_length(at, c);
+                    if d < best.1 - 1e-9 && !blocked[i] {
                         best = (c, d);
                     }
                 }
@@ -98,9 +154,26 @@ pub fn plan(
                 } else {
                     at
                 }
-            }))
+            }
         }
     }
+
+    /// Gradient ascent from `start` until `goal`, a stay, or `limit` moves.
+    pub fn follow(&self, start: Cell, goal: Cell, limit: usize) -> Plan {
+        follow(start, goal, limit, |at| self.next_cell(at))
+    }
+}
+
+/// Plans from `start` to `goal` on `map`, at most `limit` moves.
+pub fn plan(
+    kind: PlannerKind,
+    map: &GridMap,
+    start: Cell,
+    goal: Cell,
+    params: &ShuntingParams,
+    limit: usize,
+) -> Result<Plan, ParamError> {
+    Ok(GoalField::settle(kind, map, goal, params)?.follow(start, goal, limit))
 }
 
 #[cfg(test)]

@@ -13,6 +13,7 @@
 //! - [`method`]: one type for either planner.
 //! - [`logfield`]: the same steady state as log-activities, for grids of any size.
 //! - [`movingai`]: the Moving AI `.map`/`.scen` formats and a map and scenario generator.
+//! - [`occupancy`]: planning on a ROS map between two poses (topics and nav2's action).
 //! - [`navigate`]: gradient ascent, with the tie and plateau rules.
 //! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
 
@@ -23,6 +24,7 @@ pub mod logfield;
 pub mod method;
 pub mod movingai;
 pub mod navigate;
+pub mod occupancy;
 pub mod params;
 pub mod session;
 pub mod wavefront;

@@ -27,6 +27,8 @@ pub struct PlannerSettings {
     /// planner.
     pub method: PlannerKind,
     pub shunting: ShuntingParams,
+    /// How a `map`'s occupancy values become obstacles (`-p grid.occupied:=50`).
+    pub grid: crate::occupancy::OccupancyRules,
 }
 
 /// Messages of a newer episode kept until its spec arrives.

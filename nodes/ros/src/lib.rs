@@ -11,6 +11,7 @@
 
 pub use ros2_client;
 
+pub mod action;
 pub mod args;
 pub mod names;
 pub mod network;

@@ -93,6 +93,18 @@ impl SuiteNode {
         &self.node
     }
 
+    pub(crate) fn node_mut(&mut self) -> &mut Node {
+        &mut self.node
+    }
+
+    pub(crate) fn namespace(&self) -> &str {
+        &self.namespace
+    }
+
+    pub(crate) fn remaps(&self) -> &[(String, String)] {
+        &self.remaps
+    }
+
     pub fn context(&self) -> &Context {
         &self.context
     }
@@ -147,6 +159,20 @@ impl SuiteNode {
         let qos = qos
             .reliability_best_effort()
             .durability(rqos::Durability::Volatile);
+        self.node
+            .create_subscription(&t, Some(qos))
+            .map_err(|e| anyhow!("cannot subscribe to {}: {e:?}", self.topic_name(topic)))
+    }
+
+    /// A subscription with the contract's QoS as it is (reliable, transient local for a
+    /// latched topic such as `map`): for messages published once, which a volatile
+    /// reader that joins later would never see. Only for topics whose writers are
+    /// not the suite's lockstep nodes.
+    pub fn latched_subscription<M: Message + DeserializeOwned>(
+        &mut self,
+        topic: Topic,
+    ) -> Result<Subscription<M>> {
+        let (t, qos) = self.topic::<M>(topic)?;
         self.node
             .create_subscription(&t, Some(qos))
             .map_err(|e| anyhow!("cannot subscribe to {}: {e:?}", self.topic_name(topic)))

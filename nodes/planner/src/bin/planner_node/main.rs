@@ -16,6 +16,8 @@ use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCel
 use rc_planner::session::{PlannerNode, PlannerSettings};
 use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
 
+mod map_planning;
+
 /// Yang & Meng's shunting planner as a ROS 2 node. Settings are ROS parameters:
 /// `--ros-args -p shunting.a:=12`.
 #[derive(Parser)]
@@ -45,6 +47,8 @@ async fn run() -> Result<()> {
     let states = node.subscription::<AnimatState>(Topic::Move)?;
     let landscapes = node.publisher::<ActivityLandscape>(Topic::Landscape)?;
     let next_cells = node.publisher::<NextCell>(Topic::NextCell)?;
+    // Plans on a map (map, goal_pose, nav2's compute_path_to_pose) beside the RC task.
+    let map_task = tokio::spawn(map_planning::MapPlanning::new(&mut node, settings)?.run());
     let mut undecodable = 0u64;
     let mut specs = pin!(specs.async_stream());
     let mut grids = pin!(grids.async_stream());
@@ -80,6 +84,7 @@ async fn run() -> Result<()> {
             }
         }
     }
+    map_task.abort();
     node.info(&format!(
         "planner stopping; dropped: {}, undecodable: {undecodable}, re-answered: {}",
         planner.drops(),

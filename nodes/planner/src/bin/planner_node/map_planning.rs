@@ -1,0 +1,298 @@
+//! The planner node's general-grid side: plans on a ROS map for `goal_pose` (answered
+//! on `plan` and `planner/map_landscape`) and for nav2's `ComputePathToPose` action.
+//! It runs as its own task, so that the RC task's lockstep answers never wait for a
+//! plan on a large map; the planning itself runs on a blocking thread.
+
+use std::pin::pin;
+use std::sync::Arc;
+use std::time::{Duration, Instant, SystemTime};
+
+use anyhow::Result;
+use futures::StreamExt;
+use rc_msgs::contract::Topic;
+use rc_msgs::standard::builtin_interfaces::{Duration as RosDuration, Time};
+use rc_msgs::standard::geometry_msgs::{Pose, PoseStamped};
+use rc_msgs::standard::nav_msgs::{OccupancyGrid, Path};
+use rc_msgs::standard::nav2_msgs::{
+    COMPUTE_PATH_TO_POSE, COMPUTE_PATH_TO_POSE_NAME, ComputePathToPoseFeedback as Feedback,
+    ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
+};
+use rc_planner::PlannerKind;
+use rc_planner::occupancy::{MapFrame, MapPlan};
+use rc_planner::session::PlannerSettings;
+use rc_ros::SuiteNode;
+use rc_ros::action::{Server, Wire};
+use rc_ros::node::received;
+use rc_ros::ros2_client::action::GoalEndStatus;
+use rc_ros::ros2_client::{Publisher, Subscription};
+
+/// Everything the task owns: its subscriptions, and the state they change.
+pub struct MapPlanning {
+    maps: Subscription<OccupancyGrid>,
+    goals: Subscription<PoseStamped>,
+    starts: Subscription<PoseStamped>,
+    state: State,
+}
+
+struct State {
+    settings: PlannerSettings,
+    plans: Publisher<Path>,
+    landscapes: Publisher<OccupancyGrid>,
+    action: Server<Goal, Outcome, Feedback>,
+    map: Option<Arc<MapFrame>>,
+    start: Option<Pose>,
+}
+
+/// The largest action result measured to arrive (`tests/suite/map_planning.rs`): a
+/// reply of about 64 KiB or more is lost somewhere in ros2-client 0.12.1 / RustDDS
+/// 0.15.1, while topics carry samples of any size.
+const SERVICE_REPLY_LIMIT: usize = 65_000;
+
+/// How long a finished action goal waits for its client to ask for the result.
+const RESULT_WAIT: Duration = Duration::from_secs(10);
+
+fn now() -> Time {
+    let nanos = SystemTime::now()
+        .duration_since(SystemTime::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos().min(i64::MAX as u128) as i64);
+    Time::from_nanos(nanos)
+}
+
+/// Why a request was not planned: nav2's code and the reason.
+struct Refusal(u16, String);
+
+impl MapPlanning {
+    pub fn new(node: &mut SuiteNode, settings: PlannerSettings) -> Result<MapPlanning> {
+        Ok(MapPlanning {
+            maps: node.latched_subscription(Topic::Map)?,
+            goals: node.subscription(Topic::Goal)?,
+            starts: node.latched_subscription(Topic::Start)?,
+            state: State {
+                settings,
+                plans: node.publisher(Topic::Plan)?,
+                landscapes: node.publisher(Topic::MapLandscape)?,
+                action: node.action_server(COMPUTE_PATH_TO_POSE_NAME, COMPUTE_PATH_TO_POSE)?,
+                map: None,
+                start: None,
+            },
+        })
+    }
+
+    /// Serves until the task is dropped.
+    pub async fn run(self) {
+        let MapPlanning {
+            maps,
+            goals,
+            starts,
+            mut state,
+        } = self;
+        let mut maps = pin!(maps.async_stream());
+        let mut goals = pin!(goals.async_stream());
+        let mut starts = pin!(starts.async_stream());
+        loop {
+            tokio::select! {
+                Some(m) = maps.next() => match received(m) {
+                    Ok(m) => state.on_map(&m),
+                    Err(e) => tracing::warn!("map: {e}"),
+                },
+                Some(m) = starts.next() => match received(m) {
+                    Ok(s) => state.start = Some(s.pose),
+                    Err(e) => tracing::warn!("planner/start: {e}"),
+                },
+                Some(m) = goals.next() => match received(m) {
+                    Ok(g) => state.on_goal_pose(g).await,
+                    Err(e) => tracing::warn!("goal_pose: {e}"),
+                },
+                handle = state.action.receive_new_goal() => match handle {
+                    Ok(h) => state.on_action_goal(h).await,
+                    Err(e) => tracing::warn!("{COMPUTE_PATH_TO_POSE_NAME}: {e:?}"),
+                },
+            }
+        }
+    }
+}
+
+impl State {
+    fn on_map(&mut self, m: &OccupancyGrid) {
+        match MapFrame::from_msg(m, &self.settings.grid) {
+            Ok(frame) => {
+                tracing::info!(
+                    "map: {} x {} cells at {} m",
+                    m.info.width,
+                    m.info.height,
+                    m.info.resolution
+                );
+                self.map = Some(Arc::new(frame));
+            }
+            Err(e) => tracing::warn!("map refused (the previous one stays): {e}"),
+        }
+    }
+
+    /// Plans from `start` to `goal` with `kind` on a blocking thread.
+    async fn plan(
+        &self,
+        kind: PlannerKind,
+        start: Pose,
+        goal: Pose,
+    ) -> Result<(MapPlan, Duration), Refusal> {
+        let Some(map) = self.map.clone() else {
+            return Err(Refusal(
+                Outcome::UNKNOWN,
+                "no map has been received on the map topic".into(),
+            ));
+        };
+        let params = self.settings.shunting;
+        let t = Instant::now();
+        let planned =
+            tokio::task::spawn_blocking(move || map.plan(kind, &params, &start, &goal, now()))
+                .await;
+        let took = t.elapsed();
+        match planned {
+            Ok(Ok(plan)) => Ok((plan, took)),
+            Ok(Err(e)) => Err(Refusal(e.code(), e.to_string())),
+            Err(e) => Err(Refusal(Outcome::UNKNOWN, format!("planning failed: {e}"))),
+        }
+    }
+
+    async fn on_goal_pose(&mut self, goal: PoseStamped) {
+        let Some(start) = self.start else {
+            tracing::warn!("goal_pose: no start pose yet (publish one on planner/start)");
+            return;
+        };
+        let (path, landscape) = match self.plan(self.settings.method, start, goal.pose).await {
+            Ok((plan, took)) => {
+                tracing::info!(
+                    "plan: {} poses, {:.2} m, in {took:?}",
+                    plan.path.poses.len(),
+                    plan.length
+                );
+                (plan.path, Some(plan.landscape))
+            }
+            Err(Refusal(code, why)) => {
+                tracing::warn!("goal_pose: no plan (code {code}): {why}");
+                let header = goal.header.clone();
+                (
+                    Path {
+                        header,
+                        poses: Vec::new(),
+                    },
+                    None,
+                )
+            }
+        };
+        if let Err(e) = self.plans.publish(path) {
+            tracing::warn!("plan: publish failed: {e:?}");
+        }
+        if let Some(l) = landscape
+            && let Err(e) = self.landscapes.publish(l)
+        {
+            tracing::warn!("planner/map_landscape: publish failed: {e:?}");
+        }
+    }
+
+    /// The planner a goal's `planner_id` names: empty or nav2's usual `GridBased` for
+    /// this node's method, or `shunting` / `wavefront`.
+    fn planner_for(&self, id: &str) -> Option<PlannerKind> {
+        match id {
+            "" | "GridBased" => Some(self.settings.method),
+            other => serde_json::from_value(serde_json::Value::String(other.to_string())).ok(),
+        }
+    }
+
+    async fn answer(&self, goal: &Goal) -> Outcome {
+        let refused = |Refusal(error_code, error_msg)| Outcome {
+            error_code,
+            error_msg,
+            ..Default::default()
+        };
+        let Some(kind) = self.planner_for(&goal.planner_id) else {
+            return refused(Refusal(
+                Outcome::INVALID_PLANNER,
+                format!(
+                    "planner_id {:?}: this server has \"shunting\", \"wavefront\" (and \"\" or \"GridBased\" for its default)",
+                    goal.planner_id
+                ),
+            ));
+        };
+        let start = if goal.use_start {
+            goal.start.pose
+        } else {
+            match self.start {
+                Some(s) => s,
+                None => {
+                    return refused(Refusal(
+                        Outcome::TF_ERROR,
+                        "use_start is false and no robot pose has been published on planner/start (this server does not read TF)".into(),
+                    ));
+                }
+            }
+        };
+        match self.plan(kind, start, goal.goal.pose).await {
+            Ok((plan, took)) => Outcome {
+                path: plan.path,
+                planning_time: RosDuration {
+                    sec: took.as_secs().min(i32::MAX as u64) as i32,
+                    nanosec: took.subsec_nanos(),
+                },
+                error_code: Outcome::NONE,
+                error_msg: String::new(),
+            },
+            Err(r) => refused(r),
+        }
+    }
+
+    async fn on_action_goal(
+        &mut self,
+        handle: rc_ros::ros2_client::action::NewGoalHandle<Wire<Goal>>,
+    ) {
+        let Some(Wire(goal)) = self.action.get_new_goal(handle.clone()) else {
+            return;
+        };
+        let accepted = match self.action.accept_goal(handle).await {
+            Ok(a) => a,
+            Err(e) => return tracing::warn!("{COMPUTE_PATH_TO_POSE_NAME}: cannot accept: {e:?}"),
+        };
+        let executing = match self.action.start_executing_goal(accepted).await {
+            Ok(x) => x,
+            Err(e) => return tracing::warn!("{COMPUTE_PATH_TO_POSE_NAME}: cannot start: {e:?}"),
+        };
+        let outcome = self.answer(&goal).await;
+        let status = if outcome.error_code == Outcome::NONE {
+            // As nav2's planner server does, every plan also goes out on `plan`.
+            if let Err(e) = self.plans.publish(outcome.path.clone()) {
+                tracing::warn!("plan: publish failed: {e:?}");
+            }
+            // CDR: a stamped pose is its header (8 bytes of stamp, the frame id as a
+            // string) and 56 bytes of pose, aligned to 8.
+            let frame = outcome.path.header.frame_id.len();
+            let size = outcome.path.poses.len() * (8 + (4 + frame + 1).next_multiple_of(8) + 56);
+            if size > SERVICE_REPLY_LIMIT {
+                tracing::warn!(
+                    "{COMPUTE_PATH_TO_POSE_NAME}: the result is about {size} bytes ({} poses); service replies above {SERVICE_REPLY_LIMIT} bytes do not arrive with ros2-client 0.12.1 (README, Known gaps): the path is on `plan` too",
+                    outcome.path.poses.len()
+                );
+            }
+            GoalEndStatus::Succeeded
+        } else {
+            tracing::warn!(
+                "{COMPUTE_PATH_TO_POSE_NAME}: code {}: {}",
+                outcome.error_code,
+                outcome.error_msg
+            );
+            GoalEndStatus::Aborted
+        };
+        let sent = tokio::time::timeout(
+            RESULT_WAIT,
+            self.action
+                .send_result_response(executing, status, Wire(outcome)),
+        )
+        .await;
+        match sent {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => tracing::warn!("{COMPUTE_PATH_TO_POSE_NAME}: result not sent: {e:?}"),
+            Err(_) => tracing::warn!(
+                "{COMPUTE_PATH_TO_POSE_NAME}: no client asked for the result within {RESULT_WAIT:?}"
+            ),
+        }
+    }
+}

@@ -1,0 +1,458 @@
+//! Planning on a ROS map (`nav_msgs/OccupancyGrid`) between two poses, for the `map`,
+//! `goal_pose` and `plan` topics and nav2's `ComputePathToPose` action. Pure: the
+//! node hands it messages and publishes what it returns.
+//!
+//! Geometry: cell `(x, y)` is data index `y * width + x`; its centre in the map's frame
+//! is the origin pose applied to `((x + 1/2) r, (y + 1/2) r)` (`r` the resolution, the
+//! origin's yaw honoured). A pose is in the cell whose square holds it; poses are taken
+//! to be in the map's frame (the suite has no TF).
+
+use rc_msgs::standard::builtin_interfaces::Time;
+use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
+use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
+use rc_msgs::standard::nav2_msgs::ComputePathToPoseResult as Codes;
+use rc_msgs::standard::std_msgs::Header;
+use rc_world::Cell;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::grid_plan::GoalField;
+use crate::method::PlannerKind;
+use crate::movingai::GridMap;
+use crate::params::{ParamError, ShuntingParams};
+
+/// The largest map accepted, in cells (4096 x 4096; the log-space field takes about
+/// 40 bytes a cell).
+pub const MAX_CELLS: u64 = 1 << 24;
+
+/// How occupancy values become obstacles (the planner node's `grid.*` parameters).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OccupancyRules {
+    /// Cells at or above this occupancy (percent) are obstacles: nav2 map_server's
+    /// default `occupied_thresh` of 0.65.
+    pub occupied: i8,
+    /// Whether unknown cells (-1) may be crossed (nav2's `allow_unknown`, default true).
+    pub allow_unknown: bool,
+}
+
+impl Default for OccupancyRules {
+    fn default() -> Self {
+        OccupancyRules {
+            occupied: 65,
+            allow_unknown: true,
+        }
+    }
+}
+
+/// Why a map message was refused.
+#[derive(Debug, Error, PartialEq)]
+pub enum MapError {
+    #[error("the map is {width} x {height} cells: it must have at least one")]
+    Empty { width: u32, height: u32 },
+    #[error(
+        "the map is {width} x {height} cells: at most 65535 a side and {MAX_CELLS} in all are planned"
+    )]
+    TooLarge { width: u32, height: u32 },
+    #[error("the map has {len} values for {width} x {height} cells")]
+    Length { len: usize, width: u32, height: u32 },
+    #[error("the map's resolution {0} is not a positive number of metres")]
+    Resolution(f32),
+    #[error("the map's origin is not finite")]
+    Origin,
+    #[error("cell {index} holds {value}: occupancy is -1 (unknown) or 0 to 100")]
+    Value { index: usize, value: i8 },
+}
+
+/// Why no path was planned, with nav2's error code for each.
+#[derive(Debug, Error, PartialEq)]
+pub enum PlanError {
+    #[error("the start pose ({0}, {1}) is outside the map")]
+    StartOutside(f64, f64),
+    #[error("the goal pose ({0}, {1}) is outside the map")]
+    GoalOutside(f64, f64),
+    #[error("the start cell {0} is an obstacle")]
+    StartOccupied(Cell),
+    #[error("the goal cell {0} is an obstacle")]
+    GoalOccupied(Cell),
+    #[error("no path from {0} to {1}")]
+    NoPath(Cell, Cell),
+    #[error("{0}")]
+    Params(ParamError),
+}
+
+impl PlanError {
+    /// The `ComputePathToPose` result's `error_code`.
+    pub fn code(&self) -> u16 {
+        match self {
+            PlanError::StartOutside(..) => Codes::START_OUTSIDE_MAP,
+            PlanError::GoalOutside(..) => Codes::GOAL_OUTSIDE_MAP,
+            PlanError::StartOccupied(_) => Codes::START_OCCUPIED,
+            PlanError::GoalOccupied(_) => Codes::GOAL_OCCUPIED,
+            PlanError::NoPath(..) => Codes::NO_VALID_PATH,
+            PlanError::Params(_) => Codes::UNKNOWN,
+        }
+    }
+}
+
+/// A map ready to plan on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapFrame {
+    pub grid: GridMap,
+    header: Header,
+    info: MapMetaData,
+    /// The origin's position and yaw.
+    origin: (f64, f64, f64),
+}
+
+fn yaw_of(q: &Quaternion) -> f64 {
+    (2.0 * (q.w * q.z + q.x * q.y)).atan2(1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+}
+
+impl MapFrame {
+    pub fn from_msg(msg: &OccupancyGrid, rules: &OccupancyRules) -> Result<MapFrame, MapError> {
+        let info = msg.info;
+        let (width, height) = (info.width, info.height);
+        if width == 0 || height == 0 {
+            return Err(MapError::Empty { width, height });
+        }
+        if width > u16::MAX as u32
+            || height > u16::MAX as u32
+            || width as u64 * height as u64 > MAX_CELLS
+        {
+            return Err(MapError::TooLarge { width, height });
+        }
+        if msg.data.len() != width as usize * height as usize {
+            return Err(MapError::Length {
+                len: msg.data.len(),
+                width,
+                height,
+            });
+        }
+        if !(info.resolution.is_finite() && info.resolution > 0.0) {
+            return Err(MapError::Resolution(info.resolution));
+        }
+        let p = info.origin.position;
+        let q = info.origin.orientation;
+        if ![p.x, p.y, q.x, q.y, q.z, q.w].iter().all(|v| v.is_finite()) {
+            return Err(MapError::Origin);
+        }
+        if let Some((index, &value)) = msg
+            .data
+            .iter()
+            .enumerate()
+            .find(|(_, v)| !(-1..=100).contains(*v))
+        {
+            return Err(MapError::Value { index, value });
+        }
+        let blocked = msg
+            .data
+            .iter()
+            .map(|&v| {
+                if v < 0 {
+                    !rules.allow_unknown
+                } else {
+                    v >= rules.occupied
+                }
+            })
+            .collect();
+        Ok(MapFrame {
+            grid: GridMap {
+                width: width as u16,
+                height: height as u16,
+                blocked,
+            },
+            header: msg.header.clone(),
+            info,
+            origin: (p.x, p.y, yaw_of(&q)),
+        })
+    }
+
+    fn resolution(&self) -> f64 {
+        self.info.resolution as f64
+    }
+
+    /// The cell a pose is in, if it is on the map.
+    pub fn cell_of(&self, pose: &Pose) -> Option<Cell> {
+        let (ox, oy, yaw) = self.origin;
+        let (dx, dy) = (pose.position.x - ox, pose.position.y - oy);
+        // Into the grid's own axes.
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let (u, v) = (c * dx + s * dy, -s * dx + c * dy);
+        let r = self.resolution();
+        let (x, y) = ((u / r).floor(), (v / r).floor());
+        let inside =
+            x >= 0.0 && y >= 0.0 && x < self.grid.width as f64 && y < self.grid.height as f64;
+        inside.then(|| Cell::new(x as u16, y as u16))
+    }
+
+    /// The centre of a cell, with the map's orientation.
+    pub fn pose_of(&self, cell: Cell) -> Pose {
+        let (ox, oy, yaw) = self.origin;
+        let r = self.resolution();
+        let (u, v) = ((cell.x as f64 + 0.5) * r, (cell.y as f64 + 0.5) * r);
+        let (c, s) = (yaw.cos(), yaw.sin());
+        Pose {
+            position: Point {
+                x: ox + c * u - s * v,
+                y: oy + s * u + c * v,
+                z: self.info.origin.position.z,
+            },
+            orientation: self.info.origin.orientation,
+        }
+    }
+
+    /// Plans from `start` to `goal` with `kind`'s field. `stamp` goes into the headers.
+    pub fn plan(
+        &self,
+        kind: PlannerKind,
+        params: &ShuntingParams,
+        start: &Pose,
+        goal: &Pose,
+        stamp: Time,
+    ) -> Result<MapPlan, PlanError> {
+        let p = |pose: &Pose| (pose.position.x, pose.position.y);
+        let from = self
+            .cell_of(start)
+            .ok_or_else(|| PlanError::StartOutside(p(start).0, p(start).1))?;
+        let to = self
+            .cell_of(goal)
+            .ok_or_else(|| PlanError::GoalOutside(p(goal).0, p(goal).1))?;
+        if self.grid.is_blocked(from) {
+            return Err(PlanError::StartOccupied(from));
+        }
+        if self.grid.is_blocked(to) {
+            return Err(PlanError::GoalOccupied(to));
+        }
+        let field = GoalField::settle(kind, &self.grid, to, params).map_err(PlanError::Params)?;
+        let header = Header {
+            stamp,
+            frame_id: self.header.frame_id.clone(),
+        };
+        let landscape = self.costmap(&field, header.clone());
+        if field.pull(from).is_none() {
+            return Err(PlanError::NoPath(from, to));
+        }
+        let cells = self.grid.blocked.len();
+        let plan = field.follow(from, to, cells);
+        if !plan.reached {
+            return Err(PlanError::NoPath(from, to));
+        }
+        let mut poses: Vec<PoseStamped> = plan
+            .path
+            .iter()
+            .map(|&c| PoseStamped {
+                header: header.clone(),
+                pose: self.pose_of(c),
+            })
+            .collect();
+        if let Some(last) = poses.last_mut() {
+            last.pose.orientation = goal.orientation;
+        }
+        Ok(MapPlan {
+            path: Path { header, poses },
+            cells: plan.path,
+            length: plan.length * self.resolution(),
+            landscape,
+        })
+    }
+
+    /// The field as a costmap on the map's geometry (see the `planner/map_landscape`
+    /// topic): 0 to 99 from the strongest pull to the weakest, 100 on obstacles, -1
+    /// where no pull reaches.
+    fn costmap(&self, field: &GoalField, header: Header) -> OccupancyGrid {
+        let (w, h) = (self.grid.width, self.grid.height);
+        let pulls: Vec<Option<f64>> = (0..h)
+            .flat_map(|y| (0..w).map(move |x| Cell::new(x, y)))
+            .map(|c| field.pull(c))
+            .collect();
+        let (lo, hi) = pulls
+            .iter()
+            .flatten()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+        let span = if hi > lo { hi - lo } else { 1.0 };
+        let data = pulls
+            .iter()
+            .zip(&self.grid.blocked)
+            .map(|(pull, &blocked)| match (blocked, pull) {
+                (true, _) => 100,
+                (false, Some(v)) => (99.0 * (hi - v) / span).round() as i8,
+                (false, None) => -1,
+            })
+            .collect();
+        OccupancyGrid {
+            header,
+            info: self.info,
+            data,
+        }
+    }
+}
+
+/// A plan on a map.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapPlan {
+    pub path: Path,
+    /// The cells of the path, start first.
+    pub cells: Vec<Cell>,
+    /// In metres.
+    pub length: f64,
+    pub landscape: OccupancyGrid,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 6 x 4 map at 0.5 m with its origin at (10, 20): a wall at x = 2 except y = 3.
+    fn map() -> OccupancyGrid {
+        let mut data = vec![0i8; 24];
+        for y in 0..3 {
+            data[y * 6 + 2] = 100;
+        }
+        data[5] = -1;
+        OccupancyGrid {
+            header: Header {
+                frame_id: "map".into(),
+                ..Default::default()
+            },
+            info: MapMetaData {
+                resolution: 0.5,
+                width: 6,
+                height: 4,
+                origin: Pose {
+                    position: Point {
+                        x: 10.0,
+                        y: 20.0,
+                        z: 0.0,
+                    },
+                    ..Default::default()
+                },
+                ..Default::default()
+            },
+            data,
+        }
+    }
+
+    fn at(x: f64, y: f64) -> Pose {
+        Pose {
+            position: Point { x, y, z: 0.0 },
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn poses_and_cells_agree_with_and_without_yaw() {
+        let m = MapFrame::from_msg(&map(), &OccupancyRules::default()).unwrap();
+        assert_eq!(m.cell_of(&at(10.1, 20.1)), Some(Cell::new(0, 0)));
+        assert_eq!(m.cell_of(&at(12.9, 21.9)), Some(Cell::new(5, 3)));
+        assert_eq!(m.cell_of(&at(13.0, 20.0)), None);
+        assert_eq!(m.cell_of(&at(9.99, 20.0)), None);
+        assert_eq!(
+            m.pose_of(Cell::new(1, 2)).position,
+            Point {
+                x: 10.75,
+                y: 21.25,
+                z: 0.0
+            }
+        );
+        // The same map turned a quarter left about its origin.
+        let mut turned = map();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        turned.info.origin.orientation = Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: h,
+            w: h,
+        };
+        let t = MapFrame::from_msg(&turned, &OccupancyRules::default()).unwrap();
+        let p = t.pose_of(Cell::new(1, 2)).position;
+        assert!(
+            (p.x - 8.75).abs() < 1e-12 && (p.y - 20.75).abs() < 1e-12,
+            "{p:?}"
+        );
+        assert_eq!(t.cell_of(&at(p.x, p.y)), Some(Cell::new(1, 2)));
+    }
+
+    #[test]
+    fn bad_maps_are_refused_with_the_reason() {
+        let rules = OccupancyRules::default();
+        let mut m = map();
+        m.data.pop();
+        assert_eq!(
+            MapFrame::from_msg(&m, &rules).unwrap_err().to_string(),
+            "the map has 23 values for 6 x 4 cells"
+        );
+        let mut m = map();
+        m.data[3] = 101;
+        assert_eq!(
+            MapFrame::from_msg(&m, &rules),
+            Err(MapError::Value {
+                index: 3,
+                value: 101
+            })
+        );
+        let mut m = map();
+        m.info.resolution = f32::NAN;
+        assert!(matches!(
+            MapFrame::from_msg(&m, &rules),
+            Err(MapError::Resolution(_))
+        ));
+        let mut m = map();
+        m.info.width = 70_000;
+        assert!(matches!(
+            MapFrame::from_msg(&m, &rules),
+            Err(MapError::TooLarge { .. })
+        ));
+        let mut m = map();
+        m.info.origin.position.x = f64::INFINITY;
+        assert_eq!(MapFrame::from_msg(&m, &rules), Err(MapError::Origin));
+    }
+
+    #[test]
+    fn both_planners_go_round_the_wall_and_report_nav2_codes() {
+        let rules = OccupancyRules::default();
+        let m = MapFrame::from_msg(&map(), &rules).unwrap();
+        let p = ShuntingParams::default();
+        let (start, goal) = (at(10.25, 20.25), at(12.75, 20.25));
+        for kind in [PlannerKind::Shunting, PlannerKind::Wavefront] {
+            let plan = m.plan(kind, &p, &start, &goal, Time::default()).unwrap();
+            let cells: Vec<(u16, u16)> = plan.cells.iter().map(|c| (c.x, c.y)).collect();
+            // Up the left side, through the gap at y = 3, down to the goal.
+            assert_eq!(cells.first(), Some(&(0, 0)), "{kind:?}");
+            assert_eq!(cells.last(), Some(&(5, 0)), "{kind:?}");
+            assert!(cells.contains(&(2, 3)), "{kind:?}: {cells:?}");
+            assert_eq!(plan.path.poses.len(), cells.len());
+            assert_eq!(plan.path.header.frame_id, "map");
+            // Cell (2, 0) is a wall: 100; the goal pulls hardest: 0.
+            assert_eq!(plan.landscape.data[2], 100);
+            assert_eq!(plan.landscape.data[5], 0);
+            assert_eq!(plan.landscape.info, map().info);
+        }
+        let w = PlannerKind::Wavefront;
+        let err = |s: Pose, g: Pose| m.plan(w, &p, &s, &g, Time::default()).unwrap_err();
+        assert_eq!(err(at(0.0, 0.0), goal).code(), Codes::START_OUTSIDE_MAP);
+        assert_eq!(err(start, at(99.0, 20.0)).code(), Codes::GOAL_OUTSIDE_MAP);
+        assert_eq!(err(at(11.25, 20.25), goal).code(), Codes::START_OCCUPIED);
+        assert_eq!(err(start, at(11.25, 20.75)).code(), Codes::GOAL_OCCUPIED);
+        // Unknown cells are crossed unless told otherwise; closing the gap leaves no path.
+        let mut closed = map();
+        closed.data[3 * 6 + 2] = 100;
+        let c = MapFrame::from_msg(&closed, &rules).unwrap();
+        let e = c.plan(w, &p, &start, &goal, Time::default()).unwrap_err();
+        assert_eq!(e.code(), Codes::NO_VALID_PATH);
+        assert_eq!(e.to_string(), "no path from (0, 0) to (5, 0)");
+        let strict = OccupancyRules {
+            allow_unknown: false,
+            ..rules
+        };
+        let s = MapFrame::from_msg(&map(), &strict).unwrap();
+        assert_eq!(
+            s.plan(w, &p, &start, &goal, Time::default())
+                .unwrap_err()
+                .code(),
+            Codes::GOAL_OCCUPIED
+        );
+    }
+}

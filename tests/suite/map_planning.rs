@@ -1,0 +1,455 @@
+//! The planner node as a general grid planner: a map on `map` (latched, as nav2's
+//! map_server sends it), a start on `planner/start` and a goal on `goal_pose` give a
+//! `nav_msgs/Path` on `plan` and the landscape on `planner/map_landscape`; and nav2's
+//! `ComputePathToPose` action, under nav2's name, answers goals with the path and
+//! nav2's error codes. Every path is the one the library plans in process.
+
+use std::pin::pin;
+use std::time::Duration;
+
+use futures::StreamExt;
+use rand::SeedableRng;
+use rc_msgs::contract::Topic;
+use rc_msgs::standard::builtin_interfaces::Time;
+use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
+use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
+use rc_msgs::standard::nav2_msgs::{
+    COMPUTE_PATH_TO_POSE, COMPUTE_PATH_TO_POSE_NAME, ComputePathToPoseFeedback as Feedback,
+    ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
+};
+use rc_msgs::standard::std_msgs::Header;
+use rc_planner::movingai::GridMap;
+use rc_planner::occupancy::{MapFrame, OccupancyRules};
+use rc_planner::{PlannerKind, ShuntingParams};
+use rc_ros::action::Wire;
+use rc_ros::{RosArgs, SuiteNode};
+use rc_suite_tests::Procs;
+
+const NS: &str = "/map_planning_test";
+const LIMIT: Duration = Duration::from_secs(30);
+
+/// The tests here set this process's ROS_DOMAIN_ID (their own node joins it): one at
+/// a time.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// A 64 x 48 map, 10% obstacles, a few unknown cells, 0.25 m cells, its origin at
+/// (-3, 2) turned by 0.3 rad; (1, 1), (60, 44) and (30, 3) free.
+fn map() -> OccupancyGrid {
+    random_map(64, 48, &[(1, 1), (60, 44), (30, 3)])
+}
+
+/// A random map of `width` x `height` as [`map`] describes, with `free` cells free.
+fn random_map(width: u16, height: u16, free: &[(usize, usize)]) -> OccupancyGrid {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let grid = GridMap::random(width, height, 0.10, &mut rng);
+    let mut data: Vec<i8> = grid
+        .blocked
+        .iter()
+        .enumerate()
+        .map(|(i, &b)| {
+            if b {
+                100
+            } else if i % 97 == 13 {
+                -1
+            } else {
+                0
+            }
+        })
+        .collect();
+    for &(x, y) in free {
+        data[y * width as usize + x] = 0;
+    }
+    let half = 0.15f64;
+    OccupancyGrid {
+        header: Header {
+            frame_id: "map".into(),
+            ..Default::default()
+        },
+        info: MapMetaData {
+            resolution: 0.25,
+            width: width as u32,
+            height: height as u32,
+            origin: Pose {
+                position: Point {
+                    x: -3.0,
+                    y: 2.0,
+                    z: 0.0,
+                },
+                orientation: Quaternion {
+                    x: 0.0,
+                    y: 0.0,
+                    z: half.sin(),
+                    w: half.cos(),
+                },
+            },
+            ..Default::default()
+        },
+        data,
+    }
+}
+
+fn stamped(pose: Pose) -> PoseStamped {
+    PoseStamped {
+        header: Header {
+            frame_id: "map".into(),
+            ..Default::default()
+        },
+        pose,
+    }
+}
+
+/// The paths the library plans in process on [`map`] (headers aside: they carry the
+/// time).
+fn planned(kind: PlannerKind, start: &Pose, goal: &Pose) -> Result<Path, u16> {
+    planned_on(&map(), kind, start, goal)
+}
+
+fn planned_on(
+    map: &OccupancyGrid,
+    kind: PlannerKind,
+    start: &Pose,
+    goal: &Pose,
+) -> Result<Path, u16> {
+    let frame = MapFrame::from_msg(map, &OccupancyRules::default()).unwrap();
+    frame
+        .plan(
+            kind,
+            &ShuntingParams::default(),
+            start,
+            goal,
+            Time::default(),
+        )
+        .map(|p| p.path)
+        .map_err(|e| e.code())
+}
+
+fn unstamped(mut p: Path) -> Path {
+    p.header.stamp = Time::default();
+    for pose in &mut p.poses {
+        pose.header.stamp = Time::default();
+    }
+    p
+}
+
+async fn timeout<T>(what: &str, f: impl std::future::Future<Output = T>) -> T {
+    tokio::time::timeout(LIMIT, f)
+        .await
+        .unwrap_or_else(|_| panic!("no {what} within {LIMIT:?}"))
+}
+
+#[test]
+fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
+    let mut p = Procs::new("map-planning", 87);
+    let mut planner = p.command("planner_node");
+    planner.args(["--ros-args", "-r", &format!("__ns:={NS}")]);
+    p.spawn("planner", planner);
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    // SAFETY: no other thread of this process reads the environment meanwhile (the
+    // lock above keeps the other test out).
+    unsafe { std::env::set_var("ROS_DOMAIN_ID", p.domain.to_string()) };
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    runtime.block_on(async {
+        let args = ["t", "--ros-args", "-r"].map(String::from);
+        let ros = RosArgs::split(args.into_iter().chain([format!("__ns:={NS}")]))
+            .unwrap()
+            .1;
+        #[derive(serde::Serialize)]
+        struct NoSettings {}
+        let mut node = SuiteNode::new("map_planning_test", &ros, &NoSettings {}).unwrap();
+        let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
+        let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
+        let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
+        let plans = node.latched_subscription::<Path>(Topic::Plan).unwrap();
+        let landscapes = node
+            .latched_subscription::<OccupancyGrid>(Topic::MapLandscape)
+            .unwrap();
+        let client = node
+            .action_client::<Goal, Outcome, Feedback>(
+                COMPUTE_PATH_TO_POSE_NAME,
+                COMPUTE_PATH_TO_POSE,
+            )
+            .unwrap();
+        let n = node.node();
+        timeout("planner subscribing to goal_pose", async {
+            while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        })
+        .await;
+        timeout(
+            "compute_path_to_pose server",
+            client.goal_client().wait_for_service(n),
+        )
+        .await;
+        timeout(
+            "compute_path_to_pose result service",
+            client.result_client().wait_for_service(n),
+        )
+        .await;
+
+        let frame = MapFrame::from_msg(&map(), &OccupancyRules::default()).unwrap();
+        let free = |x, y| {
+            let c = rc_world::Cell::new(x, y);
+            assert!(!frame.grid.is_blocked(c), "{c} is blocked");
+            frame.pose_of(c)
+        };
+        let (start, goal) = (free(1, 1), free(60, 44));
+        maps.publish(map()).unwrap();
+        starts.publish(stamped(start)).unwrap();
+        tokio::time::sleep(Duration::from_millis(500)).await;
+
+        // Topics: goal_pose in, plan and the landscape out.
+        let mut goal_pose = stamped(goal);
+        goal_pose.pose.orientation = Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 1.0,
+            w: 0.0,
+        };
+        goals.publish(goal_pose.clone()).unwrap();
+        let mut plans = pin!(plans.async_stream());
+        let path = timeout("plan", plans.next()).await.unwrap().unwrap().0;
+        let want = planned(PlannerKind::Shunting, &start, &goal_pose.pose).unwrap();
+        assert!(want.poses.len() > 50, "{}", want.poses.len());
+        assert_eq!(unstamped(path), want);
+        let mut landscapes = pin!(landscapes.async_stream());
+        let land = timeout("planner/map_landscape", landscapes.next())
+            .await
+            .unwrap()
+            .unwrap()
+            .0;
+        assert_eq!(land.info, map().info);
+        let goal_cell = frame.cell_of(&goal).unwrap();
+        assert_eq!(
+            land.data[goal_cell.y as usize * 64 + goal_cell.x as usize],
+            0
+        );
+
+        // The action: each goal's result, as nav2's planner server would give it.
+        let call = |g: Goal| {
+            let client = &client;
+            async move {
+                let (id, response) = timeout("goal response", client.async_send_goal(Wire(g)))
+                    .await
+                    .expect("send goal");
+                assert!(response.accepted);
+                let (_, Wire(outcome)) = timeout("result", client.async_request_result(id))
+                    .await
+                    .expect("result");
+                outcome
+            }
+        };
+        let goal_of = |start: Pose, goal: Pose, planner_id: &str, use_start: bool| Goal {
+            goal: stamped(goal),
+            start: stamped(start),
+            planner_id: planner_id.into(),
+            use_start,
+        };
+        for (planner_id, kind) in [
+            ("", PlannerKind::Shunting),
+            ("GridBased", PlannerKind::Shunting),
+            ("wavefront", PlannerKind::Wavefront),
+        ] {
+            let o = call(goal_of(start, goal, planner_id, true)).await;
+            assert_eq!((o.error_code, o.error_msg.as_str()), (Outcome::NONE, ""));
+            assert_eq!(unstamped(o.path), planned(kind, &start, &goal).unwrap());
+        }
+        // use_start false: the robot's pose from planner/start (here: the same start).
+        let elsewhere = free(30, 3);
+        let o = call(goal_of(elsewhere, goal, "wavefront", false)).await;
+        assert_eq!(
+            unstamped(o.path),
+            planned(PlannerKind::Wavefront, &start, &goal).unwrap()
+        );
+        // The errors, with nav2's codes.
+        let outside = Pose {
+            position: Point {
+                x: 100.0,
+                y: 0.0,
+                z: 0.0,
+            },
+            ..Default::default()
+        };
+        let blocked = (0..64u16)
+            .flat_map(|x| (0..48u16).map(move |y| rc_world::Cell::new(x, y)))
+            .find(|&c| frame.grid.is_blocked(c))
+            .unwrap();
+        let wall = frame.pose_of(blocked);
+        for (g, code) in [
+            (
+                goal_of(start, goal, "astar", true),
+                Outcome::INVALID_PLANNER,
+            ),
+            (goal_of(outside, goal, "", true), Outcome::START_OUTSIDE_MAP),
+            (goal_of(start, outside, "", true), Outcome::GOAL_OUTSIDE_MAP),
+            (goal_of(wall, goal, "", true), Outcome::START_OCCUPIED),
+            (goal_of(start, wall, "", true), Outcome::GOAL_OCCUPIED),
+        ] {
+            let o = call(g).await;
+            assert_eq!(o.error_code, code, "{}", o.error_msg);
+            assert!(o.path.poses.is_empty());
+            assert!(!o.error_msg.is_empty());
+        }
+        let o = call(goal_of(start, wall, "", true)).await;
+        assert_eq!(
+            o.error_msg,
+            format!("the goal cell {blocked} is an obstacle")
+        );
+    });
+}
+
+/// A real-size map (1024 x 1024, 1 MB of occupancy) through the wire: the wavefront's
+/// path from corner to corner on `plan` (1,057 poses, about 80 KB) is the one planned in
+/// process. (The shunting field settles such a map in about 45 s, too slow for CI:
+/// rc-planner's `tests/large.rs` measures it.)
+#[test]
+fn a_1024_map_goes_over_the_wire_and_is_planned() {
+    let big = random_map(1024, 1024, &[(0, 0), (1023, 1023)]);
+    let frame = MapFrame::from_msg(&big, &OccupancyRules::default()).unwrap();
+    let (start, goal) = (
+        frame.pose_of(rc_world::Cell::new(0, 0)),
+        frame.pose_of(rc_world::Cell::new(1023, 1023)),
+    );
+    let want = planned_on(&big, PlannerKind::Wavefront, &start, &goal).unwrap();
+    assert_eq!(want.poses.len(), 1057);
+    let got = plan_over_topics(88, &big, start, goal, "wavefront");
+    assert_eq!(unstamped(got), want);
+}
+
+/// Starts a planner of `method` on `domain`, gives it `map`, a start and a goal over
+/// topics, and returns the path it publishes on `plan`.
+fn plan_over_topics(
+    domain: u16,
+    map: &OccupancyGrid,
+    start: Pose,
+    goal: Pose,
+    method: &str,
+) -> Path {
+    let mut p = Procs::new(&format!("map-planning-{method}"), domain);
+    let ns = format!("{NS}_{method}");
+    let mut planner = p.command("planner_node");
+    planner.args([
+        "--ros-args",
+        "-r",
+        &format!("__ns:={ns}"),
+        "-p",
+        &format!("method:={method}"),
+    ]);
+    p.spawn("planner", planner);
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    // SAFETY: no other thread of this process reads the environment meanwhile (the
+    // lock above keeps the other tests out).
+    unsafe { std::env::set_var("ROS_DOMAIN_ID", p.domain.to_string()) };
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    runtime.block_on(async {
+        let args = ["t", "--ros-args", "-r"].map(String::from);
+        let ros = RosArgs::split(args.into_iter().chain([format!("__ns:={ns}")]))
+            .unwrap()
+            .1;
+        #[derive(serde::Serialize)]
+        struct NoSettings {}
+        let mut node = SuiteNode::new("map_planning_test", &ros, &NoSettings {}).unwrap();
+        let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
+        let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
+        let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
+        let plans = node.latched_subscription::<Path>(Topic::Plan).unwrap();
+        let n = node.node();
+        timeout("planner subscribing to goal_pose", async {
+            while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        })
+        .await;
+        maps.publish(map.clone()).unwrap();
+        starts.publish(stamped(start)).unwrap();
+        // Both are latched: the planner has them once it says so in its log.
+        timeout("the map in the planner's log", async {
+            while !p.log("planner").contains("map: ") {
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        })
+        .await;
+        tokio::time::sleep(Duration::from_millis(300)).await;
+        goals.publish(stamped(goal)).unwrap();
+        let mut plans = pin!(plans.async_stream());
+        timeout("plan", plans.next()).await.unwrap().unwrap().0
+    })
+}
+
+/// The action's known gap: a result of more than about 64 KiB (here 931 poses) never
+/// reaches the client, though the same path arrives on `plan` (measured: 700 x 700,
+/// 721 poses, arrives; 900 x 900 does not). Run it when ros2-client or RustDDS is
+/// upgraded: `cargo test -p rc-suite-tests --test map_planning -- --ignored`.
+#[test]
+#[ignore = "ros2-client 0.12.1 loses service replies above about 64 KiB (README, Known gaps)"]
+fn an_action_result_above_64_kib_arrives() {
+    let m = random_map(900, 900, &[(0, 0), (899, 899)]);
+    let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();
+    let (start, goal) = (
+        frame.pose_of(rc_world::Cell::new(0, 0)),
+        frame.pose_of(rc_world::Cell::new(899, 899)),
+    );
+    let mut p = Procs::new("map-planning-64k", 89);
+    let mut planner = p.command("planner_node");
+    planner.args(["--ros-args", "-r", &format!("__ns:={NS}_64k")]);
+    p.spawn("planner", planner);
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    // SAFETY: as above.
+    unsafe { std::env::set_var("ROS_DOMAIN_ID", p.domain.to_string()) };
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    runtime.block_on(async {
+        let args = ["t", "--ros-args", "-r"].map(String::from);
+        let ros = RosArgs::split(args.into_iter().chain([format!("__ns:={NS}_64k")]))
+            .unwrap()
+            .1;
+        #[derive(serde::Serialize)]
+        struct NoSettings {}
+        let mut node = SuiteNode::new("map_planning_test", &ros, &NoSettings {}).unwrap();
+        let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
+        let client = node
+            .action_client::<Goal, Outcome, Feedback>(
+                COMPUTE_PATH_TO_POSE_NAME,
+                COMPUTE_PATH_TO_POSE,
+            )
+            .unwrap();
+        let n = node.node();
+        timeout(
+            "compute_path_to_pose",
+            client.goal_client().wait_for_service(n),
+        )
+        .await;
+        timeout("its results", client.result_client().wait_for_service(n)).await;
+        maps.publish(m.clone()).unwrap();
+        timeout("the map in the planner's log", async {
+            while !p.log("planner").contains("map: ") {
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        })
+        .await;
+        let g = Goal {
+            goal: stamped(goal),
+            start: stamped(start),
+            planner_id: "wavefront".into(),
+            use_start: true,
+        };
+        let (id, _) = timeout("goal response", client.async_send_goal(Wire(g)))
+            .await
+            .expect("send goal");
+        let (_, Wire(o)) = timeout("result", client.async_request_result(id))
+            .await
+            .expect("result");
+        assert_eq!(
+            unstamped(o.path),
+            planned_on(&m, PlannerKind::Wavefront, &start, &goal).unwrap()
+        );
+    });
+}
