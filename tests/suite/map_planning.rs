@@ -21,7 +21,7 @@ use rc_msgs::standard::std_msgs::Header;
 use rc_planner::movingai::GridMap;
 use rc_planner::occupancy::{MapFrame, OccupancyRules};
 use rc_planner::{PlannerKind, ShuntingParams};
-use rc_ros::action::Wire;
+use rc_ros::action::{Client, Wire};
 use rc_ros::{RosArgs, SuiteNode};
 use rc_suite_tests::Procs;
 
@@ -137,28 +137,78 @@ async fn timeout<T>(what: &str, f: impl std::future::Future<Output = T>) -> T {
         .unwrap_or_else(|_| panic!("no {what} within {LIMIT:?}"))
 }
 
-#[test]
-fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
-    let mut p = Procs::new("map-planning", 87);
+/// A planner node started with `planner_args` in namespace `ns` on `domain`, and the
+/// test's own node beside it (on a runtime of its own).
+struct Session {
+    p: Procs,
+    runtime: tokio::runtime::Runtime,
+    node: SuiteNode,
+    _one: std::sync::MutexGuard<'static, ()>,
+}
+
+fn session(label: &str, domain: u16, ns: &str, planner_args: &[&str]) -> Session {
+    let mut p = Procs::new(label, domain);
     let mut planner = p.command("planner_node");
-    planner.args(["--ros-args", "-r", &format!("__ns:={NS}")]);
+    planner
+        .args(["--ros-args", "-r", &format!("__ns:={ns}")])
+        .args(planner_args);
     p.spawn("planner", planner);
-    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     // SAFETY: no other thread of this process reads the environment meanwhile (the
-    // lock above keeps the other test out).
+    // lock keeps the other tests out).
     unsafe { std::env::set_var("ROS_DOMAIN_ID", p.domain.to_string()) };
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .unwrap();
-    runtime.block_on(async {
-        let args = ["t", "--ros-args", "-r"].map(String::from);
-        let ros = RosArgs::split(args.into_iter().chain([format!("__ns:={NS}")]))
-            .unwrap()
-            .1;
-        #[derive(serde::Serialize)]
-        struct NoSettings {}
-        let mut node = SuiteNode::new("map_planning_test", &ros, &NoSettings {}).unwrap();
+    let args = ["t", "--ros-args", "-r"].map(String::from);
+    let ros = RosArgs::split(args.into_iter().chain([format!("__ns:={ns}")]))
+        .unwrap()
+        .1;
+    #[derive(serde::Serialize)]
+    struct NoSettings {}
+    // The node's spinner is a task of this runtime.
+    let node = runtime
+        .block_on(async { SuiteNode::new("map_planning_test", &ros, &NoSettings {}) })
+        .unwrap();
+    Session {
+        p,
+        runtime,
+        node,
+        _one: one,
+    }
+}
+
+/// A client of nav2's action, once the planner serves it.
+async fn nav2_client(node: &mut SuiteNode) -> Client<Goal, Outcome, Feedback> {
+    let client = node
+        .action_client::<Goal, Outcome, Feedback>(COMPUTE_PATH_TO_POSE_NAME, COMPUTE_PATH_TO_POSE)
+        .unwrap();
+    let n = node.node();
+    timeout(
+        "compute_path_to_pose",
+        client.goal_client().wait_for_service(n),
+    )
+    .await;
+    timeout("its results", client.result_client().wait_for_service(n)).await;
+    client
+}
+
+/// Waits (bounded) until the planner has logged that it took a map.
+async fn map_taken(p: &Procs) {
+    timeout("the map in the planner's log", async {
+        while !p.log("planner").contains("map: ") {
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    })
+    .await;
+}
+
+#[test]
+fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
+    let mut s = session("map-planning", 87, NS, &[]);
+    let node = &mut s.node;
+    s.runtime.block_on(async {
         let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
         let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
         let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
@@ -166,28 +216,13 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
         let landscapes = node
             .latched_subscription::<OccupancyGrid>(Topic::MapLandscape)
             .unwrap();
-        let client = node
-            .action_client::<Goal, Outcome, Feedback>(
-                COMPUTE_PATH_TO_POSE_NAME,
-                COMPUTE_PATH_TO_POSE,
-            )
-            .unwrap();
+        let client = nav2_client(node).await;
         let n = node.node();
         timeout("planner subscribing to goal_pose", async {
             while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
                 tokio::time::sleep(Duration::from_millis(50)).await;
             }
         })
-        .await;
-        timeout(
-            "compute_path_to_pose server",
-            client.goal_client().wait_for_service(n),
-        )
-        .await;
-        timeout(
-            "compute_path_to_pose result service",
-            client.result_client().wait_for_service(n),
-        )
         .await;
 
         let frame = MapFrame::from_msg(&map(), &OccupancyRules::default()).unwrap();
@@ -328,33 +363,14 @@ fn plan_over_topics(
     goal: Pose,
     method: &str,
 ) -> Path {
-    let mut p = Procs::new(&format!("map-planning-{method}"), domain);
-    let ns = format!("{NS}_{method}");
-    let mut planner = p.command("planner_node");
-    planner.args([
-        "--ros-args",
-        "-r",
-        &format!("__ns:={ns}"),
-        "-p",
-        &format!("method:={method}"),
-    ]);
-    p.spawn("planner", planner);
-    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    // SAFETY: no other thread of this process reads the environment meanwhile (the
-    // lock above keeps the other tests out).
-    unsafe { std::env::set_var("ROS_DOMAIN_ID", p.domain.to_string()) };
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap();
-    runtime.block_on(async {
-        let args = ["t", "--ros-args", "-r"].map(String::from);
-        let ros = RosArgs::split(args.into_iter().chain([format!("__ns:={ns}")]))
-            .unwrap()
-            .1;
-        #[derive(serde::Serialize)]
-        struct NoSettings {}
-        let mut node = SuiteNode::new("map_planning_test", &ros, &NoSettings {}).unwrap();
+    let mut s = session(
+        &format!("map-planning-{method}"),
+        domain,
+        &format!("{NS}_{method}"),
+        &["-p", &format!("method:={method}")],
+    );
+    let (p, node) = (&s.p, &mut s.node);
+    s.runtime.block_on(async {
         let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
         let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
         let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
@@ -369,12 +385,7 @@ fn plan_over_topics(
         maps.publish(map.clone()).unwrap();
         starts.publish(stamped(start)).unwrap();
         // Both are latched: the planner has them once it says so in its log.
-        timeout("the map in the planner's log", async {
-            while !p.log("planner").contains("map: ") {
-                tokio::time::sleep(Duration::from_millis(50)).await;
-            }
-        })
-        .await;
+        map_taken(p).await;
         tokio::time::sleep(Duration::from_millis(300)).await;
         goals.publish(stamped(goal)).unwrap();
         let mut plans = pin!(plans.async_stream());
@@ -387,7 +398,7 @@ fn plan_over_topics(
 /// 721 poses, arrives; 900 x 900 does not). Run it when ros2-client or RustDDS is
 /// upgraded: `cargo test -p rc-suite-tests --test map_planning -- --ignored`.
 #[test]
-#[ignore = "ros2-client 0.12.1 loses service replies above about 64 KiB (README, Known gaps)"]
+#[ignore = "ros2-client 0.12.1 loses service replies above about 64 KiB (README, Planners: nav2)"]
 fn an_action_result_above_64_kib_arrives() {
     let m = random_map(900, 900, &[(0, 0), (899, 899)]);
     let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();
@@ -395,46 +406,13 @@ fn an_action_result_above_64_kib_arrives() {
         frame.pose_of(rc_world::Cell::new(0, 0)),
         frame.pose_of(rc_world::Cell::new(899, 899)),
     );
-    let mut p = Procs::new("map-planning-64k", 89);
-    let mut planner = p.command("planner_node");
-    planner.args(["--ros-args", "-r", &format!("__ns:={NS}_64k")]);
-    p.spawn("planner", planner);
-    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    // SAFETY: as above.
-    unsafe { std::env::set_var("ROS_DOMAIN_ID", p.domain.to_string()) };
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap();
-    runtime.block_on(async {
-        let args = ["t", "--ros-args", "-r"].map(String::from);
-        let ros = RosArgs::split(args.into_iter().chain([format!("__ns:={NS}_64k")]))
-            .unwrap()
-            .1;
-        #[derive(serde::Serialize)]
-        struct NoSettings {}
-        let mut node = SuiteNode::new("map_planning_test", &ros, &NoSettings {}).unwrap();
+    let mut s = session("map-planning-64k", 89, &format!("{NS}_64k"), &[]);
+    let (p, node) = (&s.p, &mut s.node);
+    s.runtime.block_on(async {
         let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
-        let client = node
-            .action_client::<Goal, Outcome, Feedback>(
-                COMPUTE_PATH_TO_POSE_NAME,
-                COMPUTE_PATH_TO_POSE,
-            )
-            .unwrap();
-        let n = node.node();
-        timeout(
-            "compute_path_to_pose",
-            client.goal_client().wait_for_service(n),
-        )
-        .await;
-        timeout("its results", client.result_client().wait_for_service(n)).await;
+        let client = nav2_client(node).await;
         maps.publish(m.clone()).unwrap();
-        timeout("the map in the planner's log", async {
-            while !p.log("planner").contains("map: ") {
-                tokio::time::sleep(Duration::from_millis(50)).await;
-            }
-        })
-        .await;
+        map_taken(p).await;
         let g = Goal {
             goal: stamped(goal),
             start: stamped(start),

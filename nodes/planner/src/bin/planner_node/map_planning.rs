@@ -268,7 +268,7 @@ impl State {
             let size = outcome.path.poses.len() * (8 + (4 + frame + 1).next_multiple_of(8) + 56);
             if size > SERVICE_REPLY_LIMIT {
                 tracing::warn!(
-                    "{COMPUTE_PATH_TO_POSE_NAME}: the result is about {size} bytes ({} poses); service replies above {SERVICE_REPLY_LIMIT} bytes do not arrive with ros2-client 0.12.1 (README, Known gaps): the path is on `plan` too",
+                    "{COMPUTE_PATH_TO_POSE_NAME}: the result is about {size} bytes ({} poses); service replies above {SERVICE_REPLY_LIMIT} bytes do not arrive with ros2-client 0.12.1 (README, Planners: nav2): the path is on `plan` too",
                     outcome.path.poses.len()
                 );
             }
