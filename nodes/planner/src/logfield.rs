@@ -51,8 +51,10 @@
 //! times the shortest: `tests/large.rs`). Neither visiting cells in the field's own
 //! order, nor a seed with the open-space decay rate, nor over-relaxation (capped or
 //! not: the uncapped runs that seemed to converge in 12 sweeps had gone NaN) changed
-//! that; nor did shifting, in the forward pass, each not-yet-updated neighbour by the rise
-//! its updated neighbours just had (118 sweep pairs at 256 became 112). A settle fast
+//! that; nor did raster sweeps in the four diagonal orders of fast sweeping (68 cycles of
+//! four at 256, no faster), nor shifting, in the forward pass, each not-yet-updated
+//! neighbour by the rise its updated neighbours just had (118 sweep pairs at 256 became
+//! 112). A settle fast
 //! enough for real-size maps is still to come (multigrid on the log-activities is the
 //! next idea).
 
