@@ -431,3 +431,57 @@ fn an_action_result_above_64_kib_arrives() {
         );
     });
 }
+
+/// Cyclone DDS (Python) in the roles of nav2's map_server and RViz: it publishes the
+/// map, the start and the goal, and reads the path on `plan`, which is the one the
+/// library plans in process (`tests/interop/cyclone_map_client.py`).
+#[test]
+fn cyclone_dds_serves_the_map_and_gets_the_plan() {
+    let mut p = Procs::new("map-planning-cyclone", 90);
+    let ns = format!("{NS}_cyclone");
+    let mut planner = p.command("planner_node");
+    planner.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
+    p.spawn("planner", planner);
+    let m = map();
+    let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();
+    let (start, goal) = (
+        frame.pose_of(rc_world::Cell::new(1, 1)),
+        frame.pose_of(rc_world::Cell::new(60, 44)),
+    );
+    let o = m.info.origin;
+    let request = serde_json::json!({
+        "width": m.info.width,
+        "height": m.info.height,
+        "resolution": m.info.resolution,
+        "origin": [o.position.x, o.position.y, o.orientation.z, o.orientation.w],
+        "data": m.data,
+        "start": [start.position.x, start.position.y],
+        "goal": [goal.position.x, goal.position.y],
+    });
+    let request_path = p.dir.join("request.json");
+    let report_path = p.dir.join("report.json");
+    std::fs::write(&request_path, request.to_string()).unwrap();
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let mut client = std::process::Command::new(&python);
+    client
+        .arg(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/interop/cyclone_map_client.py"
+        ))
+        .arg(p.domain.to_string())
+        .arg(&ns)
+        .arg(&request_path)
+        .arg(&report_path);
+    p.run_ok("cyclone map client", client, Duration::from_secs(90));
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report_path).unwrap()).unwrap();
+    assert_eq!(report["frame"], "map");
+    let want: Vec<serde_json::Value> = planned(PlannerKind::Shunting, &start, &goal)
+        .unwrap()
+        .poses
+        .iter()
+        .map(|q| serde_json::json!([q.pose.position.x, q.pose.position.y]))
+        .collect();
+    assert!(want.len() > 50);
+    assert_eq!(report["positions"].as_array().unwrap(), &want);
+}
