@@ -54,7 +54,10 @@
 //! that; nor did raster sweeps in the four diagonal orders of fast sweeping (68 cycles of
 //! four at 256, no faster), nor shifting, in the forward pass, each not-yet-updated
 //! neighbour by the rise its updated neighbours just had (118 sweep pairs at 256 became
-//! 112). A settle fast
+//! 112), nor marching through the Dijkstra order in windows each iterated to the
+//! tolerance, earlier cells frozen (1,000 to 3,500 updates a cell at 256, and 109 sweep
+//! pairs still to do after it: the slow rise is local, not only a matter of distance).
+//! A settle fast
 //! enough for real-size maps is still to come (multigrid on the log-activities is the
 //! next idea).
 
