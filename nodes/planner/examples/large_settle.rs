@@ -1,20 +1,25 @@
-//! Times the log-space settle on random maps of growing size:
+//! Times the log-space settle on random maps of growing size (10% obstacles, the target
+//! in one corner), each against a breadth-first distance map of the same map timed
+//! right after it in the same process:
 //! `cargo run --release -p rc-planner --example large_settle -- [SIZE...]`.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_planner::{LogField, ShuntingParams};
+use rc_planner::{LogField, ShuntingParams, bfs};
+use rc_world::{Cell, Class, Grid};
 
-fn main() {
-    let sizes: Vec<u16> = std::env::args()
-        .skip(1)
-        .filter_map(|a| a.parse().ok())
-        .collect();
-    for size in if sizes.is_empty() {
-        vec![128, 256, 512]
-    } else {
-        sizes
-    } {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut sizes = Vec::new();
+    for a in std::env::args().skip(1) {
+        sizes.push(
+            a.parse::<u16>()
+                .map_err(|e| format!("size {a:?}: {e} (a side from 1 to 65535)"))?,
+        );
+    }
+    if sizes.is_empty() {
+        sizes = vec![128, 256, 512];
+    }
+    for size in sizes {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let n = size as usize * size as usize;
         let mut signs: Vec<i8> = (0..n)
@@ -23,7 +28,25 @@ fn main() {
         signs[0] = 1;
         signs[n - 1] = 0;
         let t = std::time::Instant::now();
-        let (_, s) = LogField::settle(&ShuntingParams::default(), size, size, &signs).unwrap();
-        println!("{size}x{size}: {:?}, {s:?}", t.elapsed());
+        let (_, s) = LogField::settle(&ShuntingParams::default(), size, size, &signs)?;
+        let settle = t.elapsed();
+
+        let cells = signs
+            .iter()
+            .map(|&s| if s == -1 { Class::Trap } else { Class::Grass })
+            .collect();
+        let grid = Grid::from_cells(size, size, cells)?;
+        let t = std::time::Instant::now();
+        let d = bfs::distances(&grid, [Cell::new(0, 0)], |c| grid.get(c) != Class::Trap);
+        let bfs = t.elapsed();
+        std::hint::black_box(d);
+        println!(
+            "{size}x{size}: settle {settle:.2?} ({} linear and {} log-space sweep pairs, converged: {}), BFS {bfs:.2?}; settle/BFS = {:.0}x",
+            s.linear_sweeps,
+            s.sweeps,
+            s.converged,
+            settle.as_secs_f64() / bfs.as_secs_f64()
+        );
     }
+    Ok(())
 }

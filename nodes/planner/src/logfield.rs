@@ -33,11 +33,21 @@
 //!    from the targets through free cells with step cost `ln A - ln w` (a path of
 //!    products is a sum of logs). Since a log-sum-exp is at least its largest term,
 //!    this is a sub-solution of the equations above.
-//! 2. Gauss-Seidel sweeps of the equations over the cells in the order Dijkstra settled
-//!    them (most active first) and back, until a backward pass changes no log-activity
-//!    by more than `tolerance` (a relative change of the activity). The update is
-//!    increasing in every neighbour, so from a sub-solution the sweeps rise
-//!    monotonically to the fixed point, in any order.
+//! 2. Gauss-Seidel sweeps of the linear equations over the free and target cells the
+//!    bound reaches, in the order Dijkstra settled them (most active first) and back,
+//!    with each activity kept as `m e^s`, a multiple of its own scale `s` (it starts at
+//!    the bound). A cell's coefficients `w / A e^(s_j - s_i)` are stored, so an update
+//!    is eight multiply-adds instead of the log-space update's eight exponentials; when
+//!    `m` grows past 1e100, or a neighbour's scale runs far ahead, the cell's scale is
+//!    raised and its coefficients redone, so nothing underflows or overflows. This is
+//!    the same iteration as in log space, step for step (a diagonal rescaling changes
+//!    no Gauss-Seidel iterate), at a fraction of the cost.
+//! 3. Gauss-Seidel sweeps of the log-space equations over all cells, in the same order
+//!    and back, until a backward pass changes no log-activity by more than `tolerance`
+//!    (a relative change of the activity): they settle the obstacles (which pass
+//!    nothing in step 2) and polish the rest, usually in one sweep pair. Every update is
+//!    increasing in every neighbour, so from a sub-solution the sweeps of both steps
+//!    rise monotonically to the fixed point, in any order.
 //!
 //! # Cost
 //!
@@ -45,21 +55,25 @@
 //! neighbours, so the sweeps close the gap between the single-path bound and the
 //! multi-path fixed point (about 1,100 in log at the far corner of a 1024 x 1024 map)
 //! at a bounded rate per sweep: the sweeps needed grow with the grid (measured with
-//! `examples/large_settle.rs` on random maps with 10% obstacles: 44, 70, 118, 211 and
-//! 363 sweep pairs at 64, 128, 256, 512 and 1024 cells a side; 43-49 s at 1024 on one
-//! core of this machine, where gradient ascent then crosses the map along a path 1.0055
-//! times the shortest: `tests/large.rs`). Neither visiting cells in the field's own
-//! order, nor a seed with the open-space decay rate, nor over-relaxation (capped or
-//! not: the uncapped runs that seemed to converge in 12 sweeps had gone NaN) changed
-//! that; nor did raster sweeps in the four diagonal orders of fast sweeping (68 cycles of
-//! four at 256, no faster), nor shifting, in the forward pass, each not-yet-updated
+//! `examples/large_settle.rs` on random maps with 10% obstacles: 44, 70, 118, 203 and
+//! 363 sweep pairs at 64, 128, 256, 512 and 1024 cells a side). The scaled linear
+//! sweeps of step 2 need exactly as many as the log-space ones did, but cost a quarter
+//! as much at 1024 (12-13 s instead of 43-49 s on one core of this machine, where
+//! gradient ascent then crosses the map along a path 1.0055 times the shortest:
+//! `tests/large.rs`) and a tenth at 512 (0.8 s instead of 8.2 s); at 1024 the 96 bytes
+//! a cell's row takes make each sweep wait on memory. Over-relaxing the linear sweeps
+//! (1.3: 118 sweep pairs at 256 became 93, but 512 no longer converged; 1.6 and 1.9:
+//! slower) did not help. In log space, neither visiting cells in the field's own
+//! order, nor a seed with the open-space decay rate, nor over-relaxation changed the
+//! count; nor did raster sweeps in the four diagonal orders of fast sweeping (68 cycles
+//! of four at 256, no faster), nor shifting, in the forward pass, each not-yet-updated
 //! neighbour by the rise its updated neighbours just had (118 sweep pairs at 256 became
 //! 112), nor marching through the Dijkstra order in windows each iterated to the
 //! tolerance, earlier cells frozen (1,000 to 3,500 updates a cell at 256, and 109 sweep
 //! pairs still to do after it: the slow rise is local, not only a matter of distance).
-//! A settle fast
-//! enough for real-size maps is still to come (multigrid on the log-activities is the
-//! next idea).
+//! The count is Gauss-Seidel's own; a settle of a 1024 x 1024 map in the 5 s
+//! needs a method with fewer sweeps (multigrid on the scaled equations is the next
+//! idea), not cheaper ones.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -68,6 +82,10 @@ use rc_world::{Cell, NEIGHBOURS};
 
 use crate::field::HELD;
 use crate::params::{ParamError, Plateau, ShuntingParams};
+
+/// Where the linear sweeps lift a cell's scale: far from both ends of `f64`, with room
+/// for eight neighbours' terms of up to its square.
+const LIFT_ABOVE: f64 = 1e100;
 
 /// Eq. 1's steady state on a grid, as log-activities.
 #[derive(Clone, Debug, PartialEq)]
@@ -83,7 +101,9 @@ pub struct LogField {
 /// How a log-space settle went.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LogSettle {
-    /// Forward-and-backward sweep pairs after the Dijkstra lower bound.
+    /// Forward-and-backward sweep pairs of the linear equations, in scaled form.
+    pub linear_sweeps: u32,
+    /// Forward-and-backward sweep pairs in log space after them.
     pub sweeps: u32,
     pub converged: bool,
 }
@@ -137,6 +157,19 @@ impl LogField {
         height: u16,
         signs: &[i8],
     ) -> Result<(LogField, LogSettle), ParamError> {
+        let (field, settle, _) = Self::settle_with(params, width, height, signs, Some(LIFT_ABOVE))?;
+        Ok((field, settle))
+    }
+
+    /// [`Self::settle`] with the linear sweeps lifting at `lift_above`, or without them
+    /// (`None`): the tests' handles on the accelerator.
+    fn settle_with(
+        params: &ShuntingParams,
+        width: u16,
+        height: u16,
+        signs: &[i8],
+        lift_above: Option<f64>,
+    ) -> Result<(LogField, LogSettle, Linear), ParamError> {
         params.validate()?;
         let (w, h) = (width as usize, height as usize);
         assert_eq!(signs.len(), w * h, "one sign per cell");
@@ -193,6 +226,7 @@ impl LogField {
                 }
             }
         }
+        let reached = order.len();
         for (i, &s) in signs.iter().enumerate() {
             if s == -1 {
                 negative[i] = -params.e / params.a;
@@ -202,6 +236,22 @@ impl LogField {
                 order.push(i);
             }
         }
+
+        // 1b. Accelerate: the same Gauss-Seidel iteration in linear space, each cell's
+        // activity kept as a multiple of its own scale (exp of its current log), so that
+        // nothing underflows and an update is eight multiply-adds, not eight exps.
+        let linear = match lift_above {
+            Some(at) => scaled_sweeps(
+                params,
+                (w, h),
+                signs,
+                &steps,
+                &order[..reached],
+                at,
+                &mut log,
+            ),
+            None => Linear::default(),
+        };
 
         // 2. Gauss-Seidel sweeps to the fixed point.
         let update = |log: &mut [f64], negative: &mut [f64], i: usize| -> f64 {
@@ -255,6 +305,7 @@ impl LogField {
             }
         };
         let mut settle = LogSettle {
+            linear_sweeps: linear.sweeps,
             sweeps: 0,
             converged: false,
         };
@@ -288,6 +339,7 @@ impl LogField {
                 negative,
             },
             settle,
+            linear,
         ))
     }
 
@@ -352,6 +404,204 @@ impl LogField {
     }
 }
 
+/// Eq. 1's linear equations over the free and target cells that activity reaches
+/// (obstacles and held cells pass nothing here; the log-space sweeps settle them), each
+/// activity kept as `m[k] e^{scale[k]}`, positions `k` in Dijkstra's order.
+struct Scaled<'a> {
+    steps: &'a [(i32, i32, f64)],
+    /// A cell whose `m` passes this is lifted; one whose update would pass its square
+    /// (a neighbour ran far ahead) catches up first. Its square must stay finite.
+    lift_above: f64,
+    ln_a: f64,
+    e_over_a: f64,
+    target: Vec<bool>,
+    rows: Vec<Row>,
+    /// One more than there are cells: `m[none]` stays 0, the missing neighbour.
+    m: Vec<f64>,
+    scale: Vec<f64>,
+    inputs: Vec<f64>,
+    stats: Linear,
+}
+
+/// How the linear sweeps went.
+#[derive(Clone, Copy, Debug, Default)]
+struct Linear {
+    sweeps: u32,
+    lifts: u64,
+    catch_ups: u64,
+}
+
+/// One cell's neighbours (positions, or `none`) and coefficients
+/// `w_kj / A e^{scale_j - scale_k}`, side by side for the sweep's memory traffic.
+#[derive(Clone, Copy)]
+struct Row {
+    nb: [u32; 8],
+    coef: [f64; 8],
+}
+
+impl Scaled<'_> {
+    fn none(&self) -> u32 {
+        self.rows.len() as u32
+    }
+
+    fn coefficient(&self, k: usize, j: u32, slot: usize) -> f64 {
+        if j == self.none() {
+            0.0
+        } else {
+            (self.steps[slot].2 - self.ln_a + self.scale[j as usize] - self.scale[k]).exp()
+        }
+    }
+
+    /// Raises cell k's scale by `d`, its activity unchanged: its row, its input, and
+    /// its neighbours' entries for it (the opposite direction) are redone.
+    fn lift(&mut self, k: usize, d: f64) {
+        self.scale[k] += d;
+        self.m[k] *= (-d).exp();
+        self.inputs[k] = if self.target[k] {
+            self.e_over_a * (-self.scale[k]).exp()
+        } else {
+            0.0
+        };
+        for slot in 0..8 {
+            let j = self.rows[k].nb[slot];
+            self.rows[k].coef[slot] = self.coefficient(k, j, slot);
+            if j != self.none() {
+                let back = (slot + 4) % 8;
+                self.rows[j as usize].coef[back] = self.coefficient(j as usize, k as u32, back);
+            }
+        }
+    }
+
+    fn sum(&self, k: usize) -> f64 {
+        let row = &self.rows[k];
+        let mut sum = self.inputs[k];
+        for slot in 0..8 {
+            sum += row.coef[slot] * self.m[row.nb[slot] as usize];
+        }
+        sum
+    }
+
+    /// One Gauss-Seidel update; returns the relative change of the activity.
+    fn update(&mut self, k: usize) -> f64 {
+        let mut sum = self.sum(k);
+        if sum.is_nan() || sum >= self.lift_above * self.lift_above {
+            // A neighbour whose scale rose far above this one's while it waited (its
+            // coefficient may even have overflowed): catch up, from the scales.
+            let d = (0..8)
+                .filter(|&slot| self.rows[k].nb[slot] != self.none())
+                .map(|slot| {
+                    let j = self.rows[k].nb[slot] as usize;
+                    self.steps[slot].2 - self.ln_a + self.scale[j] - self.scale[k]
+                })
+                .fold(f64::NEG_INFINITY, f64::max);
+            self.lift(k, d);
+            self.stats.catch_ups += 1;
+            sum = self.sum(k);
+        }
+        let change = (sum - self.m[k]).abs() / sum;
+        self.m[k] = sum;
+        if sum > self.lift_above {
+            self.lift(k, sum.ln());
+            self.stats.lifts += 1;
+        }
+        change
+    }
+}
+
+/// Gauss-Seidel sweeps of [`Scaled`], forward and back over Dijkstra's `order`, until a
+/// backward pass changes no activity by more than `tolerance`; then `log` is raised to
+/// the result. An update is eight multiply-adds, not the log-space update's eight
+/// exponentials; a cell is lifted when its `m` passes `lift_above` or a neighbour's
+/// scale runs far above its own, so nothing overflows or underflows. The scales start at
+/// `log`, a sub-solution, from which the iteration rises monotonically: `log` stays a
+/// sub-solution, and the log-space sweeps after this only polish it.
+fn scaled_sweeps(
+    params: &ShuntingParams,
+    (w, h): (usize, usize),
+    signs: &[i8],
+    steps: &[(i32, i32, f64)],
+    order: &[usize],
+    lift_above: f64,
+    log: &mut [f64],
+) -> Linear {
+    let n = order.len();
+    let none = n as u32;
+    let active: Vec<bool> = order
+        .iter()
+        .map(|&i| (signs[i] == 0 || signs[i] == 1) && log[i].is_finite())
+        .collect();
+    let mut at = vec![none; w * h];
+    for (k, &i) in order.iter().enumerate() {
+        if active[k] {
+            at[i] = k as u32;
+        }
+    }
+    let mut rows = vec![
+        Row {
+            nb: [none; 8],
+            coef: [0.0; 8],
+        };
+        n
+    ];
+    for (k, &i) in order.iter().enumerate() {
+        let (x0, y0) = ((i % w) as i32, (i / w) as i32);
+        for (slot, &(dx, dy, _)) in steps.iter().enumerate() {
+            let (x, y) = (x0 + dx, y0 + dy);
+            if x >= 0 && y >= 0 && x < w as i32 && y < h as i32 {
+                rows[k].nb[slot] = at[y as usize * w + x as usize];
+            }
+        }
+    }
+    let mut m = vec![1.0; n + 1];
+    m[n] = 0.0;
+    let mut system = Scaled {
+        steps,
+        lift_above,
+        ln_a: params.a.ln(),
+        e_over_a: params.e / params.a,
+        target: order.iter().map(|&i| signs[i] == 1).collect(),
+        rows,
+        m,
+        scale: order.iter().map(|&i| log[i]).collect(),
+        inputs: vec![0.0; n],
+        stats: Linear::default(),
+    };
+    let cells: Vec<usize> = (0..n).filter(|&k| active[k]).collect();
+    for &k in &cells {
+        // A lift by nothing fills in the row and input from the scales.
+        system.lift(k, 0.0);
+    }
+    for sweep in 1..=params.max_sweeps {
+        system.stats.sweeps = sweep;
+        for &k in &cells {
+            system.update(k);
+        }
+        let mut change = 0.0f64;
+        for &k in cells.iter().rev() {
+            let c = system.update(k);
+            // A NaN would slip through `max`: it must never count as converged.
+            change = if c.is_nan() {
+                f64::INFINITY
+            } else {
+                change.max(c)
+            };
+        }
+        if change <= params.tolerance {
+            break;
+        }
+    }
+    for &k in &cells {
+        if system.m[k] > 0.0 {
+            let v = system.scale[k] + system.m[k].ln();
+            let i = order[k];
+            if v > log[i] {
+                log[i] = v;
+            }
+        }
+    }
+    system.stats
+}
+
 /// `ln(e^a + e^b)` without overflow or underflow.
 fn log_add(a: f64, b: f64) -> f64 {
     let (hi, lo) = if a >= b { (a, b) } else { (b, a) };
@@ -359,5 +609,63 @@ fn log_add(a: f64, b: f64) -> f64 {
         hi
     } else {
         hi + (lo - hi).exp().ln_1p()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A `size` x `size` map, 10% obstacles, the target in one corner.
+    fn random_signs(size: u16, seed: u64) -> Vec<i8> {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let n = size as usize * size as usize;
+        let mut signs: Vec<i8> = (0..n)
+            .map(|_| if rng.random_bool(0.1) { -1 } else { 0 })
+            .collect();
+        signs[0] = 1;
+        signs
+    }
+
+    #[test]
+    fn the_linear_sweeps_reach_the_log_space_fixed_point_whenever_they_lift() {
+        let p = ShuntingParams::default();
+        let size = 96;
+        let signs = random_signs(size, 3);
+        let (plain, plain_settle, _) = LogField::settle_with(&p, size, size, &signs, None).unwrap();
+        assert!(
+            plain_settle.converged && plain_settle.sweeps > 20,
+            "{plain_settle:?}"
+        );
+        // 1e100 never lifts on a map this small (the rise over the bound is about 100
+        // in log); 1e3 lifts and catches up all the time.
+        for (lift_above, lifts) in [(LIFT_ABOVE, false), (1e3, true)] {
+            let (fast, settle, linear) =
+                LogField::settle_with(&p, size, size, &signs, Some(lift_above)).unwrap();
+            assert!(settle.converged, "{settle:?}");
+            // The log-space sweeps find nothing left to do.
+            assert_eq!(settle.sweeps, 1, "{settle:?}");
+            assert_eq!(settle.linear_sweeps, linear.sweeps);
+            assert_eq!(linear.lifts > 0, lifts, "{linear:?}");
+            assert_eq!(linear.catch_ups > 0, lifts, "{linear:?}");
+            let mut worst = 0.0f64;
+            for y in 0..size {
+                for x in 0..size {
+                    let c = Cell::new(x, y);
+                    match (plain.get(c), fast.get(c)) {
+                        (Activity::Positive { log: a }, Activity::Positive { log: b }) => {
+                            worst = worst.max((a - b).abs())
+                        }
+                        (a, b) => assert_eq!(a, b, "at {c:?}"),
+                    }
+                    assert_eq!(plain.next_cell(c, &p), fast.next_cell(c, &p), "from {c:?}");
+                }
+            }
+            assert!(
+                worst < 1e-6,
+                "logs differ by {worst} (lift above {lift_above:e})"
+            );
+        }
     }
 }

@@ -2,7 +2,7 @@
 //! the start in the other. The linear field underflows to exactly 0 long before the far
 //! corner; the log-space field does not, and gradient ascent on it reaches the target
 //! along a path at most 1.05 times the shortest 8-connected path (measured: 1471.8
-//! against 1463.7, 1.0055x, after a settle of 363 sweep pairs in 49 s).
+//! against 1463.7, 1.0055x, after a settle of 363 sweep pairs in 12.5 s).
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -47,7 +47,7 @@ fn climb(
 }
 
 #[test]
-#[ignore = "about a minute in release (the settle is not yet fast at this size): cargo test --release -p rc-planner --test large -- --ignored"]
+#[ignore = "about 15 s in release, minutes in debug (the settle is not yet fast at this size): cargo test --release -p rc-planner --test large -- --ignored"]
 fn gradient_ascent_crosses_a_1024_map_within_5_percent_of_the_shortest_path() {
     let size = 1024u16;
     let blocked = random_map(size, 0.10, 1);
@@ -92,7 +92,8 @@ fn gradient_ascent_crosses_a_1024_map_within_5_percent_of_the_shortest_path() {
         length / shortest
     );
     eprintln!(
-        "1024x1024: {} sweep pairs; path {length:.1}, shortest {shortest:.1} ({:.4}x)",
+        "1024x1024: {} + {} sweep pairs; path {length:.1}, shortest {shortest:.1} ({:.4}x)",
+        settle.linear_sweeps,
         settle.sweeps,
         length / shortest
     );
