@@ -28,10 +28,6 @@ use rc_suite_tests::Procs;
 const NS: &str = "/map_planning_test";
 const LIMIT: Duration = Duration::from_secs(30);
 
-/// The tests here set this process's ROS_DOMAIN_ID (their own node joins it): one at
-/// a time.
-static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
 /// A 64 x 48 map, 10% obstacles, a few unknown cells, 0.25 m cells, its origin at
 /// (-3, 2) turned by 0.3 rad; (1, 1), (60, 44) and (30, 3) free.
 fn map() -> OccupancyGrid {
@@ -143,7 +139,6 @@ struct Session {
     p: Procs,
     runtime: tokio::runtime::Runtime,
     node: SuiteNode,
-    _one: std::sync::MutexGuard<'static, ()>,
 }
 
 fn session(label: &str, domain: u16, ns: &str, planner_args: &[&str]) -> Session {
@@ -153,10 +148,6 @@ fn session(label: &str, domain: u16, ns: &str, planner_args: &[&str]) -> Session
         .args(["--ros-args", "-r", &format!("__ns:={ns}")])
         .args(planner_args);
     p.spawn("planner", planner);
-    let one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    // SAFETY: no other thread of this process reads the environment meanwhile (the
-    // lock keeps the other tests out).
-    unsafe { std::env::set_var("ROS_DOMAIN_ID", p.domain.to_string()) };
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
@@ -169,14 +160,11 @@ fn session(label: &str, domain: u16, ns: &str, planner_args: &[&str]) -> Session
     struct NoSettings {}
     // The node's spinner is a task of this runtime.
     let node = runtime
-        .block_on(async { SuiteNode::new("map_planning_test", &ros, &NoSettings {}) })
+        .block_on(async {
+            SuiteNode::on_domain("map_planning_test", &ros, &NoSettings {}, Some(p.domain))
+        })
         .unwrap();
-    Session {
-        p,
-        runtime,
-        node,
-        _one: one,
-    }
+    Session { p, runtime, node }
 }
 
 /// A client of nav2's action, once the planner serves it.

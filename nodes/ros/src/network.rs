@@ -70,14 +70,17 @@ pub fn only_networks(range: Range) -> Option<Vec<IpAddr>> {
 
 /// The domain and range from this process's environment.
 pub fn from_env() -> Result<(u16, Range), NetworkError> {
+    let domain = domain_id(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
+    Ok((domain, range_from_env()?))
+}
+
+/// The range from this process's environment.
+pub fn range_from_env() -> Result<Range, NetworkError> {
     let var = |k| std::env::var(k).ok();
-    Ok((
-        domain_id(var("ROS_DOMAIN_ID").as_deref())?,
-        range(
-            var("ROS_AUTOMATIC_DISCOVERY_RANGE").as_deref(),
-            var("ROS_LOCALHOST_ONLY").as_deref(),
-        )?,
-    ))
+    range(
+        var("ROS_AUTOMATIC_DISCOVERY_RANGE").as_deref(),
+        var("ROS_LOCALHOST_ONLY").as_deref(),
+    )
 }
 
 #[cfg(test)]

@@ -32,7 +32,18 @@ impl SuiteNode {
     /// Creates the node `default_name` (or the `__node` remap) with `settings` declared as
     /// its parameters, and starts its spinner on the current tokio runtime.
     pub fn new<T: Serialize>(default_name: &str, ros: &RosArgs, settings: &T) -> Result<SuiteNode> {
-        let (context, domain, range) = context()?;
+        Self::on_domain(default_name, ros, settings, None)
+    }
+
+    /// [`Self::new`] on `domain` instead of `ROS_DOMAIN_ID`'s (`None`: that one), for a
+    /// process that joins several domains, as tests do.
+    pub fn on_domain<T: Serialize>(
+        default_name: &str,
+        ros: &RosArgs,
+        settings: &T,
+        domain: Option<u16>,
+    ) -> Result<SuiteNode> {
+        let (context, domain, range) = context_on(domain)?;
         let namespace = ros.namespace.clone().unwrap_or_else(|| "/".into());
         let name = ros.node_name.as_deref().unwrap_or(default_name);
         let node_name = NodeName::new(&namespace, name)
@@ -233,7 +244,15 @@ impl SuiteNode {
 /// A ROS context on the domain and networks the environment asks for (loopback only
 /// by default, see [`network`]).
 pub fn context() -> Result<(Context, u16, Range)> {
-    let (domain, range) = network::from_env()?;
+    context_on(None)
+}
+
+/// [`context`] on `domain` instead of `ROS_DOMAIN_ID`'s (`None`: that one).
+pub fn context_on(domain: Option<u16>) -> Result<(Context, u16, Range)> {
+    let (domain, range) = match domain {
+        Some(d) => (d, network::range_from_env()?),
+        None => network::from_env()?,
+    };
     let mut builder = DomainParticipantBuilder::new(domain);
     if let Some(nets) = network::only_networks(range) {
         builder = builder.with_only_networks(nets);
