@@ -71,9 +71,16 @@
 //! 112), nor marching through the Dijkstra order in windows each iterated to the
 //! tolerance, earlier cells frozen (1,000 to 3,500 updates a cell at 256, and 109 sweep
 //! pairs still to do after it: the slow rise is local, not only a matter of distance).
-//! The count is Gauss-Seidel's own; a settle of a 1024 x 1024 map in the 5 s
-//! needs a method with fewer sweeps (multigrid on the scaled equations is the next
-//! idea), not cheaper ones.
+//! The count is Gauss-Seidel's own. Beyond the region already settled, the error in
+//! log space is a ramp (the bound's deficit grows with distance), and a sweep pair only
+//! shifts the ramp outward by a few cells: in one dimension, with a fraction `a` of a
+//! cell's activity from upstream and `b` from downstream, by `a/b - b/a` cells whatever
+//! the ramp's slope. That is why no better seed helped: a smaller error still has to
+//! be swept out by the same moving front. A settle of a 1024 x 1024 map in the issue's
+//! 5 s needs a method that solves along the direction activity flows (multigrid on
+//! the scaled equations, or exact banded solves over thick Dijkstra bands, are the next
+//! ideas), not cheaper sweeps: at 1024 one sweep pair of step 2 already costs about
+//! 31 ms, and 363 of them are 11 s.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
