@@ -39,9 +39,10 @@
 //!    the bound). A cell's coefficients `w / A e^(s_j - s_i)` are stored, so an update
 //!    is eight multiply-adds instead of the log-space update's eight exponentials; when
 //!    `m` grows past 1e100, or a neighbour's scale runs far ahead, the cell's scale is
-//!    raised and its coefficients redone, so nothing underflows or overflows. This is
-//!    the same iteration as in log space, step for step (a diagonal rescaling changes
-//!    no Gauss-Seidel iterate), at a fraction of the cost.
+//!    raised and its coefficients redone, so nothing underflows or overflows. On these
+//!    cells this is the log-space iteration step for step (a diagonal rescaling changes
+//!    no Gauss-Seidel iterate), at a fraction of the cost; holding the obstacles at no
+//!    activity keeps its limit below the fixed point, so it stays a sub-solution.
 //! 3. Gauss-Seidel sweeps of the log-space equations over all cells, in the same order
 //!    and back, until a backward pass changes no log-activity by more than `tolerance`
 //!    (a relative change of the activity): they settle the obstacles (which pass
@@ -244,9 +245,8 @@ impl LogField {
             }
         }
 
-        // 1b. Accelerate: the same Gauss-Seidel iteration in linear space, each cell's
-        // activity kept as a multiple of its own scale (exp of its current log), so that
-        // nothing underflows and an update is eight multiply-adds, not eight exps.
+        // 2. Gauss-Seidel sweeps of the linear equations, each activity a multiple of its
+        // own scale: most of the way to the fixed point at a fraction of the cost.
         let linear = match lift_above {
             Some(at) => scaled_sweeps(
                 params,
@@ -260,7 +260,7 @@ impl LogField {
             None => Linear::default(),
         };
 
-        // 2. Gauss-Seidel sweeps to the fixed point.
+        // 3. Gauss-Seidel sweeps in log space to the fixed point.
         let update = |log: &mut [f64], negative: &mut [f64], i: usize| -> f64 {
             let s = signs[i];
             if s == HELD {
