@@ -381,12 +381,11 @@ fn plan_over_topics(
     })
 }
 
-/// The action's known gap: a result of more than about 64 KiB (here 931 poses) never
-/// reaches the client, though the same path arrives on `plan` (measured: 700 x 700,
-/// 721 poses, arrives; 900 x 900 does not). Run it when ros2-client or RustDDS is
-/// upgraded: `cargo test -p rc-suite-tests --test map_planning -- --ignored`.
+/// A result too large for one datagram (here 931 poses, about 67 KB) goes out in
+/// fragments with the request's identity in inline QoS, which RustDDS 0.15.1 as
+/// published mis-serialised (one byte too many: lost). With the patched copy in
+/// `vendor/rustdds` it arrives.
 #[test]
-#[ignore = "ros2-client 0.12.1 loses service replies above about 64 KiB (README, Planners: nav2)"]
 fn an_action_result_above_64_kib_arrives() {
     let m = random_map(900, 900, &[(0, 0), (899, 899)]);
     let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();

@@ -43,11 +43,6 @@ struct State {
     start: Option<Pose>,
 }
 
-/// The largest action result measured to arrive (`tests/suite/map_planning.rs`): a
-/// reply of about 64 KiB or more is lost somewhere in ros2-client 0.12.1 / RustDDS
-/// 0.15.1, while topics carry samples of any size.
-const SERVICE_REPLY_LIMIT: usize = 65_000;
-
 /// How long a finished action goal waits for its client to ask for the result.
 const RESULT_WAIT: Duration = Duration::from_secs(10);
 
@@ -261,16 +256,6 @@ impl State {
             // As nav2's planner server does, every plan also goes out on `plan`.
             if let Err(e) = self.plans.publish(outcome.path.clone()) {
                 tracing::warn!("plan: publish failed: {e:?}");
-            }
-            // CDR: a stamped pose is its header (8 bytes of stamp, the frame id as a
-            // string) and 56 bytes of pose, aligned to 8.
-            let frame = outcome.path.header.frame_id.len();
-            let size = outcome.path.poses.len() * (8 + (4 + frame + 1).next_multiple_of(8) + 56);
-            if size > SERVICE_REPLY_LIMIT {
-                tracing::warn!(
-                    "{COMPUTE_PATH_TO_POSE_NAME}: the result is about {size} bytes ({} poses); service replies above {SERVICE_REPLY_LIMIT} bytes do not arrive with ros2-client 0.12.1 (README, Planners: nav2): the path is on `plan` too",
-                    outcome.path.poses.len()
-                );
             }
             GoalEndStatus::Succeeded
         } else {
