@@ -81,7 +81,15 @@
 //! 5 s needs a method that solves along the direction activity flows (multigrid on
 //! the scaled equations, or exact banded solves over thick Dijkstra bands, are the next
 //! ideas), not cheaper sweeps: at 1024 one sweep pair of step 2 already costs about
-//! 31 ms, and 363 of them are 11 s.
+//! 31 ms, and 363 of them are 11 s. Tried once, as a prototype: Newton's method on the
+//! log-space equations (from the bound it stays a sub-solution), each linear step
+//! `(I - P) d = F(y) - y` solved by V-cycles of multigrid with 2 x 2 aggregates,
+//! Galerkin coarse levels, Gauss-Seidel in Dijkstra order and a least-squares step
+//! length on each correction (without it the cycles diverged). It converged in 8 to 10
+//! Newton steps to the same fixed point, but each cycle contracted only by 0.6 to 0.8
+//! and the cycles grew with the map (about 100 at 256, 195 at 512): 1.0 s and 10.7 s,
+//! against 0.12 s and 0.8 s for the sweeps. Smoothed aggregation, or the cycles as a
+//! preconditioner of GMRES, would be the next step on that road.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
