@@ -72,15 +72,17 @@
 //! 112), nor marching through the Dijkstra order in windows each iterated to the
 //! tolerance, earlier cells frozen (1,000 to 3,500 updates a cell at 256, and 109 sweep
 //! pairs still to do after it: the slow rise is local, not only a matter of distance).
-//! The count is Gauss-Seidel's own. Beyond the region already settled, the error in
-//! log space is a ramp (the bound's deficit grows with distance), and a sweep pair only
-//! shifts the ramp outward by a few cells: in one dimension, with a fraction `a` of a
-//! cell's activity from upstream and `b` from downstream, by `a/b - b/a` cells whatever
-//! the ramp's slope. That is why no better seed helped: a smaller error still has to
-//! be swept out by the same moving front. A settle of a 1024 x 1024 map in the issue's
-//! 5 s needs a method that solves along the direction activity flows (multigrid on
-//! the scaled equations, or exact banded solves over thick Dijkstra bands, are the next
-//! ideas), not cheaper sweeps: at 1024 one sweep pair of step 2 already costs about
+//! The count is Gauss-Seidel's own. Measured at 256 against the settled answer, the
+//! error in log space is smooth in the distance from the target: after one sweep pair
+//! a ramp (about 1.6 per fortieth of the distance, 65 at the far corner), whose start
+//! moves outward by about half a fortieth a sweep pair while its slope shrinks (far
+//! corner 51, 40, 25, 8, 1.6 after 5, 10, 20, 40, 60 pairs). A better seed would only
+//! start that profile lower; extrapolating each cell's rise from one pair to the next
+//! (heavy-ball momentum, 0.5 and 0.8, from the start or only while the change is above
+//! 1e-2 or 1e-1) made it slower (118 sweep pairs at 256 became 132 and 164). An error
+//! this smooth is what a coarse grid removes, so a settle of a 1024 x 1024 map in the
+//! issue's 5 s needs a method that solves along the direction activity flows
+//! (multigrid, or exact banded solves over thick Dijkstra bands), not cheaper sweeps: at 1024 one sweep pair of step 2 already costs about
 //! 31 ms, and 363 of them are 11 s. Tried once, as a prototype: Newton's method on the
 //! log-space equations (from the bound it stays a sub-solution), each linear step
 //! `(I - P) d = F(y) - y` solved by V-cycles of multigrid with 2 x 2 aggregates,
@@ -467,19 +469,26 @@ impl Scaled<'_> {
         }
     }
 
-    /// Raises cell k's scale by `d`, its activity unchanged: its row, its input, and
-    /// its neighbours' entries for it (the opposite direction) are redone.
-    fn lift(&mut self, k: usize, d: f64) {
-        self.scale[k] += d;
-        self.m[k] *= (-d).exp();
+    /// Cell k's coefficients and input from the scales.
+    fn fill_row(&mut self, k: usize) {
         self.inputs[k] = if self.target[k] {
             self.e_over_a * (-self.scale[k]).exp()
         } else {
             0.0
         };
         for slot in 0..8 {
+            self.rows[k].coef[slot] = self.coefficient(k, self.rows[k].nb[slot], slot);
+        }
+    }
+
+    /// Raises cell k's scale by `d`, its activity unchanged: its row, its input, and
+    /// its neighbours' entries for it (the opposite direction) are redone.
+    fn lift(&mut self, k: usize, d: f64) {
+        self.scale[k] += d;
+        self.m[k] *= (-d).exp();
+        self.fill_row(k);
+        for slot in 0..8 {
             let j = self.rows[k].nb[slot];
-            self.rows[k].coef[slot] = self.coefficient(k, j, slot);
             if j != self.none() {
                 let back = (slot + 4) % 8;
                 self.rows[j as usize].coef[back] = self.coefficient(j as usize, k as u32, back);
@@ -558,7 +567,9 @@ fn scaled_sweeps(
         };
         n
     ];
-    for (k, &i) in order.iter().enumerate() {
+    let cells: Vec<usize> = (0..n).filter(|&k| active[k]).collect();
+    for &k in &cells {
+        let i = order[k];
         let (x0, y0) = ((i % w) as i32, (i / w) as i32);
         for (slot, &(dx, dy, _)) in steps.iter().enumerate() {
             let (x, y) = (x0 + dx, y0 + dy);
@@ -581,10 +592,8 @@ fn scaled_sweeps(
         inputs: vec![0.0; n],
         stats: Linear::default(),
     };
-    let cells: Vec<usize> = (0..n).filter(|&k| active[k]).collect();
     for &k in &cells {
-        // A lift by nothing fills in the row and input from the scales.
-        system.lift(k, 0.0);
+        system.fill_row(k);
     }
     for sweep in 1..=params.max_sweeps {
         system.stats.sweeps = sweep;

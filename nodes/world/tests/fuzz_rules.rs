@@ -172,5 +172,5 @@ fn the_spec_property_sees_accepted_specs_too() {
     // Counted on this thread alone, so the other test's run of the same property does
     // not add to it (with the fixed seed, 20 of the 1,500 specs are valid).
     let n = ACCEPTED.with(|a| a.get());
-    assert!(n >= 10, "only {n} of the generated specs were valid");
+    assert!(n >= 20, "only {n} of the generated specs were valid");
 }
