@@ -81,17 +81,48 @@
 //! (heavy-ball momentum, 0.5 and 0.8, from the start or only while the change is above
 //! 1e-2 or 1e-1) made it slower (118 sweep pairs at 256 became 132 and 164). An error
 //! this smooth is what a coarse grid removes, so a settle of a 1024 x 1024 map in the
-//! issue's 5 s needs a method that solves along the direction activity flows
-//! (multigrid, or exact banded solves over thick Dijkstra bands), not cheaper sweeps: at 1024 one sweep pair of step 2 already costs about
-//! 31 ms, and 363 of them are 11 s. Tried once, as a prototype: Newton's method on the
-//! log-space equations (from the bound it stays a sub-solution), each linear step
-//! `(I - P) d = F(y) - y` solved by V-cycles of multigrid with 2 x 2 aggregates,
-//! Galerkin coarse levels, Gauss-Seidel in Dijkstra order and a least-squares step
-//! length on each correction (without it the cycles diverged). It converged in 8 to 10
-//! Newton steps to the same fixed point, but each cycle contracted only by 0.6 to 0.8
-//! and the cycles grew with the map (about 100 at 256, 195 at 512): 1.0 s and 10.7 s,
-//! against 0.12 s and 0.8 s for the sweeps. Smoothed aggregation, or the cycles as a
-//! preconditioner of GMRES, would be the next step on that road.
+//! issue's 5 s needs a method that solves along the direction activity flows, not
+//! cheaper sweeps: at 1024 one sweep pair of step 2 already costs about 31 ms, and 363
+//! of them are 11 s. Prototypes of that, none kept:
+//!
+//! - Newton's method on the log-space equations (from the bound it stays a
+//!   sub-solution), each linear step `(I - P) d = F(y) - y` (`P_ij` neighbour j's share
+//!   of cell i's sum, row-stochastic away from targets) solved by V-cycles of multigrid
+//!   with 2 x 2 aggregates, Galerkin coarse levels, Gauss-Seidel in Dijkstra order and
+//!   a least-squares step length on each correction (without it the cycles diverged).
+//!   It converged in 8 to 10 Newton steps to the same fixed point, but each cycle
+//!   contracted only by 0.6 to 0.8 and the cycles grew with the map (about 100 at 256,
+//!   195 at 512): 1.0 s and 10.7 s, against 0.12 s and 0.8 s for the sweeps. With
+//!   aggregates of one band of the bound (as wide as the costliest step) and one tile,
+//!   and the V-cycle as preconditioner of GMRES, 5 to 7 Newton steps of 14 to 18
+//!   iterations each at 1024: still more work than the sweeps.
+//! - The same aggregates (band and 4 x 4 tile) as a two-level correction of step 2:
+//!   after each sweep pair, the log-space residuals and `I - P` summed over aggregates,
+//!   one V-cycle over coarser levels (tiles halved each level, bands from the second;
+//!   one forward sweep down, a backward and a forward one up; 20 sweep pairs on the
+//!   last, about 500 unknowns), scaled by its least-squares step and added to the logs.
+//!   It had to wait while any cell's log residual was above about 5 (after the first
+//!   pair at 1024 they reach 223, and corrections from there overshot for dozens of
+//!   sweeps). On random maps with 10% obstacles it needed 17, 23, 31, 42 and 53 sweep
+//!   pairs at 64 to 1024 cells a side, and the 1024 settle took 5.3 to 5.5 s (12.1 to
+//!   12.8 s for the sweeps alone in the same session), the nearest to the target so
+//!   far. But a correction costs about three sweep pairs, and on structured maps the
+//!   aggregates do not hold the slow error (against the same sweeps without
+//!   corrections): `planner bench` on generated rooms of 16 at 1024 went from 254 to
+//!   165 sweep pairs but from 7.1 s to 15.7 s a plan, on a 511 maze from 312-475 to
+//!   252-388 pairs and from 1.1 s to 4.4 s, and random 256 from 0.13 s to 0.16-0.21 s.
+//!   Splitting each aggregate into its connected parts (pieces on either side of a wall
+//!   apart) changed little (maze 286-424 pairs, rooms of 16 at 512 59-115 against
+//!   142-172 without corrections, slower still). Stopping the corrections once ten of
+//!   them failed to divide the largest change by ten stopped them on the random maps
+//!   too, and the sweeps after them needed nearly the full count (302 against 363 at
+//!   1024): what the corrections leave is still the smooth error. Twice as fast on open
+//!   maps and two to four times slower on structured ones is no default, and it still
+//!   misses 5 s.
+//! - Activities as `m 2^n` with each neighbour's factor an exact power of two in `f32`
+//!   (64 bytes a row instead of 96, no exponentials when a cell is lifted): 1024 in
+//!   10.1 s against 12.1 s, but 10 to 25% slower at 128 to 512 (lifting at `2^60`, the
+//!   range `f32` factors allow, lifts more often); not kept either.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
