@@ -182,6 +182,32 @@ async fn nav2_client(node: &mut SuiteNode) -> Client<Goal, Outcome, Feedback> {
     client
 }
 
+/// The first line on `/rosout` from the node `name` that starts with `start`, read by a
+/// plain ros2-client node of the test's own on `domain`.
+async fn rosout(domain: u16, name: &str, start: &str) -> rc_ros::ros2_client::log::Log {
+    use rc_ros::ros2_client::{NodeName, NodeOptions};
+    let (context, _, _) = rc_ros::node::context_on(Some(domain)).unwrap();
+    let reader = context
+        .new_node(
+            NodeName::new("/", "rosout_reader").unwrap(),
+            NodeOptions::new().read_rosout(true),
+        )
+        .unwrap();
+    let lines = reader.rosout_subscription().unwrap();
+    let mut lines = pin!(lines.async_stream());
+    timeout(&format!("{name}'s {start:?} line on /rosout"), async {
+        loop {
+            if let Some(Ok((log, _))) = lines.next().await
+                && log.name == name
+                && log.msg.starts_with(start)
+            {
+                return log;
+            }
+        }
+    })
+    .await
+}
+
 /// Waits (bounded) until the planner has logged that it took a map.
 async fn map_taken(p: &Procs) {
     timeout("the map in the planner's log", async {
@@ -223,6 +249,11 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
         maps.publish(map()).unwrap();
         starts.publish(stamped(start)).unwrap();
         tokio::time::sleep(Duration::from_millis(500)).await;
+
+        // The map task's log lines reach /rosout under the node's name.
+        let taken = rosout(s.p.domain, "planner", "map: ").await;
+        assert_eq!(taken.msg, "map: 64 x 48 cells at 0.25 m");
+        assert_eq!(taken.level, rc_ros::ros2_client::log::Log::INFO);
 
         // Topics: goal_pose in, plan and the landscape out.
         let mut goal_pose = stamped(goal);

@@ -48,7 +48,8 @@ async fn run() -> Result<()> {
     let landscapes = node.publisher::<ActivityLandscape>(Topic::Landscape)?;
     let next_cells = node.publisher::<NextCell>(Topic::NextCell)?;
     // Plans on a map (map, goal_pose, nav2's compute_path_to_pose) beside the RC task.
-    let map_task = tokio::spawn(map_planning::MapPlanning::new(&mut node, settings)?.run());
+    let (log, mut map_log) = tokio::sync::mpsc::unbounded_channel();
+    let map_task = tokio::spawn(map_planning::MapPlanning::new(&mut node, settings, log)?.run());
     let mut undecodable = 0u64;
     let mut specs = pin!(specs.async_stream());
     let mut grids = pin!(grids.async_stream());
@@ -59,6 +60,8 @@ async fn run() -> Result<()> {
     loop {
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
+            // The map task's lines: the node is this task's to log through.
+            Some((level, line)) = map_log.recv() => { node.log(level, &line); continue; }
             Some(m) = specs.next() => received(m).map(|s| planner.on_spec(&s)),
             Some(m) = grids.next() => received(m).map(|g| planner.on_grid(&g).map(|a| a.into_iter().collect())),
             Some(m) = decisions.next() => received(m).map(|d| planner.on_decision(&d).map(|a| a.into_iter().collect())),

@@ -1,7 +1,9 @@
 //! The planner node's general-grid side: plans on a ROS map for `goal_pose` (answered
 //! on `plan` and `planner/map_landscape`) and for nav2's `ComputePathToPose` action.
 //! It runs as its own task, so that the RC task's lockstep answers never wait for a
-//! plan on a large map; the planning itself runs on a blocking thread.
+//! plan on a large map; the planning itself runs on a blocking thread. Its log lines go
+//! to the node's task, which owns the node, and from there to the terminal and
+//! `/rosout` like every other line of the node.
 
 use std::pin::pin;
 use std::sync::Arc;
@@ -24,7 +26,12 @@ use rc_ros::SuiteNode;
 use rc_ros::action::{Server, Wire};
 use rc_ros::node::received;
 use rc_ros::ros2_client::action::GoalEndStatus;
+use rc_ros::ros2_client::ros2::LogLevel;
 use rc_ros::ros2_client::{Publisher, Subscription};
+use tokio::sync::mpsc::UnboundedSender;
+
+/// A log line for the node's task to write.
+pub type Line = (LogLevel, String);
 
 /// Everything the task owns: its subscriptions, and the state they change.
 pub struct MapPlanning {
@@ -41,6 +48,7 @@ struct State {
     action: Server<Goal, Outcome, Feedback>,
     map: Option<Arc<MapFrame>>,
     start: Option<Pose>,
+    log: UnboundedSender<Line>,
 }
 
 /// How long a finished action goal waits for its client to ask for the result.
@@ -57,7 +65,11 @@ fn now() -> Time {
 struct Refusal(u16, String);
 
 impl MapPlanning {
-    pub fn new(node: &mut SuiteNode, settings: PlannerSettings) -> Result<MapPlanning> {
+    pub fn new(
+        node: &mut SuiteNode,
+        settings: PlannerSettings,
+        log: UnboundedSender<Line>,
+    ) -> Result<MapPlanning> {
         Ok(MapPlanning {
             maps: node.latched_subscription(Topic::Map)?,
             goals: node.subscription(Topic::Goal)?,
@@ -69,6 +81,7 @@ impl MapPlanning {
                 action: node.action_server(COMPUTE_PATH_TO_POSE_NAME, COMPUTE_PATH_TO_POSE)?,
                 map: None,
                 start: None,
+                log,
             },
         })
     }
@@ -88,19 +101,19 @@ impl MapPlanning {
             tokio::select! {
                 Some(m) = maps.next() => match received(m) {
                     Ok(m) => state.on_map(&m),
-                    Err(e) => tracing::warn!("map: {e}"),
+                    Err(e) => state.warn(format!("map: {e}")),
                 },
                 Some(m) = starts.next() => match received(m) {
                     Ok(s) => state.start = Some(s.pose),
-                    Err(e) => tracing::warn!("planner/start: {e}"),
+                    Err(e) => state.warn(format!("planner/start: {e}")),
                 },
                 Some(m) = goals.next() => match received(m) {
                     Ok(g) => state.on_goal_pose(g).await,
-                    Err(e) => tracing::warn!("goal_pose: {e}"),
+                    Err(e) => state.warn(format!("goal_pose: {e}")),
                 },
                 handle = state.action.receive_new_goal() => match handle {
                     Ok(h) => state.on_action_goal(h).await,
-                    Err(e) => tracing::warn!("{COMPUTE_PATH_TO_POSE_NAME}: {e:?}"),
+                    Err(e) => state.warn(format!("{COMPUTE_PATH_TO_POSE_NAME}: {e:?}")),
                 },
             }
         }
@@ -108,18 +121,25 @@ impl MapPlanning {
 }
 
 impl State {
+    fn info(&self, line: String) {
+        // The node's task has gone only when the node is stopping.
+        let _ = self.log.send((LogLevel::Info, line));
+    }
+
+    fn warn(&self, line: String) {
+        let _ = self.log.send((LogLevel::Warn, line));
+    }
+
     fn on_map(&mut self, m: &OccupancyGrid) {
         match MapFrame::from_msg(m, &self.settings.grid) {
             Ok(frame) => {
-                tracing::info!(
+                self.info(format!(
                     "map: {} x {} cells at {} m",
-                    m.info.width,
-                    m.info.height,
-                    m.info.resolution
-                );
+                    m.info.width, m.info.height, m.info.resolution
+                ));
                 self.map = Some(Arc::new(frame));
             }
-            Err(e) => tracing::warn!("map refused (the previous one stays): {e}"),
+            Err(e) => self.warn(format!("map refused (the previous one stays): {e}")),
         }
     }
 
@@ -151,20 +171,20 @@ impl State {
 
     async fn on_goal_pose(&mut self, goal: PoseStamped) {
         let Some(start) = self.start else {
-            tracing::warn!("goal_pose: no start pose yet (publish one on planner/start)");
+            self.warn("goal_pose: no start pose yet (publish one on planner/start)".into());
             return;
         };
         let (path, landscape) = match self.plan(self.settings.method, start, goal.pose).await {
             Ok((plan, took)) => {
-                tracing::info!(
+                self.info(format!(
                     "plan: {} poses, {:.2} m, in {took:?}",
                     plan.path.poses.len(),
                     plan.length
-                );
+                ));
                 (plan.path, Some(plan.landscape))
             }
             Err(Refusal(code, why)) => {
-                tracing::warn!("goal_pose: no plan (code {code}): {why}");
+                self.warn(format!("goal_pose: no plan (code {code}): {why}"));
                 let header = goal.header.clone();
                 (
                     Path {
@@ -176,12 +196,12 @@ impl State {
             }
         };
         if let Err(e) = self.plans.publish(path) {
-            tracing::warn!("plan: publish failed: {e:?}");
+            self.warn(format!("plan: publish failed: {e:?}"));
         }
         if let Some(l) = landscape
             && let Err(e) = self.landscapes.publish(l)
         {
-            tracing::warn!("planner/map_landscape: publish failed: {e:?}");
+            self.warn(format!("planner/map_landscape: publish failed: {e:?}"));
         }
     }
 
@@ -245,25 +265,28 @@ impl State {
         };
         let accepted = match self.action.accept_goal(handle).await {
             Ok(a) => a,
-            Err(e) => return tracing::warn!("{COMPUTE_PATH_TO_POSE_NAME}: cannot accept: {e:?}"),
+            Err(e) => {
+                return self.warn(format!("{COMPUTE_PATH_TO_POSE_NAME}: cannot accept: {e:?}"));
+            }
         };
         let executing = match self.action.start_executing_goal(accepted).await {
             Ok(x) => x,
-            Err(e) => return tracing::warn!("{COMPUTE_PATH_TO_POSE_NAME}: cannot start: {e:?}"),
+            Err(e) => {
+                return self.warn(format!("{COMPUTE_PATH_TO_POSE_NAME}: cannot start: {e:?}"));
+            }
         };
         let outcome = self.answer(&goal).await;
         let status = if outcome.error_code == Outcome::NONE {
             // As nav2's planner server does, every plan also goes out on `plan`.
             if let Err(e) = self.plans.publish(outcome.path.clone()) {
-                tracing::warn!("plan: publish failed: {e:?}");
+                self.warn(format!("plan: publish failed: {e:?}"));
             }
             GoalEndStatus::Succeeded
         } else {
-            tracing::warn!(
+            self.warn(format!(
                 "{COMPUTE_PATH_TO_POSE_NAME}: code {}: {}",
-                outcome.error_code,
-                outcome.error_msg
-            );
+                outcome.error_code, outcome.error_msg
+            ));
             GoalEndStatus::Aborted
         };
         let sent = tokio::time::timeout(
@@ -274,10 +297,12 @@ impl State {
         .await;
         match sent {
             Ok(Ok(())) => {}
-            Ok(Err(e)) => tracing::warn!("{COMPUTE_PATH_TO_POSE_NAME}: result not sent: {e:?}"),
-            Err(_) => tracing::warn!(
+            Ok(Err(e)) => self.warn(format!(
+                "{COMPUTE_PATH_TO_POSE_NAME}: result not sent: {e:?}"
+            )),
+            Err(_) => self.warn(format!(
                 "{COMPUTE_PATH_TO_POSE_NAME}: no client asked for the result within {RESULT_WAIT:?}"
-            ),
+            )),
         }
     }
 }
