@@ -129,7 +129,7 @@ use std::collections::BinaryHeap;
 
 use rc_world::{Cell, NEIGHBOURS};
 
-use crate::field::HELD;
+use crate::field::{HELD, Settle};
 use crate::params::{ParamError, Plateau, ShuntingParams};
 
 /// Where the linear sweeps lift a cell's scale: far from both ends of `f64`, with room
@@ -152,7 +152,8 @@ pub struct LogField {
 pub struct LogSettle {
     /// Forward-and-backward sweep pairs of the linear equations, in scaled form.
     pub linear_sweeps: u32,
-    /// Forward-and-backward sweep pairs in log space after them.
+    /// Forward-and-backward sweep pairs in log space after them (the two together stay
+    /// within `max_sweeps`).
     pub sweeps: u32,
     pub converged: bool,
 }
@@ -352,33 +353,18 @@ impl LogField {
                 (new - old).abs()
             }
         };
-        let mut settle = LogSettle {
+        // The linear sweeps' pairs count against the same budget.
+        let polish = sweep_pairs(
+            &order,
+            params.max_sweeps.saturating_sub(linear.sweeps),
+            params.tolerance,
+            |i| update(&mut log, &mut negative, i),
+        );
+        let settle = LogSettle {
             linear_sweeps: linear.sweeps,
-            sweeps: 0,
-            converged: false,
+            sweeps: polish.sweeps,
+            converged: polish.converged,
         };
-        for sweep in 1..=params.max_sweeps {
-            // Most active first carries each cell's upstream activity in one pass; the
-            // reverse pass carries back what its less active neighbours add.
-            for &i in &order {
-                update(&mut log, &mut negative, i);
-            }
-            let mut change = 0.0f64;
-            for &i in order.iter().rev() {
-                let c = update(&mut log, &mut negative, i);
-                // A NaN would slip through `max`: it must never count as converged.
-                change = if c.is_nan() {
-                    f64::INFINITY
-                } else {
-                    change.max(c)
-                };
-            }
-            settle.sweeps = sweep;
-            if change <= params.tolerance {
-                settle.converged = true;
-                break;
-            }
-        }
         Ok((
             LogField {
                 width,
@@ -626,25 +612,10 @@ fn scaled_sweeps(
     for &k in &cells {
         system.fill_row(k);
     }
-    for sweep in 1..=params.max_sweeps {
-        system.stats.sweeps = sweep;
-        for &k in &cells {
-            system.update(k);
-        }
-        let mut change = 0.0f64;
-        for &k in cells.iter().rev() {
-            let c = system.update(k);
-            // A NaN would slip through `max`: it must never count as converged.
-            change = if c.is_nan() {
-                f64::INFINITY
-            } else {
-                change.max(c)
-            };
-        }
-        if change <= params.tolerance {
-            break;
-        }
-    }
+    system.stats.sweeps = sweep_pairs(&cells, params.max_sweeps, params.tolerance, |k| {
+        system.update(k)
+    })
+    .sweeps;
     for &k in &cells {
         if system.m[k] > 0.0 {
             let v = system.scale[k] + system.m[k].ln();
@@ -655,6 +626,43 @@ fn scaled_sweeps(
         }
     }
     system.stats
+}
+
+/// Forward-and-backward Gauss-Seidel pairs over `order`, at most `max`, until a backward
+/// pass changes no cell by more than `tolerance` (`update` returns a cell's change).
+fn sweep_pairs(
+    order: &[usize],
+    max: u32,
+    tolerance: f64,
+    mut update: impl FnMut(usize) -> f64,
+) -> Settle {
+    for sweep in 1..=max {
+        // Most active first carries each cell's upstream activity in one pass; the
+        // reverse pass carries back what its less active neighbours add.
+        for &i in order {
+            update(i);
+        }
+        let mut change = 0.0f64;
+        for &i in order.iter().rev() {
+            let c = update(i);
+            // A NaN would slip through `max`: it must never count as converged.
+            change = if c.is_nan() {
+                f64::INFINITY
+            } else {
+                change.max(c)
+            };
+        }
+        if change <= tolerance {
+            return Settle {
+                sweeps: sweep,
+                converged: true,
+            };
+        }
+    }
+    Settle {
+        sweeps: max,
+        converged: false,
+    }
 }
 
 /// `ln(e^a + e^b)` without overflow or underflow.
@@ -681,6 +689,25 @@ mod tests {
             .collect();
         signs[0] = 1;
         signs
+    }
+
+    #[test]
+    fn both_steps_share_one_sweep_budget() {
+        let p = ShuntingParams {
+            max_sweeps: 10,
+            ..ShuntingParams::default()
+        };
+        let signs = random_signs(96, 3);
+        let (_, settle) = LogField::settle(&p, 96, 96, &signs).unwrap();
+        // The map needs more than 20 pairs; the linear ones use the whole budget.
+        assert_eq!(
+            settle,
+            LogSettle {
+                linear_sweeps: 10,
+                sweeps: 0,
+                converged: false
+            }
+        );
     }
 
     #[test]
