@@ -35,14 +35,14 @@
 //!    this is a sub-solution of the equations above.
 //! 2. Gauss-Seidel sweeps of the linear equations over the free and target cells the
 //!    bound reaches, in the order Dijkstra settled them (most active first) and back,
-//!    with each activity kept as `m e^s`, a multiple of its own scale `s` (it starts at
-//!    the bound). A cell's coefficients `w / A e^(s_j - s_i)` are stored, so an update
-//!    is eight multiply-adds instead of the log-space update's eight exponentials; when
-//!    `m` grows past 1e100, or a neighbour's scale runs far ahead, the cell's scale is
-//!    raised and its coefficients redone, so nothing underflows or overflows. On these
-//!    cells this is the log-space iteration step for step (a diagonal rescaling changes
-//!    no Gauss-Seidel iterate), at a fraction of the cost; holding the obstacles at no
-//!    activity keeps its limit below the fixed point, so it stays a sub-solution.
+//!    with each activity kept as `m 2^(512 k)`, an integer scale `k` per cell (it
+//!    starts at the bound). A cell whose neighbours share its scale, nearly every cell,
+//!    is updated from their `m` alone: eight additions and two multiplications instead
+//!    of the log-space update's eight exponentials; the few on a contour where the
+//!    scale steps take each term relative to the largest scale around them. So nothing
+//!    underflows or overflows, and on these cells this is the log-space iteration step
+//!    for step (the same equations, rescaled by powers of two); holding the obstacles at
+//!    no activity keeps its limit below the fixed point, so it stays a sub-solution.
 //! 3. Gauss-Seidel sweeps of the log-space equations over all cells, in the same order
 //!    and back, until a backward pass changes no log-activity by more than `tolerance`
 //!    (a relative change of the activity): they settle the obstacles (which pass
@@ -57,72 +57,64 @@
 //! multi-path fixed point (about 1,100 in log at the far corner of a 1024 x 1024 map)
 //! at a bounded rate per sweep: the sweeps needed grow with the grid (measured with
 //! `examples/large_settle.rs` on random maps with 10% obstacles: 44, 70, 118, 203 and
-//! 363 sweep pairs at 64, 128, 256, 512 and 1024 cells a side). The scaled linear
-//! sweeps of step 2 need exactly as many as the log-space ones did, but cost a quarter
-//! as much at 1024 (12-13 s instead of 43-49 s on one core of this machine, where
-//! gradient ascent then crosses the map along a path 1.0055 times the shortest:
-//! `tests/large.rs`) and a tenth at 512 (0.8 s instead of 8.2 s); at 1024 the 96 bytes
-//! a cell's row takes make each sweep wait on memory. Over-relaxing the linear sweeps
-//! (1.3: 118 sweep pairs at 256 became 93, but 512 no longer converged; 1.6 and 1.9:
-//! slower) did not help. In log space, neither visiting cells in the field's own
-//! order, nor a seed with the open-space decay rate, nor over-relaxation changed the
-//! count; nor did raster sweeps in the four diagonal orders of fast sweeping (68 cycles
-//! of four at 256, no faster), nor shifting, in the forward pass, each not-yet-updated
-//! neighbour by the rise its updated neighbours just had (118 sweep pairs at 256 became
-//! 112), nor marching through the Dijkstra order in windows each iterated to the
-//! tolerance, earlier cells frozen (1,000 to 3,500 updates a cell at 256, and 109 sweep
-//! pairs still to do after it: the slow rise is local, not only a matter of distance).
-//! The count is Gauss-Seidel's own. Measured at 256 against the settled answer, the
-//! error in log space is smooth in the distance from the target: after one sweep pair
-//! a ramp (about 1.6 per fortieth of the distance, 65 at the far corner), whose start
-//! moves outward by about half a fortieth a sweep pair while its slope shrinks (far
-//! corner 51, 40, 25, 8, 1.6 after 5, 10, 20, 40, 60 pairs). A better seed would only
-//! start that profile lower; extrapolating each cell's rise from one pair to the next
-//! (heavy-ball momentum, 0.5 and 0.8, from the start or only while the change is above
-//! 1e-2 or 1e-1) made it slower (118 sweep pairs at 256 became 132 and 164). An error
-//! this smooth is what a coarse grid removes, so a settle of a 1024 x 1024 map in the
-//! issue's 5 s needs a method that solves along the direction activity flows, not
-//! cheaper sweeps: at 1024 one sweep pair of step 2 already costs about 31 ms, and 363
-//! of them are 11 s. Prototypes of that, none kept:
+//! 363 sweep pairs at 64, 128, 256, 512 and 1024 cells a side). That count is
+//! Gauss-Seidel's own; what this module controls is the cost of a sweep.
 //!
-//! - Newton's method on the log-space equations (from the bound it stays a
-//!   sub-solution), each linear step `(I - P) d = F(y) - y` (`P_ij` neighbour j's share
-//!   of cell i's sum, row-stochastic away from targets) solved by V-cycles of multigrid
-//!   with 2 x 2 aggregates, Galerkin coarse levels, Gauss-Seidel in Dijkstra order and
-//!   a least-squares step length on each correction (without it the cycles diverged).
-//!   It converged in 8 to 10 Newton steps to the same fixed point, but each cycle
-//!   contracted only by 0.6 to 0.8 and the cycles grew with the map (about 100 at 256,
-//!   195 at 512): 1.0 s and 10.7 s, against 0.12 s and 0.8 s for the sweeps. With
-//!   aggregates of one band of the bound (as wide as the costliest step) and one tile,
-//!   and the V-cycle as preconditioner of GMRES, 5 to 7 Newton steps of 14 to 18
-//!   iterations each at 1024: still more work than the sweeps.
-//! - The same aggregates (band and 4 x 4 tile) as a two-level correction of step 2:
-//!   after each sweep pair, the log-space residuals and `I - P` summed over aggregates,
-//!   one V-cycle over coarser levels (tiles halved each level, bands from the second;
-//!   one forward sweep down, a backward and a forward one up; 20 sweep pairs on the
-//!   last, about 500 unknowns), scaled by its least-squares step and added to the logs.
-//!   It had to wait while any cell's log residual was above about 5 (after the first
-//!   pair at 1024 they reach 223, and corrections from there overshot for dozens of
-//!   sweeps). On random maps with 10% obstacles it needed 17, 23, 31, 42 and 53 sweep
-//!   pairs at 64 to 1024 cells a side, and the 1024 settle took 5.3 to 5.5 s (12.1 to
-//!   12.8 s for the sweeps alone in the same session), the nearest to the target so
-//!   far. But a correction costs about three sweep pairs, and on structured maps the
-//!   aggregates do not hold the slow error (against the same sweeps without
-//!   corrections): `planner bench` on generated rooms of 16 at 1024 went from 254 to
-//!   165 sweep pairs but from 7.1 s to 15.7 s a plan, on a 511 maze from 312-475 to
-//!   252-388 pairs and from 1.1 s to 4.4 s, and random 256 from 0.13 s to 0.16-0.21 s.
-//!   Splitting each aggregate into its connected parts (pieces on either side of a wall
-//!   apart) changed little (maze 286-424 pairs, rooms of 16 at 512 59-115 against
-//!   142-172 without corrections, slower still). Stopping the corrections once ten of
-//!   them failed to divide the largest change by ten stopped them on the random maps
-//!   too, and the sweeps after them needed nearly the full count (302 against 363 at
-//!   1024): what the corrections leave is still the smooth error. Twice as fast on open
-//!   maps and two to four times slower on structured ones is no default, and it still
-//!   misses 5 s.
-//! - Activities as `m 2^n` with each neighbour's factor an exact power of two in `f32`
-//!   (64 bytes a row instead of 96, no exponentials when a cell is lifted): 1024 in
-//!   10.1 s against 12.1 s, but 10 to 25% slower at 128 to 512 (lifting at `2^60`, the
-//!   range `f32` factors allow, lifts more often); not kept either.
+//! An update of step 2 reads a 3 x 3 block of `m` in three rows of the grid and one
+//! flag: about 5 ns on one core of this machine at 1024, where the settle takes 3.8 to
+//! 4.9 s (`tests/large.rs`; gradient ascent then crosses the map along a path 1.0055
+//! times the shortest). Each earlier form of step 2 did the same sweeps: in log space,
+//! eight exponentials an update (43-49 s at 1024); a scale per cell in `e^s` with each
+//! cell's eight coefficients `w / A e^(s_j - s_i)` stored in a 96-byte row (11-13 s:
+//! every sweep streamed 96 MB); the same with `f32` power-of-two factors in 64-byte rows
+//! (10.1 s); and `m 2^n` with a binary exponent per cell and no rows, each neighbour's
+//! factor built from the exponent difference (19.7 s: the integer work per neighbour
+//! cost more than the rows' memory had). Scale steps of `2^512` leave all but about 1%
+//! of cells in one scale with their neighbours, which removes that work. Two details
+//! of the loop matter at this speed: the backward pass keeps a flag, "every change
+//! within tolerance", not a running maximum (which chained each update to the one
+//! before through a floating-point `max`: about 6% at 1024), and the cells are visited
+//! by depth (see `scaled_sweeps`): the same iterates to the bit, in better memory order
+//! (a few percent at 1024).
+//!
+//! Fewer sweeps would need a method that solves along the direction activity flows.
+//! Measured at 256 against the settled answer, the error in log space is smooth: after
+//! one sweep pair it rises from 0 at the target to 65 at the far corner, and it shrinks
+//! slowly from the target outward (far corner 51, 40, 25, 8, 1.6 after 5, 10, 20, 40,
+//! 60 pairs). Tried, none kept:
+//!
+//! - Over-relaxing the linear sweeps (1.3: 118 sweep pairs at 256 became 93, but 512 no
+//!   longer converged; 1.6 and 1.9: slower). In log space: visiting cells in the
+//!   field's own order, a seed with the open-space decay rate, over-relaxation (no
+//!   change); raster sweeps in the four diagonal orders of fast sweeping (68 cycles of
+//!   four at 256); shifting, in the forward pass, each not-yet-updated neighbour by the
+//!   rise its updated neighbours just had (112 pairs); marching through the Dijkstra
+//!   order in windows each iterated to the tolerance (1,000 to 3,500 updates a cell at
+//!   256, and 109 pairs still to do after it); extrapolating each cell's rise
+//!   (heavy-ball momentum 0.5 and 0.8: 132 and 164 pairs).
+//! - Newton's method on the log-space equations, each linear step `(I - P) d = F(y) - y`
+//!   (`P_ij` neighbour j's share of cell i's sum) solved by multigrid V-cycles over 2 x 2
+//!   aggregates (each cycle contracted only by 0.6 to 0.8: 1.0 s at 256 and 10.7 s at
+//!   512), or over aggregates of one band of the bound and a tile as the preconditioner
+//!   of GMRES (5 to 7 Newton steps of 14 to 18 iterations at 1024): more work than the
+//!   sweeps.
+//! - A two-level correction of the linear sweeps after each sweep pair: residuals and
+//!   `I - P` summed over aggregates of one band of the bound and a 4 x 4 tile, one
+//!   V-cycle, a least-squares step, withheld while any log residual was above about 5.
+//!   On random maps 17, 23, 31, 42 and 53 pairs at 64 to 1024, but a correction cost
+//!   about three sweep pairs, and on structured maps it lost (rooms of 16 at 1024: 7.1
+//!   s a plan became 15.7 s; a 511 maze 1.1 s became 4.4 s), with aggregates split into
+//!   connected parts too.
+//! - The same with the coarse problem solved exactly. Over bands of the bound alone
+//!   (tridiagonal): 118 pairs at 256 became 107; the error, though smooth, varies along
+//!   a band about as much as across the map (after one pair, from -4.3 to 8.7 within one
+//!   band at 256), and bands of the settled field itself did no better. Over the
+//!   connected parts of 4 x 4 and 8 x 8 tiles it diverged: the target's aggregate
+//!   absorbs at one cell but sums the residuals of all of them, so every correction
+//!   lifted the whole field by about 8 in log. Weighting each cell by its share of the
+//!   energy (`x_i` times its sum: the Galerkin projection of the symmetric linear
+//!   system) made it stable but weak, each correction removing 10-15% of the error:
+//!   118 pairs at 256 became 62, at three times the cost.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -131,10 +123,6 @@ use rc_world::{Cell, NEIGHBOURS};
 
 use crate::field::{HELD, Settle};
 use crate::params::{ParamError, Plateau, ShuntingParams};
-
-/// Where the linear sweeps lift a cell's scale: far from both ends of `f64`, with room
-/// for eight neighbours' terms of up to its square.
-const LIFT_ABOVE: f64 = 1e100;
 
 /// Eq. 1's steady state on a grid, as log-activities.
 #[derive(Clone, Debug, PartialEq)]
@@ -156,6 +144,9 @@ pub struct LogSettle {
     /// within `max_sweeps`).
     pub sweeps: u32,
     pub converged: bool,
+    /// How many scales of `2^512` the linear sweeps' activities spanned at the end (1
+    /// when they all fit one `f64` range; 0 without linear sweeps).
+    pub scales: u32,
 }
 
 /// A cell's activity in an order that compares like the activity itself: positive
@@ -207,19 +198,18 @@ impl LogField {
         height: u16,
         signs: &[i8],
     ) -> Result<(LogField, LogSettle), ParamError> {
-        let (field, settle, _) = Self::settle_with(params, width, height, signs, Some(LIFT_ABOVE))?;
-        Ok((field, settle))
+        Self::settle_with(params, width, height, signs, true)
     }
 
-    /// [`Self::settle`] with the linear sweeps lifting at `lift_above`, or without them
-    /// (`None`): the tests' handles on the accelerator.
+    /// [`Self::settle`] with or without the linear sweeps: the tests' handle on the
+    /// accelerator.
     fn settle_with(
         params: &ShuntingParams,
         width: u16,
         height: u16,
         signs: &[i8],
-        lift_above: Option<f64>,
-    ) -> Result<(LogField, LogSettle, Linear), ParamError> {
+        linear: bool,
+    ) -> Result<(LogField, LogSettle), ParamError> {
         params.validate()?;
         let (w, h) = (width as usize, height as usize);
         assert_eq!(signs.len(), w * h, "one sign per cell");
@@ -289,17 +279,10 @@ impl LogField {
 
         // 2. Gauss-Seidel sweeps of the linear equations, each activity a multiple of its
         // own scale: most of the way to the fixed point at a fraction of the cost.
-        let linear = match lift_above {
-            Some(at) => scaled_sweeps(
-                params,
-                (w, h),
-                signs,
-                &steps,
-                &order[..reached],
-                at,
-                &mut log,
-            ),
-            None => Linear::default(),
+        let linear = if linear {
+            scaled_sweeps(params, (w, h), signs, &order[..reached], &mut log)
+        } else {
+            Linear::default()
         };
 
         // 3. Gauss-Seidel sweeps in log space to the fixed point.
@@ -364,6 +347,7 @@ impl LogField {
             linear_sweeps: linear.sweeps,
             sweeps: polish.sweeps,
             converged: polish.converged,
+            scales: linear.scales,
         };
         Ok((
             LogField {
@@ -373,7 +357,6 @@ impl LogField {
                 negative,
             },
             settle,
-            linear,
         ))
     }
 
@@ -438,203 +421,246 @@ impl LogField {
     }
 }
 
+/// Activities are kept as `m 2^(SPAN k)`: a scale step spans this many binary orders.
+const SPAN: i32 = 512;
+/// `m` stays within `2^-(SPAN/2) .. 2^(SPAN/2)`, so a neighbour one scale step above or
+/// below is still a normal, finite `f64` in a cell's own scale.
+const HALF: i32 = SPAN / 2;
+const HIGH: f64 = pow2(HALF);
+
+/// `2^n` as an `f64`, built from its exponent bits: 0 below `2^-1022` (such a term is
+/// far below the sum it joins, which is taken in the largest scale around it).
+const fn pow2(n: i32) -> f64 {
+    let n = if n < -1023 {
+        -1023
+    } else if n > 1023 {
+        1023
+    } else {
+        n
+    };
+    f64::from_bits(((n + 1023) as u64) << 52)
+}
+
+/// A cell that takes the general update: a target, or one with a neighbour in
+/// another scale.
+const GENERAL: u8 = 1;
+const TARGET: u8 = 2;
+
 /// Eq. 1's linear equations over the free and target cells that activity reaches
-/// (obstacles and held cells pass nothing here; the log-space sweeps settle them), each
-/// activity kept as `m[k] e^{scale[k]}`, positions `k` in Dijkstra's order.
-struct Scaled<'a> {
-    steps: &'a [(i32, i32, f64)],
-    /// A cell whose `m` passes this is lifted; one whose update would pass its square
-    /// (a neighbour ran far ahead) catches up first. Its square must stay finite.
-    lift_above: f64,
-    ln_a: f64,
-    e_over_a: f64,
-    target: Vec<bool>,
-    rows: Vec<Row>,
-    /// One more than there are cells: `m[none]` stays 0, the missing neighbour.
+/// (obstacles, held and unreached cells are 0 here and pass nothing; the log-space
+/// sweeps settle them), on a grid with a border of empty cells.
+///
+/// Each activity is `m 2^(SPAN k)` with `m` within `2^-256 .. 2^256` and `k` an integer
+/// scale per cell. Activity changes by at most `A / w` from a cell to a neighbour at the
+/// fixed point and in the bound, so a scale changes only along a few contours of the
+/// landscape: a cell whose eight neighbours share its scale (99% of them on a random
+/// 1024 x 1024 map) is updated with eight additions and two multiplications, from no
+/// stored row; the rest take every term relative to the largest scale around them.
+/// Nothing overflows or underflows whatever the range of activities.
+struct Scaled {
+    stride: usize,
     m: Vec<f64>,
-    scale: Vec<f64>,
-    inputs: Vec<f64>,
-    stats: Linear,
+    k: Vec<i32>,
+    flags: Vec<u8>,
+    /// Orthogonal and diagonal `w / A`.
+    wo: f64,
+    wd: f64,
+    e_over_a: f64,
+}
+
+impl Scaled {
+    /// In [`NEIGHBOURS`] order.
+    fn neighbours(&self, p: usize) -> [usize; 8] {
+        let s = self.stride;
+        [
+            p - s,
+            p - s + 1,
+            p + 1,
+            p + s + 1,
+            p + s,
+            p + s - 1,
+            p - 1,
+            p - s - 1,
+        ]
+    }
+
+    fn refresh_flag(&mut self, p: usize) {
+        if self.m[p] == 0.0 {
+            return; // not a cell of the system
+        }
+        let k = self.k[p];
+        let mixed = self
+            .neighbours(p)
+            .iter()
+            .any(|&q| self.m[q] != 0.0 && self.k[q] != k);
+        self.flags[p] = (self.flags[p] & TARGET) | if mixed { GENERAL } else { 0 };
+    }
+
+    /// One Gauss-Seidel update of cell p; returns the relative change of its activity.
+    #[inline(always)]
+    fn update(&mut self, p: usize) -> f64 {
+        if self.flags[p] != 0 {
+            return self.update_general(p);
+        }
+        let s = self.stride;
+        let up: &[f64; 3] = self.m[p - s - 1..p - s + 2].try_into().unwrap();
+        let mid: &[f64; 3] = self.m[p - 1..p + 2].try_into().unwrap();
+        let down: &[f64; 3] = self.m[p + s - 1..p + s + 2].try_into().unwrap();
+        let sum = self.wo * ((up[1] + down[1]) + (mid[0] + mid[2]))
+            + self.wd * ((up[0] + up[2]) + (down[0] + down[2]));
+        let change = (sum - mid[1]).abs() / sum;
+        self.m[p] = sum;
+        if sum >= HIGH {
+            self.lift(p);
+        }
+        change
+    }
+
+    #[inline(never)]
+    fn update_general(&mut self, p: usize) -> f64 {
+        let nb = self.neighbours(p);
+        let top = nb
+            .iter()
+            .filter(|&&q| self.m[q] != 0.0)
+            .map(|&q| self.k[q])
+            .fold(self.k[p], i32::max);
+        let rel = |q: usize| self.m[q] * pow2(SPAN.saturating_mul(self.k[q] - top));
+        let orth = (rel(nb[0]) + rel(nb[4])) + (rel(nb[6]) + rel(nb[2]));
+        let diag = (rel(nb[7]) + rel(nb[1])) + (rel(nb[5]) + rel(nb[3]));
+        let mut sum = self.wo * orth + self.wd * diag;
+        if self.flags[p] & TARGET != 0 {
+            sum += self.e_over_a * pow2(SPAN.saturating_mul(-top));
+        }
+        let change = (sum - rel(p)).abs() / sum;
+        let before = self.k[p];
+        self.m[p] = sum;
+        self.k[p] = top;
+        self.rescale(p, before);
+        change
+    }
+
+    /// [`Self::rescale`] after a fast update passed `2^HALF`; a call of its own, out of
+    /// line, because passing the scale from the hot loop cost it about 12% at 1024.
+    #[inline(never)]
+    fn lift(&mut self, p: usize) {
+        self.rescale(p, self.k[p]);
+    }
+
+    /// Brings `m[p]` back within `2^-HALF .. 2^HALF` by whole scale steps (exact: a
+    /// power of two), and redoes the flags around p if its scale is not `before`.
+    #[inline(never)]
+    fn rescale(&mut self, p: usize, before: i32) {
+        let exponent = ((self.m[p].to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        let steps = (exponent + HALF).div_euclid(SPAN);
+        self.m[p] *= pow2(-SPAN * steps);
+        self.k[p] += steps;
+        if self.k[p] != before {
+            self.refresh_flag(p);
+            for q in self.neighbours(p) {
+                self.refresh_flag(q);
+            }
+        }
+    }
 }
 
 /// How the linear sweeps went.
 #[derive(Clone, Copy, Debug, Default)]
 struct Linear {
     sweeps: u32,
-    lifts: u64,
-    catch_ups: u64,
-}
-
-/// One cell's neighbours (positions, or `none`) and coefficients
-/// `w_kj / A e^{scale_j - scale_k}`, side by side for the sweep's memory traffic.
-#[derive(Clone, Copy)]
-struct Row {
-    nb: [u32; 8],
-    coef: [f64; 8],
-}
-
-impl Scaled<'_> {
-    fn none(&self) -> u32 {
-        self.rows.len() as u32
-    }
-
-    fn coefficient(&self, k: usize, j: u32, slot: usize) -> f64 {
-        if j == self.none() {
-            0.0
-        } else {
-            (self.steps[slot].2 - self.ln_a + self.scale[j as usize] - self.scale[k]).exp()
-        }
-    }
-
-    /// Cell k's coefficients and input from the scales.
-    fn fill_row(&mut self, k: usize) {
-        self.inputs[k] = if self.target[k] {
-            self.e_over_a * (-self.scale[k]).exp()
-        } else {
-            0.0
-        };
-        for slot in 0..8 {
-            self.rows[k].coef[slot] = self.coefficient(k, self.rows[k].nb[slot], slot);
-        }
-    }
-
-    /// Raises cell k's scale by `d`, its activity unchanged: its row, its input, and
-    /// its neighbours' entries for it (the opposite direction) are redone.
-    fn lift(&mut self, k: usize, d: f64) {
-        self.scale[k] += d;
-        self.m[k] *= (-d).exp();
-        self.fill_row(k);
-        for slot in 0..8 {
-            let j = self.rows[k].nb[slot];
-            if j != self.none() {
-                let back = (slot + 4) % 8;
-                self.rows[j as usize].coef[back] = self.coefficient(j as usize, k as u32, back);
-            }
-        }
-    }
-
-    fn sum(&self, k: usize) -> f64 {
-        let row = &self.rows[k];
-        let mut sum = self.inputs[k];
-        for slot in 0..8 {
-            sum += row.coef[slot] * self.m[row.nb[slot] as usize];
-        }
-        sum
-    }
-
-    /// One Gauss-Seidel update; returns the relative change of the activity.
-    fn update(&mut self, k: usize) -> f64 {
-        let mut sum = self.sum(k);
-        if sum.is_nan() || sum >= self.lift_above * self.lift_above {
-            // A neighbour whose scale rose far above this one's while it waited (its
-            // coefficient may even have overflowed): catch up, from the scales.
-            let d = (0..8)
-                .filter(|&slot| self.rows[k].nb[slot] != self.none())
-                .map(|slot| {
-                    let j = self.rows[k].nb[slot] as usize;
-                    self.steps[slot].2 - self.ln_a + self.scale[j] - self.scale[k]
-                })
-                .fold(f64::NEG_INFINITY, f64::max);
-            self.lift(k, d);
-            self.stats.catch_ups += 1;
-            sum = self.sum(k);
-        }
-        let change = (sum - self.m[k]).abs() / sum;
-        self.m[k] = sum;
-        if sum > self.lift_above {
-            self.lift(k, sum.ln());
-            self.stats.lifts += 1;
-        }
-        change
-    }
+    /// How many scales the settled activities span (1 when no cell needed another).
+    scales: u32,
 }
 
 /// Gauss-Seidel sweeps of [`Scaled`], forward and back over Dijkstra's `order`, until a
 /// backward pass changes no activity by more than `tolerance`; then `log` is raised to
-/// the result. An update is eight multiply-adds, not the log-space update's eight
-/// exponentials; a cell is lifted when its `m` passes `lift_above` or a neighbour's
-/// scale runs far above its own, so nothing overflows or underflows. The scales start at
-/// `log`, a sub-solution, from which the iteration rises monotonically: `log` stays a
-/// sub-solution, and the log-space sweeps after this only polish it.
+/// the result. The iterates start at `log`, a sub-solution, from which they rise
+/// monotonically: `log` stays a sub-solution, and the log-space sweeps after this only
+/// polish it.
+///
+/// The cells are visited not in `order` itself but sorted by their depth in it (one
+/// more than the deepest neighbour before them) and then by position: neighbours keep
+/// their order, so every update sees the same values and the sweeps are the same to
+/// the bit, while cells of one depth, never neighbours, come in memory order.
 fn scaled_sweeps(
     params: &ShuntingParams,
     (w, h): (usize, usize),
     signs: &[i8],
-    steps: &[(i32, i32, f64)],
     order: &[usize],
-    lift_above: f64,
     log: &mut [f64],
 ) -> Linear {
-    let n = order.len();
-    let none = n as u32;
-    let active: Vec<bool> = order
-        .iter()
-        .map(|&i| (signs[i] == 0 || signs[i] == 1) && log[i].is_finite())
-        .collect();
-    let mut at = vec![none; w * h];
-    for (k, &i) in order.iter().enumerate() {
-        if active[k] {
-            at[i] = k as u32;
-        }
-    }
-    let mut rows = vec![
-        Row {
-            nb: [none; 8],
-            coef: [0.0; 8],
-        };
-        n
-    ];
-    let cells: Vec<usize> = (0..n).filter(|&k| active[k]).collect();
-    for &k in &cells {
-        let i = order[k];
-        let (x0, y0) = ((i % w) as i32, (i / w) as i32);
-        for (slot, &(dx, dy, _)) in steps.iter().enumerate() {
-            let (x, y) = (x0 + dx, y0 + dy);
-            if x >= 0 && y >= 0 && x < w as i32 && y < h as i32 {
-                rows[k].nb[slot] = at[y as usize * w + x as usize];
-            }
-        }
-    }
-    let mut m = vec![1.0; n + 1];
-    m[n] = 0.0;
-    let mut system = Scaled {
-        steps,
-        lift_above,
-        ln_a: params.a.ln(),
+    let stride = w + 2;
+    let at = |i: usize| (i / w + 1) * stride + i % w + 1;
+    let (wo, wd) = params.weights();
+    let size = stride * (h + 2);
+    let mut grid = Scaled {
+        stride,
+        m: vec![0.0; size],
+        k: vec![0; size],
+        flags: vec![0; size],
+        wo: wo / params.a,
+        wd: wd / params.a,
         e_over_a: params.e / params.a,
-        target: order.iter().map(|&i| signs[i] == 1).collect(),
-        rows,
-        m,
-        scale: order.iter().map(|&i| log[i]).collect(),
-        inputs: vec![0.0; n],
-        stats: Linear::default(),
     };
-    for &k in &cells {
-        system.fill_row(k);
+    let step = SPAN as f64 * std::f64::consts::LN_2;
+    let mut depth = vec![0u32; size];
+    let mut cells: Vec<u32> = Vec::with_capacity(order.len());
+    for &i in order {
+        if (signs[i] == 0 || signs[i] == 1) && log[i].is_finite() {
+            let p = at(i);
+            let k = (log[i] / step).round();
+            grid.k[p] = k as i32;
+            grid.m[p] = (log[i] - k * step).exp();
+            if signs[i] == 1 {
+                grid.flags[p] = TARGET;
+            }
+            // Neighbours already placed are the ones before p in `order`.
+            depth[p] = grid
+                .neighbours(p)
+                .iter()
+                .filter(|&&q| grid.m[q] != 0.0)
+                .map(|&q| depth[q] + 1)
+                .max()
+                .unwrap_or(0);
+            cells.push(p as u32);
+        }
     }
-    system.stats.sweeps = sweep_pairs(&cells, params.max_sweeps, params.tolerance, |k| {
-        system.update(k)
+    for &p in &cells {
+        grid.refresh_flag(p as usize);
+    }
+    cells.sort_unstable_by_key(|&p| (depth[p as usize], p));
+    drop(depth);
+    let sweeps = sweep_pairs(&cells, params.max_sweeps, params.tolerance, |p| {
+        grid.update(p as usize)
     })
     .sweeps;
-    for &k in &cells {
-        if system.m[k] > 0.0 {
-            let v = system.scale[k] + system.m[k].ln();
-            let i = order[k];
-            if v > log[i] {
-                log[i] = v;
-            }
+    let (mut low, mut high) = (i32::MAX, i32::MIN);
+    for &p in &cells {
+        let p = p as usize;
+        let v = grid.k[p] as f64 * step + grid.m[p].ln();
+        let i = (p / stride - 1) * w + p % stride - 1;
+        if v > log[i] {
+            log[i] = v;
         }
+        low = low.min(grid.k[p]);
+        high = high.max(grid.k[p]);
     }
-    system.stats
+    Linear {
+        sweeps,
+        scales: if cells.is_empty() {
+            0
+        } else {
+            (high - low + 1) as u32
+        },
+    }
 }
 
 /// Forward-and-backward Gauss-Seidel pairs over `order`, at most `max`, until a backward
 /// pass changes no cell by more than `tolerance` (`update` returns a cell's change).
-fn sweep_pairs(
-    order: &[usize],
+fn sweep_pairs<T: Copy>(
+    order: &[T],
     max: u32,
     tolerance: f64,
-    mut update: impl FnMut(usize) -> f64,
+    mut update: impl FnMut(T) -> f64,
 ) -> Settle {
     for sweep in 1..=max {
         // Most active first carries each cell's upstream activity in one pass; the
@@ -642,17 +668,14 @@ fn sweep_pairs(
         for &i in order {
             update(i);
         }
-        let mut change = 0.0f64;
+        let mut settled = true;
         for &i in order.iter().rev() {
-            let c = update(i);
-            // A NaN would slip through `max`: it must never count as converged.
-            change = if c.is_nan() {
-                f64::INFINITY
-            } else {
-                change.max(c)
-            };
+            // A flag, not a running maximum: the loop then carries no floating-point
+            // chain from one update to the next, and a NaN (false here) never counts
+            // as settled.
+            settled &= update(i) <= tolerance;
         }
-        if change <= tolerance {
+        if settled {
             return Settle {
                 sweeps: sweep,
                 converged: true,
@@ -705,32 +728,46 @@ mod tests {
             LogSettle {
                 linear_sweeps: 10,
                 sweeps: 0,
-                converged: false
+                converged: false,
+                scales: 1
             }
         );
     }
 
+    /// A `size` x `size` serpentine: walls on every other row, open at alternate ends,
+    /// the target in one corner; the corridor is about `size * size / 2` cells long.
+    fn serpentine_signs(size: u16) -> Vec<i8> {
+        let n = size as usize;
+        let mut signs = vec![0i8; n * n];
+        for y in (1..n).step_by(2) {
+            let gap = if y % 4 == 1 { n - 1 } else { 0 };
+            for x in (0..n).filter(|&x| x != gap) {
+                signs[y * n + x] = -1;
+            }
+        }
+        signs[0] = 1;
+        signs
+    }
+
     #[test]
-    fn the_linear_sweeps_reach_the_log_space_fixed_point_whenever_they_lift() {
+    fn the_linear_sweeps_reach_the_log_space_fixed_point_in_every_scale() {
         let p = ShuntingParams::default();
-        let size = 96;
-        let signs = random_signs(size, 3);
-        let (plain, plain_settle, _) = LogField::settle_with(&p, size, size, &signs, None).unwrap();
-        assert!(
-            plain_settle.converged && plain_settle.sweeps > 20,
-            "{plain_settle:?}"
-        );
-        // 1e100 never lifts on a map this small (the rise over the bound is about 100
-        // in log); 1e3 lifts and catches up all the time.
-        for (lift_above, lifts) in [(LIFT_ABOVE, false), (1e3, true)] {
-            let (fast, settle, linear) =
-                LogField::settle_with(&p, size, size, &signs, Some(lift_above)).unwrap();
-            assert!(settle.converged, "{settle:?}");
+        // On the random map all activities end in one scale (the far corner is about
+        // e^-166), though the bound starts some in the next; along the serpentine's
+        // 2,000 cells of corridor activity falls to about e^-4,634: 14 scales of
+        // 2^512 (e^355) each, with cells on every contour between them.
+        for (name, size, signs, scales) in [
+            ("random", 96, random_signs(96, 3), 1),
+            ("serpentine", 64, serpentine_signs(64), 14),
+        ] {
+            let (plain, plain_settle) =
+                LogField::settle_with(&p, size, size, &signs, false).unwrap();
+            assert!(plain_settle.converged, "{name}: {plain_settle:?}");
+            let (fast, settle) = LogField::settle_with(&p, size, size, &signs, true).unwrap();
+            assert!(settle.converged, "{name}: {settle:?}");
             // The log-space sweeps find nothing left to do.
-            assert_eq!(settle.sweeps, 1, "{settle:?}");
-            assert_eq!(settle.linear_sweeps, linear.sweeps);
-            assert_eq!(linear.lifts > 0, lifts, "{linear:?}");
-            assert_eq!(linear.catch_ups > 0, lifts, "{linear:?}");
+            assert_eq!(settle.sweeps, 1, "{name}: {settle:?}");
+            assert_eq!(settle.scales, scales, "{name}: {settle:?}");
             let mut worst = 0.0f64;
             for y in 0..size {
                 for x in 0..size {
@@ -739,15 +776,27 @@ mod tests {
                         (Activity::Positive { log: a }, Activity::Positive { log: b }) => {
                             worst = worst.max((a - b).abs())
                         }
-                        (a, b) => assert_eq!(a, b, "at {c:?}"),
+                        (a, b) => assert_eq!(a, b, "{name}: at {c:?}"),
                     }
-                    assert_eq!(plain.next_cell(c, &p), fast.next_cell(c, &p), "from {c:?}");
+                    assert_eq!(
+                        plain.next_cell(c, &p),
+                        fast.next_cell(c, &p),
+                        "{name}: from {c:?}"
+                    );
                 }
             }
-            assert!(
-                worst < 1e-6,
-                "logs differ by {worst} (lift above {lift_above:e})"
-            );
+            assert!(worst < 1e-6, "{name}: logs differ by {worst}");
         }
+    }
+
+    #[test]
+    fn pow2_is_exact_and_clamped() {
+        assert_eq!(pow2(0), 1.0);
+        assert_eq!(pow2(512), 2f64.powi(512));
+        assert_eq!(pow2(-512), 2f64.powi(-512));
+        assert_eq!(pow2(1023), f64::MAX / (2.0 - f64::EPSILON));
+        assert_eq!(pow2(-1023), 0.0);
+        assert_eq!(pow2(-5000), 0.0);
+        assert_eq!(pow2(5000), pow2(1023));
     }
 }

@@ -2,7 +2,8 @@
 //! the start in the other. The linear field underflows to exactly 0 long before the far
 //! corner; the log-space field does not, and gradient ascent on it reaches the target
 //! along a path at most 1.05 times the shortest 8-connected path (measured: 1471.8
-//! against 1463.7, 1.0055x, after a settle of 363 sweep pairs in 12.5 s).
+//! against 1463.7, 1.0055x, after a settle of 363 + 1 sweep pairs, about 4 s in release
+//! and 5 s in the test profile on one core here).
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -47,7 +48,6 @@ fn climb(
 }
 
 #[test]
-#[ignore = "about 15 s in release, minutes in debug (the settle is not yet fast at this size): cargo test --release -p rc-planner --test large -- --ignored"]
 fn gradient_ascent_crosses_a_1024_map_within_5_percent_of_the_shortest_path() {
     let size = 1024u16;
     let blocked = random_map(size, 0.10, 1);
@@ -71,6 +71,13 @@ fn gradient_ascent_crosses_a_1024_map_within_5_percent_of_the_shortest_path() {
     let (field, settle) = LogField::settle(&p, size, size, &signs).unwrap();
     eprintln!("settle: {:?}, {settle:?}", t.elapsed());
     assert!(settle.converged, "{settle:?}");
+    // Gauss-Seidel's own count on this map (the README's table): a change of order or
+    // of arithmetic in the sweeps shows here first.
+    assert_eq!(
+        (settle.linear_sweeps, settle.sweeps),
+        (363, 1),
+        "{settle:?}"
+    );
     // The far corner's activity is e^(log), far below f64's smallest number.
     let rc_planner::Activity::Positive { log } = field.get(start) else {
         panic!("no activity reached the start");
