@@ -790,6 +790,37 @@ mod tests {
     }
 
     #[test]
+    fn thin_and_empty_grids_settle_as_in_log_space() {
+        let p = ShuntingParams::default();
+        let cases: [(u16, u16, Vec<i8>); 6] = [
+            (1, 1, vec![1]),
+            (1, 1, vec![0]),
+            (1, 6, vec![0, 0, -1, 0, 0, 1]),
+            (7, 1, vec![1, 0, 0, 0, 0, 0, 0]),
+            (3, 3, vec![0; 9]),
+            (3, 2, vec![-1, 1, -1, HELD, 0, -1]),
+        ];
+        for (w, h, signs) in cases {
+            let (plain, _) = LogField::settle_with(&p, w, h, &signs, false).unwrap();
+            let (fast, settle) = LogField::settle_with(&p, w, h, &signs, true).unwrap();
+            assert!(settle.converged, "{w}x{h} {signs:?}: {settle:?}");
+            for y in 0..h {
+                for x in 0..w {
+                    let c = Cell::new(x, y);
+                    match (plain.get(c), fast.get(c)) {
+                        // Both settled to the tolerance, from different starts.
+                        (Activity::Positive { log: a }, Activity::Positive { log: b })
+                        | (Activity::Negative(a), Activity::Negative(b)) => {
+                            assert!((a - b).abs() < 1e-6, "{w}x{h} {signs:?} at {c:?}: {a} {b}")
+                        }
+                        (a, b) => assert_eq!(a, b, "{w}x{h} {signs:?} at {c:?}"),
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn pow2_is_exact_and_clamped() {
         assert_eq!(pow2(0), 1.0);
         assert_eq!(pow2(512), 2f64.powi(512));
