@@ -62,7 +62,7 @@
 //!
 //! An update of step 2 reads a 3 x 3 block of `m` in three rows of the grid and one
 //! flag: about 5 ns on one core of this machine at 1024, where the settle takes 3.8 to
-//! 4.9 s (`tests/large.rs`; gradient ascent then crosses the map along a path 1.0055
+//! 4.4 s (`tests/large.rs`; gradient ascent then crosses the map along a path 1.0055
 //! times the shortest). Each earlier form of step 2 did the same sweeps: in log space,
 //! eight exponentials an update (43-49 s at 1024); a scale per cell in `e^s` with each
 //! cell's eight coefficients `w / A e^(s_j - s_i)` stored in a 96-byte row (11-13 s:
