@@ -108,13 +108,16 @@
 //! - The same with the coarse problem solved exactly. Over bands of the bound alone
 //!   (tridiagonal): 118 pairs at 256 became 107; the error, though smooth, varies along
 //!   a band about as much as across the map (after one pair, from -4.3 to 8.7 within one
-//!   band at 256), and bands of the settled field itself did no better. Over the
-//!   connected parts of 4 x 4 and 8 x 8 tiles it diverged: the target's aggregate
-//!   absorbs at one cell but sums the residuals of all of them, so every correction
-//!   lifted the whole field by about 8 in log. Weighting each cell by its share of the
-//!   energy (`x_i` times its sum: the Galerkin projection of the symmetric linear
-//!   system) made it stable but weak, each correction removing 10-15% of the error:
-//!   118 pairs at 256 became 62, at three times the cost.
+//!   band at 256), and bands of the settled field itself did no better. On generated
+//!   mazes it did much more (255: 266 pairs became 26; 511: 567 became 262; a 1023
+//!   maze needs 1,808), presumably because along a corridor the error is a function of
+//!   the distance (not measured): a rule choosing it per map might pay there, not
+//!   built. Over the connected parts of 4 x 4 and 8 x 8 tiles it diverged: the target's
+//!   aggregate absorbs at one cell but sums the residuals of all of them, so every
+//!   correction lifted the whole field by about 8 in log. Weighting each cell by its
+//!   share of the energy (`x_i` times its sum: the Galerkin projection of the symmetric
+//!   linear system) made it stable but weak, each correction removing 10-15% of the
+//!   error: 118 pairs at 256 became 62, at three times the cost.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
