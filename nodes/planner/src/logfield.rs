@@ -431,8 +431,10 @@ const SPAN: i32 = 512;
 const HALF: i32 = SPAN / 2;
 const HIGH: f64 = pow2(HALF);
 
-/// `2^n` as an `f64`, built from its exponent bits: 0 below `2^-1022` (such a term is
-/// far below the sum it joins, which is taken in the largest scale around it).
+/// `2^n` as an `f64`, built from its exponent bits: 0 for `n` below -1022 (such a term
+/// is far below the sum it joins, which is taken in the largest scale around it), and
+/// `2^1023` for `n` above 1023 (never asked for: a rescale moves by one scale step, as a
+/// sum is at least the share of its largest neighbour, whose `m` is at least `2^-HALF`).
 const fn pow2(n: i32) -> f64 {
     let n = if n < -1023 {
         -1023
