@@ -197,11 +197,13 @@ async fn rosout(domain: u16, name: &str, start: &str) -> rc_ros::ros2_client::lo
     let mut lines = pin!(lines.async_stream());
     timeout(&format!("{name}'s {start:?} line on /rosout"), async {
         loop {
-            if let Some(Ok((log, _))) = lines.next().await
-                && log.name == name
-                && log.msg.starts_with(start)
-            {
-                return log;
+            match lines.next().await {
+                Some(Ok((log, _))) if log.name == name && log.msg.starts_with(start) => {
+                    return log;
+                }
+                Some(_) => {}
+                // An ended stream would answer at once, forever: never spin on it.
+                None => panic!("/rosout ended before {name}'s {start:?} line"),
             }
         }
     })

@@ -211,7 +211,7 @@ impl LogField {
         width: u16,
         height: u16,
         signs: &[i8],
-        linear: bool,
+        accelerate: bool,
     ) -> Result<(LogField, LogSettle), ParamError> {
         params.validate()?;
         let (w, h) = (width as usize, height as usize);
@@ -282,7 +282,7 @@ impl LogField {
 
         // 2. Gauss-Seidel sweeps of the linear equations, each activity a multiple of its
         // own scale: most of the way to the fixed point at a fraction of the cost.
-        let linear = if linear {
+        let linear = if accelerate {
             scaled_sweeps(params, (w, h), signs, &order[..reached], &mut log)
         } else {
             Linear::default()
@@ -754,6 +754,38 @@ mod tests {
         signs
     }
 
+    /// Asserts that two settles of one map agree: positive logs within 1e-6 (each settled
+    /// to the tolerance, from different starts), negative activities within
+    /// `negative_within`, zeros alike, and the same move from every cell.
+    fn assert_same_field(
+        plain: &LogField,
+        fast: &LogField,
+        p: &ShuntingParams,
+        negative_within: f64,
+        name: &str,
+    ) {
+        for y in 0..plain.height() {
+            for x in 0..plain.width() {
+                let c = Cell::new(x, y);
+                match (plain.get(c), fast.get(c)) {
+                    (Activity::Positive { log: a }, Activity::Positive { log: b }) => {
+                        assert!((a - b).abs() < 1e-6, "{name}: at {c:?}, logs {a} and {b}")
+                    }
+                    (Activity::Negative(a), Activity::Negative(b)) => assert!(
+                        (a - b).abs() <= negative_within,
+                        "{name}: at {c:?}, activities {a} and {b}"
+                    ),
+                    (a, b) => assert_eq!(a, b, "{name}: at {c:?}"),
+                }
+                assert_eq!(
+                    plain.next_cell(c, p),
+                    fast.next_cell(c, p),
+                    "{name}: from {c:?}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn the_linear_sweeps_reach_the_log_space_fixed_point_in_every_scale() {
         let p = ShuntingParams::default();
@@ -773,24 +805,7 @@ mod tests {
             // The log-space sweeps find nothing left to do.
             assert_eq!(settle.sweeps, 1, "{name}: {settle:?}");
             assert_eq!(settle.scales, scales, "{name}: {settle:?}");
-            let mut worst = 0.0f64;
-            for y in 0..size {
-                for x in 0..size {
-                    let c = Cell::new(x, y);
-                    match (plain.get(c), fast.get(c)) {
-                        (Activity::Positive { log: a }, Activity::Positive { log: b }) => {
-                            worst = worst.max((a - b).abs())
-                        }
-                        (a, b) => assert_eq!(a, b, "{name}: at {c:?}"),
-                    }
-                    assert_eq!(
-                        plain.next_cell(c, &p),
-                        fast.next_cell(c, &p),
-                        "{name}: from {c:?}"
-                    );
-                }
-            }
-            assert!(worst < 1e-6, "{name}: logs differ by {worst}");
+            assert_same_field(&plain, &fast, &p, 0.0, name);
         }
     }
 
@@ -809,19 +824,26 @@ mod tests {
             let (plain, _) = LogField::settle_with(&p, w, h, &signs, false).unwrap();
             let (fast, settle) = LogField::settle_with(&p, w, h, &signs, true).unwrap();
             assert!(settle.converged, "{w}x{h} {signs:?}: {settle:?}");
-            for y in 0..h {
-                for x in 0..w {
-                    let c = Cell::new(x, y);
-                    match (plain.get(c), fast.get(c)) {
-                        // Both settled to the tolerance, from different starts.
-                        (Activity::Positive { log: a }, Activity::Positive { log: b })
-                        | (Activity::Negative(a), Activity::Negative(b)) => {
-                            assert!((a - b).abs() < 1e-6, "{w}x{h} {signs:?} at {c:?}: {a} {b}")
-                        }
-                        (a, b) => assert_eq!(a, b, "{w}x{h} {signs:?} at {c:?}"),
-                    }
-                }
-            }
+            // Obstacles next to the target settle up to about 2e-9 apart here.
+            assert_same_field(&plain, &fast, &p, 1e-6, &format!("{w}x{h} {signs:?}"));
+        }
+    }
+
+    #[test]
+    fn the_grids_neighbours_are_in_neighbours_order() {
+        let grid = Scaled {
+            stride: 12,
+            m: Vec::new(),
+            k: Vec::new(),
+            flags: Vec::new(),
+            wo: 0.0,
+            wd: 0.0,
+            e_over_a: 0.0,
+        };
+        let p = 5 * 12 + 7;
+        for (slot, &(dx, dy)) in NEIGHBOURS.iter().enumerate() {
+            let q = p as isize + dy as isize * 12 + dx as isize;
+            assert_eq!(grid.neighbours(p)[slot], q as usize, "slot {slot}");
         }
     }
 
