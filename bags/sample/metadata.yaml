@@ -4,10 +4,10 @@ rosbag2_bagfile_information:
   relative_file_paths:
     - "sample_0.mcap"
   duration:
-    nanoseconds: 422811914
+    nanoseconds: 823931160
   starting_time:
-    nanoseconds_since_epoch: 1797109026648769165
-  message_count: 1011
+    nanoseconds_since_epoch: 1797595435341791948
+  message_count: 1023
   topics_with_message_count:
     - topic_metadata:
         name: "/parameter_events"
@@ -22,7 +22,7 @@ rosbag2_bagfile_information:
         serialization_format: cdr
         offered_qos_profiles: "- history: 1\n  depth: 10\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
         type_description_hash: ""
-      message_count: 21
+      message_count: 33
     - topic_metadata:
         name: "/animat/decision"
         type: "rc_msgs/msg/Decision"
@@ -48,7 +48,7 @@ rosbag2_bagfile_information:
         name: "/episode/spec"
         type: "rc_msgs/msg/EpisodeSpec"
         serialization_format: cdr
-        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
         type_description_hash: ""
       message_count: 4
     - topic_metadata:
@@ -59,6 +59,27 @@ rosbag2_bagfile_information:
         type_description_hash: ""
       message_count: 0
     - topic_metadata:
+        name: "/goal_pose"
+        type: "geometry_msgs/msg/PoseStamped"
+        serialization_format: cdr
+        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        type_description_hash: ""
+      message_count: 0
+    - topic_metadata:
+        name: "/map"
+        type: "nav_msgs/msg/OccupancyGrid"
+        serialization_format: cdr
+        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        type_description_hash: ""
+      message_count: 0
+    - topic_metadata:
+        name: "/plan"
+        type: "nav_msgs/msg/Path"
+        serialization_format: cdr
+        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        type_description_hash: ""
+      message_count: 0
+    - topic_metadata:
         name: "/planner/landscape"
         type: "rc_msgs/msg/ActivityLandscape"
         serialization_format: cdr
@@ -66,12 +87,26 @@ rosbag2_bagfile_information:
         type_description_hash: ""
       message_count: 126
     - topic_metadata:
+        name: "/planner/map_landscape"
+        type: "nav_msgs/msg/OccupancyGrid"
+        serialization_format: cdr
+        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        type_description_hash: ""
+      message_count: 0
+    - topic_metadata:
         name: "/planner/next_cell"
         type: "rc_msgs/msg/NextCell"
         serialization_format: cdr
         offered_qos_profiles: "- history: 1\n  depth: 64\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
         type_description_hash: ""
       message_count: 126
+    - topic_metadata:
+        name: "/planner/start"
+        type: "geometry_msgs/msg/PoseStamped"
+        serialization_format: cdr
+        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        type_description_hash: ""
+      message_count: 0
     - topic_metadata:
         name: "/world/animat"
         type: "visualization_msgs/msg/MarkerArray"
@@ -90,7 +125,7 @@ rosbag2_bagfile_information:
         name: "/world/objects"
         type: "rc_msgs/msg/ObjectGrid"
         serialization_format: cdr
-        offered_qos_profiles: "- history: 1\n  depth: 8\n  reliability: 1\n  durability: 1\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        offered_qos_profiles: "- history: 1\n  depth: 8\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
         type_description_hash: ""
       message_count: 25
     - topic_metadata:
@@ -112,9 +147,9 @@ rosbag2_bagfile_information:
   files:
     - path: "sample_0.mcap"
       starting_time:
-        nanoseconds_since_epoch: 1797109026648769165
+        nanoseconds_since_epoch: 1797595435341791948
       duration:
-        nanoseconds: 422811914
-      message_count: 1011
+        nanoseconds: 823931160
+      message_count: 1023
   custom_data: ~
   ros_distro: jazzy

@@ -108,6 +108,7 @@ pub struct EpisodeSpec {
     pub genome: Vec<f64>,
     pub hidden: u8,
     pub biases: bool,
+    pub tie_seed: u64,
 }
 
 impl EpisodeSpec {

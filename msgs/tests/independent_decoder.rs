@@ -113,6 +113,7 @@ fn samples() -> Samples {
         genome: vec![0.25, -1.0, 1.0],
         hidden: 4,
         biases: false,
+        tie_seed: 0x0123_4567_89ab_cdef,
     });
     s.add(EpisodeResult {
         header: header(7),

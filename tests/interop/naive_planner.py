@@ -43,6 +43,7 @@ class EpisodeSpec(IdlStruct, typename="rc_msgs::msg::dds_::EpisodeSpec_"):
     genome: sequence[float64]
     hidden: uint8
     biases: bool
+    tie_seed: uint64
 
 
 @dataclass

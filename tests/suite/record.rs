@@ -245,7 +245,8 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
                     };
                     let mut land = net.landscape();
                     net.settle(&net.inputs(ep.grid(), &iota), &mut land);
-                    let to = next_cell(&land, ep.position(), &params);
+                    let draw = rc_planner::tie_draw(spec.tie_seed, ep.step());
+                    let to = next_cell(&land, ep.position(), &params, draw);
                     let recorded = &moves[&(result.episode_id, seq)];
                     assert_eq!(
                         Cell::new(recorded.x, recorded.y),

@@ -279,7 +279,7 @@ pub fn demo_in_process(
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         let instance = Instance::generate(kind, &c, &mut rng).expect("default maps");
         let mut path = Vec::new();
-        let report = runner.run(&instance, &table, Some(&mut path));
+        let report = runner.run(&instance, &table, seed, Some(&mut path));
         (kind, report, path)
     })
     .collect()

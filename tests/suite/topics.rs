@@ -176,6 +176,43 @@ fn an_evolution_with_the_wavefront_planner_over_topics_equals_the_in_process_one
     assert_ne!(got.windows, in_process_evolution(4, 16).windows);
 }
 
+#[test]
+fn an_evolution_with_random_move_ties_over_topics_equals_the_in_process_one() {
+    // The planner node draws each tie from the spec's tie seed and the request's step;
+    // the in-process runner from the same stream: the runs must agree to the byte.
+    let mut p = Procs::new("evolve-random-ties", 83);
+    p.suite_with(&[
+        "--ros-args",
+        "-p",
+        "shunting.move_ties:=random",
+        "-p",
+        "shunting.plateau:=stay_at_peak",
+    ]);
+    let (cmd, out) = evolve_command(
+        &p,
+        6,
+        16,
+        &[
+            "--ros-args".as_ref(),
+            "-p".as_ref(),
+            "config.shunting.move_ties:=random".as_ref(),
+            "-p".as_ref(),
+            "config.shunting.plateau:=stay_at_peak".as_ref(),
+        ],
+    );
+    p.run_ok("evolver evolve", cmd, 3 * MINUTE);
+    let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let mut config = small_config();
+    config.shunting.move_ties = rc_planner::MoveTies::Random;
+    config.shunting.plateau = rc_planner::Plateau::StayAtPeak;
+    let mut e = Evolution::new(6, &config).unwrap();
+    let mut want = e.run(16, &mut |_| {}).unwrap();
+    (want.settles, want.settle_sweeps) = (0, 0);
+    assert_eq!(got, want);
+    // The rule matters: with first ties the same seed's windows differ.
+    assert_ne!(got.windows, in_process_evolution(6, 16).windows);
+}
+
 /// Waits (bounded) until the evolver's log shows a closed window, or `file` exists.
 fn wait_for(p: &Procs, what: &str, done: &dyn Fn() -> bool, limit: Duration) {
     let deadline = std::time::Instant::now() + limit;

@@ -31,3 +31,7 @@ uint32 step_limit
 float64[] genome
 uint8 hidden
 bool biases
+# The episode's tie stream: the planner breaks ties between equally active neighbours
+# with word `step` of SplitMix64 from this seed when its shunting.move_ties is random
+# (rc_planner::navigate::tie_draw); unused when ties go to the first neighbour.
+uint64 tie_seed

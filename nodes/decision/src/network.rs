@@ -91,7 +91,7 @@ pub fn decide(genome: &Genome, state: AnimatState) -> Decision {
 }
 
 /// A genome's decision for each of the ten states.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct DecisionTable {
     entries: [Decision; AnimatState::COUNT],
 }

@@ -65,7 +65,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 runner.forget();
                 for i in &instances {
-                    black_box(runner.run(i, &table, None));
+                    black_box(runner.run(i, &table, 0, None));
                 }
             })
         });

@@ -5,6 +5,7 @@
 //! `cargo run --release -p rc-evolver --example champion -- builder [instances]`.
 use std::collections::BTreeMap;
 
+use rand::Rng;
 use rc_decision::{DecisionTable, Genome};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, Runner};
@@ -58,9 +59,10 @@ fn main() {
         let mut outcomes = BTreeMap::new();
         let mut bridges = BTreeMap::new();
         let mut rng = stream(1, Purpose::Maps);
+        let mut ties = stream(1, Purpose::MoveTies);
         for _ in 0..n {
             let i = Instance::generate(kind, &config.map, &mut rng).unwrap();
-            let r = runner.run(&i, &table, None);
+            let r = runner.run(&i, &table, ties.random(), None);
             *outcomes.entry(format!("{:?}", r.outcome)).or_insert(0) += 1;
             if r.outcome.solved() {
                 *bridges.entry(r.bridges).or_insert(0) += 1;

@@ -41,7 +41,7 @@ fn main() {
             .map(|(i, table)| {
                 runner.forget();
                 let mut p = Vec::new();
-                runner.run(i, table, Some(&mut p));
+                runner.run(i, table, 0, Some(&mut p));
                 p
             })
             .collect();
@@ -123,7 +123,7 @@ fn debug_episode(i: &Instance, table: &DecisionTable, config: &Config, tol: f64,
                     }
                     return;
                 }
-                let next = rc_planner::next_cell(&l2, ep.position(), &config.shunting);
+                let next = rc_planner::next_cell(&l2, ep.position(), &config.shunting, 0);
                 ep.move_to(next).unwrap();
             }
             Request::Done(_) => return,

@@ -24,7 +24,7 @@ use crate::config::{Config, ConfigError, Curriculum, Evaluation, TOURNAMENT, Tie
 use crate::ga::{breed, pick_three, random_genome};
 use crate::runner::Runner;
 use crate::stats::Window;
-use crate::streams::{Purpose, stream};
+use crate::streams::{Purpose, stream, tie_seed};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -64,6 +64,8 @@ pub struct Tournament {
     pub contestants: [usize; TOURNAMENT],
     /// One instance per training map, in curriculum order.
     pub instances: Vec<Instance>,
+    /// The tie stream of each episode, `[contestant][map]` ([`crate::streams::tie_seed`]).
+    pub tie_seeds: [[u64; 3]; TOURNAMENT],
 }
 
 /// What applying a tournament did.
@@ -295,7 +297,8 @@ impl Evolution {
         self.tournaments
     }
 
-    /// Draws the next tournament's contestants and instances.
+    /// Draws the next tournament's contestants, instances and tie streams (the latter
+    /// numbered by the tournaments applied so far: apply one before drawing the next).
     pub fn draw(&mut self) -> Tournament {
         let contestants = pick_three(self.genomes.len(), &mut self.select);
         let instances = MapKind::TRAINING
@@ -305,9 +308,13 @@ impl Evolution {
                     .expect("the map config was validated")
             })
             .collect();
+        let tie_seeds = std::array::from_fn(|c| {
+            std::array::from_fn(|m| tie_seed(self.seed, self.tournaments, c, m))
+        });
         Tournament {
             contestants,
             instances,
+            tie_seeds,
         }
     }
 
@@ -335,7 +342,7 @@ impl Evolution {
         for (c, &who) in t.contestants.iter().enumerate() {
             for (m, instance) in t.instances.iter().take(self.maps_in_play()).enumerate() {
                 solved[c][m] = runner
-                    .run(instance, &self.tables[who], None)
+                    .run(instance, &self.tables[who], t.tie_seeds[c][m], None)
                     .outcome
                     .solved();
                 if !solved[c][m] && self.stops_at_failure() {

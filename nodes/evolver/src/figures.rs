@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use plotters::prelude::*;
+use rand::Rng;
 use rc_decision::{ClassIota, DecisionTable};
 use rc_draw::{Area, CELL, centre, draw_grid, draw_landscape};
 use rc_evolver::streams::{Purpose, stream};
@@ -212,10 +213,11 @@ pub fn champion_path(runs: &[RunResult], config: &Config, path: &Path) -> Result
     let mut runner = Runner::for_config(config, config.episode)?;
     // The first map-3 instance (from seed 1's map stream) that the champion solves.
     let mut rng = stream(1, Purpose::Maps);
+    let mut ties = stream(1, Purpose::MoveTies);
     for _ in 0..100 {
         let i = Instance::generate(MapKind::Wide, &config.map, &mut rng)?;
         let mut cells = Vec::new();
-        let report = runner.run(&i, &table, Some(&mut cells));
+        let report = runner.run(&i, &table, ties.random(), Some(&mut cells));
         if !report.outcome.solved() {
             continue;
         }
@@ -298,10 +300,11 @@ pub fn fig5(runs: &[RunResult], config: &Config, path: &Path) -> Result<Option<u
     };
     let mut runner = Runner::for_config(config, rules)?;
     let mut rng = stream(1, Purpose::Maps);
+    let mut ties = stream(1, Purpose::MoveTies);
     for _ in 0..100 {
         let i = Instance::generate(MapKind::Dynamic, &config.map, &mut rng)?;
         let mut cells = Vec::new();
-        let report = runner.run(&i, &table, Some(&mut cells));
+        let report = runner.run(&i, &table, ties.random(), Some(&mut cells));
         let moved = report.events.iter().find_map(|e| match *e {
             Event::WallMoved { step, .. } => Some(step),
             _ => None,

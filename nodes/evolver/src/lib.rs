@@ -1,5 +1,7 @@
 //! The evolutionary side of the RC task, in process and at full speed.
 //!
+//! - [`anatomy`]: the population of one run over time, and single-entry changes of a
+//!   table (what keeps a run locked).
 //! - [`config`]: every model and GA setting in one serialisable tree (the `params` of a
 //!   run's JSON), with the defaults of DESIGN §2.
 //! - [`runner`]: runs one animat through one instance: world rules, decision table,
@@ -10,6 +12,7 @@
 //! - [`streams`]: the seeded random streams, one per purpose.
 //! - [`table1`]: the paper's Table 1 and ours beside it, as Markdown and CSV.
 
+pub mod anatomy;
 pub mod config;
 pub mod evolution;
 pub mod ga;

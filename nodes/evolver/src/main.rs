@@ -7,6 +7,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 
+#[path = "cli/anatomy.rs"]
+mod anatomy;
 mod figures;
 #[path = "cli/files.rs"]
 mod files;
@@ -17,7 +19,7 @@ use rayon::prelude::*;
 use rc_evolver::{
     Checkpoint, Config, Curriculum, Evaluation, Evolution, RunResult, Summary, Ties, table1,
 };
-use rc_planner::{PlannerKind, Plateau, WeightRule, ZeroIota};
+use rc_planner::{MoveTies, PlannerKind, Plateau, WeightRule, ZeroIota};
 use rc_world::StepOrder;
 use serde::Serialize;
 
@@ -46,10 +48,34 @@ enum Command {
     /// Classify each run's champion: the paper's "correct" strategy or its "brute
     /// force" one, from its decision table, with its play on fresh instances.
     Strategies(StrategiesArgs),
+    /// Follow one run's population window by window (how varied its decision tables
+    /// are, whether children with more of the correct strategy appear and survive), and
+    /// try every single-entry change of its final modal table.
+    Anatomy(AnatomyArgs),
     /// Regenerate the README's results: `replicate`, `figures` and `strategies` into
     /// `--out`, and with `--choices` every row of the study of the open choices (its
     /// replication and strategy table) into `<out>/choices/<name>`.
     Results(ResultsArgs),
+}
+
+#[derive(clap::Args)]
+struct AnatomyArgs {
+    #[arg(long)]
+    seed: u64,
+    /// Stop after this many tournaments if the paper's criterion was not met.
+    #[arg(long, default_value_t = 100_000)]
+    max_tournaments: u64,
+    /// Windows between the report's rows.
+    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u64).range(1..))]
+    every: u64,
+    /// Fresh instances of each map for the single-entry changes.
+    #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(1..))]
+    instances: u32,
+    /// The report [default: results/anatomy/seed-<SEED>.md].
+    #[arg(long)]
+    out: Option<PathBuf>,
+    #[command(flatten)]
+    model: ModelArgs,
 }
 
 #[derive(clap::Args)]
@@ -69,23 +95,89 @@ struct ResultsArgs {
     quiet: bool,
 }
 
-/// The study of the open choices: each row of the README's table, by folder name and
-/// the options that make it.
-const CHOICES: &[(&str, &[&str])] = &[
-    ("plateau-stay", &["--plateau", "stay"]),
-    ("until-failure", &["--evaluation", "until-failure"]),
-    ("weights-distance", &["--weights", "distance"]),
-    ("stones-20", &["--stones", "20"]),
-    ("step-limit-200", &["--step-limit", "200"]),
-    ("traps-5", &["--traps", "5"]),
-    ("init-range-0.5", &["--init-range", "0.5"]),
-    ("iota-zero-insulate", &["--iota-zero", "insulate"]),
-    ("one-decision", &["--step-order", "one-decision"]),
-    ("spare-all-tied", &["--ties", "spare-all-tied"]),
-    ("staged", &["--curriculum", "staged"]),
-    (
+/// A row of the study of the open choices (the README's table).
+struct Choice {
+    /// Its folder under `<out>/choices/`.
+    name: &'static str,
+    /// The options that make it.
+    options: &'static [&'static str],
+    /// A candidate for the default: also run on the fresh seed set.
+    candidate: bool,
+}
+
+const fn row(name: &'static str, options: &'static [&'static str]) -> Choice {
+    Choice {
+        name,
+        options,
+        candidate: false,
+    }
+}
+
+const fn candidate(name: &'static str, options: &'static [&'static str]) -> Choice {
+    Choice {
+        name,
+        options,
+        candidate: true,
+    }
+}
+
+/// The first seed of the second seed set (101-115 for 15 runs), on which the default and
+/// every candidate for it are replicated too, into `<dir>/seeds-101`: a configuration
+/// counts only if it holds on both, so that the study cannot tune the model to seeds
+/// 1-15.
+const FRESH_SEED: u64 = 101;
+
+/// The study of the open choices, in the README's order.
+const CHOICES: &[Choice] = &[
+    row("plateau-stay", &["--plateau", "stay"]),
+    row("until-failure", &["--evaluation", "until-failure"]),
+    row("weights-distance", &["--weights", "distance"]),
+    row("stones-20", &["--stones", "20"]),
+    row("step-limit-200", &["--step-limit", "200"]),
+    row("traps-5", &["--traps", "5"]),
+    row("init-range-0.5", &["--init-range", "0.5"]),
+    row("iota-zero-insulate", &["--iota-zero", "insulate"]),
+    row("one-decision", &["--step-order", "one-decision"]),
+    row("spare-all-tied", &["--ties", "spare-all-tied"]),
+    row("staged", &["--curriculum", "staged"]),
+    row(
         "iota-zero-insulate-plateau-stay",
         &["--iota-zero", "insulate", "--plateau", "stay"],
+    ),
+    row("random-ties", &["--move-ties", "random"]),
+    row(
+        "random-ties-stay",
+        &["--move-ties", "random", "--plateau", "stay"],
+    ),
+    row(
+        "random-ties-peak",
+        &["--move-ties", "random", "--plateau", "stay-at-peak"],
+    ),
+    row(
+        "random-ties-200",
+        &["--move-ties", "random", "--step-limit", "200"],
+    ),
+    row(
+        "random-ties-stay-200",
+        &[
+            "--move-ties",
+            "random",
+            "--plateau",
+            "stay",
+            "--step-limit",
+            "200",
+        ],
+    ),
+    candidate(
+        "random-ties-peak-200",
+        &[
+            "--move-ties",
+            "random",
+            "--plateau",
+            "stay-at-peak",
+            "--step-limit",
+            "200",
+        ],
     ),
 ];
 
@@ -203,9 +295,16 @@ struct ModelArgs {
     /// The planner the animat steers by: shunting (the paper's) | wavefront.
     #[arg(long, value_parser = choice::<PlannerKind>)]
     planner: Option<PlannerKind>,
-    /// What gradient ascent does when no neighbour is more active: move | stay.
+    /// What gradient ascent does when no neighbour is clearly more active: move (to
+    /// the best anyway) | stay | stay-at-peak (stay only where every neighbour is
+    /// clearly less active).
     #[arg(long, value_parser = choice::<Plateau>)]
     plateau: Option<Plateau>,
+    /// Which of the equally active best neighbours gradient ascent moves to: first
+    /// (clockwise from north) | random (from the episode's own tie stream). Not the
+    /// GA's --ties.
+    #[arg(long, value_parser = choice::<MoveTies>)]
+    move_ties: Option<MoveTies>,
     /// Lateral weight rule: Yang & Meng's mu/d (inverse-distance), or the paper's
     /// literal "distance".
     #[arg(long, value_parser = choice::<WeightRule>)]
@@ -266,6 +365,9 @@ impl ModelArgs {
         }
         if let Some(p) = self.plateau {
             c.shunting.plateau = p;
+        }
+        if let Some(t) = self.move_ties {
+            c.shunting.move_ties = t;
         }
         if let Some(w) = self.weights {
             c.shunting.weights = w;
@@ -335,6 +437,22 @@ fn dispatch(cli: Cli, command: String) -> Result<()> {
         Command::Replicate(args) => replicate(args, &command),
         Command::Figures(args) => figures(args),
         Command::Strategies(args) => strategies(args),
+        Command::Anatomy(args) => {
+            let out = args
+                .out
+                .clone()
+                .unwrap_or_else(|| format!("results/anatomy/seed-{}.md", args.seed).into());
+            let request = anatomy::Request {
+                seed: args.seed,
+                tournaments: args.max_tournaments,
+                every: args.every,
+                instances: args.instances,
+                command: &command,
+            };
+            anatomy::write(&args.model.config()?, &request, &out)?;
+            println!("wrote {}", out.display());
+            Ok(())
+        }
         Command::Results(args) => results(args),
     }
 }
@@ -385,13 +503,28 @@ fn results(args: ResultsArgs) -> Result<()> {
             format!("{dir}/strategies.md"),
         ])
     };
+    // A configuration on both seed sets: seeds 1.. in `dir`, the fresh ones beside.
+    let both = |dir: &str, options: &[&str]| -> Result<()> {
+        let fresh = format!("{dir}/seeds-{FRESH_SEED}");
+        let seed = FRESH_SEED.to_string();
+        let with_seed: Vec<&str> = ["--seed", &seed]
+            .into_iter()
+            .chain(options.iter().copied())
+            .collect();
+        replicate(&fresh, &with_seed)?;
+        analyse(&fresh, false)
+    };
     replicate(&out, &[])?;
     analyse(&out, true)?;
+    both(&out, &[])?;
     if args.choices {
-        for (name, options) in CHOICES {
-            let dir = format!("{out}/choices/{name}");
-            replicate(&dir, options)?;
-            analyse(&dir, DRAWN.contains(name))?;
+        for c in CHOICES {
+            let dir = format!("{out}/choices/{}", c.name);
+            replicate(&dir, c.options)?;
+            analyse(&dir, DRAWN.contains(&c.name))?;
+            if c.candidate {
+                both(&dir, c.options)?;
+            }
         }
     }
     Ok(())

@@ -9,13 +9,14 @@ use rc_world::{Cell, EpisodeRules, Instance};
 
 use crate::runner::EpisodeReport;
 
-/// The spec that runs `genome` on `instance` (the whole instance travels, so that the
-/// world needs no map parameters to reproduce it).
+/// The spec that runs `genome` on `instance` with the tie stream `tie_seed` (the whole
+/// instance travels, so that the world needs no map parameters to reproduce it).
 pub fn spec_for(
     episode_id: u64,
     instance: &Instance,
     genome: &Genome,
     rules: EpisodeRules,
+    tie_seed: u64,
 ) -> EpisodeSpec {
     let shape = genome.shape();
     EpisodeSpec {
@@ -24,6 +25,7 @@ pub fn spec_for(
         genome: genome.weights().to_vec(),
         hidden: shape.hidden.min(u8::MAX as usize) as u8,
         biases: shape.biases,
+        tie_seed,
         ..spec_of_instance(instance)
     }
 }

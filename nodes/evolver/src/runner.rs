@@ -13,6 +13,7 @@ use std::collections::HashMap;
 use rc_decision::{ClassIota, Decision, DecisionTable};
 use rc_planner::{
     Inputs, Landscape, ParamError, Planner, PlannerKind, ShuntingParams, class_signs, next_cell,
+    tie_draw,
 };
 use rc_world::{Cell, Episode, EpisodeRules, Event, Grid, Instance, Outcome, Request};
 use serde::{Deserialize, Serialize};
@@ -177,12 +178,14 @@ impl Runner {
         i
     }
 
-    /// Runs `table`'s animat on `instance`. When `path` is given, it receives the start
-    /// cell and then the cell after every move.
+    /// Runs `table`'s animat on `instance`, breaking ties between neighbours with the
+    /// tie stream `tie_seed` (under `MoveTies::Random`). When `path` is given, it
+    /// receives the start cell and then the cell after every move.
     pub fn run(
         &mut self,
         instance: &Instance,
         table: &DecisionTable,
+        tie_seed: u64,
         mut path: Option<&mut Vec<Cell>>,
     ) -> EpisodeReport {
         let mut ep = Episode::new(instance, self.rules);
@@ -227,6 +230,7 @@ impl Runner {
                         &self.cache.slots[slot].land,
                         ep.position(),
                         self.net.params(),
+                        tie_draw(tie_seed, ep.step()),
                     );
                     ep.move_to(next)
                         .expect("gradient ascent moves to a neighbour or stays");

@@ -20,7 +20,7 @@
 //! crossed diagonally takes three cells or more (the hand-written bridge builder lays
 //! about one cell more than the minimum on map 3).
 
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rc_decision::{DecisionTable, Iota};
 use rc_world::{Action, AnimatState, Class, Instance, MapConfig, MapKind};
@@ -91,13 +91,14 @@ pub fn classify(
     seed: u64,
 ) -> StrategyReport {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut ties = crate::streams::stream(seed, crate::streams::Purpose::MoveTies);
     let mut solved = [0u32; 3];
     let mut excess = [(0u64, 0u32); 2];
     for _ in 0..instances {
         for (m, kind) in MapKind::TRAINING.iter().enumerate() {
             let instance = Instance::generate(*kind, map, &mut rng).expect("validated map config");
             runner.forget();
-            let report = runner.run(&instance, table, None);
+            let report = runner.run(&instance, table, ties.random(), None);
             if report.outcome.solved() {
                 solved[m] += 1;
                 if m > 0 {

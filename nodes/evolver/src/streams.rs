@@ -7,6 +7,9 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rc_world::MapKind;
+
+use crate::config::TOURNAMENT;
 
 /// What a stream is for. The discriminant is the ChaCha stream number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -20,12 +23,31 @@ pub enum Purpose {
     Maps = 2,
     /// Crossover and mutation.
     Breeding = 3,
+    /// Each episode's tie stream (read at a position, never in sequence: [`tie_seed`]).
+    MoveTies = 4,
 }
 
 pub fn stream(seed: u64, purpose: Purpose) -> ChaCha8Rng {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(purpose as u64);
     rng
+}
+
+/// The tie stream of contestant `contestant`'s episode on map `map` (curriculum order)
+/// in tournament `tournament` (the number applied before it) of the run `seed`: the
+/// word at that episode's own position of the [`Purpose::MoveTies`] stream, so it is
+/// the same whichever order, process or host the episodes run in, and needs no state.
+pub fn tie_seed(seed: u64, tournament: u64, contestant: usize, map: usize) -> u64 {
+    let maps = MapKind::TRAINING.len();
+    assert!(
+        contestant < TOURNAMENT && map < maps,
+        "episode index out of range"
+    );
+    let episode = (u128::from(tournament) * TOURNAMENT as u128 + contestant as u128) * maps as u128
+        + map as u128;
+    let mut rng = stream(seed, Purpose::MoveTies);
+    rng.set_word_pos(2 * episode);
+    rng.random()
 }
 
 /// A draw from N(0, sigma) by Marsaglia's polar method, with `libm`'s logarithm so the
@@ -54,6 +76,25 @@ mod tests {
         assert_eq!(a, b);
         assert_ne!(a, c);
         assert_ne!(a, d);
+    }
+
+    #[test]
+    fn tie_seeds_are_the_stream_words_at_each_episodes_position() {
+        let mut words = stream(5, Purpose::MoveTies);
+        let mut seen = Vec::new();
+        for t in 0..2 {
+            for c in 0..TOURNAMENT {
+                for m in 0..3 {
+                    let want: u64 = words.random();
+                    assert_eq!(tie_seed(5, t, c, m), want, "tournament {t} {c} {m}");
+                    seen.push(want);
+                }
+            }
+        }
+        seen.sort_unstable();
+        seen.dedup();
+        assert_eq!(seen.len(), 18);
+        assert_ne!(tie_seed(6, 0, 0, 0), tie_seed(5, 0, 0, 0));
     }
 
     #[test]

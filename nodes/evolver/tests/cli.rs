@@ -59,8 +59,8 @@ fn single_run_json_has_the_documented_fields() {
 fn parallel_runs_are_byte_identical_whatever_the_jobs() {
     let one = scratch("jobs1.json");
     let two = scratch("jobs2.json");
-    for (path, jobs) in [(&one, "1"), (&two, "2")] {
-        let o = evolver(&[
+    let runs = |path: &PathBuf, jobs: &str, extra: &[&str]| {
+        let mut args = vec![
             "run",
             "--seed",
             "7",
@@ -73,11 +73,24 @@ fn parallel_runs_are_byte_identical_whatever_the_jobs() {
             "--json",
             path.to_str().unwrap(),
             "-q",
-        ]);
+        ];
+        args.extend(extra);
+        let o = evolver(&args);
         assert!(o.status.success(), "{}", stderr(&o));
-    }
-    let (a, b) = (std::fs::read(&one).unwrap(), std::fs::read(&two).unwrap());
+        std::fs::read(path).unwrap()
+    };
+    let (a, b) = (runs(&one, "1", &[]), runs(&two, "2", &[]));
     assert_eq!(a, b);
+    // With random move ties each episode draws from its own stream: still exact, and
+    // other windows than with first ties.
+    let random = ["--move-ties", "random"];
+    let (c, d) = (runs(&one, "1", &random), runs(&two, "2", &random));
+    assert_eq!(c, d);
+    let windows = |bytes: &[u8]| {
+        let v: serde_json::Value = serde_json::from_slice(bytes).unwrap();
+        v["runs"][0]["windows"].clone()
+    };
+    assert_ne!(windows(&a), windows(&c));
     let v: serde_json::Value = serde_json::from_slice(&a).unwrap();
     let seeds: Vec<u64> = v["runs"]
         .as_array()
@@ -367,6 +380,12 @@ fn results_regenerates_every_table_and_figure() {
             "iota-zero-insulate-plateau-stay",
             r#""zero_iota": "insulate""#,
         ),
+        ("random-ties", r#""move_ties": "random""#),
+        ("random-ties-stay", r#""plateau": "stay""#),
+        ("random-ties-peak", r#""plateau": "stay_at_peak""#),
+        ("random-ties-200", r#""step_limit": 200"#),
+        ("random-ties-stay-200", r#""step_limit": 200"#),
+        ("random-ties-peak-200", r#""plateau": "stay_at_peak""#),
     ] {
         let table =
             std::fs::read_to_string(small.join("choices").join(name).join("table1.md")).unwrap();
@@ -385,7 +404,23 @@ fn results_regenerates_every_table_and_figure() {
             name == "iota-zero-insulate",
             "{name}: figures"
         );
+        // Candidates for the default are replicated on the fresh seeds too.
+        let fresh = dir.join("seeds-101").join("table1.md");
+        assert_eq!(
+            fresh.is_file(),
+            name == "random-ties-peak-200",
+            "{name}: seeds 101-"
+        );
+        if fresh.is_file() {
+            let table = std::fs::read_to_string(&fresh).unwrap();
+            assert!(table.contains("--seed 101"), "{table}");
+            assert!(table.contains(change), "{name} lacks {change}: {table}");
+            assert!(table.contains("| 101 |"), "{table}");
+        }
     }
+    // So is the default.
+    let fresh = std::fs::read_to_string(small.join("seeds-101").join("table1.md")).unwrap();
+    assert!(fresh.contains("| 101 |"), "{fresh}");
 }
 
 #[test]

@@ -16,6 +16,7 @@ use rc_evolver::remote::{report_of, spec_for};
 use rc_evolver::{Config, EpisodeReport, Runner};
 use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid};
 use rc_planner::session::{PlannerNode, PlannerSettings};
+use rc_planner::{MoveTies, Plateau, ShuntingParams};
 use rc_world::session::{Out, World, WorldSettings};
 use rc_world::{Cell, EpisodeRules, Instance, MapConfig, MapKind, Outcome};
 
@@ -238,24 +239,36 @@ fn route(bus: &mut Bus, q: usize, out: Out, result: &mut Option<EpisodeResult>) 
 }
 
 fn nodes() -> Nodes {
+    nodes_with(ShuntingParams::default())
+}
+
+fn nodes_with(shunting: ShuntingParams) -> Nodes {
     Nodes {
         world: World::new(WorldSettings::default()),
         decision: DecisionNode::new(None),
-        planner: PlannerNode::new(PlannerSettings::default()).unwrap(),
+        planner: PlannerNode::new(PlannerSettings {
+            shunting,
+            ..PlannerSettings::default()
+        })
+        .unwrap(),
     }
 }
 
 fn in_process(instance: &Instance, genome: &Genome) -> (EpisodeReport, Vec<Cell>) {
+    in_process_with(instance, genome, ShuntingParams::default(), 0)
+}
+
+fn in_process_with(
+    instance: &Instance,
+    genome: &Genome,
+    shunting: ShuntingParams,
+    tie_seed: u64,
+) -> (EpisodeReport, Vec<Cell>) {
     let c = MapConfig::default();
-    let mut runner = Runner::new(
-        c.width,
-        c.height,
-        Default::default(),
-        EpisodeRules::default(),
-    )
-    .unwrap();
+    let mut runner = Runner::new(c.width, c.height, shunting, EpisodeRules::default()).unwrap();
     let mut path = Vec::new();
-    let report = runner.run(instance, &DecisionTable::new(genome), Some(&mut path));
+    let table = DecisionTable::new(genome);
+    let report = runner.run(instance, &table, tie_seed, Some(&mut path));
     (report, path)
 }
 
@@ -285,7 +298,7 @@ fn episodes_over_the_protocol_equal_the_in_process_runs() {
                 let inst = instance(kind, seed * 31 + g as u64);
                 let (want, want_path) = in_process(&inst, genome);
                 id += 1;
-                let spec = spec_for(id, &inst, genome, EpisodeRules::default());
+                let spec = spec_for(id, &inst, genome, EpisodeRules::default(), 0);
                 let (result, dups) = run_over_bus(&mut n, spec, id, 5, 7);
                 total_duplicates += dups;
                 let (got, got_path) = report_of(&result).unwrap();
@@ -318,6 +331,58 @@ fn episodes_over_the_protocol_equal_the_in_process_runs() {
 }
 
 #[test]
+fn random_ties_over_the_protocol_equal_the_in_process_runs() {
+    // Random genomes (whose flat landscapes are where ties happen) and the bridge
+    // builder, under both plateau rules that random ties are studied with: the planner
+    // takes each move's draw from the spec's tie seed and the request's step alone.
+    let config = Config::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let mut genomes = vec![Genome::bridge_builder()];
+    genomes.extend((0..5).map(|_| random_genome(config.network, &config.ga, &mut rng)));
+    let mut id = 5000;
+    let mut differ = 0;
+    for plateau in [Plateau::Move, Plateau::StayAtPeak] {
+        let shunting = ShuntingParams {
+            move_ties: MoveTies::Random,
+            plateau,
+            ..ShuntingParams::default()
+        };
+        let mut n = nodes_with(shunting);
+        for (g, genome) in genomes.iter().enumerate() {
+            for kind in [MapKind::Bridged, MapKind::Narrow, MapKind::Wide] {
+                let inst = instance(kind, 40 + g as u64);
+                let tie_seed = rng.random();
+                let (want, want_path) = in_process_with(&inst, genome, shunting, tie_seed);
+                let (_, first_path) = in_process_with(
+                    &inst,
+                    genome,
+                    ShuntingParams {
+                        move_ties: MoveTies::First,
+                        ..shunting
+                    },
+                    tie_seed,
+                );
+                differ += usize::from(first_path != want_path);
+                id += 1;
+                let spec = spec_for(id, &inst, genome, EpisodeRules::default(), tie_seed);
+                let (result, _) = run_over_bus(&mut n, spec, id, 5, 7);
+                let (got, got_path) = report_of(&result).unwrap();
+                assert_eq!(
+                    (got, got_path),
+                    (want, want_path),
+                    "{plateau:?} genome {g} on {kind:?}"
+                );
+            }
+        }
+    }
+    // The tie rule decided many of these paths (otherwise the test would prove nothing).
+    assert!(
+        differ >= 10,
+        "random ties changed only {differ} of 36 paths"
+    );
+}
+
+#[test]
 fn corrupted_messages_are_refused_and_change_no_episode() {
     let mut n = nodes();
     let config = Config::default();
@@ -332,7 +397,7 @@ fn corrupted_messages_are_refused_and_change_no_episode() {
                 let (want, want_path) = in_process(&inst, genome);
                 // Ids 10 apart leave room for the corrupted ones.
                 id += 10;
-                let spec = spec_for(id, &inst, genome, EpisodeRules::default());
+                let spec = spec_for(id, &inst, genome, EpisodeRules::default(), 0);
                 let ((result, _), bad) = run_over_noisy_bus(&mut n, spec, id, 5, 7, 3);
                 junk += bad;
                 episodes += 1;
@@ -374,7 +439,7 @@ fn late_and_foreign_messages_change_nothing() {
     let (want, _) = in_process(&inst, &genome);
     let (first, _) = run_over_bus(
         &mut n,
-        spec_for(10, &inst, &genome, EpisodeRules::default()),
+        spec_for(10, &inst, &genome, EpisodeRules::default(), 0),
         1,
         0,
         0,
@@ -383,12 +448,12 @@ fn late_and_foreign_messages_change_nothing() {
     // A stale spec does not restart anything.
     assert!(
         n.world
-            .on_spec(&spec_for(9, &inst, &genome, EpisodeRules::default()))
+            .on_spec(&spec_for(9, &inst, &genome, EpisodeRules::default(), 0))
             .is_err()
     );
     assert!(
         n.world
-            .on_spec(&spec_for(10, &inst, &genome, EpisodeRules::default()))
+            .on_spec(&spec_for(10, &inst, &genome, EpisodeRules::default(), 0))
             .is_err()
     );
     // Answers for an episode that is over, or was never started, are dropped.
@@ -413,7 +478,7 @@ fn late_and_foreign_messages_change_nothing() {
     // The next episode still comes out right.
     let (second, _) = run_over_bus(
         &mut n,
-        spec_for(11, &inst, &genome, EpisodeRules::default()),
+        spec_for(11, &inst, &genome, EpisodeRules::default(), 0),
         2,
         0,
         0,

@@ -31,7 +31,7 @@ fn bridge_builder_in_a_corridor_follows_the_papers_strategy_exactly() {
     let i = corridor(&["s.w.r"], Cell::new(1, 0));
     let table = DecisionTable::new(&Genome::bridge_builder());
     let mut path = Vec::new();
-    let report = runner(5, 1, 100).run(&i, &table, Some(&mut path));
+    let report = runner(5, 1, 100).run(&i, &table, 0, Some(&mut path));
     assert_eq!(
         path,
         cells(&[(1, 0), (0, 0), (1, 0), (2, 0), (3, 0), (4, 0)])
@@ -61,7 +61,7 @@ fn an_animat_that_ignores_everything_walks_north_then_east_into_the_river() {
     let i = corridor(&["..w.r", "....."], Cell::new(0, 1));
     let zero = DecisionTable::new(&Genome::new(NetworkShape::default(), vec![0.0; 44]).unwrap());
     let mut path = Vec::new();
-    let report = runner(5, 2, 100).run(&i, &zero, Some(&mut path));
+    let report = runner(5, 2, 100).run(&i, &zero, 0, Some(&mut path));
     assert_eq!(path, cells(&[(0, 1), (0, 0), (1, 0), (2, 0)]));
     assert_eq!(report.outcome, Outcome::Drowned);
 }
@@ -75,7 +75,7 @@ fn staying_on_a_plateau_stalls_the_episode() {
         ..ShuntingParams::default()
     };
     let mut r = Runner::new(5, 2, params, EpisodeRules::with_limit(100)).unwrap();
-    let report = r.run(&i, &zero, None);
+    let report = r.run(&i, &zero, 0, None);
     assert_eq!((report.outcome, report.steps), (Outcome::Stalled, 1));
 }
 
@@ -89,7 +89,7 @@ fn builder_outcomes(kind: MapKind, n: usize, step_limit: u32) -> (usize, Vec<u32
     let mut solved = 0;
     for _ in 0..n {
         let i = Instance::generate(kind, &config, &mut rng).unwrap();
-        let report = r.run(&i, &table, None);
+        let report = r.run(&i, &table, 0, None);
         if report.outcome == Outcome::Success {
             solved += 1;
             bridges.push(report.bridges);
@@ -163,15 +163,15 @@ fn the_landscape_cache_changes_no_result() {
     for i in &instances {
         for t in &tables {
             let (mut a, mut b) = (Vec::new(), Vec::new());
-            let warm = shared.run(i, t, Some(&mut a));
+            let warm = shared.run(i, t, 0, Some(&mut a));
             let mut fresh = runner(20, 20, 100);
-            let cold = fresh.run(i, t, Some(&mut b));
+            let cold = fresh.run(i, t, 0, Some(&mut b));
             cold_settles += fresh.settle_counts().0;
             assert_eq!(warm, cold);
             assert_eq!(a, b);
             for r in &mut tiny {
                 let mut c = Vec::new();
-                assert_eq!(r.run(i, t, Some(&mut c)), cold);
+                assert_eq!(r.run(i, t, 0, Some(&mut c)), cold);
                 assert_eq!(c, b);
             }
         }

@@ -14,7 +14,8 @@
 //! - [`logfield`]: the same steady state as log-activities, for grids of any size.
 //! - [`movingai`]: the Moving AI `.map`/`.scen` formats and a map and scenario generator.
 //! - [`occupancy`]: planning on a ROS map between two poses (topics and nav2's action).
-//! - [`navigate`]: gradient ascent, with the tie and plateau rules.
+//! - [`navigate`]: gradient ascent, with the tie and plateau rules and the episode's tie
+//!   stream.
 //! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
 
 pub mod bfs;
@@ -32,6 +33,6 @@ pub mod wavefront;
 pub use field::{HELD, Inputs, Landscape, Settle, Shunting, class_signs};
 pub use logfield::{Activity, LogField, LogSettle};
 pub use method::{Planner, PlannerKind};
-pub use navigate::next_cell;
-pub use params::{ParamError, Plateau, ShuntingParams, WeightRule, ZeroIota};
+pub use navigate::{next_cell, tie_draw};
+pub use params::{MoveTies, ParamError, Plateau, ShuntingParams, WeightRule, ZeroIota};
 pub use wavefront::Wavefront;

@@ -125,7 +125,7 @@ use std::collections::BinaryHeap;
 use rc_world::{Cell, NEIGHBOURS};
 
 use crate::field::{HELD, Settle};
-use crate::params::{ParamError, Plateau, ShuntingParams};
+use crate::params::{MoveTies, ParamError, ShuntingParams};
 
 /// Eq. 1's steady state on a grid, as log-activities.
 #[derive(Clone, Debug, PartialEq)]
@@ -395,32 +395,28 @@ impl LogField {
         }
     }
 
-    /// Gradient ascent from `at` with the tie and plateau rules of [`crate::next_cell`].
+    /// Gradient ascent from `at` with the plateau rule of [`crate::next_cell`] and ties
+    /// to the first neighbour (these fields plan between poses on maps, which have no
+    /// episode tie stream: [`crate::params::MoveTies`]).
     pub fn next_cell(&self, at: Cell, params: &ShuntingParams) -> Cell {
         let tie = params.tie_tolerance;
-        let ln_tie = tie.ln_1p();
-        let mut best: Option<(Cell, Activity)> = None;
-        for &(dx, dy) in NEIGHBOURS.iter() {
+        let neighbours = NEIGHBOURS.iter().filter_map(|&(dx, dy)| {
             let (x, y) = (at.x as i32 + dx as i32, at.y as i32 + dy as i32);
-            if x < 0 || y < 0 || x >= self.width as i32 || y >= self.height as i32 {
-                continue;
-            }
-            let c = Cell::new(x as u16, y as u16);
-            let v = self.get(c);
-            if best.is_none_or(|(_, b)| v.clearly_above(b, ln_tie, tie)) {
-                best = Some((c, v));
-            }
-        }
-        match best {
-            None => at,
-            Some((c, v)) => {
-                if params.plateau == Plateau::Stay && !v.clearly_above(self.get(at), ln_tie, tie) {
-                    at
-                } else {
-                    c
-                }
-            }
-        }
+            (x >= 0 && y >= 0 && x < self.width as i32 && y < self.height as i32).then(|| {
+                let c = Cell::new(x as u16, y as u16);
+                (c, self.get(c))
+            })
+        });
+        crate::navigate::ascend(
+            self.get(at),
+            neighbours,
+            |v: Activity, w, tie| v.clearly_above(w, tie.ln_1p(), tie),
+            MoveTies::First,
+            params.plateau,
+            tie,
+            0,
+        )
+        .unwrap_or(at)
     }
 }
 

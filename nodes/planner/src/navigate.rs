@@ -1,42 +1,129 @@
-//! Gradient ascent on the landscape.
+//! Gradient ascent on the landscape (`docs/decisions/0004-navigation.md`).
 //!
-//! The animat moves to the most active of its in-grid 8-neighbours. Neighbours are
-//! scanned in [`rc_world::NEIGHBOURS`] order (N, NE, E, SE, S, SW, W, NW) and a later one
-//! displaces the best so far only if it is clearly higher: by more than `tie_tolerance`
-//! times the best's magnitude. Activities that a settle leaves different only through
-//! its own rounding and convergence noise (as at exact symmetries) therefore count as
-//! tied, and a tie goes to the first in that order: deterministic, free of any random
-//! stream, and the same for every planner whose error is below the tolerance. When no
-//! neighbour is clearly higher than the current cell, [`Plateau`] decides: move to the
-//! best neighbour anyway (default) or stay.
+//! The animat moves to the most active of its in-grid 8-neighbours. Two activities count
+//! as tied unless one is above the other by more than `tie_tolerance` times its
+//! magnitude, so that differences a settle leaves only through its own rounding and
+//! convergence noise (as at exact symmetries) never decide a move, for any planner whose
+//! error is below the tolerance. [`MoveTies`] says which of the tied best neighbours is
+//! taken: the first clockwise from north, or one drawn uniformly from the episode's tie
+//! stream ([`tie_draw`]). [`Plateau`] says when the animat stays instead.
 
 use rc_world::Cell;
 
 use crate::field::Landscape;
-use crate::params::{Plateau, ShuntingParams};
+use crate::params::{MoveTies, Plateau, ShuntingParams};
 
 /// Whether `v` is clearly above `best` under the tie tolerance.
 fn clearly_above(v: f64, best: f64, tie: f64) -> bool {
     v > best + tie * best.abs()
 }
 
-/// The next cell from `at`.
-pub fn next_cell(land: &Landscape, at: Cell, params: &ShuntingParams) -> Cell {
-    let tie = params.tie_tolerance;
-    let mut best: Option<(Cell, f64)> = None;
-    for (c, v) in land.neighbours(at) {
-        if best.is_none_or(|(_, b)| clearly_above(v, b, tie)) {
-            best = Some((c, v));
-        }
+/// The random word for move `step` (moves made so far) of an episode whose tie stream
+/// is `seed`: SplitMix64's output number `step` from that seed. A stream indexed by the
+/// move rather than drawn in sequence lets any planner process answer any move request
+/// alone, and a repeated request gets the same answer.
+pub fn tie_draw(seed: u64, step: u32) -> u64 {
+    const GAMMA: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut z = seed.wrapping_add(GAMMA.wrapping_mul(u64::from(step) + 1));
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// An index in `0..n` from a uniform word (the high bits of `draw * n`; its bias, at
+/// most `n / 2^64`, is far below anything an evolution can show).
+fn pick(draw: u64, n: usize) -> usize {
+    ((u128::from(draw) * n as u128) >> 64) as usize
+}
+
+/// The rule over any kind of activity: `here` is the current cell's, `neighbours` the
+/// in-grid neighbours' in [`rc_world::NEIGHBOURS`] order, and `above(v, w, tie)` whether
+/// `v` exceeds `w` by more than the relative tolerance `tie` (0: at all). `None`: stay.
+pub(crate) fn ascend<T: Copy>(
+    here: T,
+    neighbours: impl Iterator<Item = (Cell, T)>,
+    above: impl Fn(T, T, f64) -> bool,
+    ties: MoveTies,
+    plateau: Plateau,
+    tie: f64,
+    draw: u64,
+) -> Option<Cell> {
+    let mut all = [(Cell::new(0, 0), here); 8];
+    let mut n = 0;
+    for (c, v) in neighbours.take(8) {
+        all[n] = (c, v);
+        n += 1;
     }
-    match best {
-        None => at, // a 1x1 world has nowhere to go
-        Some((c, v)) => {
-            if params.plateau == Plateau::Stay && !clearly_above(v, land.get(at), tie) {
-                at
-            } else {
-                c
+    let all = &all[..n];
+    let (cell, best) = match ties {
+        MoveTies::First => {
+            // A later neighbour displaces the best so far only if clearly higher.
+            let mut best = *all.first()?;
+            for &(c, v) in &all[1..] {
+                if above(v, best.1, tie) {
+                    best = (c, v);
+                }
             }
+            best
         }
+        MoveTies::Random => {
+            let mut max = all.first()?.1;
+            for &(_, v) in &all[1..] {
+                if above(v, max, 0.0) {
+                    max = v;
+                }
+            }
+            let mut tied = [Cell::new(0, 0); 8];
+            let mut k = 0;
+            for &(c, v) in all {
+                if !above(max, v, tie) {
+                    tied[k] = c;
+                    k += 1;
+                }
+            }
+            (tied[pick(draw, k)], max)
+        }
+    };
+    let stay = match plateau {
+        Plateau::Move => false,
+        Plateau::Stay => !above(best, here, tie),
+        Plateau::StayAtPeak => above(here, best, tie),
+    };
+    (!stay).then_some(cell)
+}
+
+/// The next cell from `at`. `draw` is this move's word of the episode's tie stream
+/// ([`tie_draw`]); only [`MoveTies::Random`] reads it.
+pub fn next_cell(land: &Landscape, at: Cell, params: &ShuntingParams, draw: u64) -> Cell {
+    ascend(
+        land.get(at),
+        land.neighbours(at),
+        clearly_above,
+        params.move_ties,
+        params.plateau,
+        params.tie_tolerance,
+        draw,
+    )
+    .unwrap_or(at)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tie_draw_is_splitmix64() {
+        // SplitMix64 (Steele, Lea & Flood 2014) from seed 0: its published first outputs.
+        assert_eq!(tie_draw(0, 0), 0xe220_a839_7b1d_cdaf);
+        assert_eq!(tie_draw(0, 1), 0x6e78_9e6a_a1b9_65f4);
+        assert_eq!(tie_draw(0, 2), 0x06c4_5d18_8009_454f);
+    }
+
+    #[test]
+    fn pick_covers_the_range_evenly() {
+        assert_eq!(pick(0, 5), 0);
+        assert_eq!(pick(u64::MAX, 5), 4);
+        assert_eq!(pick(u64::MAX / 2, 2), 0);
+        assert_eq!(pick(u64::MAX / 2 + 1, 2), 1);
     }
 }

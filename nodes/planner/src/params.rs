@@ -21,8 +21,27 @@ pub enum Plateau {
     /// Move to the most active neighbour anyway: the paper's text ("picks the one with the
     /// highest value"). Default.
     Move,
-    /// Stay on the current cell (Yang & Meng's robot at its target).
+    /// Stay when no neighbour is clearly more active (Yang & Meng's robot at its target),
+    /// on a flat neighbourhood too.
     Stay,
+    /// Stay only at a strict local maximum, where every neighbour is clearly less active;
+    /// on a flat neighbourhood move to the most active neighbour.
+    StayAtPeak,
+}
+
+/// How gradient ascent picks among neighbours equally active within `tie_tolerance`
+/// (not the GA's tie rule between equally fit contestants).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MoveTies {
+    /// The first in [`rc_world::NEIGHBOURS`] order, clockwise from north. Default.
+    #[default]
+    First,
+    /// Uniformly at random, from the episode's own tie stream
+    /// ([`crate::navigate::tie_draw`]). Plans between poses on maps keep
+    /// [`MoveTies::First`]: they have no episode, and a plan stays a function of the map,
+    /// the start and the goal.
+    Random,
 }
 
 /// What an iota of 0 on an object class (resource, stone, water, trap) means for the
@@ -58,6 +77,7 @@ pub struct ShuntingParams {
     /// Settling gives up (reporting `converged: false`) after this many sweeps.
     pub max_sweeps: u32,
     pub plateau: Plateau,
+    pub move_ties: MoveTies,
     /// Gradient ascent treats two activities as tied unless they differ by more than
     /// this fraction of the larger magnitude (see [`crate::navigate`]). It must be well
     /// above `tolerance`, the settle's own error.
@@ -76,6 +96,7 @@ impl Default for ShuntingParams {
             relaxation: 1.2,
             max_sweeps: 10_000,
             plateau: Plateau::Move,
+            move_ties: MoveTies::First,
             tie_tolerance: 1e-6,
             zero_iota: ZeroIota::Conduct,
         }

@@ -4,7 +4,8 @@
 //! holds the decision with seq n - 1 (its iota values) and the object grid with the
 //! request's grid version: DDS orders messages per writer only, so these three may
 //! arrive in any order. The answer is the landscape and the next cell by gradient
-//! ascent, exactly as the in-process runner computes them.
+//! ascent, exactly as the in-process runner computes them (ties drawn, under
+//! `shunting.move_ties: random`, from the spec's tie seed and the request's step).
 
 use rc_decision::{ClassIota, Iota};
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
@@ -16,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::field::{Inputs, Landscape};
 use crate::method::{Planner, PlannerKind};
-use crate::navigate::next_cell;
+use crate::navigate::{next_cell, tie_draw};
 use crate::params::{ParamError, ShuntingParams};
 
 /// The planner node's settings (its ROS parameters).
@@ -46,6 +47,8 @@ pub struct PlannerNode {
     method: PlannerKind,
     net: Option<Planner>,
     gate: EpisodeGate,
+    /// The current episode's tie stream (`EpisodeSpec.tie_seed`).
+    tie_seed: u64,
     grid: Option<(u64, Grid)>,
     /// Recent decisions of the current episode: (seq, iota).
     decisions: Vec<(u32, ClassIota)>,
@@ -71,6 +74,7 @@ impl PlannerNode {
             method: settings.method,
             net: None,
             gate: EpisodeGate::default(),
+            tie_seed: 0,
             grid: None,
             decisions: Vec::new(),
             request: None,
@@ -103,6 +107,7 @@ impl PlannerNode {
         gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
         rc_world::wire::admit_spec(spec).map_err(|d| self.drop(d))?;
         self.gate = gate;
+        self.tie_seed = spec.tie_seed;
         self.grid = None;
         self.decisions.clear();
         self.request = None;
@@ -296,10 +301,11 @@ impl PlannerNode {
             return None;
         }
         let version = *version;
+        let draw = tie_draw(self.tie_seed, s.step);
         let (width, height) = (grid.width(), grid.height());
         self.ensure_landscape(version, iota);
         let land = &self.last.as_ref().expect("just set").2;
-        let to = next_cell(land, at, &self.params);
+        let to = next_cell(land, at, &self.params, draw);
         let s = self.request.take().expect("present");
         let landscape = ActivityLandscape {
             header: s.header.clone(),

@@ -187,7 +187,7 @@ mod tests {
         let mut at = Cell::new(0, 0);
         let mut path = vec![at];
         while at != Cell::new(4, 0) && path.len() < 20 {
-            at = next_cell(&land, at, &p);
+            at = next_cell(&land, at, &p, 0);
             path.push(at);
         }
         let cells: Vec<(u16, u16)> = path.iter().map(|c| (c.x, c.y)).collect();
@@ -198,6 +198,6 @@ mod tests {
             [(0, 0), (0, 1), (0, 2), (1, 3), (2, 2), (3, 1), (4, 0)]
         );
         // At the target, Stay holds it there.
-        assert_eq!(next_cell(&land, at, &p), at);
+        assert_eq!(next_cell(&land, at, &p, 0), at);
     }
 }

@@ -86,7 +86,7 @@ fn log_space_has_the_linear_fixed_point_and_the_same_moves() {
                         }
                         assert_eq!(
                             log.next_cell(c, &params),
-                            next_cell(&lin, c, &params),
+                            next_cell(&lin, c, &params, 0),
                             "{kind:?} iota {code} from {c}"
                         );
                         compared += 1;

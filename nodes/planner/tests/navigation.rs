@@ -4,7 +4,9 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_decision::{ClassIota, Iota};
-use rc_planner::{Landscape, Plateau, Shunting, ShuntingParams, WeightRule, bfs, next_cell};
+use rc_planner::{
+    Landscape, MoveTies, Plateau, Shunting, ShuntingParams, WeightRule, bfs, next_cell, tie_draw,
+};
 use rc_world::{Cell, Class, Grid, Instance, MapConfig, MapKind};
 
 use Iota::Negative as N;
@@ -27,7 +29,7 @@ fn ascend(
     let mut path = vec![start];
     let mut at = start;
     while !arrived(at) {
-        let next = next_cell(&land, at, &params);
+        let next = next_cell(&land, at, &params, 0);
         assert_ne!(next, at, "stuck at {at:?}");
         assert_ne!(
             iota.get(grid.get(next)),
@@ -236,14 +238,14 @@ fn activities_equal_up_to_settling_noise_are_ties() {
     ];
     let land = Landscape::from_values(3, 3, &v).unwrap();
     assert_eq!(
-        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move)),
+        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move), 0),
         Cell::new(1, 0)
     );
     let mut v = v;
     v[3] = 1.001;
     let land = Landscape::from_values(3, 3, &v).unwrap();
     assert_eq!(
-        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move)),
+        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move), 0),
         Cell::new(0, 1)
     );
     // Stay needs a clearly higher neighbour to move.
@@ -252,7 +254,7 @@ fn activities_equal_up_to_settling_noise_are_ties() {
     v[1] = 1.0 + 1e-9;
     let land = Landscape::from_values(3, 3, &v).unwrap();
     assert_eq!(
-        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Stay)),
+        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Stay), 0),
         Cell::new(1, 1)
     );
 }
@@ -261,7 +263,7 @@ fn activities_equal_up_to_settling_noise_are_ties() {
 fn ties_go_to_the_first_neighbour_clockwise_from_north() {
     let flat = Landscape::from_values(3, 3, &[0.0; 9]).unwrap();
     assert_eq!(
-        next_cell(&flat, Cell::new(1, 1), &navigation(Plateau::Move)),
+        next_cell(&flat, Cell::new(1, 1), &navigation(Plateau::Move), 0),
         Cell::new(1, 0)
     );
     // East and west tie above the rest: east comes first.
@@ -273,12 +275,12 @@ fn ties_go_to_the_first_neighbour_clockwise_from_north() {
     ];
     let land = Landscape::from_values(3, 3, &v).unwrap();
     assert_eq!(
-        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move)),
+        next_cell(&land, Cell::new(1, 1), &navigation(Plateau::Move), 0),
         Cell::new(2, 1)
     );
     // In a corner only in-grid neighbours count (E, SE, S): E wins the tie.
     assert_eq!(
-        next_cell(&flat, Cell::new(0, 0), &navigation(Plateau::Move)),
+        next_cell(&flat, Cell::new(0, 0), &navigation(Plateau::Move), 0),
         Cell::new(1, 0)
     );
     assert!(Landscape::from_values(3, 3, &[0.0; 8]).is_none());
@@ -295,18 +297,128 @@ fn when_no_neighbour_is_higher_move_anyway_or_stay() {
     let peak = Landscape::from_values(3, 3, &v).unwrap();
     let centre = Cell::new(1, 1);
     assert_eq!(
-        next_cell(&peak, centre, &navigation(Plateau::Move)),
+        next_cell(&peak, centre, &navigation(Plateau::Move), 0),
         Cell::new(0, 1)
     );
-    assert_eq!(next_cell(&peak, centre, &navigation(Plateau::Stay)), centre);
+    assert_eq!(
+        next_cell(&peak, centre, &navigation(Plateau::Stay), 0),
+        centre
+    );
     // Equal to the current cell is not higher.
     let level = Landscape::from_values(3, 3, &[1.0; 9]).unwrap();
     assert_eq!(
-        next_cell(&level, centre, &navigation(Plateau::Stay)),
+        next_cell(&level, centre, &navigation(Plateau::Stay), 0),
         centre
     );
     assert_eq!(
-        next_cell(&level, centre, &navigation(Plateau::Move)),
+        next_cell(&level, centre, &navigation(Plateau::Move), 0),
         Cell::new(1, 0)
     );
 }
+
+#[test]
+fn stay_at_peak_stays_only_where_every_neighbour_is_clearly_lower() {
+    #[rustfmt::skip]
+    let v = [
+        0.1, 0.2, 0.1,
+        0.3, 1.0, 0.1,
+        0.1, 0.1, 0.1,
+    ];
+    let peak = Landscape::from_values(3, 3, &v).unwrap();
+    let centre = Cell::new(1, 1);
+    let p = navigation(Plateau::StayAtPeak);
+    assert_eq!(next_cell(&peak, centre, &p, 0), centre);
+    // Level with its best neighbour is no peak: it moves (where Stay would not).
+    let level = Landscape::from_values(3, 3, &[1.0; 9]).unwrap();
+    assert_eq!(next_cell(&level, centre, &p, 0), Cell::new(1, 0));
+    // Within the tie tolerance above its best neighbour is no peak either.
+    let mut v = [1.0; 9];
+    v[4] = 1.0 + 1e-9;
+    let nearly = Landscape::from_values(3, 3, &v).unwrap();
+    assert_eq!(next_cell(&nearly, centre, &p, 0), Cell::new(1, 0));
+    // A clearly higher neighbour is followed under every rule.
+    let mut v = [0.0; 9];
+    v[5] = 2.0;
+    let slope = Landscape::from_values(3, 3, &v).unwrap();
+    for plateau in [Plateau::Move, Plateau::Stay, Plateau::StayAtPeak] {
+        assert_eq!(
+            next_cell(&slope, centre, &navigation(plateau), 0),
+            Cell::new(2, 1)
+        );
+    }
+}
+
+/// The moves of `draws` consecutive tie-stream words from `seed`, counted per cell of
+/// a 3 x 3 grid (row-major), from the centre.
+fn random_moves(land: &Landscape, plateau: Plateau, seed: u64, draws: u32) -> [u32; 9] {
+    let p = ShuntingParams {
+        move_ties: MoveTies::Random,
+        ..navigation(plateau)
+    };
+    let mut counts = [0; 9];
+    for step in 0..draws {
+        let c = next_cell(land, Cell::new(1, 1), &p, tie_draw(seed, step));
+        counts[c.y as usize * 3 + c.x as usize] += 1;
+    }
+    counts
+}
+
+#[test]
+fn random_ties_are_uniform_over_the_tied_neighbours_and_reproducible() {
+    // The four orthogonal neighbours tie above the diagonals (and the centre).
+    #[rustfmt::skip]
+    let v = [
+        0.5, 2.0, 0.5,
+        2.0, 1.0, 2.0 * (1.0 + 1e-9),
+        0.5, 2.0, 0.5,
+    ];
+    let cross = Landscape::from_values(3, 3, &v).unwrap();
+    let n = 40_000;
+    let counts = random_moves(&cross, Plateau::Move, 7, n);
+    assert_eq!(
+        counts,
+        random_moves(&cross, Plateau::Move, 7, n),
+        "same seed"
+    );
+    assert_ne!(
+        counts,
+        random_moves(&cross, Plateau::Move, 8, n),
+        "other seed"
+    );
+    for (i, &k) in counts.iter().enumerate() {
+        if [1, 3, 5, 7].contains(&i) {
+            // Binomial(40000, 1/4): sd about 87; 5 sd either way.
+            assert!((9_565..=10_435).contains(&k), "cell {i}: {k} of {n}");
+        } else {
+            assert_eq!(k, 0, "cell {i} is not among the best");
+        }
+    }
+    assert_eq!(counts.iter().sum::<u32>(), n);
+    // The exact first moves of seed 7 (N, E, S, W are cells 1, 5, 7, 3).
+    let p = ShuntingParams {
+        move_ties: MoveTies::Random,
+        ..ShuntingParams::default()
+    };
+    let first: Vec<Cell> = (0..6)
+        .map(|s| next_cell(&cross, Cell::new(1, 1), &p, tie_draw(7, s)))
+        .collect();
+    assert_eq!(first, FIRST_RANDOM_MOVES.map(|(x, y)| Cell::new(x, y)));
+    // On a flat grid all eight tie; Stay keeps the animat where it is, StayAtPeak and
+    // Move spread it over all eight.
+    let flat = Landscape::from_values(3, 3, &[0.0; 9]).unwrap();
+    assert_eq!(random_moves(&flat, Plateau::Stay, 3, 100)[4], 100);
+    for plateau in [Plateau::Move, Plateau::StayAtPeak] {
+        let c = random_moves(&flat, plateau, 3, 8_000);
+        assert_eq!(c[4], 0);
+        for (i, &k) in c.iter().enumerate().filter(|&(i, _)| i != 4) {
+            // Binomial(8000, 1/8): sd about 30.
+            assert!((850..=1_150).contains(&k), "{plateau:?} cell {i}: {k}");
+        }
+    }
+}
+
+/// Seed 7's first six moves among the tied N, E, S, W (in that scan order), worked out
+/// outside this code: index `(splitmix64(7, step) * 4) >> 64` into that list, with
+/// SplitMix64 as published (`z = seed + (step + 1) * 0x9e3779b97f4a7c15`, then its two
+/// xor-shift-multiply rounds and a final xor-shift).
+const FIRST_RANDOM_MOVES: [(u16, u16); 6] = [(2, 1), (1, 0), (0, 1), (1, 2), (2, 1), (1, 0)];

@@ -14,7 +14,7 @@ use std::time::Duration;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use futures::StreamExt;
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rc_decision::Genome;
 use rc_evolver::config::TOURNAMENT;
@@ -369,7 +369,7 @@ async fn demo(
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let instance = Instance::generate(kind, &config.map, &mut rng)?;
         let result = remote
-            .run(spec_for(0, &instance, genome, config.episode))
+            .run(spec_for(0, &instance, genome, config.episode, seed))
             .await?;
         let (report, path) = report_of(&result).map_err(anyhow::Error::msg)?;
         remote.node.info(&format!(
@@ -450,8 +450,9 @@ async fn evolve(
                         .enumerate()
                     {
                         let genome = &evolution.genomes()[who];
+                        let tie_seed = t.tie_seeds[c][m];
                         let r = remote
-                            .run(spec_for(0, instance, genome, config.episode))
+                            .run(spec_for(0, instance, genome, config.episode, tie_seed))
                             .await?;
                         solved[c][m] = report_of(&r)
                             .map_err(anyhow::Error::msg)?
@@ -550,8 +551,9 @@ async fn show_champion(
     let mut rng = ChaCha8Rng::seed_from_u64(seed.rotate_left(32) ^ u64::from(window));
     for kind in MapKind::TRAINING {
         let instance = Instance::generate(kind, &config.map, &mut rng)?;
+        let tie_seed = rng.random();
         let r = remote
-            .run(spec_for(0, &instance, champion, config.episode))
+            .run(spec_for(0, &instance, champion, config.episode, tie_seed))
             .await?;
         let (report, _) = report_of(&r).map_err(anyhow::Error::msg)?;
         remote.node.info(&format!(
