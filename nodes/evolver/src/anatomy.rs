@@ -294,6 +294,49 @@ mod tests {
     }
 
     #[test]
+    fn a_census_counts_the_population_and_every_birth() {
+        let config = Config::default();
+        let mut e = Evolution::new(3, &config).unwrap();
+        let mut runner = Runner::for_config(&config, config.episode).unwrap();
+        let mut tracker = Tracker::new(&e);
+        let mut censuses = Vec::new();
+        let mut losers = 0;
+        while censuses.len() < 4 {
+            let t = e.draw();
+            let solved = e.evaluate(&t, &mut runner);
+            let applied = e.apply(&t, &solved);
+            losers += u32::from(applied.loser.is_some());
+            tracker.applied(&e, &t, &applied);
+            if let Some(w) = applied.closed {
+                let c = tracker.census(&e, &w);
+                // Counted independently of the tracker.
+                let tables: Vec<DecisionTable> = (0..250).map(|i| *e.table(i)).collect();
+                let distinct: std::collections::HashSet<_> = tables.iter().collect();
+                assert_eq!(c.distinct, distinct.len());
+                let modal = modal_table(&e);
+                assert_eq!(
+                    c.modal_count,
+                    tables.iter().filter(|&&t| t == modal).count()
+                );
+                assert!(
+                    tables
+                        .iter()
+                        .all(|t| tables.iter().filter(|&u| u == t).count() <= c.modal_count)
+                );
+                let full = tables.iter().filter(|t| entries(t) == 4).count();
+                assert_eq!(c.correct, full);
+                assert_eq!(c.births, losers);
+                assert!(c.better <= c.novel && c.novel <= c.births);
+                assert_eq!(c.solved, w.solved);
+                losers = 0;
+                censuses.push(c);
+            }
+        }
+        // Random ties among the worst always replace someone: 250 births a window.
+        assert!(censuses.iter().all(|c| c.births == 250));
+    }
+
+    #[test]
     fn the_bridge_builder_loses_maps_2_and_3_without_its_put_down() {
         let table = DecisionTable::new(&rc_decision::Genome::bridge_builder());
         let config = Config::default();

@@ -500,3 +500,34 @@ fn a_killed_run_resumed_from_its_checkpoint_ends_as_the_undisturbed_run() {
     let o = evolver(&["run", "--resume", ck.to_str().unwrap(), "--seed", "4"]);
     assert!(stderr(&o).contains("cannot be used with"), "{}", stderr(&o));
 }
+
+#[test]
+fn anatomy_reports_each_window_and_the_single_entry_changes() {
+    let out = scratch("anatomy.md");
+    let o = evolver(&[
+        "anatomy",
+        "--seed",
+        "3",
+        "--max-tournaments",
+        "500",
+        "--every",
+        "1",
+        "--instances",
+        "2",
+        "--move-ties",
+        "random",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = std::fs::read_to_string(&out).unwrap();
+    assert!(md.contains("Made by `evolver anatomy --seed 3"), "{md}");
+    // One row per window, each with 250 births.
+    for t in [250, 500] {
+        assert!(md.contains(&format!("\n| {t} | ")), "no row for {t}: {md}");
+    }
+    assert_eq!(md.matches(" | 250 / ").count(), 2, "{md}");
+    assert!(md.contains("Stopped after 500 tournaments (the tournament limit)."));
+    assert!(md.contains("each of its 2420 single-entry"), "{md}");
+    assert_eq!(md.lines().filter(|l| l.contains("(was ")).count(), 10);
+}
