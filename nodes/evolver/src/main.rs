@@ -71,7 +71,7 @@ struct AnatomyArgs {
     /// Fresh instances of each map for the single-entry changes.
     #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(1..))]
     instances: u32,
-    /// The report [default: results/anatomy/seed-<SEED>.md].
+    /// The report [default: results/anatomy/seed-S.md, S the seed].
     #[arg(long)]
     out: Option<PathBuf>,
     #[command(flatten)]
