@@ -153,7 +153,7 @@ const CHOICES: &[Choice] = &[
         "random-ties-peak",
         &["--move-ties", "random", "--plateau", "stay-at-peak"],
     ),
-    row(
+    candidate(
         "random-ties-200",
         &["--move-ties", "random", "--step-limit", "200"],
     ),

@@ -408,7 +408,7 @@ fn results_regenerates_every_table_and_figure() {
         let fresh = dir.join("seeds-101").join("table1.md");
         assert_eq!(
             fresh.is_file(),
-            name == "random-ties-peak-200",
+            ["random-ties-200", "random-ties-peak-200"].contains(&name),
             "{name}: seeds 101-"
         );
         if fresh.is_file() {

@@ -6,7 +6,8 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_decision::{ClassIota, Iota};
 use rc_planner::{
-    Activity, LogField, Plateau, Shunting, ShuntingParams, ZeroIota, class_signs, next_cell,
+    Activity, LogField, MoveTies, Plateau, Shunting, ShuntingParams, ZeroIota, class_signs,
+    next_cell,
 };
 use rc_world::{Cell, Instance, MapConfig, MapKind};
 
@@ -34,12 +35,17 @@ fn all_iotas() -> Vec<ClassIota> {
 fn log_space_has_the_linear_fixed_point_and_the_same_moves() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     let mut compared = 0;
+    // Log-space fields plan between poses, with ties to the first neighbour.
+    let first = ShuntingParams {
+        move_ties: MoveTies::First,
+        ..ShuntingParams::default()
+    };
     for params in [
-        ShuntingParams::default(),
+        first,
         ShuntingParams {
             zero_iota: ZeroIota::Insulate,
             plateau: Plateau::Stay,
-            ..ShuntingParams::default()
+            ..first
         },
     ] {
         let net = Shunting::new(20, 20, params).unwrap();

@@ -219,9 +219,11 @@ fn fig2_b_no_activity_crosses_the_river_and_the_animat_heads_for_the_nearest_sto
     }
 }
 
+/// The plateau rule `plateau` with ties to the first neighbour clockwise from north.
 fn navigation(plateau: Plateau) -> ShuntingParams {
     ShuntingParams {
         plateau,
+        move_ties: MoveTies::First,
         ..ShuntingParams::default()
     }
 }

@@ -1,0 +1,66 @@
+//! The README's study of the open choices quotes each row's counts from the tables that
+//! `evolver replicate` wrote (`results/choices/<name>/table1.md`, and `seeds-101/` for
+//! the candidates): they must agree, so that a re-run that changes a table cannot leave
+//! the README behind.
+
+const README: &str = include_str!("../../../README.md");
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+
+/// "N of 15" for map `map` in a table1.md (`runs reaching 80%`).
+fn reached(table: &str, map: u32) -> String {
+    let prefix = format!("| {map} | ");
+    let line = table
+        .lines()
+        .find(|l| l.starts_with(&prefix))
+        .unwrap_or_else(|| panic!("no row for map {map}"));
+    line.split(" | ").nth(1).unwrap().to_string()
+}
+
+fn read(path: &str) -> String {
+    std::fs::read_to_string(format!("{ROOT}/{path}")).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+#[test]
+fn every_study_row_quotes_its_tables_counts() {
+    let mut rows = 0;
+    for line in README
+        .lines()
+        .filter(|l| l.contains("--out results/choices/"))
+    {
+        let name = line
+            .split("--out results/choices/")
+            .nth(1)
+            .unwrap()
+            .split('`')
+            .next()
+            .unwrap();
+        let cells: Vec<&str> = line.split(" | ").collect();
+        let (map1, maps23) = (cells[2], cells[3]);
+        let table = read(&format!("results/choices/{name}/table1.md"));
+        assert!(
+            map1.starts_with(&reached(&table, 1)),
+            "{name}: map 1 {map1} vs {}",
+            reached(&table, 1)
+        );
+        let (m2, m3) = (reached(&table, 2), reached(&table, 3));
+        let quoted = if m2 == m3 {
+            m3.clone()
+        } else {
+            format!("{} / {m3}", m2.trim_end_matches(" of 15"))
+        };
+        assert!(
+            maps23.trim_start_matches("**").starts_with(&quoted),
+            "{name}: maps 2 and 3 {maps23} vs {quoted}"
+        );
+        if let Some(fresh) = maps23.split("seeds 101-115: ").nth(1) {
+            let t = read(&format!("results/choices/{name}/seeds-101/table1.md"));
+            assert!(
+                fresh.starts_with(&reached(&t, 3)),
+                "{name}: seeds 101-115 {fresh} vs {}",
+                reached(&t, 3)
+            );
+        }
+        rows += 1;
+    }
+    assert!(rows >= 18, "only {rows} study rows found");
+}
