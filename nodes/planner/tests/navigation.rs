@@ -288,15 +288,17 @@ fn ties_go_to_the_first_neighbour_clockwise_from_north() {
     assert!(Landscape::from_values(3, 3, &[0.0; 8]).is_none());
 }
 
+/// A strict local maximum at the centre; west is its best neighbour.
+#[rustfmt::skip]
+const PEAK: [f64; 9] = [
+    0.1, 0.2, 0.1,
+    0.3, 1.0, 0.1,
+    0.1, 0.1, 0.1,
+];
+
 #[test]
 fn when_no_neighbour_is_higher_move_anyway_or_stay() {
-    #[rustfmt::skip]
-    let v = [
-        0.1, 0.2, 0.1,
-        0.3, 1.0, 0.1,
-        0.1, 0.1, 0.1,
-    ];
-    let peak = Landscape::from_values(3, 3, &v).unwrap();
+    let peak = Landscape::from_values(3, 3, &PEAK).unwrap();
     let centre = Cell::new(1, 1);
     assert_eq!(
         next_cell(&peak, centre, &navigation(Plateau::Move), 0),
@@ -320,13 +322,7 @@ fn when_no_neighbour_is_higher_move_anyway_or_stay() {
 
 #[test]
 fn stay_at_peak_stays_only_where_every_neighbour_is_clearly_lower() {
-    #[rustfmt::skip]
-    let v = [
-        0.1, 0.2, 0.1,
-        0.3, 1.0, 0.1,
-        0.1, 0.1, 0.1,
-    ];
-    let peak = Landscape::from_values(3, 3, &v).unwrap();
+    let peak = Landscape::from_values(3, 3, &PEAK).unwrap();
     let centre = Cell::new(1, 1);
     let p = navigation(Plateau::StayAtPeak);
     assert_eq!(next_cell(&peak, centre, &p, 0), centre);
