@@ -63,4 +63,22 @@ fn every_study_row_quotes_its_tables_counts() {
         rows += 1;
     }
     assert!(rows >= 18, "only {rows} study rows found");
+    // The defaults' row quotes the main replication and its fresh seed set.
+    let defaults = README
+        .lines()
+        .find(|l| l.starts_with("| defaults | `evolver replicate` |"))
+        .expect("the defaults' row");
+    let cells: Vec<&str> = defaults.split(" | ").collect();
+    let main = read("results/table1.md");
+    let fresh = read("results/seeds-101/table1.md");
+    let want = format!(
+        "{}; seeds 101-115: {}",
+        reached(&main, 3),
+        reached(&fresh, 3)
+    );
+    assert!(
+        cells[3].starts_with(&want),
+        "defaults: {} vs {want}",
+        cells[3]
+    );
 }
