@@ -66,7 +66,7 @@ const CASES: &[(&str, &[&str], &str)] = &[
     (
         "evolver",
         &["run", "--seed", "1", "--plateau", "sideways"],
-        "invalid value 'sideways' for '--plateau <PLATEAU>': unknown variant `sideways`, expected `move` or `stay`",
+        "invalid value 'sideways' for '--plateau <PLATEAU>': unknown variant `sideways`, expected one of `move`, `stay`, `stay_at_peak`",
     ),
     (
         "evolver",
