@@ -4,10 +4,10 @@ rosbag2_bagfile_information:
   relative_file_paths:
     - "sample_0.mcap"
   duration:
-    nanoseconds: 823931160
+    nanoseconds: 638202884
   starting_time:
-    nanoseconds_since_epoch: 1797595435341791948
-  message_count: 1023
+    nanoseconds_since_epoch: 1797603367097159451
+  message_count: 1019
   topics_with_message_count:
     - topic_metadata:
         name: "/parameter_events"
@@ -22,7 +22,7 @@ rosbag2_bagfile_information:
         serialization_format: cdr
         offered_qos_profiles: "- history: 1\n  depth: 10\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
         type_description_hash: ""
-      message_count: 33
+      message_count: 29
     - topic_metadata:
         name: "/animat/decision"
         type: "rc_msgs/msg/Decision"
@@ -147,9 +147,9 @@ rosbag2_bagfile_information:
   files:
     - path: "sample_0.mcap"
       starting_time:
-        nanoseconds_since_epoch: 1797595435341791948
+        nanoseconds_since_epoch: 1797603367097159451
       duration:
-        nanoseconds: 823931160
-      message_count: 1023
+        nanoseconds: 638202884
+      message_count: 1019
   custom_data: ~
   ros_distro: jazzy

@@ -101,7 +101,8 @@ struct Choice {
     name: &'static str,
     /// The options that make it.
     options: &'static [&'static str],
-    /// A candidate for the default: also run on the fresh seed set.
+    /// A candidate for the default (or the former default): also run on the fresh seed
+    /// set.
     candidate: bool,
 }
 
@@ -127,59 +128,80 @@ const fn candidate(name: &'static str, options: &'static [&'static str]) -> Choi
 /// 1-15.
 const FRESH_SEED: u64 = 101;
 
-/// The study of the open choices, in the README's order.
+/// The study of the open choices, in the README's order. Every row names the tie rule and
+/// the step limit it was run with, so that it keeps its configuration whatever the
+/// defaults are: the rows before `random-ties` vary one choice of the former defaults
+/// (first ties, 100 moves: the `first-ties-100` row), the later ones the tie rule and the
+/// step limit that became the defaults (decision record 0004).
 const CHOICES: &[Choice] = &[
-    row("plateau-stay", &["--plateau", "stay"]),
-    row("until-failure", &["--evaluation", "until-failure"]),
-    row("weights-distance", &["--weights", "distance"]),
-    row("stones-20", &["--stones", "20"]),
-    row("step-limit-200", &["--step-limit", "200"]),
-    row("traps-5", &["--traps", "5"]),
-    row("init-range-0.5", &["--init-range", "0.5"]),
-    row("iota-zero-insulate", &["--iota-zero", "insulate"]),
-    row("one-decision", &["--step-order", "one-decision"]),
-    row("spare-all-tied", &["--ties", "spare-all-tied"]),
-    row("staged", &["--curriculum", "staged"]),
+    candidate(
+        "first-ties-100",
+        &["--move-ties", "first", "--step-limit", "100"],
+    ),
+    row("plateau-stay", &[F, "first", L, "100", "--plateau", "stay"]),
+    row(
+        "until-failure",
+        &[F, "first", L, "100", "--evaluation", "until-failure"],
+    ),
+    row(
+        "weights-distance",
+        &[F, "first", L, "100", "--weights", "distance"],
+    ),
+    row("stones-20", &[F, "first", L, "100", "--stones", "20"]),
+    row("step-limit-200", &[F, "first", L, "200"]),
+    row("traps-5", &[F, "first", L, "100", "--traps", "5"]),
+    row(
+        "init-range-0.5",
+        &[F, "first", L, "100", "--init-range", "0.5"],
+    ),
+    row(
+        "iota-zero-insulate",
+        &[F, "first", L, "100", "--iota-zero", "insulate"],
+    ),
+    row(
+        "one-decision",
+        &[F, "first", L, "100", "--step-order", "one-decision"],
+    ),
+    row(
+        "spare-all-tied",
+        &[F, "first", L, "100", "--ties", "spare-all-tied"],
+    ),
+    row("staged", &[F, "first", L, "100", "--curriculum", "staged"]),
     row(
         "iota-zero-insulate-plateau-stay",
-        &["--iota-zero", "insulate", "--plateau", "stay"],
+        &[
+            F,
+            "first",
+            L,
+            "100",
+            "--iota-zero",
+            "insulate",
+            "--plateau",
+            "stay",
+        ],
     ),
-    row("random-ties", &["--move-ties", "random"]),
+    row("random-ties", &[F, "random", L, "100"]),
     row(
         "random-ties-stay",
-        &["--move-ties", "random", "--plateau", "stay"],
+        &[F, "random", L, "100", "--plateau", "stay"],
     ),
     row(
         "random-ties-peak",
-        &["--move-ties", "random", "--plateau", "stay-at-peak"],
-    ),
-    candidate(
-        "random-ties-200",
-        &["--move-ties", "random", "--step-limit", "200"],
+        &[F, "random", L, "100", "--plateau", "stay-at-peak"],
     ),
     row(
         "random-ties-stay-200",
-        &[
-            "--move-ties",
-            "random",
-            "--plateau",
-            "stay",
-            "--step-limit",
-            "200",
-        ],
+        &[F, "random", L, "200", "--plateau", "stay"],
     ),
     candidate(
         "random-ties-peak-200",
-        &[
-            "--move-ties",
-            "random",
-            "--plateau",
-            "stay-at-peak",
-            "--step-limit",
-            "200",
-        ],
+        &[F, "random", L, "200", "--plateau", "stay-at-peak"],
     ),
 ];
+
+/// The two options every row of [`CHOICES`] names.
+const F: &str = "--move-ties";
+const L: &str = "--step-limit";
 
 /// Rows of the study whose figures are drawn too (the README shows their champion).
 const DRAWN: &[&str] = &["iota-zero-insulate"];

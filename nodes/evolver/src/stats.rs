@@ -21,6 +21,10 @@ pub struct MapSummary {
     /// Runs that never did (excluded from the statistics).
     pub never: usize,
     pub mean: Option<f64>,
+    /// The middle run (the mean of the two middle ones for an even count): with a heavy
+    /// tail, closer to a typical run than the mean. Absent from results made before it.
+    #[serde(default)]
+    pub median: Option<f64>,
     pub best: Option<u64>,
     pub worst: Option<u64>,
     /// Sample standard deviation (n - 1); `None` for fewer than two runs.
@@ -29,8 +33,10 @@ pub struct MapSummary {
 
 impl MapSummary {
     pub fn of(values: &[Option<u64>]) -> MapSummary {
-        let xs: Vec<u64> = values.iter().flatten().copied().collect();
+        let mut xs: Vec<u64> = values.iter().flatten().copied().collect();
+        xs.sort_unstable();
         let n = xs.len();
+        let median = (n > 0).then(|| (xs[(n - 1) / 2] + xs[n / 2]) as f64 / 2.0);
         let mean = (n > 0).then(|| xs.iter().sum::<u64>() as f64 / n as f64);
         let stdev = mean.filter(|_| n > 1).map(|m| {
             let ss: f64 = xs.iter().map(|&x| (x as f64 - m).powi(2)).sum();
@@ -40,8 +46,9 @@ impl MapSummary {
             reached: n,
             never: values.len() - n,
             mean,
-            best: xs.iter().min().copied(),
-            worst: xs.iter().max().copied(),
+            median,
+            best: xs.first().copied(),
+            worst: xs.last().copied(),
             stdev,
         }
     }
@@ -74,11 +81,20 @@ mod tests {
         assert_eq!(s.reached, 3);
         assert_eq!(s.never, 1);
         assert_eq!(s.mean, Some(6000.0));
+        assert_eq!(s.median, Some(6000.0));
         assert_eq!((s.best, s.worst), (Some(4000), Some(8000)));
+        let even = MapSummary::of(&[Some(9000), Some(1000), Some(4000), Some(5000)]);
+        assert_eq!((even.mean, even.median), (Some(4750.0), Some(4500.0)));
         assert_eq!(s.stdev, Some(2000.0));
         let one = MapSummary::of(&[Some(5)]);
-        assert_eq!((one.mean, one.stdev), (Some(5.0), None));
+        assert_eq!(
+            (one.mean, one.median, one.stdev),
+            (Some(5.0), Some(5.0), None)
+        );
         let none = MapSummary::of(&[None, None]);
-        assert_eq!((none.reached, none.never, none.mean), (0, 2, None));
+        assert_eq!(
+            (none.reached, none.never, none.mean, none.median),
+            (0, 2, None, None)
+        );
     }
 }

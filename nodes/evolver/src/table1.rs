@@ -52,12 +52,13 @@ fn opt_f(v: Option<f64>) -> String {
 
 /// The table as CSV: one row per map and source (`ours`, `paper`).
 pub fn csv(summary: &Summary) -> String {
-    let mut out = String::from("map,source,runs,reached,never,mean,best,worst,stdev\n");
+    let mut out = String::from("map,source,runs,reached,never,mean,best,worst,stdev,median\n");
     for (m, (ours, paper)) in summary.maps.iter().zip(PAPER).enumerate() {
         let MapSummary {
             reached,
             never,
             mean,
+            median,
             best,
             worst,
             stdev,
@@ -66,17 +67,18 @@ pub fn csv(summary: &Summary) -> String {
         let u = |v: Option<u64>| v.map_or(String::new(), |v| v.to_string());
         let _ = writeln!(
             out,
-            "{},ours,{},{reached},{never},{},{},{},{}",
+            "{},ours,{},{reached},{never},{},{},{},{},{}",
             m + 1,
             summary.runs,
             f(*mean),
             u(*best),
             u(*worst),
-            f(*stdev)
+            f(*stdev),
+            f(*median)
         );
         let _ = writeln!(
             out,
-            "{},paper,{PAPER_RUNS},{PAPER_RUNS},0,{:.1},{},{},{:.1}",
+            "{},paper,{PAPER_RUNS},{PAPER_RUNS},0,{:.1},{},{},{:.1},",
             m + 1,
             paper.mean,
             paper.best,
@@ -112,8 +114,8 @@ pub fn markdown(
         out,
         "Made by `{}` in {:.0} s on {} thread{}. A map counts as learnt at the end of the first \
          window of 250 tournaments in which at least 600 of its 750 evaluations solved it. Runs \
-         that never got there are counted under *never* and left out of mean, best, worst and \
-         the (sample) standard deviation.\n",
+         that never got there are counted under *never* and left out of mean, median, best, \
+         worst and the (sample) standard deviation. The paper gives no median.\n",
         made.command,
         made.seconds,
         made.threads,
@@ -121,17 +123,18 @@ pub fn markdown(
     );
     let _ = writeln!(
         out,
-        "| map | runs reaching 80% | mean | best | worst | stdev | paper: mean | best | worst | stdev |"
+        "| map | runs reaching 80% | mean | median | best | worst | stdev | paper: mean | best | worst | stdev |"
     );
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|");
     for (m, (ours, paper)) in summary.maps.iter().zip(PAPER).enumerate() {
         let _ = writeln!(
             out,
-            "| {} | {} of {} | {} | {} | {} | {} | {:.1} | {} | {} | {:.1} |",
+            "| {} | {} of {} | {} | {} | {} | {} | {} | {:.1} | {} | {} | {:.1} |",
             m + 1,
             ours.reached,
             summary.runs,
             opt_f(ours.mean),
+            opt_f(ours.median),
             opt_u(ours.best),
             opt_u(ours.worst),
             opt_f(ours.stdev),
@@ -193,13 +196,13 @@ mod tests {
         let s = Summary::of(&[[Some(3000), Some(9000), None], [Some(4000), None, None]]);
         assert_eq!(
             csv(&s),
-            "map,source,runs,reached,never,mean,best,worst,stdev\n\
-             1,ours,2,2,0,3500.0,3000,4000,707.1\n\
-             1,paper,15,15,0,5700.0,4000,8250,1203.4\n\
-             2,ours,2,1,1,9000.0,9000,9000,\n\
-             2,paper,15,15,0,99084.6,13000,437750,139542.4\n\
-             3,ours,2,0,2,,,,\n\
-             3,paper,15,15,0,99083.3,13000,437750,139544.4\n"
+            "map,source,runs,reached,never,mean,best,worst,stdev,median\n\
+             1,ours,2,2,0,3500.0,3000,4000,707.1,3500.0\n\
+             1,paper,15,15,0,5700.0,4000,8250,1203.4,\n\
+             2,ours,2,1,1,9000.0,9000,9000,,9000.0\n\
+             2,paper,15,15,0,99084.6,13000,437750,139542.4,\n\
+             3,ours,2,0,2,,,,,\n\
+             3,paper,15,15,0,99083.3,13000,437750,139544.4,\n"
         );
     }
 }

@@ -81,10 +81,10 @@ fn parallel_runs_are_byte_identical_whatever_the_jobs() {
     };
     let (a, b) = (runs(&one, "1", &[]), runs(&two, "2", &[]));
     assert_eq!(a, b);
-    // With random move ties each episode draws from its own stream: still exact, and
-    // other windows than with first ties.
-    let random = ["--move-ties", "random"];
-    let (c, d) = (runs(&one, "1", &random), runs(&two, "2", &random));
+    // With random move ties (the default) each episode draws from its own stream: still
+    // exact, and other windows than with first ties.
+    let first = ["--move-ties", "first"];
+    let (c, d) = (runs(&one, "1", &first), runs(&two, "2", &first));
     assert_eq!(c, d);
     let windows = |bytes: &[u8]| {
         let v: serde_json::Value = serde_json::from_slice(bytes).unwrap();
@@ -183,7 +183,7 @@ fn replicate_writes_table1_beside_the_papers() {
         "--seed",
         "2",
         "--max-tournaments",
-        "3000",
+        "4000",
         "--out",
         out.to_str().unwrap(),
         "-q",
@@ -194,21 +194,21 @@ fn replicate_writes_table1_beside_the_papers() {
     assert_eq!(lines.len(), 7);
     assert_eq!(
         lines[0],
-        "map,source,runs,reached,never,mean,best,worst,stdev"
+        "map,source,runs,reached,never,mean,best,worst,stdev,median"
     );
-    // Seeds 2 and 3 learn map 1 at 2,750 and 3,000 tournaments (see the README).
-    assert_eq!(lines[1], "1,ours,2,2,0,2875.0,2750,3000,176.8");
-    assert_eq!(lines[2], "1,paper,15,15,0,5700.0,4000,8250,1203.4");
-    assert_eq!(lines[3], "2,ours,2,0,2,,,,");
+    // Seeds 2 and 3 learn map 1 at 3,750 and 3,250 tournaments (see the README).
+    assert_eq!(lines[1], "1,ours,2,2,0,3500.0,3250,3750,353.6,3500.0");
+    assert_eq!(lines[2], "1,paper,15,15,0,5700.0,4000,8250,1203.4,");
+    assert_eq!(lines[3], "2,ours,2,0,2,,,,,");
     let md = std::fs::read_to_string(out.join("table1.md")).unwrap();
     assert!(
         md.contains(
-            "| 1 | 2 of 2 | 2875.0 | 2750 | 3000 | 176.8 | 5700.0 | 4000 | 8250 | 1203.4 |"
+            "| 1 | 2 of 2 | 3500.0 | 3500.0 | 3250 | 3750 | 353.6 | 5700.0 | 4000 | 8250 | 1203.4 |"
         ),
         "{md}"
     );
-    assert!(md.contains("| 3 | 3000 | - | - | 3000 | Limit |"), "{md}");
-    assert!(md.contains("not reached within 3000 tournaments"));
+    assert!(md.contains("| 3 | 3250 | - | - | 4000 | Limit |"), "{md}");
+    assert!(md.contains("not reached within 4000 tournaments"));
     assert!(md.contains("\"population\": 250"));
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("replicate.json")).unwrap())
@@ -233,7 +233,7 @@ fn png_size(path: &std::path::Path) -> (u32, u32) {
 #[test]
 fn figures_are_drawn_from_replicated_runs() {
     let out = scratch("figures");
-    // Seeds 2 and 3 meet the stopping rule within 9,000 tournaments.
+    // Seeds 2 and 3 meet the stopping rule within 9,500 tournaments.
     let o = evolver(&[
         "replicate",
         "--runs",
@@ -241,7 +241,7 @@ fn figures_are_drawn_from_replicated_runs() {
         "--seed",
         "2",
         "--max-tournaments",
-        "9000",
+        "9500",
         "--out",
         out.to_str().unwrap(),
         "-q",
@@ -292,7 +292,7 @@ fn figures_are_drawn_from_replicated_runs() {
     );
     let md = std::fs::read_to_string(out.join("strategies.md")).unwrap();
     assert!(
-        md.contains("| 3 | 8000 | **correct** | yes, yes, yes, yes | no |"),
+        md.contains("| 3 | 7000 | **correct** | yes, yes, yes, yes | no |"),
         "{md}"
     );
     assert!(
@@ -348,7 +348,7 @@ fn results_regenerates_every_table_and_figure() {
         assert!(out.join(f).is_file(), "{f} missing");
     }
     let md = std::fs::read_to_string(out.join("strategies.md")).unwrap();
-    assert!(md.contains("| 3 | 8000 | **correct** |"), "{md}");
+    assert!(md.contains("| 3 | 7000 | **correct** |"), "{md}");
     // With --choices, every row of the study gets its own replication.
     let small = scratch("results-choices");
     let o = evolver(&[
@@ -365,6 +365,7 @@ fn results_regenerates_every_table_and_figure() {
     assert!(o.status.success(), "{}", stderr(&o));
     // Each row's table records the configuration with its one change.
     for (name, change) in [
+        ("first-ties-100", r#""move_ties": "first""#),
         ("plateau-stay", r#""plateau": "stay""#),
         ("until-failure", r#""evaluation": "until_failure""#),
         ("weights-distance", r#""weights": "distance""#),
@@ -380,10 +381,9 @@ fn results_regenerates_every_table_and_figure() {
             "iota-zero-insulate-plateau-stay",
             r#""zero_iota": "insulate""#,
         ),
-        ("random-ties", r#""move_ties": "random""#),
+        ("random-ties", r#""step_limit": 100"#),
         ("random-ties-stay", r#""plateau": "stay""#),
         ("random-ties-peak", r#""plateau": "stay_at_peak""#),
-        ("random-ties-200", r#""step_limit": 200"#),
         ("random-ties-stay-200", r#""step_limit": 200"#),
         ("random-ties-peak-200", r#""plateau": "stay_at_peak""#),
     ] {
@@ -408,7 +408,7 @@ fn results_regenerates_every_table_and_figure() {
         let fresh = dir.join("seeds-101").join("table1.md");
         assert_eq!(
             fresh.is_file(),
-            ["random-ties-200", "random-ties-peak-200"].contains(&name),
+            ["first-ties-100", "random-ties-peak-200"].contains(&name),
             "{name}: seeds 101-"
         );
         if fresh.is_file() {

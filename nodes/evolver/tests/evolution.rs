@@ -192,12 +192,13 @@ fn bad_populations_are_refused() {
 
 #[test]
 fn seed_3_reproduces_the_readme_run_bit_for_bit() {
-    // The README's and Table 1's seed 3: map 1 at 3,000 tournaments, maps 2 and 3 at
-    // 8,000, where the stopping rule ends the run. Any change to the model, the GA or
-    // the random streams shows here, on every machine.
+    // The README's and Table 1's seed 3: map 1 at 3,250 tournaments, map 2 at 6,750,
+    // map 3 at 7,000, and all three in one window at 7,250, where the stopping rule ends
+    // the run. Any change to the model, the GA or the random streams shows here, on
+    // every machine.
     let r = evolve(3, &config(), 20_000, &mut |_| {}).unwrap();
-    assert_eq!(r.reached_80, [Some(3000), Some(8000), Some(8000)]);
-    assert_eq!((r.tournaments, r.stopped), (8000, StopReason::Criterion));
+    assert_eq!(r.reached_80, [Some(3250), Some(6750), Some(7000)]);
+    assert_eq!((r.tournaments, r.stopped), (7250, StopReason::Criterion));
     let last = r.windows.last().unwrap();
     assert!(last.solved_all >= 600, "{last:?}");
 }

@@ -312,14 +312,15 @@ fn episodes_over_the_protocol_equal_the_in_process_runs() {
             }
         }
     }
-    // The bridge builder solves every training instance here and two of the three Fig. 5
-    // instances (the wall boxes it in on the second); random genomes mostly fail.
+    // The bridge builder solves every instance here, the three Fig. 5 ones too (with
+    // the default 200 moves; with first ties and 100 moves it timed out on one);
+    // random genomes mostly fail.
     use Outcome::*;
     let builder = [
         Success, Success, Success, Success, Success, Success, Success, Success,
     ];
     assert_eq!(outcomes[..8], builder);
-    assert_eq!(outcomes[8..12], [Success, Success, TimedOut, Success]);
+    assert_eq!(outcomes[8..12], [Success, Success, Success, Success]);
     assert!(outcomes[12..].iter().filter(|&&o| o != Success).count() > 60);
     // Every duplicate delivery was dropped somewhere, none acted on (the paths agree).
     let dropped = n.world.drops().total() + n.decision.drops().total() + n.planner.drops().total();

@@ -4,7 +4,7 @@
 use rc_decision::{DecisionTable, Genome, NetworkShape};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, Runner};
-use rc_planner::{Plateau, ShuntingParams};
+use rc_planner::{MoveTies, Plateau, ShuntingParams};
 use rc_world::{Cell, EpisodeRules, Event, Grid, Instance, MapConfig, MapKind, Outcome};
 
 fn corridor(rows: &[&str], start: Cell) -> Instance {
@@ -56,12 +56,17 @@ fn bridge_builder_in_a_corridor_follows_the_papers_strategy_exactly() {
 
 #[test]
 fn an_animat_that_ignores_everything_walks_north_then_east_into_the_river() {
-    // All-zero weights: every iota 0, a flat landscape, ties go north, then east along
+    // All-zero weights: every iota 0, a flat landscape, first ties go north, then east along
     // the top row (N is outside), onto the water: drowned at the third move.
     let i = corridor(&["..w.r", "....."], Cell::new(0, 1));
     let zero = DecisionTable::new(&Genome::new(NetworkShape::default(), vec![0.0; 44]).unwrap());
     let mut path = Vec::new();
-    let report = runner(5, 2, 100).run(&i, &zero, 0, Some(&mut path));
+    let first = ShuntingParams {
+        move_ties: MoveTies::First,
+        ..ShuntingParams::default()
+    };
+    let mut r = Runner::new(5, 2, first, EpisodeRules::with_limit(100)).unwrap();
+    let report = r.run(&i, &zero, 0, Some(&mut path));
     assert_eq!(path, cells(&[(0, 1), (0, 0), (1, 0), (2, 0)]));
     assert_eq!(report.outcome, Outcome::Drowned);
 }

@@ -16,6 +16,31 @@ fn reached(table: &str, map: u32) -> String {
     line.split(" | ").nth(1).unwrap().to_string()
 }
 
+/// The strategy split of a strategies.md, in the README's words, sorted: "correct 7",
+/// "none 2", "other 6".
+fn split(strategies: &str) -> Vec<String> {
+    let line = strategies
+        .lines()
+        .find_map(|l| l.strip_prefix("Split over the runs: "))
+        .expect("a split line");
+    let mut parts: Vec<String> = line
+        .split(" (of ")
+        .next()
+        .unwrap()
+        .split(", ")
+        .map(|p| p.replace("no champion", "none"))
+        .collect();
+    parts.sort();
+    parts
+}
+
+/// A README cell's split, sorted.
+fn quoted_split(cell: &str) -> Vec<String> {
+    let mut parts: Vec<String> = cell.split(", ").map(str::to_string).collect();
+    parts.sort();
+    parts
+}
+
 fn read(path: &str) -> String {
     std::fs::read_to_string(format!("{ROOT}/{path}")).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
@@ -37,6 +62,11 @@ fn every_study_row_quotes_its_tables_counts() {
         let cells: Vec<&str> = line.split(" | ").collect();
         let (map1, maps23) = (cells[2], cells[3]);
         let table = read(&format!("results/choices/{name}/table1.md"));
+        assert_eq!(
+            quoted_split(cells[5]),
+            split(&read(&format!("results/choices/{name}/strategies.md"))),
+            "{name}: strategies"
+        );
         assert!(
             map1.starts_with(&reached(&table, 1)),
             "{name}: map 1 {map1} vs {}",
@@ -66,7 +96,7 @@ fn every_study_row_quotes_its_tables_counts() {
     // The defaults' row quotes the main replication and its fresh seed set.
     let defaults = README
         .lines()
-        .find(|l| l.starts_with("| defaults | `evolver replicate` |"))
+        .find(|l| l.contains(" | `evolver replicate` | "))
         .expect("the defaults' row");
     let cells: Vec<&str> = defaults.split(" | ").collect();
     let main = read("results/table1.md");
@@ -77,8 +107,13 @@ fn every_study_row_quotes_its_tables_counts() {
         reached(&fresh, 3)
     );
     assert!(
-        cells[3].starts_with(&want),
+        cells[3].trim_start_matches("**").starts_with(&want),
         "defaults: {} vs {want}",
         cells[3]
+    );
+    assert_eq!(
+        quoted_split(cells[5]),
+        split(&read("results/strategies.md")),
+        "defaults: strategies"
     );
 }

@@ -34,13 +34,13 @@ pub enum Plateau {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MoveTies {
-    /// The first in [`rc_world::NEIGHBOURS`] order, clockwise from north. Default.
-    #[default]
+    /// The first in [`rc_world::NEIGHBOURS`] order, clockwise from north.
     First,
     /// Uniformly at random, from the episode's own tie stream
     /// ([`crate::navigate::tie_draw`]). Plans between poses on maps keep
     /// [`MoveTies::First`]: they have no episode, and a plan stays a function of the map,
-    /// the start and the goal.
+    /// the start and the goal. Default (decision record 0004).
+    #[default]
     Random,
 }
 
@@ -96,7 +96,7 @@ impl Default for ShuntingParams {
             relaxation: 1.2,
             max_sweeps: 10_000,
             plateau: Plateau::Move,
-            move_ties: MoveTies::First,
+            move_ties: MoveTies::Random,
             tie_tolerance: 1e-6,
             zero_iota: ZeroIota::Conduct,
         }

@@ -103,7 +103,8 @@ pub enum Event {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct EpisodeRules {
-    /// Moves before the episode ends with no reward.
+    /// Moves before the episode ends with no reward (decision record 0002: 200, which
+    /// the paper does not state).
     pub step_limit: u32,
     pub step_order: StepOrder,
 }
@@ -111,7 +112,7 @@ pub struct EpisodeRules {
 impl Default for EpisodeRules {
     fn default() -> Self {
         EpisodeRules {
-            step_limit: 100,
+            step_limit: 200,
             step_order: StepOrder::ActThenSteer,
         }
     }
