@@ -197,6 +197,14 @@ const CHOICES: &[Choice] = &[
         "random-ties-peak-200",
         &[F, "random", L, "200", "--plateau", "stay-at-peak"],
     ),
+    row(
+        "init-range-0.75",
+        &[F, "random", L, "200", "--init-range", "0.75"],
+    ),
+    candidate(
+        "population-500",
+        &[F, "random", L, "200", "--population", "500"],
+    ),
 ];
 
 /// The two options every row of [`CHOICES`] names.
@@ -354,6 +362,9 @@ struct ModelArgs {
     /// Initial weights are uniform in [-R, R].
     #[arg(long)]
     init_range: Option<f64>,
+    /// Animats in the population (the paper's 250).
+    #[arg(long)]
+    population: Option<usize>,
     /// Evaluate all maps every time (all-maps), or stop at an animat's first failure
     /// (until-failure).
     #[arg(long, value_parser = choice::<Evaluation>)]
@@ -411,6 +422,9 @@ impl ModelArgs {
         }
         if let Some(r) = self.init_range {
             c.ga.init_range = r;
+        }
+        if let Some(n) = self.population {
+            c.ga.population = n;
         }
         if let Some(l) = self.step_limit {
             c.episode.step_limit = l;

@@ -132,6 +132,12 @@ fn bad_values_are_named_in_the_error() {
         "{}",
         stderr(&o)
     );
+    let o = evolver(&["run", "--seed", "1", "--population", "2"]);
+    assert!(
+        stderr(&o).contains("ga.population = 2 is invalid: must be at least 3"),
+        "{}",
+        stderr(&o)
+    );
     let o = evolver(&["run", "--seed", "1", "--runs", "0"]);
     assert!(
         stderr(&o).contains("--runs must be between 1 and 100000, got 0"),
@@ -386,6 +392,8 @@ fn results_regenerates_every_table_and_figure() {
         ("random-ties-peak", r#""plateau": "stay_at_peak""#),
         ("random-ties-stay-200", r#""step_limit": 200"#),
         ("random-ties-peak-200", r#""plateau": "stay_at_peak""#),
+        ("init-range-0.75", r#""init_range": 0.75"#),
+        ("population-500", r#""population": 500"#),
     ] {
         let table =
             std::fs::read_to_string(small.join("choices").join(name).join("table1.md")).unwrap();
@@ -408,7 +416,7 @@ fn results_regenerates_every_table_and_figure() {
         let fresh = dir.join("seeds-101").join("table1.md");
         assert_eq!(
             fresh.is_file(),
-            ["first-ties-100", "random-ties-peak-200"].contains(&name),
+            ["first-ties-100", "random-ties-peak-200", "population-500"].contains(&name),
             "{name}: seeds 101-"
         );
         if fresh.is_file() {

@@ -117,3 +117,33 @@ fn every_study_row_quotes_its_tables_counts() {
         "defaults: strategies"
     );
 }
+
+/// The numbers of a Markdown table row after its first cell, as numbers ("15 of 15" is
+/// 15, "3,100.0" is 3100).
+fn numbers(row: &str) -> Vec<f64> {
+    row.split('|')
+        .skip(2)
+        .filter(|c| !c.trim().is_empty())
+        .map(|c| {
+            let c = c.trim().split(" of ").next().unwrap().replace(',', "");
+            c.parse()
+                .unwrap_or_else(|e| panic!("{c:?} in {row:?} is not a number: {e}"))
+        })
+        .collect()
+}
+
+#[test]
+fn the_readme_table_1_is_the_replications() {
+    let table = read("results/table1.md");
+    for map in 1..=3 {
+        let quoted = README
+            .lines()
+            .find(|l| l.starts_with(&format!("| {map} (")))
+            .unwrap_or_else(|| panic!("no Table 1 row for map {map} in the README"));
+        let made = table
+            .lines()
+            .find(|l| l.starts_with(&format!("| {map} | ")))
+            .unwrap();
+        assert_eq!(numbers(quoted), numbers(made), "map {map}");
+    }
+}
