@@ -10,6 +10,7 @@
 //! - [`stats`]: 250-tournament windows, the 80% criterion, and the Table-1 summary.
 //! - [`evolution`]: one seeded run from start to stop.
 //! - [`streams`]: the seeded random streams, one per purpose.
+//! - [`study`]: the configurations of the study of the open choices.
 //! - [`table1`]: the paper's Table 1 and ours beside it, as Markdown and CSV.
 
 pub mod anatomy;
@@ -21,6 +22,7 @@ pub mod runner;
 pub mod stats;
 pub mod strategy;
 pub mod streams;
+pub mod study;
 pub mod table1;
 
 pub use config::{Config, ConfigError, Curriculum, Evaluation, GaParams, Ties};

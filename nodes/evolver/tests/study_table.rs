@@ -3,6 +3,8 @@
 //! the candidates): they must agree, so that a re-run that changes a table cannot leave
 //! the README behind.
 
+use rc_evolver::study::CHOICES;
+
 const README: &str = include_str!("../../../README.md");
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
 
@@ -145,5 +147,33 @@ fn the_readme_table_1_is_the_replications() {
             .find(|l| l.starts_with(&format!("| {map} | ")))
             .unwrap();
         assert_eq!(numbers(quoted), numbers(made), "map {map}");
+    }
+}
+
+#[test]
+fn the_readme_study_rows_are_the_choices_in_order() {
+    let quoted: Vec<&str> = README
+        .lines()
+        .filter_map(|l| l.split(" | `evolver replicate ").nth(1))
+        .filter(|c| c.contains("--out results/choices/"))
+        .map(|c| c.split('`').next().unwrap())
+        .collect();
+    let made: Vec<String> = CHOICES
+        .iter()
+        .map(|c| format!("{} --out results/choices/{}", c.options.join(" "), c.name))
+        .collect();
+    assert_eq!(quoted, made);
+    // The candidates, and only they, quote a fresh seed set.
+    for c in CHOICES {
+        let line = README
+            .lines()
+            .find(|l| l.contains(&format!("--out results/choices/{}`", c.name)))
+            .unwrap();
+        assert_eq!(
+            line.contains("seeds 101-115: "),
+            c.candidate,
+            "{}: fresh seeds",
+            c.name
+        );
     }
 }
