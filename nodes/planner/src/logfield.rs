@@ -52,72 +52,13 @@
 //!
 //! # Cost
 //!
-//! In log space the update of a free cell is invariant to adding a constant to all its
-//! neighbours, so the sweeps close the gap between the single-path bound and the
-//! multi-path fixed point (about 1,100 in log at the far corner of a 1024 x 1024 map)
-//! at a bounded rate per sweep: the sweeps needed grow with the grid (measured with
-//! `examples/large_settle.rs` on random maps with 10% obstacles: 44, 70, 118, 203 and
-//! 363 sweep pairs at 64, 128, 256, 512 and 1024 cells a side). That count is
-//! Gauss-Seidel's own; what this module controls is the cost of a sweep.
-//!
-//! An update of step 2 reads a 3 x 3 block of `m` in three rows of the grid and one
-//! flag: about 5 ns on one core of this machine at 1024, where the settle takes 3.8 to
-//! 4.4 s (`tests/large.rs`; gradient ascent then crosses the map along a path 1.0055
-//! times the shortest). Each earlier form of step 2 did the same sweeps: in log space,
-//! eight exponentials an update (43-49 s at 1024); a scale per cell in `e^s` with each
-//! cell's eight coefficients `w / A e^(s_j - s_i)` stored in a 96-byte row (11-13 s:
-//! every sweep streamed 96 MB); the same with `f32` power-of-two factors in 64-byte rows
-//! (10.1 s); and `m 2^n` with a binary exponent per cell and no rows, each neighbour's
-//! factor built from the exponent difference (19.7 s: the integer work per neighbour
-//! cost more than the rows' memory had). Scale steps of `2^512` leave all but about 1%
-//! of cells in one scale with their neighbours, which removes that work. Two details
-//! of the loop matter at this speed: the backward pass keeps a flag, "every change
-//! within tolerance", not a running maximum (which chained each update to the one
-//! before through a floating-point `max`: about 6% at 1024), and the cells are visited
-//! by depth (see `scaled_sweeps`): the same iterates to the bit, in better memory order
-//! (a few percent at 1024).
-//!
-//! Fewer sweeps would need a method that solves along the direction activity flows.
-//! Measured at 256 against the settled answer, the error in log space is smooth: after
-//! one sweep pair it rises from 0 at the target to 65 at the far corner, and it shrinks
-//! slowly from the target outward (far corner 51, 40, 25, 8, 1.6 after 5, 10, 20, 40,
-//! 60 pairs). Tried, none kept:
-//!
-//! - Over-relaxing the linear sweeps (1.3: 118 sweep pairs at 256 became 93, but 512 no
-//!   longer converged; 1.6 and 1.9: slower). In log space: visiting cells in the
-//!   field's own order, a seed with the open-space decay rate, over-relaxation (no
-//!   change); raster sweeps in the four diagonal orders of fast sweeping (68 cycles of
-//!   four at 256); shifting, in the forward pass, each not-yet-updated neighbour by the
-//!   rise its updated neighbours just had (112 pairs); marching through the Dijkstra
-//!   order in windows each iterated to the tolerance (1,000 to 3,500 updates a cell at
-//!   256, and 109 pairs still to do after it); extrapolating each cell's rise
-//!   (heavy-ball momentum 0.5 and 0.8: 132 and 164 pairs).
-//! - Newton's method on the log-space equations, each linear step `(I - P) d = F(y) - y`
-//!   (`P_ij` neighbour j's share of cell i's sum) solved by multigrid V-cycles over 2 x 2
-//!   aggregates (each cycle contracted only by 0.6 to 0.8: 1.0 s at 256 and 10.7 s at
-//!   512), or over aggregates of one band of the bound and a tile as the preconditioner
-//!   of GMRES (5 to 7 Newton steps of 14 to 18 iterations at 1024): more work than the
-//!   sweeps.
-//! - A two-level correction of the linear sweeps after each sweep pair: residuals and
-//!   `I - P` summed over aggregates of one band of the bound and a 4 x 4 tile, one
-//!   V-cycle, a least-squares step, withheld while any log residual was above about 5.
-//!   On random maps 17, 23, 31, 42 and 53 pairs at 64 to 1024, but a correction cost
-//!   about three sweep pairs, and on structured maps it lost (rooms of 16 at 1024: 7.1
-//!   s a plan became 15.7 s; a 511 maze 1.1 s became 4.4 s), with aggregates split into
-//!   connected parts too.
-//! - The same with the coarse problem solved exactly. Over bands of the bound alone
-//!   (tridiagonal): 118 pairs at 256 became 107; the error, though smooth, varies along
-//!   a band about as much as across the map (after one pair, from -4.3 to 8.7 within one
-//!   band at 256), and bands of the settled field itself did no better. On generated
-//!   mazes it did much more (255: 266 pairs became 26; 511: 567 became 262; a 1023
-//!   maze needs 1,808), presumably because along a corridor the error is a function of
-//!   the distance (not measured): a rule choosing it per map might pay there, not
-//!   built. Over the connected parts of 4 x 4 and 8 x 8 tiles it diverged: the target's
-//!   aggregate absorbs at one cell but sums the residuals of all of them, so every
-//!   correction lifted the whole field by about 8 in log. Weighting each cell by its
-//!   share of the energy (`x_i` times its sum: the Galerkin projection of the symmetric
-//!   linear system) made it stable but weak, each correction removing 10-15% of the
-//!   error: 118 pairs at 256 became 62, at three times the cost.
+//! The sweeps needed grow with the grid (44 to 363 sweep pairs from 64 to 1024 cells a
+//! side on random maps with 10% obstacles, `examples/large_settle.rs`): that count is
+//! Gauss-Seidel's own, and this module controls the cost of a sweep (about 5 ns an
+//! update at 1024, where the settle takes 3.8 to 4.4 s). The earlier forms of step 2,
+//! and the methods tried to need fewer sweeps (over-relaxation, fast sweeping, Newton
+//! with multigrid, two-level corrections), with their measurements, are in decision
+//! record `docs/decisions/0006-large-map-settle.md`.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
