@@ -105,6 +105,14 @@ pub const CHOICES: &[Choice] = &[
         &[F, "random", L, "200", "--plateau", "stay-at-peak"],
     ),
     row(
+        "random-ties-200-traps-5",
+        &[F, "random", L, "200", "--traps", "5"],
+    ),
+    row(
+        "random-ties-200-until-failure",
+        &[F, "random", L, "200", "--evaluation", "until-failure"],
+    ),
+    row(
         "init-range-0.75",
         &[F, "random", L, "200", "--init-range", "0.75"],
     ),

@@ -392,6 +392,11 @@ fn results_regenerates_every_table_and_figure() {
         ("random-ties-peak", r#""plateau": "stay_at_peak""#),
         ("random-ties-stay-200", r#""step_limit": 200"#),
         ("random-ties-peak-200", r#""plateau": "stay_at_peak""#),
+        ("random-ties-200-traps-5", r#""traps": 5"#),
+        (
+            "random-ties-200-until-failure",
+            r#""evaluation": "until_failure""#,
+        ),
         ("init-range-0.75", r#""init_range": 0.75"#),
         ("population-500", r#""population": 500"#),
     ] {
