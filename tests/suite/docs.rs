@@ -1,0 +1,141 @@
+//! Every relative link in the project's Markdown (README.md, docs/, and the READMEs of
+//! the crates, launch scripts and bags) resolves: the file exists, and an anchor names a
+//! heading of the file it points into (GitHub's slugs).
+
+use std::path::{Path, PathBuf};
+
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+
+/// The Markdown files the test reads, relative to the root.
+fn documents() -> Vec<PathBuf> {
+    let mut out = vec![PathBuf::from("README.md")];
+    let mut dirs = vec![PathBuf::from("docs")];
+    while let Some(d) = dirs.pop() {
+        for e in std::fs::read_dir(Path::new(ROOT).join(&d)).unwrap() {
+            let p = d.join(e.unwrap().file_name());
+            if Path::new(ROOT).join(&p).is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|x| x == "md") {
+                out.push(p);
+            }
+        }
+    }
+    for dir in ["nodes", "."] {
+        for e in std::fs::read_dir(Path::new(ROOT).join(dir)).unwrap() {
+            let p = Path::new(dir)
+                .join(e.unwrap().file_name())
+                .join("README.md");
+            if Path::new(ROOT).join(&p).is_file() && p != Path::new("./README.md") {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// The targets of the inline links `[text](target)` outside code blocks and code spans.
+fn links(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut fenced = false;
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            fenced = !fenced;
+            continue;
+        }
+        if fenced {
+            continue;
+        }
+        // Drop code spans, whose brackets are not links.
+        let plain: String = line.split('`').step_by(2).collect::<Vec<_>>().join("");
+        let mut rest = plain.as_str();
+        while let Some(i) = rest.find("](") {
+            let after = &rest[i + 2..];
+            let Some(j) = after.find(')') else { break };
+            out.push(after[..j].to_string());
+            rest = &after[j..];
+        }
+    }
+    out
+}
+
+/// GitHub's anchor for a heading: lower case, punctuation but `-` and `_` dropped,
+/// spaces as `-`.
+fn slug(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter(|c| c.is_alphanumeric() || matches!(c, ' ' | '-' | '_'))
+        .map(|c| if c == ' ' { '-' } else { c })
+        .collect()
+}
+
+fn anchors(text: &str) -> Vec<String> {
+    let mut fenced = false;
+    let mut out = Vec::new();
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            fenced = !fenced;
+        } else if !fenced && line.starts_with('#') {
+            out.push(slug(line.trim_start_matches('#')));
+        }
+    }
+    out
+}
+
+#[test]
+fn every_relative_link_in_the_docs_resolves() {
+    let docs = documents();
+    assert!(docs.len() >= 8, "only {docs:?}");
+    let mut bad = Vec::new();
+    let mut checked = 0;
+    for doc in &docs {
+        let text = std::fs::read_to_string(Path::new(ROOT).join(doc)).unwrap();
+        for link in links(&text) {
+            if link.contains("://") || link.starts_with("mailto:") {
+                continue;
+            }
+            checked += 1;
+            let (file, anchor) = match link.split_once('#') {
+                Some((f, a)) => (f, Some(a)),
+                None => (link.as_str(), None),
+            };
+            let target = if file.is_empty() {
+                doc.clone()
+            } else {
+                doc.parent().unwrap().join(file)
+            };
+            let full = Path::new(ROOT).join(&target);
+            if !full.exists() {
+                bad.push(format!(
+                    "{}: {link} (no {})",
+                    doc.display(),
+                    target.display()
+                ));
+                continue;
+            }
+            if let Some(a) = anchor {
+                let into = std::fs::read_to_string(&full).unwrap_or_default();
+                if !anchors(&into).iter().any(|h| h == a) {
+                    bad.push(format!("{}: {link} (no heading #{a})", doc.display()));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "broken links:\n{}", bad.join("\n"));
+    assert!(checked > 50, "only {checked} links checked");
+}
+
+#[test]
+fn the_link_reader_finds_links_and_slugs_headings() {
+    assert_eq!(
+        links("see [a](x.md#b-c), `[not](y)` and\n```\n[no](z)\n```\n[c](#d)"),
+        ["x.md#b-c", "#d"]
+    );
+    assert_eq!(slug(" The `evolver` command"), "the-evolver-command");
+    assert_eq!(
+        slug(" Planners: the wavefront, maps, nav2 and a conformance kit"),
+        "planners-the-wavefront-maps-nav2-and-a-conformance-kit"
+    );
+}
