@@ -1,5 +1,5 @@
 //! The topic contract, read from `msgs/topics.json` (the one machine-readable source:
-//! the nodes take every name, type and QoS from it, the README's table is checked
+//! the nodes take every name, type and QoS from it, the table of `docs/nodes.md` is checked
 //! against it).
 
 use std::sync::OnceLock;

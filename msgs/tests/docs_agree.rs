@@ -1,20 +1,24 @@
-//! The places that restate the contract or the definitions agree with them: the
-//! README's topic table, and the ROS 2 package's CMakeLists.
+//! The places that restate the contract or the definitions agree with them: the topic
+//! table of `docs/nodes.md`, and the ROS 2 package's CMakeLists.
 
 use rc_msgs::contract::{Contract, Durability, Reliability};
 use rc_msgs::definitions::DEFINITIONS;
 
-const README: &str = include_str!("../../README.md");
+const NODES: &str = include_str!("../../docs/nodes.md");
 const CMAKE: &str = include_str!("../rc_msgs/CMakeLists.txt");
 
 #[test]
-fn the_readme_topic_table_is_the_contract() {
+fn the_nodes_page_topic_table_is_the_contract() {
     let c = Contract::get();
-    let table: Vec<&str> = README
+    let table: Vec<&str> = NODES
         .lines()
         .filter(|l| l.starts_with("| `") && l.matches('|').count() == 6)
         .collect();
-    assert_eq!(table.len(), c.topics.len(), "README rows: {table:#?}");
+    assert_eq!(
+        table.len(),
+        c.topics.len(),
+        "docs/nodes.md rows: {table:#?}"
+    );
     for (row, t) in table.iter().zip(&c.topics) {
         let q = t.qos;
         let qos = format!(

@@ -1,11 +1,12 @@
-//! The README's study of the open choices quotes each row's counts from the tables that
-//! `evolver replicate` wrote (`results/choices/<name>/table1.md`, and `seeds-101/` for
-//! the candidates): they must agree, so that a re-run that changes a table cannot leave
-//! the README behind.
+//! The study of the open choices (`docs/results.md`) quotes each row's counts from the
+//! tables that `evolver replicate` wrote (`results/choices/<name>/table1.md`, and
+//! `seeds-101/` for the candidates): they must agree, so that a re-run that changes a table cannot leave
+//! the docs behind; the front page's Table 1 is the replication's.
 
 use rc_evolver::study::CHOICES;
 
 const README: &str = include_str!("../../../README.md");
+const RESULTS: &str = include_str!("../../../docs/results.md");
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
 
 /// "N of 15" for map `map` in a table1.md (`runs reaching 80%`).
@@ -18,7 +19,7 @@ fn reached(table: &str, map: u32) -> String {
     line.split(" | ").nth(1).unwrap().to_string()
 }
 
-/// The strategy split of a strategies.md, in the README's words, sorted: "correct 7",
+/// The strategy split of a strategies.md, in the study table's words, sorted: "correct 7",
 /// "none 2", "other 6".
 fn split(strategies: &str) -> Vec<String> {
     let line = strategies
@@ -36,7 +37,7 @@ fn split(strategies: &str) -> Vec<String> {
     parts
 }
 
-/// A README cell's split, sorted.
+/// A study table cell's split, sorted.
 fn quoted_split(cell: &str) -> Vec<String> {
     let mut parts: Vec<String> = cell.split(", ").map(str::to_string).collect();
     parts.sort();
@@ -50,7 +51,7 @@ fn read(path: &str) -> String {
 #[test]
 fn every_study_row_quotes_its_tables_counts() {
     let mut rows = 0;
-    for line in README
+    for line in RESULTS
         .lines()
         .filter(|l| l.contains("--out results/choices/"))
     {
@@ -96,7 +97,7 @@ fn every_study_row_quotes_its_tables_counts() {
     }
     assert!(rows >= 18, "only {rows} study rows found");
     // The defaults' row quotes the main replication and its fresh seed set.
-    let defaults = README
+    let defaults = RESULTS
         .lines()
         .find(|l| l.contains(" | `evolver replicate` | "))
         .expect("the defaults' row");
@@ -151,8 +152,8 @@ fn the_readme_table_1_is_the_replications() {
 }
 
 #[test]
-fn the_readme_study_rows_are_the_choices_in_order() {
-    let quoted: Vec<&str> = README
+fn the_study_rows_are_the_choices_in_order() {
+    let quoted: Vec<&str> = RESULTS
         .lines()
         .filter_map(|l| l.split(" | `evolver replicate ").nth(1))
         .filter(|c| c.contains("--out results/choices/"))
@@ -165,7 +166,7 @@ fn the_readme_study_rows_are_the_choices_in_order() {
     assert_eq!(quoted, made);
     // The candidates, and only they, quote a fresh seed set.
     for c in CHOICES {
-        let line = README
+        let line = RESULTS
             .lines()
             .find(|l| l.contains(&format!("--out results/choices/{}`", c.name)))
             .unwrap();

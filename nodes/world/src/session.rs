@@ -37,7 +37,7 @@ pub struct WorldSettings {
     /// The frame of the occupancy grid and the markers.
     pub frame_id: String,
     /// An unanswered request is sent again after this many milliseconds (the suite's
-    /// subscriptions are best effort; see the README's contract).
+    /// subscriptions are best effort; see the contract in `docs/nodes.md`).
     pub resend_ms: u32,
     /// Publish what only viewers use: the occupancy grid and the animat's markers
     /// (`/clock` is always published). Off, an evolution over topics runs faster.

@@ -18,7 +18,7 @@ use rc_ros::ros2_client::Publisher;
 use rc_world::session::{Out, World, WorldSettings};
 
 /// The river-crossing world as a ROS 2 node. Settings are ROS parameters: pass them as
-/// `--ros-args -p name:=value` (see the README's node reference).
+/// `--ros-args -p name:=value` (see `docs/nodes.md`).
 #[derive(Parser)]
 #[command(name = "world_node", version)]
 struct Cli {}
