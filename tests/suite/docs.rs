@@ -139,3 +139,77 @@ fn the_link_reader_finds_links_and_slugs_headings() {
         "planners-the-wavefront-maps-nav2-and-a-conformance-kit"
     );
 }
+
+/// The node crates' READMEs, their binaries and their names in the contract.
+const CRATES: &[(&str, &str, Option<&str>)] = &[
+    ("world", "world_node", Some("world")),
+    ("decision", "decision_node", Some("decision")),
+    ("planner", "planner_node", Some("planner")),
+    ("evolver", "evolver_node", Some("evolver")),
+    ("recorder", "recorder_node", None),
+];
+
+/// The lines of the first fenced block of `lang` after the heading `section`.
+fn block<'a>(text: &'a str, section: &str, lang: &str) -> Vec<&'a str> {
+    text.lines()
+        .skip_while(|l| *l != section)
+        .skip_while(|l| *l != format!("```{lang}"))
+        .skip(1)
+        .take_while(|l| *l != "```")
+        .collect()
+}
+
+#[test]
+fn each_node_crate_readme_has_its_parameters_and_topics() {
+    let contract = rc_msgs::contract::Contract::get();
+    for &(dir, binary, node) in CRATES {
+        let path = format!("{ROOT}/nodes/{dir}/README.md");
+        let readme = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let out = std::process::Command::new(rc_suite_tests::bin(binary))
+            .arg("--print-parameters")
+            .output()
+            .unwrap_or_else(|e| panic!("{binary}: {e}"));
+        assert!(out.status.success(), "{binary} --print-parameters failed");
+        let printed = String::from_utf8(out.stdout).unwrap();
+        assert_eq!(
+            block(&readme, "## Parameters", "yaml"),
+            printed.lines().collect::<Vec<_>>(),
+            "{path}: the parameter block is not {binary}'s"
+        );
+        let rows: Vec<&str> = readme
+            .lines()
+            .skip_while(|l| *l != "## Topics")
+            .filter(|l| l.starts_with("| `"))
+            .collect();
+        let want: Vec<String> = contract
+            .topics
+            .iter()
+            .filter_map(|t| {
+                let node = node?;
+                let roles: Vec<&str> = [
+                    t.publishers
+                        .iter()
+                        .any(|p| p == node)
+                        .then_some("publishes"),
+                    t.subscribers
+                        .iter()
+                        .any(|s| s == node)
+                        .then_some("subscribes"),
+                ]
+                .into_iter()
+                .flatten()
+                .collect();
+                (!roles.is_empty()).then(|| {
+                    format!(
+                        "| `{}` | `{}` | {} |",
+                        t.name,
+                        t.type_name,
+                        roles.join(", ")
+                    )
+                })
+            })
+            .collect();
+        assert_eq!(rows, want, "{path}: the topics are not the contract's");
+        assert_eq!(node.is_some(), !want.is_empty(), "{dir}");
+    }
+}

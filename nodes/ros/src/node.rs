@@ -294,7 +294,8 @@ fn parameter_value(v: &Value) -> ParameterValue {
 
 /// Reads the command line: the node's own arguments and its settings (defaults with
 /// every `-p` applied). Also starts terminal logging at `--log-level` (default info,
-/// or `RUST_LOG`).
+/// or `RUST_LOG`). With `--print-parameters` among its own arguments the node prints
+/// its parameters with their values as YAML and exits.
 pub fn start<T: Serialize + DeserializeOwned + Default>() -> Result<(Vec<String>, RosArgs, T)> {
     let (own, ros) = RosArgs::split(std::env::args())?;
     let filter = match (&ros.log_level, std::env::var("RUST_LOG")) {
@@ -313,6 +314,11 @@ pub fn start<T: Serialize + DeserializeOwned + Default>() -> Result<(Vec<String>
         .with_ansi(std::io::stderr().is_terminal())
         .init();
     let settings = apply::<T>(&ros.params)?;
+    if own.iter().any(|a| a == "--print-parameters") {
+        let value = serde_json::to_value(&settings).context("the settings as parameters")?;
+        print!("{}", crate::settings::yaml(&value));
+        std::process::exit(0);
+    }
     Ok((own, ros, settings))
 }
 

@@ -46,6 +46,15 @@ pub fn leaves(value: &Value) -> Vec<(String, Value)> {
     out
 }
 
+/// The leaves of a settings value as YAML, one `name: value` line each (JSON scalars are
+/// YAML): what `--print-parameters` prints, and the parameter blocks of the crate READMEs.
+pub fn yaml(value: &Value) -> String {
+    leaves(value)
+        .into_iter()
+        .map(|(k, v)| format!("{k}: {v}\n"))
+        .collect()
+}
+
 fn slot<'a>(root: &'a mut Value, path: &str) -> Option<&'a mut Value> {
     path.split('.').try_fold(root, |v, k| match v {
         Value::Object(m) => m.get_mut(k),
@@ -179,6 +188,14 @@ mod tests {
             .map(|(k, _)| k)
             .collect();
         assert_eq!(names, ["inner.a", "inner.n", "on", "file", "name"]);
+    }
+
+    #[test]
+    fn prints_every_leaf_as_a_yaml_line() {
+        assert_eq!(
+            yaml(&serde_json::to_value(S::default()).unwrap()),
+            "inner.a: 10.0\ninner.n: 3\non: false\nfile: null\nname: \"w\"\n"
+        );
     }
 
     #[test]
