@@ -149,68 +149,77 @@ fn an_evolution_over_topics_equals_the_in_process_one() {
     );
 }
 
-#[test]
-fn an_evolution_with_the_wavefront_planner_over_topics_equals_the_in_process_one() {
-    let mut p = Procs::new("evolve-wavefront", 80);
-    p.suite_with(&["--ros-args", "-p", "method:=wavefront"]);
-    let (cmd, out) = evolve_command(
-        &p,
-        4,
-        16,
-        &[
-            "--ros-args".as_ref(),
-            "-p".as_ref(),
-            "config.planner:=wavefront".as_ref(),
-        ],
-    );
+/// `--ros-args -p a -p b ...`.
+fn ros_params(assignments: &[&str]) -> Vec<String> {
+    let mut out = vec!["--ros-args".to_string()];
+    for a in assignments {
+        out.extend(["-p".to_string(), a.to_string()]);
+    }
+    out
+}
+
+/// An evolution over topics with the planner node's parameters `planner` and the
+/// evolver's `evolver`, and the in-process run of the same seed with `configure`
+/// applied to the configuration: (over topics, in process).
+fn evolve_both_ways(
+    (name, domain, seed): (&str, u16, u64),
+    planner: &[&str],
+    evolver: &[&str],
+    configure: impl Fn(&mut Config),
+) -> (RunResult, RunResult) {
+    let mut p = Procs::new(name, domain);
+    let node_args = ros_params(planner);
+    p.suite_with(&node_args.iter().map(String::as_str).collect::<Vec<_>>());
+    let evolver_args = ros_params(evolver);
+    let evolver_args: Vec<&std::ffi::OsStr> = evolver_args.iter().map(|a| a.as_ref()).collect();
+    let (cmd, out) = evolve_command(&p, seed, 16, &evolver_args);
     p.run_ok("evolver evolve", cmd, 3 * MINUTE);
     let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let mut config = small_config();
-    config.planner = rc_planner::PlannerKind::Wavefront;
-    let mut e = Evolution::new(4, &config).unwrap();
+    configure(&mut config);
+    let mut e = Evolution::new(seed, &config).unwrap();
     let mut want = e.run(16, &mut |_| {}).unwrap();
     (want.settles, want.settle_sweeps) = (0, 0);
+    (got, want)
+}
+
+#[test]
+fn an_evolution_with_the_wavefront_planner_over_topics_equals_the_in_process_one() {
+    let (got, want) = evolve_both_ways(
+        ("evolve-wavefront", 80, 4),
+        &["method:=wavefront"],
+        &["config.planner:=wavefront"],
+        |c| c.planner = rc_planner::PlannerKind::Wavefront,
+    );
     assert_eq!(got, want);
-    // The planner matters: with the shunting field this seed solves map 1 3 times in
-    // the second window, not 4.
+    // The planner matters: with the shunting field this seed's windows differ.
     assert_ne!(got.windows, in_process_evolution(4, 16).windows);
 }
 
 #[test]
-fn an_evolution_with_random_move_ties_over_topics_equals_the_in_process_one() {
-    // The planner node draws each tie from the spec's tie seed and the request's step;
-    // the in-process runner from the same stream: the runs must agree to the byte.
-    let mut p = Procs::new("evolve-random-ties", 83);
-    p.suite_with(&[
-        "--ros-args",
-        "-p",
-        "shunting.move_ties:=random",
-        "-p",
-        "shunting.plateau:=stay_at_peak",
-    ]);
-    let (cmd, out) = evolve_command(
-        &p,
-        6,
-        16,
+fn an_evolution_with_first_move_ties_and_stay_at_peak_over_topics_equals_the_in_process_one() {
+    // The tie and plateau rules that are not the defaults (the defaults, random ties,
+    // are the plain evolution test's): the planner node follows its parameters, the
+    // in-process runner its configuration, and the runs must agree to the byte.
+    let (got, want) = evolve_both_ways(
+        ("evolve-first-ties", 83, 19),
         &[
-            "--ros-args".as_ref(),
-            "-p".as_ref(),
-            "config.shunting.move_ties:=random".as_ref(),
-            "-p".as_ref(),
-            "config.shunting.plateau:=stay_at_peak".as_ref(),
+            "shunting.move_ties:=first",
+            "shunting.plateau:=stay_at_peak",
         ],
+        &[
+            "config.shunting.move_ties:=first",
+            "config.shunting.plateau:=stay_at_peak",
+        ],
+        |c| {
+            c.shunting.move_ties = rc_planner::MoveTies::First;
+            c.shunting.plateau = rc_planner::Plateau::StayAtPeak;
+        },
     );
-    p.run_ok("evolver evolve", cmd, 3 * MINUTE);
-    let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    let mut config = small_config();
-    config.shunting.move_ties = rc_planner::MoveTies::Random;
-    config.shunting.plateau = rc_planner::Plateau::StayAtPeak;
-    let mut e = Evolution::new(6, &config).unwrap();
-    let mut want = e.run(16, &mut |_| {}).unwrap();
-    (want.settles, want.settle_sweeps) = (0, 0);
     assert_eq!(got, want);
-    // The rule matters: with first ties the same seed's windows differ.
-    assert_ne!(got.windows, in_process_evolution(6, 16).windows);
+    // The rules matter: in these 16 tournaments the defaults solve 3 evaluations, these
+    // rules 2.
+    assert_ne!(got.windows, in_process_evolution(19, 16).windows);
 }
 
 /// Waits (bounded) until the evolver's log shows a closed window, or `file` exists.

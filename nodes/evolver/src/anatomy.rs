@@ -91,7 +91,8 @@ impl Tracker {
             .map(|i| evolution.table(t.contestants[i]))
             .collect();
         let novel = parents.iter().all(|p| *p != child);
-        let better = novel && parents.iter().all(|p| entries(child) > entries(p));
+        let child_entries = entries(child);
+        let better = novel && parents.iter().all(|p| child_entries > entries(p));
         self.births += 1;
         self.novel += u32::from(novel);
         self.better_born += u32::from(better);
