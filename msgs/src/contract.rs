@@ -62,72 +62,51 @@ pub struct Contract {
 /// The contract file's text.
 pub const CONTRACT_JSON: &str = include_str!("../topics.json");
 
-/// The suite's topics, as typed handles on the contract's entries.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Topic {
-    Spec,
-    Result,
-    Occupancy,
-    Objects,
-    State,
-    Move,
-    Animat,
-    Clock,
-    Decision,
-    Landscape,
-    NextCell,
-    Window,
-    Map,
-    Goal,
-    Start,
-    Plan,
-    MapLandscape,
+/// Declares [`Topic`] from one list of variants and contract keys, so the enum, [`Topic::ALL`]
+/// and [`Topic::key`] cannot drift apart (the file's order is tested against `ALL`).
+macro_rules! topics {
+    ($($variant:ident => $key:literal),* $(,)?) => {
+        /// The suite's topics, as typed handles on the contract's entries.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum Topic {
+            $($variant),*
+        }
+
+        impl Topic {
+            /// Every topic, in the contract file's order.
+            pub const ALL: &'static [Topic] = &[$(Topic::$variant),*];
+
+            /// The contract's key for this topic.
+            pub fn key(self) -> &'static str {
+                match self {
+                    $(Topic::$variant => $key),*
+                }
+            }
+        }
+    };
+}
+
+topics! {
+    Spec => "spec",
+    Result => "result",
+    Occupancy => "occupancy",
+    Objects => "objects",
+    State => "state",
+    Move => "move",
+    Animat => "animat",
+    Clock => "clock",
+    Decision => "decision",
+    Landscape => "landscape",
+    NextCell => "next_cell",
+    Window => "window",
+    Map => "map",
+    Goal => "goal",
+    Start => "start",
+    Plan => "plan",
+    MapLandscape => "map_landscape",
 }
 
 impl Topic {
-    pub const ALL: [Topic; 17] = [
-        Topic::Spec,
-        Topic::Result,
-        Topic::Occupancy,
-        Topic::Objects,
-        Topic::State,
-        Topic::Move,
-        Topic::Animat,
-        Topic::Clock,
-        Topic::Decision,
-        Topic::Landscape,
-        Topic::NextCell,
-        Topic::Window,
-        Topic::Map,
-        Topic::Goal,
-        Topic::Start,
-        Topic::Plan,
-        Topic::MapLandscape,
-    ];
-
-    /// The contract's key for this topic.
-    pub fn key(self) -> &'static str {
-        match self {
-            Topic::Spec => "spec",
-            Topic::Result => "result",
-            Topic::Occupancy => "occupancy",
-            Topic::Objects => "objects",
-            Topic::State => "state",
-            Topic::Move => "move",
-            Topic::Animat => "animat",
-            Topic::Clock => "clock",
-            Topic::Decision => "decision",
-            Topic::Landscape => "landscape",
-            Topic::NextCell => "next_cell",
-            Topic::Window => "window",
-            Topic::Map => "map",
-            Topic::Goal => "goal",
-            Topic::Start => "start",
-            Topic::Plan => "plan",
-            Topic::MapLandscape => "map_landscape",
-        }
-    }
-
     /// This topic's entry in the contract.
     pub fn spec(self) -> &'static TopicSpec {
         Contract::get()

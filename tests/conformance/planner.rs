@@ -37,7 +37,8 @@ use futures::StreamExt;
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_ros::RosArgs;
-use rc_ros::node::{SuiteNode, received, run_main};
+use rc_ros::node::{SuiteNode, run_main};
+use rc_ros::received;
 use rc_ros::ros2_client::{Publisher, Subscription};
 use rc_world::wire::{cells_of, class_code, object_grid};
 use rc_world::{Cell, Class, Grid};
@@ -327,7 +328,7 @@ impl Wire {
 }
 
 impl Record {
-    fn note_answer(&mut self, m: Result<NextCell, String>) {
+    fn note_answer(&mut self, m: rc_ros::Result<NextCell>) {
         match m {
             Ok(a) => self
                 .answers
@@ -338,7 +339,7 @@ impl Record {
         }
     }
 
-    fn note_landscape(&mut self, m: Result<ActivityLandscape, String>) {
+    fn note_landscape(&mut self, m: rc_ros::Result<ActivityLandscape>) {
         match m {
             Ok(l) => self
                 .landscapes

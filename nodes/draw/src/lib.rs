@@ -13,16 +13,9 @@ pub const CELL: u32 = 22;
 pub type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
 
 /// A drawing error, as text (plotters' error types are generic over the backend).
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
+#[error("drawing failed: {0}")]
 pub struct DrawError(pub String);
-
-impl std::fmt::Display for DrawError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "drawing failed: {}", self.0)
-    }
-}
-
-impl std::error::Error for DrawError {}
 
 pub type DrawResult = Result<(), DrawError>;
 

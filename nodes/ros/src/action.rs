@@ -1,7 +1,6 @@
 //! ROS 2 actions on the suite's nodes, for message types that live in `rc-msgs`
 //! (which knows nothing of ros2-client): [`Wire`] carries them with the same CDR.
 
-use anyhow::{Result, anyhow};
 use ros2_client::action::{
     ActionClient, ActionClientQosPolicies, ActionServerQosPolicies, AsyncActionServer,
 };
@@ -9,6 +8,7 @@ use ros2_client::qos::{Durability, History};
 use ros2_client::{ActionTypeName, Name, QosProfile, ServiceMapping};
 use serde::{Deserialize, Serialize};
 
+use crate::error::{Error, Result};
 use crate::names::resolve;
 use crate::node::SuiteNode;
 
@@ -40,7 +40,11 @@ fn status_qos() -> QosProfile {
 impl SuiteNode {
     fn action_name(&self, name: &str) -> Result<Name> {
         let full = resolve(self.namespace(), name, self.remaps());
-        Name::parse(&full).map_err(|e| anyhow!("bad action name {full:?}: {e}"))
+        Name::parse(&full).map_err(|source| Error::Name {
+            what: "action",
+            name: full.clone(),
+            source,
+        })
     }
 
     /// Serves the action `name` (resolved like a topic) of type `package/type_name`.
@@ -70,7 +74,10 @@ impl SuiteNode {
                 &ActionTypeName::new(package, type_name),
                 qos,
             )
-            .map_err(|e| anyhow!("cannot serve the action {full}: {e:?}"))?;
+            .map_err(|source| Error::Create {
+                what: format!("a server of the action {full}"),
+                source,
+            })?;
         Ok(AsyncActionServer::new(server))
     }
 
@@ -100,6 +107,9 @@ impl SuiteNode {
                 &ActionTypeName::new(package, type_name),
                 qos,
             )
-            .map_err(|e| anyhow!("cannot use the action {full}: {e:?}"))
+            .map_err(|source| Error::Create {
+                what: format!("a client of the action {full}"),
+                source,
+            })
     }
 }

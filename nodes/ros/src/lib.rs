@@ -13,6 +13,7 @@ pub use ros2_client;
 
 pub mod action;
 pub mod args;
+pub mod error;
 pub mod names;
 pub mod network;
 pub mod node;
@@ -20,4 +21,5 @@ pub mod raw;
 pub mod settings;
 
 pub use args::{ArgsError, RosArgs};
+pub use error::{Error, Inbound, Result, received};
 pub use node::{SuiteNode, shutdown_signal};

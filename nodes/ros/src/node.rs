@@ -1,6 +1,5 @@
 //! A ROS 2 node of the suite: context, node, spinner, typed topics, logging, shutdown.
 
-use anyhow::{Context as _, Result, anyhow, bail};
 use rc_msgs::Message;
 use rc_msgs::contract::{Durability, Reliability, Topic};
 use ros2_client::dds::rustdds::{DomainParticipantBuilder, Topic as DdsTopic};
@@ -15,6 +14,7 @@ use serde::de::DeserializeOwned;
 use serde_json::Value;
 
 use crate::args::RosArgs;
+use crate::error::{Error, Inbound, Result};
 use crate::names::resolve;
 use crate::network::{self, Range};
 use crate::settings::{apply, leaves};
@@ -47,7 +47,11 @@ impl SuiteNode {
         let namespace = ros.namespace.clone().unwrap_or_else(|| "/".into());
         let name = ros.node_name.as_deref().unwrap_or(default_name);
         let node_name = NodeName::new(&namespace, name)
-            .map_err(|e| anyhow!("bad node name {name:?} in namespace {namespace:?}: {e}"))?;
+            .map_err(|source| Error::Name {
+                what: "node",
+                name: format!("{name} in namespace {namespace}"),
+                source,
+            })?;
         let mut options = NodeOptions::new()
             .enable_rosout(true)
             .start_parameter_services(true);
@@ -74,10 +78,16 @@ impl SuiteNode {
         }));
         let mut node = context
             .new_node(node_name, options)
-            .map_err(|e| anyhow!("cannot create node {name}: {e:?}"))?;
+            .map_err(|source| Error::Node {
+                name: name.into(),
+                source,
+            })?;
         let spinner = node
             .spinner()
-            .map_err(|e| anyhow!("cannot start the spinner: {e:?}"))?;
+            .map_err(|source| Error::Create {
+                what: "the spinner".into(),
+                source,
+            })?;
         tokio::spawn(async move {
             if let Err(e) = spinner.spin().await {
                 tracing::error!("spinner stopped: {e:?}");
@@ -128,15 +138,18 @@ impl SuiteNode {
     fn topic<M: Message>(&mut self, topic: Topic) -> Result<(DdsTopic, QosProfile)> {
         let spec = topic.spec();
         if spec.type_name != M::TYPE.to_string() {
-            bail!(
-                "topic {} carries {}, not {} (msgs/topics.json)",
-                spec.name,
-                spec.type_name,
-                M::TYPE
-            );
+            return Err(Error::WrongType {
+                topic: spec.name.clone(),
+                contract: spec.type_name.clone(),
+                asked: M::TYPE.to_string(),
+            });
         }
         let full = self.topic_name(topic);
-        let name = Name::parse(&full).map_err(|e| anyhow!("bad topic name {full:?}: {e}"))?;
+        let name = Name::parse(&full).map_err(|source| Error::Name {
+            what: "topic",
+            name: full.clone(),
+            source,
+        })?;
         let qos = qos(topic);
         let t = self
             .node
@@ -145,7 +158,10 @@ impl SuiteNode {
                 MessageTypeName::new(M::TYPE.package, M::TYPE.name),
                 &qos,
             )
-            .map_err(|e| anyhow!("cannot create topic {full}: {e:?}"))?;
+            .map_err(|source| Error::Create {
+                what: format!("topic {full}"),
+                source,
+            })?;
         Ok((t, qos))
     }
 
@@ -153,7 +169,10 @@ impl SuiteNode {
         let (t, qos) = self.topic::<M>(topic)?;
         self.node
             .create_publisher(&t, Some(qos))
-            .map_err(|e| anyhow!("cannot publish {}: {e:?}", self.topic_name(topic)))
+            .map_err(|source| Error::Create {
+                what: format!("a publisher of {}", self.topic_name(topic)),
+                source,
+            })
     }
 
     /// A best-effort, volatile subscription, whatever the writer offers: RustDDS holds
@@ -172,7 +191,10 @@ impl SuiteNode {
             .durability(rqos::Durability::Volatile);
         self.node
             .create_subscription(&t, Some(qos))
-            .map_err(|e| anyhow!("cannot subscribe to {}: {e:?}", self.topic_name(topic)))
+            .map_err(|source| Error::Create {
+                what: format!("a subscription to {}", self.topic_name(topic)),
+                source,
+            })
     }
 
     /// A subscription with the contract's QoS as it is (reliable, transient local for a
@@ -186,7 +208,10 @@ impl SuiteNode {
         let (t, qos) = self.topic::<M>(topic)?;
         self.node
             .create_subscription(&t, Some(qos))
-            .map_err(|e| anyhow!("cannot subscribe to {}: {e:?}", self.topic_name(topic)))
+            .map_err(|source| Error::Create {
+                what: format!("a subscription to {}", self.topic_name(topic)),
+                source,
+            })
     }
 
     /// Logs to the terminal (tracing) and to `/rosout`. Debug messages go to `/rosout`
@@ -239,6 +264,23 @@ impl SuiteNode {
         };
         self.log(level, &d.to_string());
     }
+
+    /// The output of one inbound message; a dropped message is logged with its reason, an
+    /// undecodable one is logged and counted in `undecodable`.
+    pub fn handled<T>(&self, inbound: Inbound<T>, undecodable: &mut u64) -> Option<T> {
+        match inbound {
+            Inbound::Handled(out) => Some(out),
+            Inbound::Dropped(d) => {
+                self.log_drop(&d);
+                None
+            }
+            Inbound::Undecodable(e) => {
+                *undecodable += 1;
+                self.warn(&e.to_string());
+                None
+            }
+        }
+    }
 }
 
 /// A ROS context on the domain and networks the environment asks for (loopback only
@@ -259,9 +301,12 @@ pub fn context_on(domain: Option<u16>) -> Result<(Context, u16, Range)> {
     }
     let participant = builder
         .build()
-        .with_context(|| format!("cannot join DDS domain {domain}"))?;
-    let context = Context::from_domain_participant(participant)
-        .map_err(|e| anyhow!("cannot create the ROS context: {e:?}"))?;
+        .map_err(|source| Error::Domain { domain, source })?;
+    let context =
+        Context::from_domain_participant(participant).map_err(|source| Error::Create {
+            what: "the ROS context".into(),
+            source,
+        })?;
     Ok((context, domain, range))
 }
 
@@ -315,7 +360,7 @@ pub fn start<T: Serialize + DeserializeOwned + Default>() -> Result<(Vec<String>
         .init();
     let settings = apply::<T>(&ros.params)?;
     if own.iter().any(|a| a == "--print-parameters") {
-        let value = serde_json::to_value(&settings).context("the settings as parameters")?;
+        let value = serde_json::to_value(&settings)?;
         print!("{}", crate::settings::yaml(&value));
         std::process::exit(0);
     }
@@ -324,9 +369,12 @@ pub fn start<T: Serialize + DeserializeOwned + Default>() -> Result<(Vec<String>
 
 /// Completes on SIGINT or SIGTERM.
 pub async fn shutdown_signal() -> Result<()> {
-    use tokio::signal::unix::{SignalKind, signal};
-    let mut term = signal(SignalKind::terminate()).context("cannot watch SIGTERM")?;
-    let mut int = signal(SignalKind::interrupt()).context("cannot watch SIGINT")?;
+    use tokio::signal::unix::SignalKind;
+    let watch = |kind, signal: &'static str| {
+        tokio::signal::unix::signal(kind).map_err(|source| Error::Signal { signal, source })
+    };
+    let mut term = watch(SignalKind::terminate(), "SIGTERM")?;
+    let mut int = watch(SignalKind::interrupt(), "SIGINT")?;
     tokio::select! {
         _ = term.recv() => {}
         _ = int.recv() => {}
@@ -335,11 +383,13 @@ pub async fn shutdown_signal() -> Result<()> {
 }
 
 /// Runs a node's async body on a single-threaded runtime and turns its error into a
-/// message and exit code 1 (a node never panics on what it was given).
-pub fn run_main<F, Fut>(name: &str, body: F) -> std::process::ExitCode
+/// message and exit code 1 (a node never panics on what it was given). The error is
+/// shown with `{:#}`, which prints an `anyhow` error's whole chain of context.
+pub fn run_main<F, Fut, E>(name: &str, body: F) -> std::process::ExitCode
 where
     F: FnOnce() -> Fut,
-    Fut: std::future::Future<Output = Result<()>>,
+    Fut: std::future::Future<Output = std::result::Result<(), E>>,
+    E: std::fmt::Display,
 {
     let runtime = match tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -358,10 +408,4 @@ where
             std::process::ExitCode::FAILURE
         }
     }
-}
-
-/// A received message, or why it could not be read.
-pub fn received<M>(r: ros2_client::ReadResult<(M, ros2_client::MessageInfo)>) -> Result<M, String> {
-    r.map(|(m, _)| m)
-        .map_err(|e| format!("undecodable message: {e:?}"))
 }

@@ -14,7 +14,8 @@ use rc_decision::Genome;
 use rc_decision::session::DecisionNode;
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{AnimatState, Decision, EpisodeSpec};
-use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
+use rc_ros::Inbound;
+use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use serde::{Deserialize, Serialize};
 
 /// The decision network as a ROS 2 node. Settings are ROS parameters:
@@ -72,21 +73,14 @@ async fn run() -> Result<()> {
     loop {
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
-            Some(m) = specs.next() => received(m).map(|s| decider.on_spec(&s)),
-            Some(m) = states.next() => received(m).map(|s| decider.on_state(&s).map(|d| d.into_iter().collect())),
+            Some(m) = specs.next() => Inbound::read(m, |s| decider.on_spec(&s)),
+            Some(m) = states.next() => Inbound::read(m, |s| decider.on_state(&s).map(|d| d.into_iter().collect())),
         };
-        match handled {
-            Ok(Ok(decisions)) => {
-                for d in decisions {
-                    if let Err(e) = out.publish(d) {
-                        node.warn(&format!("publish failed: {e:?}"));
-                    }
+        if let Some(decisions) = node.handled(handled, &mut undecodable) {
+            for d in decisions {
+                if let Err(e) = out.publish(d) {
+                    node.warn(&format!("publish failed: {e:?}"));
                 }
-            }
-            Ok(Err(dropped)) => node.log_drop(&dropped),
-            Err(e) => {
-                undecodable += 1;
-                node.warn(&e);
             }
         }
     }

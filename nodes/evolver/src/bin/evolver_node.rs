@@ -23,7 +23,8 @@ use rc_evolver::{Checkpoint, Config, Evolution, RunResult, Runner, StopReason};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec, WindowStats};
 use rc_msgs::standard::std_msgs::Header;
-use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
+use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
+use rc_ros::received;
 use rc_ros::ros2_client::{Publisher, Subscription};
 use rc_world::{Instance, MapKind};
 use serde::{Deserialize, Serialize};
@@ -171,7 +172,7 @@ impl Remote<'_> {
                             return Ok(r);
                         }
                         Some(Ok(_)) => self.ignored += 1,
-                        Some(Err(e)) => self.node.warn(&e),
+                        Some(Err(e)) => self.node.warn(&e.to_string()),
                         None => bail!("the result stream ended"),
                     },
                 }

@@ -13,7 +13,8 @@ use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, O
 use rc_msgs::standard::nav_msgs::OccupancyGrid;
 use rc_msgs::standard::rosgraph_msgs::Clock;
 use rc_msgs::standard::visualization_msgs::MarkerArray;
-use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
+use rc_ros::Inbound;
+use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use rc_ros::ros2_client::Publisher;
 use rc_world::session::{Out, World, WorldSettings};
 
@@ -124,22 +125,15 @@ async fn run() -> Result<()> {
             }
             _ = tokio::time::sleep_until(last_progress + resend), if waiting => {
                 resends += 1;
-                Ok(Ok(world.resend()))
+                Inbound::Handled(world.resend())
             }
-            Some(m) = specs.next() => received(m).map(|s| world.on_spec(&s)),
-            Some(m) = decisions.next() => received(m).map(|d| world.on_decision(&d)),
-            Some(m) = next_cells.next() => received(m).map(|n| world.on_next_cell(&n)),
+            Some(m) = specs.next() => Inbound::read(m, |s| world.on_spec(&s)),
+            Some(m) = decisions.next() => Inbound::read(m, |d| world.on_decision(&d)),
+            Some(m) = next_cells.next() => Inbound::read(m, |n| world.on_next_cell(&n)),
         };
-        match handled {
-            Ok(Ok(outs)) => {
-                last_progress = tokio::time::Instant::now();
-                pubs.send(&node, outs);
-            }
-            Ok(Err(dropped)) => node.log_drop(&dropped),
-            Err(e) => {
-                undecodable += 1;
-                node.warn(&e);
-            }
+        if let Some(outs) = node.handled(handled, &mut undecodable) {
+            last_progress = tokio::time::Instant::now();
+            pubs.send(&node, outs);
         }
     }
     let (steps, requests) = world.totals();

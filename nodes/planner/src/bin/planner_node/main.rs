@@ -14,7 +14,8 @@ use futures::StreamExt;
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_planner::session::{PlannerNode, PlannerSettings};
-use rc_ros::node::{SuiteNode, received, run_main, shutdown_signal, start};
+use rc_ros::Inbound;
+use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 
 mod map_planning;
 
@@ -62,28 +63,21 @@ async fn run() -> Result<()> {
             r = &mut stop => { r?; break; }
             // The map task's lines: the node is this task's to log through.
             Some((level, line)) = map_log.recv() => { node.log(level, &line); continue; }
-            Some(m) = specs.next() => received(m).map(|s| planner.on_spec(&s)),
-            Some(m) = grids.next() => received(m).map(|g| planner.on_grid(&g).map(|a| a.into_iter().collect())),
-            Some(m) = decisions.next() => received(m).map(|d| planner.on_decision(&d).map(|a| a.into_iter().collect())),
-            Some(m) = states.next() => received(m).map(|s| planner.on_state(&s).map(|a| a.into_iter().collect())),
+            Some(m) = specs.next() => Inbound::read(m, |s| planner.on_spec(&s)),
+            Some(m) = grids.next() => Inbound::read(m, |g| planner.on_grid(&g).map(|a| a.into_iter().collect())),
+            Some(m) = decisions.next() => Inbound::read(m, |d| planner.on_decision(&d).map(|a| a.into_iter().collect())),
+            Some(m) = states.next() => Inbound::read(m, |s| planner.on_state(&s).map(|a| a.into_iter().collect())),
         };
-        match handled {
-            Ok(Ok(answers)) => {
-                for (landscape, next) in answers {
-                    // The answer first (the world waits for it), then the landscape.
-                    let r = next_cells
-                        .publish(next)
-                        .map_err(|e| format!("{e:?}"))
-                        .and_then(|()| landscapes.publish(landscape).map_err(|e| format!("{e:?}")));
-                    if let Err(e) = r {
-                        node.warn(&format!("publish failed: {e}"));
-                    }
+        if let Some(answers) = node.handled(handled, &mut undecodable) {
+            for (landscape, next) in answers {
+                // The answer first (the world waits for it), then the landscape.
+                let r = next_cells
+                    .publish(next)
+                    .map_err(|e| format!("{e:?}"))
+                    .and_then(|()| landscapes.publish(landscape).map_err(|e| format!("{e:?}")));
+                if let Err(e) = r {
+                    node.warn(&format!("publish failed: {e}"));
                 }
-            }
-            Ok(Err(dropped)) => node.log_drop(&dropped),
-            Err(e) => {
-                undecodable += 1;
-                node.warn(&e);
             }
         }
     }

@@ -24,7 +24,7 @@ use rc_planner::occupancy::{MapFrame, MapPlan};
 use rc_planner::session::PlannerSettings;
 use rc_ros::SuiteNode;
 use rc_ros::action::{Server, Wire};
-use rc_ros::node::received;
+use rc_ros::received;
 use rc_ros::ros2_client::action::GoalEndStatus;
 use rc_ros::ros2_client::ros2::LogLevel;
 use rc_ros::ros2_client::{Publisher, Subscription};
