@@ -9,6 +9,31 @@
 //!
 //! No ROS client library is linked here: the types are plain serde structs, usable by
 //! the pure libraries, the nodes and the bag tools alike.
+//!
+//! - [`rc`], [`standard`]: the mirrors of `rc_msgs` and of the standard messages.
+//! - [`definitions`]: the `.msg` texts and the schema texts rosbag2 stores.
+//! - [`cdr`]: payloads as DDS and rosbag2 carry them.
+//! - [`contract`]: the topics, their types and QoS (`msgs/topics.json`).
+//! - [`lockstep`]: the episode-id and request-number rules every node applies.
+//!
+//! ```
+//! use rc_msgs::contract::Topic;
+//! use rc_msgs::rc::NextCell;
+//! use rc_msgs::{from_cdr, to_cdr};
+//!
+//! // The planner's answer: its topic and type as the contract gives them...
+//! let spec = Topic::NextCell.spec();
+//! assert_eq!(spec.name, "planner/next_cell");
+//! assert_eq!(spec.type_name, "rc_msgs/msg/NextCell");
+//! // ...and its bytes as a ROS 2 node sends them: the CDR little-endian header, then
+//! // the fields (an empty header: stamp 0 0, frame_id "").
+//! let answer = NextCell { episode_id: 7, step: 3, seq: 5, x: 2, y: 1, ..NextCell::default() };
+//! let bytes = to_cdr(&answer)?;
+//! assert_eq!(bytes[..4], [0, 1, 0, 0]);
+//! assert_eq!(bytes.len(), 4 + 8 + 4 + 4 + 8 + 4 + 4 + 2 + 2);
+//! assert_eq!(from_cdr::<NextCell>(&bytes)?, answer);
+//! # Ok::<(), rc_msgs::CdrError>(())
+//! ```
 
 pub mod cdr;
 pub mod contract;

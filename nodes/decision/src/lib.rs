@@ -5,12 +5,28 @@
 //! - [`iota`]: the three-valued iota and the per-class setting the planner reads.
 //! - [`genome`]: the weights, laid out as one chromosome per neuron.
 //! - [`network`]: the forward pass and the 10-entry decision table it reduces to.
+//! - [`lockstep`]: the decision node's side of the lockstep protocol, without ROS.
+//!
+//! ```
+//! use rc_decision::{DecisionTable, Genome, Iota, NetworkShape};
+//! use rc_world::{Action, Class, Percept};
+//!
+//! // The paper's network (4 hidden neurons) with every weight 0: every output is
+//! // tanh(0) = 0, inside the threshold, so every iota is 0 and the action is none.
+//! let shape = NetworkShape::default();
+//! let genome = Genome::new(shape, vec![0.0; shape.weights()])?;
+//! let table = DecisionTable::new(&genome);
+//! let choice = table.get(Percept { class: Class::Grass, carrying: false });
+//! assert_eq!(choice.action, Action::None);
+//! assert_eq!(choice.iota.resource, Iota::Zero);
+//! # Ok::<(), rc_decision::GenomeError>(())
+//! ```
 
 pub mod genome;
 pub mod iota;
+pub mod lockstep;
 pub mod network;
-pub mod session;
 
 pub use genome::{Genome, GenomeError, NetworkShape};
 pub use iota::{ClassIota, Iota};
-pub use network::{Decision, DecisionTable, INPUTS, OUTPUTS};
+pub use network::{Choice, DecisionTable, INPUTS, OUTPUTS};

@@ -8,7 +8,7 @@
 //! `tanh` comes from `libm` (a port of musl's), not the platform's C library, so that the
 //! table, and everything downstream, is bit-identical on every machine.
 
-use rc_world::{Action, AnimatState, Class};
+use rc_world::{Action, Class, Percept};
 use serde::{Deserialize, Serialize};
 
 use crate::genome::Genome;
@@ -21,15 +21,16 @@ pub const OUTPUTS: usize = 5;
 /// Activations above this resolve to +1, below its negative to -1 (the paper's 0.3).
 pub const THRESHOLD: f64 = 0.3;
 
-/// The network's verdict for one state.
+/// The network's verdict for one percept: the iota values and the action (the `rc_msgs`
+/// `Decision` message carries it on the wire, with the episode and seq).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub struct Decision {
+pub struct Choice {
     pub iota: ClassIota,
     pub action: Action,
 }
 
 /// The input vector of a state (bias input not included).
-pub fn inputs(state: AnimatState) -> [f64; INPUTS] {
+pub fn inputs(state: Percept) -> [f64; INPUTS] {
     let mut x = [0.0; INPUTS];
     x[state.class.index()] = 1.0;
     x[5] = if state.carrying { 1.0 } else { 0.0 };
@@ -47,7 +48,7 @@ fn threshold(activation: f64) -> Iota {
 }
 
 /// The raw output activations (after tanh, before thresholding), for inspection.
-pub fn activations(genome: &Genome, state: AnimatState) -> [f64; OUTPUTS] {
+pub fn activations(genome: &Genome, state: Percept) -> [f64; OUTPUTS] {
     let shape = genome.shape();
     let x = inputs(state);
     let hidden: Vec<f64> = (0..shape.hidden)
@@ -73,9 +74,9 @@ pub fn activations(genome: &Genome, state: AnimatState) -> [f64; OUTPUTS] {
 }
 
 /// The network's decision for one state.
-pub fn decide(genome: &Genome, state: AnimatState) -> Decision {
+pub fn decide(genome: &Genome, state: Percept) -> Choice {
     let [p, r, s, w, t] = activations(genome, state).map(threshold);
-    Decision {
+    Choice {
         iota: ClassIota {
             resource: r,
             stone: s,
@@ -93,18 +94,18 @@ pub fn decide(genome: &Genome, state: AnimatState) -> Decision {
 /// A genome's decision for each of the ten states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct DecisionTable {
-    entries: [Decision; AnimatState::COUNT],
+    entries: [Choice; Percept::COUNT],
 }
 
 impl DecisionTable {
     pub fn new(genome: &Genome) -> DecisionTable {
-        let mut entries = [Decision {
+        let mut entries = [Choice {
             iota: ClassIota::ZERO,
             action: Action::None,
-        }; AnimatState::COUNT];
+        }; Percept::COUNT];
         for class in Class::ALL {
             for carrying in [false, true] {
-                let s = AnimatState { class, carrying };
+                let s = Percept { class, carrying };
                 entries[s.index()] = decide(genome, s);
             }
         }
@@ -112,20 +113,20 @@ impl DecisionTable {
     }
 
     /// The same table with one state's decision replaced (to study a strategy).
-    pub fn with(mut self, state: AnimatState, decision: Decision) -> DecisionTable {
+    pub fn with(mut self, state: Percept, decision: Choice) -> DecisionTable {
         self.entries[state.index()] = decision;
         self
     }
 
-    pub fn get(&self, state: AnimatState) -> Decision {
+    pub fn get(&self, state: Percept) -> Choice {
         self.entries[state.index()]
     }
 
     /// Every (state, decision) pair, in state-index order.
-    pub fn iter(&self) -> impl Iterator<Item = (AnimatState, Decision)> + '_ {
+    pub fn iter(&self) -> impl Iterator<Item = (Percept, Choice)> + '_ {
         Class::ALL.into_iter().flat_map(move |class| {
             [false, true].into_iter().map(move |carrying| {
-                let s = AnimatState { class, carrying };
+                let s = Percept { class, carrying };
                 (s, self.get(s))
             })
         })
@@ -138,8 +139,8 @@ mod tests {
     use crate::genome::NetworkShape;
     use Iota::{Negative as N, Positive as P, Zero as Z};
 
-    fn st(class: Class, carrying: bool) -> AnimatState {
-        AnimatState { class, carrying }
+    fn st(class: Class, carrying: bool) -> Percept {
+        Percept { class, carrying }
     }
 
     #[test]
@@ -194,7 +195,7 @@ mod tests {
         for (_, d) in DecisionTable::new(&g).iter() {
             assert_eq!(
                 d,
-                Decision {
+                Choice {
                     iota: ClassIota::ZERO,
                     action: Action::None
                 }
@@ -225,14 +226,14 @@ mod tests {
         assert_eq!(d(Class::Stone, false).action, Action::PickUp);
         assert_eq!(
             d(Class::Grass, true),
-            Decision {
+            Choice {
                 iota: seek_resource,
                 action: Action::None
             }
         );
         assert_eq!(
             d(Class::Stone, true),
-            Decision {
+            Choice {
                 iota: seek_resource,
                 action: Action::None
             }

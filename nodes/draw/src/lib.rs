@@ -1,6 +1,26 @@
 //! Pictures of worlds and landscapes, one square of [`CELL`] pixels per cell with row 0
 //! at the top, as the paper draws them. Used by `evolver figures` and `bag export`; the
 //! callers own the files.
+//!
+//! ```
+//! use plotters::prelude::*;
+//! use rc_world::{Cell, Class, Grid};
+//!
+//! let mut grid = Grid::new(3, 2, Class::Grass)?;
+//! grid.set(Cell::new(2, 0), Class::Resource);
+//! let (w, h) = (3 * rc_draw::CELL, 2 * rc_draw::CELL);
+//! let mut rgb = vec![0u8; (w * h * 3) as usize];
+//! {
+//!     let area = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+//!     rc_draw::draw_grid(&area, &grid, Some(Cell::new(0, 0)))?;
+//!     area.present()?;
+//! }
+//! // The resource's disc is drawn at its cell's centre.
+//! let (x, y) = rc_draw::centre(Cell::new(2, 0));
+//! let i = ((y as u32 * w + x as u32) * 3) as usize;
+//! assert_eq!(rgb[i..i + 3], [235, 180, 0]);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -8,8 +8,8 @@ use std::collections::HashMap;
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{ClassIota, Decision, DecisionTable, Iota};
-use rc_world::{Action, AnimatState, Class, Instance, MapConfig, MapKind};
+use rc_decision::{Choice, ClassIota, DecisionTable, Iota};
+use rc_world::{Action, Class, Instance, MapConfig, MapKind, Percept};
 use serde::Serialize;
 
 use crate::evolution::{Applied, Evolution, Tournament};
@@ -171,14 +171,14 @@ pub fn modal_table(evolution: &Evolution) -> DecisionTable {
 /// A table with one state's decision changed, and how it played.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Variant {
-    pub state: AnimatState,
-    pub decision: Decision,
+    pub state: Percept,
+    pub decision: Choice,
     /// Successes on maps 1, 2, 3 over the same instances as the base table.
     pub solved: [u32; 3],
 }
 
 /// Every decision an entry can hold: three actions times 81 iota settings.
-fn all_decisions() -> Vec<Decision> {
+fn all_decisions() -> Vec<Choice> {
     let iotas = [Iota::Negative, Iota::Zero, Iota::Positive];
     let mut out = Vec::with_capacity(243);
     for action in [Action::None, Action::PickUp, Action::PutDown] {
@@ -192,7 +192,7 @@ fn all_decisions() -> Vec<Decision> {
                             water,
                             trap,
                         };
-                        out.push(Decision { iota, action });
+                        out.push(Choice { iota, action });
                     }
                 }
             }
@@ -241,7 +241,7 @@ pub fn single_changes(
     let mut variants = Vec::new();
     for class in Class::ALL {
         for carrying in [false, true] {
-            let state = AnimatState { class, carrying };
+            let state = Percept { class, carrying };
             for &d in &decisions {
                 if d == table.get(state) {
                     continue;
@@ -260,7 +260,7 @@ pub fn single_changes(
 }
 
 /// A decision in the README's words: `R+ S0 W- T-, pick up`.
-pub fn describe(d: &Decision) -> String {
+pub fn describe(d: &Choice) -> String {
     let sign = |i: Iota| match i {
         Iota::Negative => "-",
         Iota::Zero => "0",
@@ -344,13 +344,13 @@ mod tests {
         let mut runner = Runner::for_config(&config, config.episode).unwrap();
         // Without putting down on water it drowns: the single change that unlocks it
         // again is the put-down itself, at the top of the list.
-        let water = AnimatState {
+        let water = Percept {
             class: Class::Water,
             carrying: true,
         };
         let broken = table.with(
             water,
-            Decision {
+            Choice {
                 action: Action::None,
                 ..table.get(water)
             },

@@ -12,6 +12,21 @@
 //! - [`streams`]: the seeded random streams, one per purpose.
 //! - [`study`]: the configurations of the study of the open choices.
 //! - [`table1`]: the paper's Table 1 and ours beside it, as Markdown and CSV.
+//! - [`strategy`]: which strategy a champion plays (footnote 1's "correct" or "brute
+//!   force").
+//! - [`remote`]: episodes as messages, for the evolver node that plays them over topics.
+//!
+//! ```
+//! use rc_evolver::{Config, evolve};
+//!
+//! // Twenty tournaments of the paper's GA from seed 3, twice: same seed, same run.
+//! let config = Config::default();
+//! let a = evolve(3, &config, 20, &mut |_| {})?;
+//! let b = evolve(3, &config, 20, &mut |_| {})?;
+//! assert_eq!(a.tournaments, 20);
+//! assert_eq!(serde_json::to_string(&a)?, serde_json::to_string(&b)?);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod anatomy;
 pub mod config;

@@ -10,10 +10,10 @@
 
 use std::collections::HashMap;
 
-use rc_decision::{ClassIota, Decision, DecisionTable};
+use rc_decision::{Choice, ClassIota, DecisionTable};
 use rc_planner::{
-    Inputs, Landscape, ParamError, Planner, PlannerKind, ShuntingParams, class_signs, next_cell,
-    tie_draw,
+    Inputs, Landscape, ParamError, Planner, PlannerKind, ShuntingParams, Sign, class_signs,
+    next_cell, tie_draw,
 };
 use rc_world::{Cell, Episode, EpisodeRules, Event, Grid, Instance, Outcome, Request};
 use serde::{Deserialize, Serialize};
@@ -34,7 +34,7 @@ pub struct EpisodeReport {
 const CACHE_LIMIT: usize = 4096;
 
 struct Slot {
-    signs: Vec<i8>,
+    signs: Vec<Sign>,
     land: Landscape,
 }
 
@@ -60,10 +60,12 @@ impl Cache {
 }
 
 /// FNV-1a over the signs, 8 cells at a time.
-fn signs_hash(signs: &[i8]) -> u64 {
+fn signs_hash(signs: &[Sign]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for chunk in signs.chunks(8) {
-        let word = chunk.iter().fold(0u64, |w, &s| (w << 8) | (s as u8) as u64);
+        let word = chunk
+            .iter()
+            .fold(0u64, |w, &s| (w << 8) | u64::from(s as i8 as u8));
         h = (h ^ word).wrapping_mul(0x0000_0100_0000_01b3);
     }
     h
@@ -74,7 +76,7 @@ pub struct Runner {
     net: Planner,
     rules: EpisodeRules,
     inputs: Inputs,
-    signs: Vec<i8>,
+    signs: Vec<Sign>,
     cache: Cache,
     cache_limit: usize,
     settles: u64,
@@ -192,7 +194,7 @@ impl Runner {
         if let Some(p) = path.as_deref_mut() {
             p.push(ep.position());
         }
-        let mut latest: Option<Decision> = None;
+        let mut latest: Option<Choice> = None;
         // Landscapes already looked up for the current world version, by iota code:
         // an animat often alternates between a few iota settings between world changes,
         // and this spares recomputing the sign image for each.

@@ -23,7 +23,7 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rc_decision::{DecisionTable, Iota};
-use rc_world::{Action, AnimatState, Class, Instance, MapConfig, MapKind};
+use rc_world::{Action, Class, Instance, MapConfig, MapKind, Percept};
 use serde::{Deserialize, Serialize};
 
 use crate::runner::Runner;
@@ -63,8 +63,8 @@ pub struct StrategyReport {
     pub excess_bridges: [Option<f64>; 2],
 }
 
-fn state(class: Class, carrying: bool) -> AnimatState {
-    AnimatState { class, carrying }
+fn state(class: Class, carrying: bool) -> Percept {
+    Percept { class, carrying }
 }
 
 /// The four table entries of the paper's correct strategy.

@@ -2,10 +2,10 @@
 //! paper's correct strategy; the same table attracted to the river while carrying is
 //! brute force; a table that never picks up stones is neither.
 
-use rc_decision::{ClassIota, Decision, DecisionTable, Genome, Iota};
+use rc_decision::{Choice, ClassIota, DecisionTable, Genome, Iota};
 use rc_evolver::Runner;
 use rc_evolver::strategy::{Strategy, classify};
-use rc_world::{Action, AnimatState, Class, EpisodeRules, MapConfig};
+use rc_world::{Action, Class, EpisodeRules, MapConfig, Percept};
 
 fn runner() -> Runner {
     Runner::new(20, 20, Default::default(), EpisodeRules::default()).unwrap()
@@ -26,13 +26,13 @@ fn the_bridge_builder_is_correct() {
 
 #[test]
 fn attraction_to_the_river_while_carrying_is_brute_force() {
-    let carrying = AnimatState {
+    let carrying = Percept {
         class: Class::Grass,
         carrying: true,
     };
     let table = DecisionTable::new(&Genome::bridge_builder()).with(
         carrying,
-        Decision {
+        Choice {
             iota: ClassIota {
                 resource: Iota::Positive,
                 stone: Iota::Zero,
@@ -50,13 +50,13 @@ fn attraction_to_the_river_while_carrying_is_brute_force() {
 
 #[test]
 fn a_table_that_never_picks_up_is_neither() {
-    let on_stone = AnimatState {
+    let on_stone = Percept {
         class: Class::Stone,
         carrying: false,
     };
     let table = DecisionTable::new(&Genome::bridge_builder()).with(
         on_stone,
-        Decision {
+        Choice {
             iota: ClassIota::FIG2_A,
             action: Action::None,
         },

@@ -5,7 +5,7 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_planner::{LogField, ShuntingParams, bfs};
+use rc_planner::{LogField, ShuntingParams, Sign, bfs};
 use rc_world::{Cell, Class, Grid};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -22,18 +22,30 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for size in sizes {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let n = size as usize * size as usize;
-        let mut signs: Vec<i8> = (0..n)
-            .map(|_| if rng.random_bool(0.1) { -1 } else { 0 })
+        let mut signs: Vec<Sign> = (0..n)
+            .map(|_| {
+                if rng.random_bool(0.1) {
+                    Sign::Negative
+                } else {
+                    Sign::Zero
+                }
+            })
             .collect();
-        signs[0] = 1;
-        signs[n - 1] = 0;
+        signs[0] = Sign::Positive;
+        signs[n - 1] = Sign::Zero;
         let t = std::time::Instant::now();
         let (_, s) = LogField::settle(&ShuntingParams::default(), size, size, &signs)?;
         let settle = t.elapsed();
 
         let cells = signs
             .iter()
-            .map(|&s| if s == -1 { Class::Trap } else { Class::Grass })
+            .map(|&s| {
+                if s == Sign::Negative {
+                    Class::Trap
+                } else {
+                    Class::Grass
+                }
+            })
             .collect();
         let grid = Grid::from_cells(size, size, cells)?;
         let t = std::time::Instant::now();

@@ -4,25 +4,52 @@
 //! eight neighbours and the inner loop needs no bounds tests; the border stands for
 //! "outside the world", which never has activity.
 
-use rc_decision::ClassIota;
+use rc_decision::{ClassIota, Iota};
 use rc_world::{Cell, Class, Grid, NEIGHBOURS};
 use serde::{Deserialize, Serialize};
 
 use crate::params::{ParamError, ShuntingParams, ZeroIota};
 
-/// The sign of a cell held at zero activity ([`ZeroIota::Insulate`]).
-pub const HELD: i8 = 2;
+/// What one cell puts into Eq. 1: the sign of its external input (times E), or held at
+/// zero activity. A landscape is a function of its cells' signs, so they are also the
+/// runner's cache key.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(i8)]
+pub enum Sign {
+    /// Input -E: an obstacle, or a class of iota -1.
+    Negative = -1,
+    /// No input: activity only from the neighbours.
+    Zero = 0,
+    /// Input +E: a target.
+    Positive = 1,
+    /// Pinned at zero activity: an object class of iota 0 under [`ZeroIota::Insulate`].
+    Held = 2,
+}
 
-/// The sign each class gets under `iota` (indexed by [`Class::index`]): -1, 0 or +1 for
-/// its external input, or [`HELD`] for an object class of iota 0 under
-/// [`ZeroIota::Insulate`].
-pub fn class_signs(iota: &ClassIota, params: &ShuntingParams) -> [i8; Class::ALL.len()] {
+impl Sign {
+    /// The sign of an iota value.
+    pub fn of(iota: Iota) -> Sign {
+        match iota {
+            Iota::Negative => Sign::Negative,
+            Iota::Zero => Sign::Zero,
+            Iota::Positive => Sign::Positive,
+        }
+    }
+
+    /// Whether activity can spread through the cell (free or a target).
+    pub fn conducts(self) -> bool {
+        matches!(self, Sign::Zero | Sign::Positive)
+    }
+}
+
+/// The sign each class gets under `iota` (indexed by [`Class::index`]).
+pub fn class_signs(iota: &ClassIota, params: &ShuntingParams) -> [Sign; Class::ALL.len()] {
     Class::ALL.map(|c| {
-        let v = iota.get(c).value();
-        if v == 0 && c != Class::Grass && params.zero_iota == ZeroIota::Insulate {
-            HELD
+        let v = iota.get(c);
+        if v == Iota::Zero && c != Class::Grass && params.zero_iota == ZeroIota::Insulate {
+            Sign::Held
         } else {
-            v
+            Sign::of(v)
         }
     })
 }
@@ -89,19 +116,19 @@ impl Inputs {
     pub fn fill_from_grid(&mut self, grid: &Grid, iota: &ClassIota, params: &ShuntingParams) {
         assert_eq!((self.width, self.height), (grid.width(), grid.height()));
         let per_class = class_signs(iota, params);
-        let signs: Vec<i8> = grid.cells().iter().map(|&c| per_class[c.index()]).collect();
+        let signs: Vec<Sign> = grid.cells().iter().map(|&c| per_class[c.index()]).collect();
         self.fill_from_signs(&signs, params.e);
     }
 
     /// Inputs from one sign per cell (row-major): `sign * E`, or a held cell for
-    /// [`HELD`]. The sign image is what a landscape depends on, so it is also the natural
+    /// [`Sign::Held`]. The sign image is what a landscape depends on, so it is also the natural
     /// cache key.
     ///
     /// A held cell gets the input `-E` and its activity is set to 0 after settling: a
     /// negative cell passes nothing on (only `[x_j]^+` enters Eq. 1), so every other
     /// cell's steady state is exactly that of a network in which the held cell is pinned
     /// at 0.
-    pub fn fill_from_signs(&mut self, signs: &[i8], e: f64) {
+    pub fn fill_from_signs(&mut self, signs: &[Sign], e: f64) {
         let w = self.width as usize;
         assert_eq!(signs.len(), w * self.height as usize);
         let mut any = false;
@@ -113,12 +140,12 @@ impl Inputs {
                 .zip(row)
                 .enumerate()
             {
-                if sign == HELD {
+                if sign == Sign::Held {
                     *v = -e;
                     self.held.push(start + k);
                 } else {
-                    *v = f64::from(sign) * e;
-                    any |= sign > 0;
+                    *v = f64::from(sign as i8) * e;
+                    any |= sign == Sign::Positive;
                 }
             }
         }
@@ -564,9 +591,18 @@ mod tests {
             zero_iota: ZeroIota::Insulate,
             ..conduct
         };
-        assert_eq!(class_signs(&iota, &conduct)[Class::Water.index()], 0);
-        assert_eq!(class_signs(&iota, &insulate)[Class::Water.index()], HELD);
-        assert_eq!(class_signs(&iota, &insulate)[Class::Grass.index()], 0);
+        assert_eq!(
+            class_signs(&iota, &conduct)[Class::Water.index()],
+            Sign::Zero
+        );
+        assert_eq!(
+            class_signs(&iota, &insulate)[Class::Water.index()],
+            Sign::Held
+        );
+        assert_eq!(
+            class_signs(&iota, &insulate)[Class::Grass.index()],
+            Sign::Zero
+        );
         let settle = |params: ShuntingParams| {
             let net = Shunting::new(5, 3, params).unwrap();
             let inputs = net.inputs(&grid, &iota);

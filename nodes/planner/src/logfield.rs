@@ -65,7 +65,7 @@ use std::collections::BinaryHeap;
 
 use rc_world::{Cell, NEIGHBOURS};
 
-use crate::field::{HELD, Settle};
+use crate::field::{Settle, Sign};
 use crate::params::{MoveTies, ParamError, ShuntingParams};
 
 /// Eq. 1's steady state on a grid, as log-activities.
@@ -134,13 +134,12 @@ impl Ord for Entry {
 }
 
 impl LogField {
-    /// Settles Eq. 1 for one sign per cell (row-major): -1 obstacle, 0 free, +1 target,
-    /// or [`HELD`] (pinned at zero activity).
+    /// Settles Eq. 1 for one sign per cell (row-major).
     pub fn settle(
         params: &ShuntingParams,
         width: u16,
         height: u16,
-        signs: &[i8],
+        signs: &[Sign],
     ) -> Result<(LogField, LogSettle), ParamError> {
         Self::settle_with(params, width, height, signs, true)
     }
@@ -151,7 +150,7 @@ impl LogField {
         params: &ShuntingParams,
         width: u16,
         height: u16,
-        signs: &[i8],
+        signs: &[Sign],
         accelerate: bool,
     ) -> Result<(LogField, LogSettle), ParamError> {
         params.validate()?;
@@ -177,7 +176,7 @@ impl LogField {
         let mut queued = vec![false; w * h];
         let mut heap = BinaryHeap::new();
         for (i, &s) in signs.iter().enumerate() {
-            if s == 1 {
+            if s == Sign::Positive {
                 log[i] = ln_e - ln_a;
                 heap.push(Entry(log[i], i));
             }
@@ -195,9 +194,9 @@ impl LogField {
                     continue;
                 }
                 let j = yy as usize * w + x as usize;
-                if signs[j] != 0 && signs[j] != 1 {
+                if !signs[j].conducts() {
                     // An obstacle next to activity: updated right after this cell.
-                    if signs[j] == -1 && !queued[j] {
+                    if signs[j] == Sign::Negative && !queued[j] {
                         queued[j] = true;
                         order.push(j);
                     }
@@ -212,7 +211,7 @@ impl LogField {
         }
         let reached = order.len();
         for (i, &s) in signs.iter().enumerate() {
-            if s == -1 {
+            if s == Sign::Negative {
                 negative[i] = -params.e / params.a;
             }
             // The rest (behind obstacles that may turn positive, or never reached).
@@ -232,7 +231,7 @@ impl LogField {
         // 3. Gauss-Seidel sweeps in log space to the fixed point.
         let update = |log: &mut [f64], negative: &mut [f64], i: usize| -> f64 {
             let s = signs[i];
-            if s == HELD {
+            if s == Sign::Held {
                 return 0.0;
             }
             let (x0, y0) = ((i % w) as i32, (i / w) as i32);
@@ -257,8 +256,8 @@ impl LogField {
             };
             let old = log[i];
             let target = match s {
-                1 => log_add(ln_e, sum) - ln_a,
-                -1 => {
+                Sign::Positive => log_add(ln_e, sum) - ln_a,
+                Sign::Negative => {
                     if sum > ln_e {
                         negative[i] = 0.0;
                         sum + (-(ln_e - sum).exp()).ln_1p() - ln_a
@@ -267,7 +266,7 @@ impl LogField {
                         f64::NEG_INFINITY
                     }
                 }
-                _ => sum - ln_a,
+                Sign::Zero | Sign::Held => sum - ln_a,
             };
             let new = target;
             log[i] = new;
@@ -348,7 +347,7 @@ impl LogField {
                 (c, self.get(c))
             })
         });
-        crate::navigate::ascend(
+        crate::ascent::ascend(
             self.get(at),
             neighbours,
             |v: Activity, w, tie| v.clearly_above(w, tie.ln_1p(), tie),
@@ -526,7 +525,7 @@ struct Linear {
 fn scaled_sweeps(
     params: &ShuntingParams,
     (w, h): (usize, usize),
-    signs: &[i8],
+    signs: &[Sign],
     order: &[usize],
     log: &mut [f64],
 ) -> Linear {
@@ -547,12 +546,12 @@ fn scaled_sweeps(
     let mut depth = vec![0u32; size];
     let mut cells: Vec<u32> = Vec::with_capacity(order.len());
     for &i in order {
-        if (signs[i] == 0 || signs[i] == 1) && log[i].is_finite() {
+        if signs[i].conducts() && log[i].is_finite() {
             let p = at(i);
             let k = (log[i] / step).round();
             grid.k[p] = k as i32;
             grid.m[p] = (log[i] - k * step).exp();
-            if signs[i] == 1 {
+            if signs[i] == Sign::Positive {
                 grid.flags[p] = TARGET;
             }
             // Neighbours already placed are the ones before p in `order`.
@@ -645,14 +644,20 @@ mod tests {
     use super::*;
 
     /// A `size` x `size` map, 10% obstacles, the target in one corner.
-    fn random_signs(size: u16, seed: u64) -> Vec<i8> {
+    fn random_signs(size: u16, seed: u64) -> Vec<Sign> {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         let n = size as usize * size as usize;
-        let mut signs: Vec<i8> = (0..n)
-            .map(|_| if rng.random_bool(0.1) { -1 } else { 0 })
+        let mut signs: Vec<Sign> = (0..n)
+            .map(|_| {
+                if rng.random_bool(0.1) {
+                    Sign::Negative
+                } else {
+                    Sign::Zero
+                }
+            })
             .collect();
-        signs[0] = 1;
+        signs[0] = Sign::Positive;
         signs
     }
 
@@ -678,16 +683,16 @@ mod tests {
 
     /// A `size` x `size` serpentine: walls on every other row, open at alternate ends,
     /// the target in one corner; the corridor is about `size * size / 2` cells long.
-    fn serpentine_signs(size: u16) -> Vec<i8> {
+    fn serpentine_signs(size: u16) -> Vec<Sign> {
         let n = size as usize;
-        let mut signs = vec![0i8; n * n];
+        let mut signs = vec![Sign::Zero; n * n];
         for y in (1..n).step_by(2) {
             let gap = if y % 4 == 1 { n - 1 } else { 0 };
             for x in (0..n).filter(|&x| x != gap) {
-                signs[y * n + x] = -1;
+                signs[y * n + x] = Sign::Negative;
             }
         }
-        signs[0] = 1;
+        signs[0] = Sign::Positive;
         signs
     }
 
@@ -749,13 +754,14 @@ mod tests {
     #[test]
     fn thin_and_empty_grids_settle_as_in_log_space() {
         let p = ShuntingParams::default();
-        let cases: [(u16, u16, Vec<i8>); 6] = [
-            (1, 1, vec![1]),
-            (1, 1, vec![0]),
-            (1, 6, vec![0, 0, -1, 0, 0, 1]),
-            (7, 1, vec![1, 0, 0, 0, 0, 0, 0]),
-            (3, 3, vec![0; 9]),
-            (3, 2, vec![-1, 1, -1, HELD, 0, -1]),
+        use Sign::{Held as H, Negative as N, Positive as P, Zero as Z};
+        let cases: [(u16, u16, Vec<Sign>); 6] = [
+            (1, 1, vec![P]),
+            (1, 1, vec![Z]),
+            (1, 6, vec![Z, Z, N, Z, Z, P]),
+            (7, 1, vec![P, Z, Z, Z, Z, Z, Z]),
+            (3, 3, vec![Z; 9]),
+            (3, 2, vec![N, P, N, H, Z, N]),
         ];
         for (w, h, signs) in cases {
             let (plain, _) = LogField::settle_with(&p, w, h, &signs, false).unwrap();

@@ -16,10 +16,10 @@ use rc_world::Cell;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::grid_plan::GoalField;
-use crate::method::PlannerKind;
 use crate::movingai::GridMap;
 use crate::params::{ParamError, ShuntingParams};
+use crate::planner::PlannerKind;
+use crate::route::GoalField;
 
 /// The largest map accepted, in cells (4096 x 4096; the log-space field takes about
 /// 40 bytes a cell).

@@ -37,7 +37,7 @@ pub enum MoveTies {
     /// The first in [`rc_world::NEIGHBOURS`] order, clockwise from north.
     First,
     /// Uniformly at random, from the episode's own tie stream
-    /// ([`crate::navigate::tie_draw`]). Plans between poses on maps keep
+    /// ([`crate::ascent::tie_draw`]). Plans between poses on maps keep
     /// [`MoveTies::First`]: they have no episode, and a plan stays a function of the map,
     /// the start and the goal. Default (decision record 0004).
     #[default]
@@ -79,7 +79,7 @@ pub struct ShuntingParams {
     pub plateau: Plateau,
     pub move_ties: MoveTies,
     /// Gradient ascent treats two activities as tied unless they differ by more than
-    /// this fraction of the larger magnitude (see [`crate::navigate`]). It must be well
+    /// this fraction of the larger magnitude (see [`crate::ascent`]). It must be well
     /// above `tolerance`, the settle's own error.
     pub tie_tolerance: f64,
     pub zero_iota: ZeroIota,

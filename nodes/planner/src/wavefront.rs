@@ -126,7 +126,7 @@ impl Wavefront {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::navigate::next_cell;
+    use crate::ascent::next_cell;
     use crate::params::{Plateau, ZeroIota};
     use rc_decision::{ClassIota, Iota};
     use rc_world::{Cell, Grid};

@@ -8,7 +8,7 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rc_planner::bfs::octile_distances;
-use rc_planner::{LogField, ShuntingParams};
+use rc_planner::{LogField, ShuntingParams, Sign};
 use rc_world::Cell;
 
 /// A random map of `size` x `size` with `density` obstacles, the two corners free.
@@ -53,16 +53,16 @@ fn gradient_ascent_crosses_a_1024_map_within_5_percent_of_the_shortest_path() {
     let blocked = random_map(size, 0.10, 1);
     let target = Cell::new(0, 0);
     let start = Cell::new(size - 1, size - 1);
-    let signs: Vec<i8> = blocked
+    let signs: Vec<Sign> = blocked
         .iter()
         .enumerate()
         .map(|(i, &b)| {
             if i == 0 {
-                1
+                Sign::Positive
             } else if b {
-                -1
+                Sign::Negative
             } else {
-                0
+                Sign::Zero
             }
         })
         .collect();

@@ -64,7 +64,8 @@ fn log_space_has_the_linear_fixed_point_and_the_same_moves() {
                         .converged
                 );
                 let per = class_signs(&iota, &params);
-                let signs: Vec<i8> = inst.grid.cells().iter().map(|c| per[c.index()]).collect();
+                let signs: Vec<rc_planner::Sign> =
+                    inst.grid.cells().iter().map(|c| per[c.index()]).collect();
                 let (log, s) = LogField::settle(&params, 20, 20, &signs).unwrap();
                 assert!(s.converged, "{kind:?} {code}: {s:?}");
                 for y in 0..20 {
@@ -82,7 +83,7 @@ fn log_space_has_the_linear_fixed_point_and_the_same_moves() {
                             Activity::Zero => assert_eq!(
                                 v,
                                 0.0,
-                                "{kind:?} {code} {c} sign {} settle {s:?} log {:?}",
+                                "{kind:?} {code} {c} sign {:?} settle {s:?} log {:?}",
                                 signs[c.y as usize * 20 + c.x as usize],
                                 log.get(Cell::new(1, 0))
                             ),

@@ -8,7 +8,27 @@
 //! (version 8, QoS as numbers: the newest that Humble reads).
 //!
 //! [`BagWriter`] writes into any `Write + Seek`; where the bytes go and what time it is
-//! are the caller's.
+//! are the caller's. [`inspect`] reads a bag back (`bag info`) and salvages a damaged one;
+//! [`metadata`] is `metadata.yaml`.
+//!
+//! ```
+//! use rc_msgs::contract::Topic;
+//! use rc_msgs::rc::NextCell;
+//! use rc_recorder::BagWriter;
+//!
+//! let mut bag = BagWriter::new(std::io::Cursor::new(Vec::new()), "demo_0.mcap")?;
+//! let spec = Topic::NextCell.spec();
+//! let topic = bag.add_topic("/planner/next_cell", &spec.type_name, spec.qos)?;
+//! let cdr = rc_msgs::to_cdr(&NextCell { episode_id: 1, x: 2, ..NextCell::default() })?;
+//! bag.write(topic, 1_000, 1_000, &cdr)?;
+//! let (metadata, file) = bag.finish()?;
+//! assert_eq!(metadata.message_count(), 1);
+//!
+//! let info = rc_recorder::inspect::read_info(file.get_ref());
+//! assert_eq!(info.messages, 1);
+//! assert_eq!(info.topics[0].type_name, "rc_msgs/msg/NextCell");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod inspect;
 pub mod metadata;

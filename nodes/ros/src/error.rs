@@ -2,9 +2,9 @@
 //! with the thing that was being made or read, so a node's message names the topic.
 
 use rc_msgs::lockstep::Dropped;
-use ros2_client::names::NameError;
 use ros2_client::NodeCreateError;
 use ros2_client::error::{CreateError, ReadError};
+use ros2_client::names::NameError;
 use thiserror::Error;
 
 use crate::args::ArgsError;

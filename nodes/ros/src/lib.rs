@@ -6,8 +6,25 @@
 //! SIGTERM. It also multicasts discovery out of every interface; the suite stays on
 //! loopback unless told otherwise ([`network`]).
 //!
-//! The pure parts (argument grammar, name resolution, settings as parameters) are
-//! plain functions with unit tests; [`node::SuiteNode`] puts them on a real node.
+//! The pure parts (argument grammar [`args`], name resolution [`names`], settings as
+//! parameters [`settings`], the discovery range [`network`]) are plain functions with unit
+//! tests; [`node::SuiteNode`] puts them on a real node, [`action`] adds nav2-style actions,
+//! [`raw`] subscriptions that keep the bytes (for recording), and [`error`] says what
+//! went wrong.
+//!
+//! ```
+//! use rc_ros::RosArgs;
+//!
+//! // A command line as `ros2 run` passes it: the node's own options, then ROS's.
+//! let line = "planner_node --print-parameters --ros-args -r __ns:=/robot1 -p method:=wavefront";
+//! let (own, ros) = RosArgs::split(line.split(' ').map(String::from))?;
+//! assert_eq!(own, ["planner_node", "--print-parameters"]);
+//! assert_eq!(ros.namespace.as_deref(), Some("/robot1"));
+//! assert_eq!(ros.params, [("method".to_string(), "wavefront".to_string())]);
+//! // The contract's relative names, resolved in that namespace.
+//! assert_eq!(rc_ros::names::resolve("/robot1", "planner/next_cell", &ros.remaps), "/robot1/planner/next_cell");
+//! # Ok::<(), rc_ros::ArgsError>(())
+//! ```
 
 pub use ros2_client;
 

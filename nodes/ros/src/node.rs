@@ -46,12 +46,11 @@ impl SuiteNode {
         let (context, domain, range) = context_on(domain)?;
         let namespace = ros.namespace.clone().unwrap_or_else(|| "/".into());
         let name = ros.node_name.as_deref().unwrap_or(default_name);
-        let node_name = NodeName::new(&namespace, name)
-            .map_err(|source| Error::Name {
-                what: "node",
-                name: format!("{name} in namespace {namespace}"),
-                source,
-            })?;
+        let node_name = NodeName::new(&namespace, name).map_err(|source| Error::Name {
+            what: "node",
+            name: format!("{name} in namespace {namespace}"),
+            source,
+        })?;
         let mut options = NodeOptions::new()
             .enable_rosout(true)
             .start_parameter_services(true);
@@ -82,12 +81,10 @@ impl SuiteNode {
                 name: name.into(),
                 source,
             })?;
-        let spinner = node
-            .spinner()
-            .map_err(|source| Error::Create {
-                what: "the spinner".into(),
-                source,
-            })?;
+        let spinner = node.spinner().map_err(|source| Error::Create {
+            what: "the spinner".into(),
+            source,
+        })?;
         tokio::spawn(async move {
             if let Err(e) = spinner.spin().await {
                 tracing::error!("spinner stopped: {e:?}");

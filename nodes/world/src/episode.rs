@@ -41,14 +41,16 @@ pub enum Action {
     PutDown,
 }
 
-/// The decision network's input: the class underfoot and whether a stone is carried.
+/// What the animat perceives, the decision network's input: the class underfoot and
+/// whether a stone is carried (the `rc_msgs` `AnimatState` message carries it on the wire,
+/// with the episode, step and position).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub struct AnimatState {
+pub struct Percept {
     pub class: Class,
     pub carrying: bool,
 }
 
-impl AnimatState {
+impl Percept {
     /// The number of distinct states.
     pub const COUNT: usize = 10;
 
@@ -84,7 +86,7 @@ impl Outcome {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Request {
     /// A decision for this state.
-    Decide(AnimatState),
+    Decide(Percept),
     /// A move: the next cell, from the latest decision's iota values.
     Move,
     Done(Outcome),
@@ -221,8 +223,8 @@ impl Episode {
         self.phase
     }
 
-    pub fn state(&self) -> AnimatState {
-        AnimatState {
+    pub fn state(&self) -> Percept {
+        Percept {
             class: self.grid.get(self.position),
             carrying: self.carrying,
         }
@@ -422,7 +424,7 @@ mod tests {
     }
 
     fn state(class: Class, carrying: bool) -> Request {
-        Request::Decide(AnimatState { class, carrying })
+        Request::Decide(Percept { class, carrying })
     }
 
     #[test]

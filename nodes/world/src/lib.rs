@@ -9,18 +9,37 @@
 //! - [`episode`]: the episode rules as a state machine driven by decisions and moves,
 //!   so the in-process runner and the world node apply exactly the same rules.
 //! - [`wire`]: the world's types as `rc_msgs` messages, checked on the way in.
-//! - [`session`]: the world node's side of the lockstep protocol, as a pure state
+//! - [`lockstep`]: the world node's side of the lockstep protocol, as a pure state
 //!   machine from received messages to messages to send.
+//!
+//! ```
+//! use rand::SeedableRng;
+//! use rc_world::{Action, Class, Episode, EpisodeRules, Instance, MapConfig, MapKind, Outcome, Request};
+//!
+//! // Map 1 from seed 1, played by hand: decide nothing, then stay where the animat is.
+//! let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+//! let instance = Instance::generate(MapKind::Bridged, &MapConfig::default(), &mut rng)?;
+//! let mut episode = Episode::new(&instance, EpisodeRules::default());
+//! while let Request::Decide(percept) = episode.request() {
+//!     assert_eq!(percept.class, Class::Grass);
+//!     episode.decide(Action::None)?;
+//! }
+//! assert_eq!(episode.request(), Request::Move);
+//! episode.move_to(episode.position())?;
+//! // A step that changes nothing would repeat until the limit: the episode ends there.
+//! assert_eq!(episode.request(), Request::Done(Outcome::Stalled));
+//! assert_eq!(episode.step(), 1);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod episode;
 pub mod grid;
+pub mod lockstep;
 pub mod maps;
-pub mod session;
 pub mod wire;
 
 pub use episode::{
-    Action, AnimatState, Episode, EpisodeError, EpisodeRules, Event, Outcome, Phase, Request,
-    StepOrder,
+    Action, Episode, EpisodeError, EpisodeRules, Event, Outcome, Percept, Phase, Request, StepOrder,
 };
 pub use grid::{Cell, Class, Grid, GridError, NEIGHBOURS};
 pub use maps::{Instance, MapConfig, MapError, MapKind, WallConfig, WallTrigger};

@@ -8,7 +8,7 @@ use anyhow::{Context, Result};
 use rc_evolver::anatomy::{Census, Tracker, describe, modal_table, single_changes};
 use rc_evolver::strategy::correct_entries;
 use rc_evolver::{Config, Evolution, Runner};
-use rc_world::{AnimatState, Class};
+use rc_world::{Class, Percept};
 
 /// What the report needs from the command line.
 pub struct Request<'a> {
@@ -20,7 +20,7 @@ pub struct Request<'a> {
     pub command: &'a str,
 }
 
-fn state_name(s: AnimatState) -> String {
+fn state_name(s: Percept) -> String {
     let class = match s.class {
         Class::Grass => "grass",
         Class::Resource => "resource",

@@ -14,8 +14,8 @@ use clap::{Parser, Subcommand, ValueEnum};
 use rand::SeedableRng;
 use rc_planner::PlannerKind;
 use rc_planner::ShuntingParams;
-use rc_planner::grid_plan::plan;
 use rc_planner::movingai::{GridMap, generate_scenarios, parse_scenarios, scenarios_text};
+use rc_planner::route::plan;
 use rc_world::{Class, Instance, MapConfig, MapKind};
 use serde::Serialize;
 

@@ -16,7 +16,7 @@ use rc_msgs::standard::visualization_msgs::MarkerArray;
 use rc_ros::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use rc_ros::ros2_client::Publisher;
-use rc_world::session::{Out, World, WorldSettings};
+use rc_world::lockstep::{Out, World, WorldSettings};
 
 /// The river-crossing world as a ROS 2 node. Settings are ROS parameters: pass them as
 /// `--ros-args -p name:=value` (see `docs/nodes.md`).

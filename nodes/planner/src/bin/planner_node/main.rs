@@ -13,7 +13,7 @@ use clap::Parser;
 use futures::StreamExt;
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
-use rc_planner::session::{PlannerNode, PlannerSettings};
+use rc_planner::lockstep::{PlannerNode, PlannerSettings};
 use rc_ros::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 

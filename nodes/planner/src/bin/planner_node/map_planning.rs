@@ -20,8 +20,8 @@ use rc_msgs::standard::nav2_msgs::{
     ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
 };
 use rc_planner::PlannerKind;
+use rc_planner::lockstep::PlannerSettings;
 use rc_planner::occupancy::{MapFrame, MapPlan};
-use rc_planner::session::PlannerSettings;
 use rc_ros::SuiteNode;
 use rc_ros::action::{Server, Wire};
 use rc_ros::received;

@@ -3,9 +3,9 @@
 //! spec carries (or the node's own, when the spec carries none).
 
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
-use rc_msgs::rc::{AnimatState as StateMsg, Decision as DecisionMsg, EpisodeSpec};
+use rc_msgs::rc::{AnimatState, Decision, EpisodeSpec};
 use rc_msgs::standard::std_msgs::Header;
-use rc_world::{Action, AnimatState, Class};
+use rc_world::{Action, Class, Percept};
 
 use crate::genome::{Genome, NetworkShape};
 use crate::network::DecisionTable;
@@ -18,9 +18,9 @@ pub struct DecisionNode {
     table: Option<DecisionTable>,
     gate: EpisodeGate,
     /// The latest answer of the current episode (re-sent if its request is repeated).
-    last: Option<DecisionMsg>,
+    last: Option<Decision>,
     reanswered: u64,
-    waiting: Waiting<StateMsg>,
+    waiting: Waiting<AnimatState>,
     drops: DropCounts,
 }
 
@@ -54,7 +54,7 @@ impl DecisionNode {
     }
 
     /// Takes the spec's genome; answers the requests that came before it.
-    pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<DecisionMsg>, Dropped> {
+    pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<Decision>, Dropped> {
         let mut gate = self.gate;
         gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
         rc_world::wire::admit_spec(spec).map_err(|d| self.drop(d))?;
@@ -102,11 +102,11 @@ impl DecisionNode {
     }
 
     /// Answers a decision request; a move request is not for this node (`Ok(None)`).
-    pub fn on_state(&mut self, s: &StateMsg) -> Result<Option<DecisionMsg>, Dropped> {
-        if s.phase == StateMsg::PHASE_MOVE {
+    pub fn on_state(&mut self, s: &AnimatState) -> Result<Option<Decision>, Dropped> {
+        if s.phase == AnimatState::PHASE_MOVE {
             return Ok(None);
         }
-        if s.phase > StateMsg::PHASE_WATER {
+        if s.phase > AnimatState::PHASE_WATER {
             let d = Dropped::new(
                 DropReason::Invalid,
                 format!("request phase {} is not 0-3", s.phase),
@@ -145,11 +145,11 @@ impl DecisionNode {
             return Err(self.drop(d));
         };
         let table = self.table.as_ref().expect("a current episode has a table");
-        let d = table.get(AnimatState {
+        let d = table.get(Percept {
             class,
             carrying: s.carrying,
         });
-        let answer = DecisionMsg {
+        let answer = Decision {
             header: Header {
                 stamp: s.header.stamp,
                 frame_id: s.header.frame_id.clone(),
@@ -158,9 +158,9 @@ impl DecisionNode {
             step: s.step,
             seq: s.seq,
             action: match d.action {
-                Action::None => DecisionMsg::NONE,
-                Action::PickUp => DecisionMsg::PICK_UP,
-                Action::PutDown => DecisionMsg::PUT_DOWN,
+                Action::None => Decision::NONE,
+                Action::PickUp => Decision::PICK_UP,
+                Action::PutDown => Decision::PUT_DOWN,
             },
             iota_resource: d.iota.resource.value(),
             iota_stone: d.iota.stone.value(),

@@ -6,9 +6,7 @@
 //! dropped with a reason and counted, and the episode goes on as if it never came.
 
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate};
-use rc_msgs::rc::{
-    AnimatState as StateMsg, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid,
-};
+use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid};
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, Quaternion, Vector3};
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid};
@@ -62,7 +60,7 @@ impl Default for WorldSettings {
 pub enum Out {
     Occupancy(OccupancyGrid),
     Objects(ObjectGrid),
-    State(StateMsg),
+    State(AnimatState),
     Animat(MarkerArray),
     Clock(Clock),
     Result(EpisodeResult),
@@ -74,7 +72,7 @@ struct Live {
     episode: Episode,
     seq: u32,
     /// The outstanding request, `None` once the episode is over.
-    request: Option<StateMsg>,
+    request: Option<AnimatState>,
     path: Vec<Cell>,
     published_version: Option<u64>,
     /// The latest object grid sent, repeated with an unanswered request.
@@ -116,7 +114,7 @@ impl World {
     }
 
     /// The outstanding request, if any.
-    pub fn request(&self) -> Option<&StateMsg> {
+    pub fn request(&self) -> Option<&AnimatState> {
         self.live.as_ref().and_then(|l| l.request.as_ref())
     }
 
@@ -297,7 +295,7 @@ impl World {
                 ),
             ));
         }
-        if decision != (req.phase != StateMsg::PHASE_MOVE) {
+        if decision != (req.phase != AnimatState::PHASE_MOVE) {
             return Err(Dropped::new(
                 DropReason::Unexpected,
                 format!(
@@ -369,10 +367,10 @@ impl World {
             }
             Request::Decide(_) | Request::Move => {
                 let phase = match ep.phase() {
-                    Phase::Act => StateMsg::PHASE_ACT,
-                    Phase::Steer => StateMsg::PHASE_STEER,
-                    Phase::Water => StateMsg::PHASE_WATER,
-                    Phase::Move | Phase::Done(_) => StateMsg::PHASE_MOVE,
+                    Phase::Act => AnimatState::PHASE_ACT,
+                    Phase::Steer => AnimatState::PHASE_STEER,
+                    Phase::Water => AnimatState::PHASE_WATER,
+                    Phase::Move | Phase::Done(_) => AnimatState::PHASE_MOVE,
                 };
                 let state = ep.state();
                 // The first request of an episode is seq 0; each answer moves it on.
@@ -381,7 +379,7 @@ impl World {
                 } else {
                     0
                 };
-                Some(StateMsg {
+                Some(AnimatState {
                     header: header.clone(),
                     episode_id: live.id,
                     step: ep.step(),

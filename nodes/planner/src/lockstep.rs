@@ -9,16 +9,14 @@
 
 use rc_decision::{ClassIota, Iota};
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
-use rc_msgs::rc::{
-    ActivityLandscape, AnimatState as StateMsg, Decision, EpisodeSpec, NextCell, ObjectGrid,
-};
+use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_world::{Cell, Grid};
 use serde::{Deserialize, Serialize};
 
+use crate::ascent::{next_cell, tie_draw};
 use crate::field::{Inputs, Landscape};
-use crate::method::{Planner, PlannerKind};
-use crate::navigate::{next_cell, tie_draw};
 use crate::params::{ParamError, ShuntingParams};
+use crate::planner::{Planner, PlannerKind};
 
 /// The planner node's settings (its ROS parameters).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -39,7 +37,7 @@ const WAITING: usize = 64;
 enum Early {
     Grid(ObjectGrid),
     Decision(Decision),
-    State(StateMsg),
+    State(AnimatState),
 }
 
 pub struct PlannerNode {
@@ -52,7 +50,7 @@ pub struct PlannerNode {
     grid: Option<(u64, Grid)>,
     /// Recent decisions of the current episode: (seq, iota).
     decisions: Vec<(u32, ClassIota)>,
-    request: Option<StateMsg>,
+    request: Option<AnimatState>,
     /// The latest answer of the current episode (re-sent if its request is repeated).
     answered: Option<Answer>,
     reanswered: u64,
@@ -258,8 +256,8 @@ impl PlannerNode {
         self.last = Some((version, iota, land));
     }
 
-    pub fn on_state(&mut self, s: &StateMsg) -> Result<Option<Answer>, Dropped> {
-        if s.phase != StateMsg::PHASE_MOVE {
+    pub fn on_state(&mut self, s: &AnimatState) -> Result<Option<Answer>, Dropped> {
+        if s.phase != AnimatState::PHASE_MOVE {
             return Ok(None);
         }
         if !self.admit(s.episode_id, "request", || Early::State(s.clone()))? {

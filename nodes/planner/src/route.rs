@@ -4,10 +4,11 @@
 use rc_world::{Cell, NEIGHBOURS};
 
 use crate::bfs::octile_distances;
+use crate::field::Sign;
 use crate::logfield::LogField;
-use crate::method::PlannerKind;
 use crate::movingai::GridMap;
 use crate::params::{ParamError, ShuntingParams};
+use crate::planner::PlannerKind;
 
 /// A planned path.
 #[derive(Clone, Debug, PartialEq)]
@@ -78,14 +79,14 @@ impl GoalField {
         let goal_index = goal.y as usize * w + goal.x as usize;
         Ok(match kind {
             PlannerKind::Shunting => {
-                let signs: Vec<i8> = (0..map.blocked.len())
+                let signs: Vec<Sign> = (0..map.blocked.len())
                     .map(|i| {
                         if i == goal_index {
-                            1
+                            Sign::Positive
                         } else if map.blocked[i] {
-                            -1
+                            Sign::Negative
                         } else {
-                            0
+                            Sign::Zero
                         }
                     })
                     .collect();
