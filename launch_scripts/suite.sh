@@ -24,6 +24,7 @@
 #   --no-record     record nothing
 #   --debug         use debug builds (default: release)
 #   --no-build      do not run cargo build first
+#   -h, --help      this text (as the first argument)
 #
 # Traffic stays on loopback unless ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET is set (see the
 # README). Every process this script starts is stopped, by its id, on exit or Ctrl-C.

@@ -2,37 +2,9 @@
 //! the crates, launch scripts and bags) resolves: the file exists, and an anchor names a
 //! heading of the file it points into (GitHub's slugs).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-
-/// The Markdown files the test reads, relative to the root.
-fn documents() -> Vec<PathBuf> {
-    let mut out = vec![PathBuf::from("README.md")];
-    let mut dirs = vec![PathBuf::from("docs")];
-    while let Some(d) = dirs.pop() {
-        for e in std::fs::read_dir(Path::new(ROOT).join(&d)).unwrap() {
-            let p = d.join(e.unwrap().file_name());
-            if Path::new(ROOT).join(&p).is_dir() {
-                dirs.push(p);
-            } else if p.extension().is_some_and(|x| x == "md") {
-                out.push(p);
-            }
-        }
-    }
-    for dir in ["nodes", "."] {
-        for e in std::fs::read_dir(Path::new(ROOT).join(dir)).unwrap() {
-            let p = Path::new(dir)
-                .join(e.unwrap().file_name())
-                .join("README.md");
-            if Path::new(ROOT).join(&p).is_file() && p != Path::new("./README.md") {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
-}
+use rc_suite_tests::{ROOT, documents};
 
 /// The targets of the inline links `[text](target)` outside code blocks and code spans.
 fn links(text: &str) -> Vec<String> {

@@ -299,3 +299,35 @@ pub fn champion() -> rc_decision::Genome {
 pub fn path_json(path: &[rc_world::Cell]) -> serde_json::Value {
     serde_json::Value::Array(path.iter().map(|c| serde_json::json!([c.x, c.y])).collect())
 }
+
+/// The project's root directory.
+pub const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+
+/// The project's Markdown, relative to [`ROOT`]: README.md, everything under docs/, and
+/// the READMEs of the crates, launch scripts and bags.
+pub fn documents() -> Vec<PathBuf> {
+    let mut out = vec![PathBuf::from("README.md")];
+    let mut dirs = vec![PathBuf::from("docs")];
+    while let Some(d) = dirs.pop() {
+        for e in std::fs::read_dir(Path::new(ROOT).join(&d)).unwrap() {
+            let p = d.join(e.unwrap().file_name());
+            if Path::new(ROOT).join(&p).is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|x| x == "md") {
+                out.push(p);
+            }
+        }
+    }
+    for dir in ["nodes", "."] {
+        for e in std::fs::read_dir(Path::new(ROOT).join(dir)).unwrap() {
+            let p = Path::new(dir)
+                .join(e.unwrap().file_name())
+                .join("README.md");
+            if Path::new(ROOT).join(&p).is_file() && p != Path::new("./README.md") {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
