@@ -15,6 +15,7 @@
 //! - [`cdr`]: payloads as DDS and rosbag2 carry them.
 //! - [`contract`]: the topics, their types and QoS (`msgs/topics.json`).
 //! - [`lockstep`]: the episode-id and request-number rules every node applies.
+//! - [`parameters`]: what each of a node's parameters means.
 //!
 //! ```
 //! use rc_msgs::contract::Topic;
@@ -39,6 +40,7 @@ pub mod cdr;
 pub mod contract;
 pub mod definitions;
 pub mod lockstep;
+pub mod parameters;
 pub mod rc;
 pub mod standard;
 

@@ -2,6 +2,7 @@
 //! holding that neuron's input weights (hidden neurons first, then the outputs P, R, S,
 //! W, T), all in one flat vector.
 
+use rc_msgs::parameters::{Described, leaves};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -22,6 +23,16 @@ impl Default for NetworkShape {
             hidden: 4,
             biases: false,
         }
+    }
+}
+
+impl Described for NetworkShape {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            ("hidden", "Hidden neurons of the decision network."),
+            ("biases", "One bias weight per neuron (the paper has none)."),
+        ])
+        .collect()
     }
 }
 

@@ -2,6 +2,7 @@
 //! and the `--config` file the evolver reads; defaults live here and nowhere else.
 
 use rc_decision::NetworkShape;
+use rc_msgs::parameters::{Described, leaves, nested};
 use rc_planner::{ParamError, PlannerKind, ShuntingParams};
 use rc_world::{EpisodeRules, MapConfig, MapError};
 use serde::{Deserialize, Serialize};
@@ -84,6 +85,65 @@ impl Default for GaParams {
             window: 250,
             solved_threshold: 600,
         }
+    }
+}
+
+impl Described for GaParams {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            ("population", "Animats in the population."),
+            (
+                "init_range",
+                "Initial weights are uniform in [-init_range, init_range].",
+            ),
+            (
+                "p_whole",
+                "Probability that a child copies a chromosome whole from one parent.",
+            ),
+            ("p_mutation", "Per-weight probability of a mutation."),
+            (
+                "mutation_sigma",
+                "Standard deviation of a mutation, N(0, sigma).",
+            ),
+            (
+                "weight_bound",
+                "Mutated weights are clamped to [-weight_bound, weight_bound].",
+            ),
+            ("fitness_per_map", "Fitness per map solved."),
+            (
+                "evaluation",
+                "all_maps: every map every time; until_failure: in order, up to the first failure.",
+            ),
+            (
+                "curriculum",
+                "all_at_once: the three maps from the start; staged: map 1 alone until learnt.",
+            ),
+            (
+                "ties",
+                "Who is replaced when the worst fitness is shared: random, or spare_all_tied.",
+            ),
+            ("window", "Tournaments per statistics window."),
+            (
+                "solved_threshold",
+                "Evaluations of a window that must solve a map for it to count as learnt.",
+            ),
+        ])
+        .collect()
+    }
+}
+
+impl Described for Config {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        nested::<MapConfig>("map")
+            .chain(nested::<EpisodeRules>("episode"))
+            .chain(leaves(&[(
+                "planner",
+                "The planner the animat steers by: shunting or wavefront.",
+            )]))
+            .chain(nested::<ShuntingParams>("shunting"))
+            .chain(nested::<NetworkShape>("network"))
+            .chain(nested::<GaParams>("ga"))
+            .collect()
     }
 }
 

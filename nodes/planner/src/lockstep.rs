@@ -9,6 +9,7 @@
 
 use rc_decision::{ClassIota, Iota};
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
+use rc_msgs::parameters::{Described, leaves, nested};
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_world::{Cell, Grid};
 use serde::{Deserialize, Serialize};
@@ -28,6 +29,18 @@ pub struct PlannerSettings {
     pub shunting: ShuntingParams,
     /// How a `map`'s occupancy values become obstacles (`-p grid.occupied:=50`).
     pub grid: crate::occupancy::OccupancyRules,
+}
+
+impl Described for PlannerSettings {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[(
+            "method",
+            "The planner that answers: shunting (the paper's field) or wavefront (exact path lengths).",
+        )])
+        .chain(nested::<ShuntingParams>("shunting"))
+        .chain(nested::<crate::occupancy::OccupancyRules>("grid"))
+        .collect()
+    }
 }
 
 /// Messages of a newer episode kept until its spec arrives.

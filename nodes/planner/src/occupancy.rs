@@ -7,6 +7,7 @@
 //! origin's yaw honoured). A pose is in the cell whose square holds it; poses are taken
 //! to be in the map's frame (the suite has no TF).
 
+use rc_msgs::parameters::{Described, leaves};
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
@@ -42,6 +43,22 @@ impl Default for OccupancyRules {
             occupied: 65,
             allow_unknown: true,
         }
+    }
+}
+
+impl Described for OccupancyRules {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            (
+                "occupied",
+                "Map cells at or above this occupancy (percent) are obstacles.",
+            ),
+            (
+                "allow_unknown",
+                "Whether unknown map cells (-1) may be crossed.",
+            ),
+        ])
+        .collect()
     }
 }
 

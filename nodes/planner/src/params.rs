@@ -1,6 +1,7 @@
 //! The shunting network's parameters and why they are what they are
 //! (`docs/decisions/0001-shunting-parameters.md`).
 
+use rc_msgs::parameters::{Described, leaves};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -100,6 +101,25 @@ impl Default for ShuntingParams {
             tie_tolerance: 1e-6,
             zero_iota: ZeroIota::Conduct,
         }
+    }
+}
+
+impl Described for ShuntingParams {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            ("a", "Passive decay rate A; must exceed the weights' row sum."),
+            ("e", "External input E: +E on targets, -E on obstacles."),
+            ("mu", "Weight scale mu."),
+            ("weights", "inverse_distance: w = mu / d (Yang & Meng); distance: w = mu * d (the paper's text)."),
+            ("tolerance", "Settling stops when a sweep pair changes no activity by more than tolerance * E / A."),
+            ("relaxation", "Over-relaxation of the sweeps (1: plain Gauss-Seidel); changes the speed, not the steady state."),
+            ("max_sweeps", "Settling gives up (not converged) after this many sweeps."),
+            ("plateau", "With no neighbour more active: move (to the most active), stay, or stay_at_peak."),
+            ("move_ties", "Among equally active neighbours: first (clockwise from north) or random (the episode's tie stream)."),
+            ("tie_tolerance", "Two activities tie unless they differ by more than this fraction of the larger."),
+            ("zero_iota", "An object class of iota 0: conduct (as grass) or insulate (held at zero activity)."),
+        ])
+        .collect()
     }
 }
 

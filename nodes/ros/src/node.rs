@@ -2,6 +2,7 @@
 
 use rc_msgs::Message;
 use rc_msgs::contract::{Durability, Reliability, Topic};
+use rc_msgs::parameters::Described;
 use ros2_client::dds::rustdds::{DomainParticipantBuilder, Topic as DdsTopic};
 use ros2_client::qos::{self as rqos, History, WhenFull};
 use ros2_client::ros2::LogLevel;
@@ -338,7 +339,8 @@ fn parameter_value(v: &Value) -> ParameterValue {
 /// every `-p` applied). Also starts terminal logging at `--log-level` (default info,
 /// or `RUST_LOG`). With `--print-parameters` among its own arguments the node prints
 /// its parameters with their values as YAML and exits.
-pub fn start<T: Serialize + DeserializeOwned + Default>() -> Result<(Vec<String>, RosArgs, T)> {
+pub fn start<T: Serialize + DeserializeOwned + Default + Described>()
+-> Result<(Vec<String>, RosArgs, T)> {
     let (own, ros) = RosArgs::split(std::env::args())?;
     let filter = match (&ros.log_level, std::env::var("RUST_LOG")) {
         (Some(l), _) => l.replace("fatal", "error"),
@@ -358,7 +360,7 @@ pub fn start<T: Serialize + DeserializeOwned + Default>() -> Result<(Vec<String>
     let settings = apply::<T>(&ros.params)?;
     if own.iter().any(|a| a == "--print-parameters") {
         let value = serde_json::to_value(&settings)?;
-        print!("{}", crate::settings::yaml(&value));
+        print!("{}", crate::settings::yaml(&value, &T::descriptions())?);
         std::process::exit(0);
     }
     Ok((own, ros, settings))

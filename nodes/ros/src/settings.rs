@@ -22,6 +22,15 @@ pub enum SettingsError {
     },
     #[error("parameters: {0}")]
     Invalid(String),
+    /// A defect of the node, not of its input: its settings type and its descriptions
+    /// disagree.
+    #[error(
+        "parameters without exactly one description: {missing:?}; descriptions of no parameter: {stray:?}"
+    )]
+    Undescribed {
+        missing: Vec<String>,
+        stray: Vec<String>,
+    },
 }
 
 /// Every leaf of a settings value, by dotted path, in field order.
@@ -47,12 +56,35 @@ pub fn leaves(value: &Value) -> Vec<(String, Value)> {
 }
 
 /// The leaves of a settings value as YAML, one `name: value` line each (JSON scalars are
-/// YAML): what `--print-parameters` prints, and the parameter blocks of the crate READMEs.
-pub fn yaml(value: &Value) -> String {
-    leaves(value)
+/// YAML) under a `# description` line: what `--print-parameters` prints, and the parameter
+/// blocks of the crate READMEs. Refused unless `descriptions` has exactly one entry per
+/// leaf.
+pub fn yaml(value: &Value, descriptions: &[(String, &str)]) -> Result<String, SettingsError> {
+    let all = leaves(value);
+    let described = |k: &str| descriptions.iter().filter(|(p, _)| p == k).count();
+    let missing: Vec<String> = all
+        .iter()
+        .filter(|(k, _)| described(k) != 1)
+        .map(|(k, _)| k.clone())
+        .collect();
+    let stray: Vec<String> = descriptions
+        .iter()
+        .filter(|(p, _)| !all.iter().any(|(k, _)| k == p))
+        .map(|(p, _)| p.clone())
+        .collect();
+    if !missing.is_empty() || !stray.is_empty() {
+        return Err(SettingsError::Undescribed { missing, stray });
+    }
+    Ok(all
         .into_iter()
-        .map(|(k, v)| format!("{k}: {v}\n"))
-        .collect()
+        .map(|(k, v)| {
+            let d = descriptions
+                .iter()
+                .find(|(p, _)| *p == k)
+                .map_or("", |(_, d)| d);
+            format!("# {d}\n{k}: {v}\n")
+        })
+        .collect())
 }
 
 fn slot<'a>(root: &'a mut Value, path: &str) -> Option<&'a mut Value> {
@@ -191,10 +223,35 @@ mod tests {
     }
 
     #[test]
-    fn prints_every_leaf_as_a_yaml_line() {
+    fn prints_every_leaf_as_a_yaml_line_under_its_description() {
+        let value = serde_json::to_value(S::default()).unwrap();
+        let d = |list: &[&'static str]| -> Vec<(String, &'static str)> {
+            list.iter()
+                .map(|&p| (p.to_string(), "what it is"))
+                .collect()
+        };
+        let all = ["inner.a", "inner.n", "on", "file", "name"];
         assert_eq!(
-            yaml(&serde_json::to_value(S::default()).unwrap()),
-            "inner.a: 10.0\ninner.n: 3\non: false\nfile: null\nname: \"w\"\n"
+            yaml(&value, &d(&all)).unwrap(),
+            "# what it is\ninner.a: 10.0\n# what it is\ninner.n: 3\n# what it is\non: false\n\
+             # what it is\nfile: null\n# what it is\nname: \"w\"\n"
+        );
+        assert_eq!(
+            yaml(
+                &value,
+                &d(&["inner.a", "inner.n", "on", "file", "name", "gone", "on"])
+            ),
+            Err(SettingsError::Undescribed {
+                missing: vec!["on".into()],
+                stray: vec!["gone".into()]
+            })
+        );
+        assert_eq!(
+            yaml(&value, &d(&all[1..])),
+            Err(SettingsError::Undescribed {
+                missing: vec!["inner.a".into()],
+                stray: vec![]
+            })
         );
     }
 

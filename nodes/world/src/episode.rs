@@ -23,6 +23,7 @@
 //! the episode ends there as [`Outcome::Stalled`], with the same (zero) reward a time-out
 //! would have given.
 
+use rc_msgs::parameters::{Described, leaves};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -117,6 +118,19 @@ impl Default for EpisodeRules {
             step_limit: 200,
             step_order: StepOrder::ActThenSteer,
         }
+    }
+}
+
+impl Described for EpisodeRules {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            ("step_limit", "Moves before an episode ends unsolved (timed out)."),
+            (
+                "step_order",
+                "act_then_steer: act, then decide again to steer the move; one_decision: one decision acts and steers.",
+            ),
+        ])
+        .collect()
     }
 }
 

@@ -6,6 +6,7 @@
 //! dropped with a reason and counted, and the episode goes on as if it never came.
 
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate};
+use rc_msgs::parameters::{Described, leaves, nested};
 use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid};
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, Quaternion, Vector3};
@@ -52,6 +53,23 @@ impl Default for WorldSettings {
             resend_ms: 100,
             viewer_topics: true,
         }
+    }
+}
+
+impl Described for WorldSettings {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        nested::<MapConfig>("map")
+            .chain(nested::<EpisodeRules>("episode"))
+            .chain(leaves(&[
+                ("step_ms", "Simulated time per step on /clock, in milliseconds."),
+                ("frame_id", "Frame of the occupancy grid and the markers."),
+                ("resend_ms", "An unanswered request is sent again after this many milliseconds."),
+                (
+                    "viewer_topics",
+                    "Publish world/occupancy and world/animat (only viewers read them; /clock is always published).",
+                ),
+            ]))
+            .collect()
     }
 }
 

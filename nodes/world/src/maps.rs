@@ -5,6 +5,7 @@
 //! documented there (see also `docs/decisions/0002-world-layout.md`).
 
 use rand::Rng;
+use rc_msgs::parameters::{Described, leaves};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -117,6 +118,40 @@ impl Default for MapConfig {
                 trigger: WallTrigger::AfterBridgeCells(2),
             },
         }
+    }
+}
+
+impl Described for MapConfig {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            ("width", "Cells across the grid."),
+            ("height", "Cells down the grid."),
+            (
+                "river_x",
+                "First (leftmost) river column of the training maps.",
+            ),
+            (
+                "resource.x",
+                "Column of the resource, the same on every map.",
+            ),
+            ("resource.y", "Row of the resource, the same on every map."),
+            ("bridge_row", "Row of map 1's bridge (one cell high)."),
+            (
+                "bridged_river_width",
+                "River width of map 1 (map 2's is 1, map 3's 2).",
+            ),
+            ("stones", "Stones on each training map."),
+            ("traps", "Traps on each training map."),
+            ("dynamic_river_x", "First river column of the Fig. 5 map."),
+            ("dynamic_river_width", "River width of the Fig. 5 map."),
+            ("dynamic_stones", "Stones on the Fig. 5 map."),
+            ("wall.length", "Traps in the Fig. 5 map's moving wall."),
+            (
+                "wall.trigger.after_bridge_cells",
+                "The wall moves at the end of the step in which this many bridge cells exist.",
+            ),
+        ])
+        .collect()
     }
 }
 

@@ -13,6 +13,7 @@ use futures::StreamExt;
 use rc_decision::Genome;
 use rc_decision::lockstep::DecisionNode;
 use rc_msgs::contract::Topic;
+use rc_msgs::parameters::{Described, leaves};
 use rc_msgs::rc::{AnimatState, Decision, EpisodeSpec};
 use rc_ros::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
@@ -29,6 +30,16 @@ struct Cli {}
 struct Settings {
     /// A genome JSON file, `bridge-builder`, or empty.
     genome: String,
+}
+
+impl Described for Settings {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[(
+            "genome",
+            "A genome JSON file, bridge-builder, or empty (then every spec must carry one).",
+        )])
+        .collect()
+    }
 }
 
 fn load(spec: &str) -> Result<Option<Genome>> {

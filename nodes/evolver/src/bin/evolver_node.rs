@@ -21,6 +21,7 @@ use rc_evolver::config::TOURNAMENT;
 use rc_evolver::remote::{report_of, spec_for};
 use rc_evolver::{Checkpoint, Config, Evolution, RunResult, Runner, StopReason};
 use rc_msgs::contract::Topic;
+use rc_msgs::parameters::{Described, leaves, nested};
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec, WindowStats};
 use rc_msgs::standard::std_msgs::Header;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
@@ -82,6 +83,24 @@ impl Default for Settings {
             config: Config::default(),
             max_override: None,
         }
+    }
+}
+
+impl Described for Settings {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            ("seed", "The run's seed: same seed, same run."),
+            ("max_tournaments", "The run stops after this many tournaments (or at the criterion)."),
+            ("eval", "local: episodes in process, champions through the nodes; topics: every episode through the nodes."),
+            ("champion_every", "Local mode: a champion episode through the nodes every this many windows."),
+            ("episode_timeout_ms", "An episode over topics without a result within this many milliseconds is re-sent."),
+            ("retries", "Re-sends of one episode before the run gives up."),
+            ("discovery_timeout_ms", "How long to wait at start for the world, decision and planner nodes."),
+            ("expect_nodes", "Nodes that must subscribe to episode/spec before the first is sent."),
+            ("first_episode_id", "The first episode id; 0: microseconds since the Unix epoch."),
+        ])
+        .chain(nested::<Config>("config"))
+        .collect()
     }
 }
 

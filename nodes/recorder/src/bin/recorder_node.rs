@@ -2,10 +2,7 @@
 //! (MCAP), flushing complete chunks and a valid `metadata.yaml` at least every
 //! `flush_ms`, and finishing the bag on SIGINT or SIGTERM.
 //!
-//! Parameters: `out` (the bag directory; default `bags/<UTC date-time>`), `topics`
-//! (comma-separated fully qualified names; empty: every topic discovered, or, for a
-//! recorder in a namespace, every topic in it and `/rosout`), `flush_ms`
-//! (1000), `discover_ms` (how often to look for new topics, 200), `reliable` (true).
+//! Its parameters, with what each means: `recorder_node --print-parameters`.
 //!
 //! Reliable by default, unlike the suite's other readers: best effort loses about 0.5%
 //! of the messages at 50,000 messages/s here (`recorder_bench -- --best-effort`), and a
@@ -26,6 +23,7 @@ use clap::Parser;
 use futures::StreamExt;
 use rc_msgs::contract::{Contract, Durability, Qos, Reliability};
 use rc_msgs::definitions::MessageType;
+use rc_msgs::parameters::{Described, leaves};
 use rc_recorder::{BagMetadata, BagWriter, TopicId};
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use rc_ros::raw::{RawAdapter, RawCdr, ros_type_name, rtps_nanos};
@@ -57,6 +55,31 @@ impl Default for Settings {
             discover_ms: 200,
             reliable: true,
         }
+    }
+}
+
+impl Described for Settings {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            ("out", "The bag directory; empty: bags/<UTC date-time>."),
+            (
+                "topics",
+                "Comma-separated topics to record; empty: every topic discovered.",
+            ),
+            (
+                "flush_ms",
+                "Complete chunks and metadata.yaml reach the disk at least this often.",
+            ),
+            (
+                "discover_ms",
+                "How often to look for new topics, in milliseconds.",
+            ),
+            (
+                "reliable",
+                "Reliable readers (no loss; a SIGKILLed recorder can hold writers for its lease).",
+            ),
+        ])
+        .collect()
     }
 }
 
