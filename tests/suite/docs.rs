@@ -2,7 +2,7 @@
 //! the crates, launch scripts and bags) resolves: the file exists, and an anchor names a
 //! heading of the file it points into (GitHub's slugs).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use rc_suite_tests::{ROOT, documents};
 
@@ -99,6 +99,54 @@ fn every_relative_link_in_the_docs_resolves() {
     assert!(checked > 50, "only {checked} links checked");
 }
 
+/// `path` with `.` and `..` resolved (the files exist; links use no symlinks).
+fn normal(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in path.components() {
+        match c {
+            std::path::Component::CurDir => {}
+            std::path::Component::ParentDir => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+#[test]
+fn every_page_and_crate_readme_is_reachable_from_the_readme() {
+    let docs: Vec<PathBuf> = documents().iter().map(|d| normal(d)).collect();
+    let mut seen = vec![PathBuf::from("README.md")];
+    let mut todo = seen.clone();
+    while let Some(doc) = todo.pop() {
+        let text = std::fs::read_to_string(Path::new(ROOT).join(&doc)).unwrap();
+        for link in links(&text) {
+            let file = link.split('#').next().unwrap_or("");
+            if file.is_empty() || link.contains("://") {
+                continue;
+            }
+            let mut target = normal(&doc.parent().unwrap().join(file));
+            if Path::new(ROOT).join(&target).is_dir() {
+                target.push("README.md");
+            }
+            if docs.contains(&target) && !seen.contains(&target) {
+                seen.push(target.clone());
+                todo.push(target);
+            }
+        }
+    }
+    let unreachable: Vec<String> = docs
+        .iter()
+        .filter(|d| !seen.contains(d))
+        .map(|d| d.display().to_string())
+        .collect();
+    assert!(
+        unreachable.is_empty(),
+        "not reachable by links from README.md: {unreachable:?}"
+    );
+}
+
 #[test]
 fn the_link_reader_finds_links_and_slugs_headings() {
     assert_eq!(
@@ -184,4 +232,77 @@ fn each_node_crate_readme_has_its_parameters_and_topics() {
         assert_eq!(rows, want, "{path}: the topics are not the contract's");
         assert_eq!(node.is_some(), !want.is_empty(), "{dir}");
     }
+}
+
+/// The repository paths named in code spans of `text` (`nodes/...`, `docs/...`), with
+/// their line numbers; placeholders (`<seed>`, `*`, `{a,b}`) are not paths.
+fn quoted_paths(text: &str) -> Vec<(usize, String)> {
+    const DIRS: &[&str] = &[
+        "nodes/",
+        "msgs/",
+        "docs/",
+        "tests/",
+        "results/",
+        "launch_scripts/",
+        "bags/",
+        "vendor/",
+    ];
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        for span in line.split('`').skip(1).step_by(2) {
+            let Some(word) = span.split_whitespace().next() else {
+                continue;
+            };
+            let word = word.trim_end_matches(['.', ',', ':', ';', ')']);
+            if DIRS.iter().any(|d| word.starts_with(d))
+                && !word.contains(['<', '*', '{', '[', '$'])
+                && !word.contains("...")
+            {
+                out.push((n + 1, word.to_string()));
+            }
+        }
+    }
+    out
+}
+
+/// The Rust sources of the workspace (their doc comments name files too).
+fn sources() -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut dirs: Vec<PathBuf> = ["msgs", "nodes", "tests"].map(PathBuf::from).into();
+    while let Some(d) = dirs.pop() {
+        for e in std::fs::read_dir(Path::new(ROOT).join(&d)).unwrap() {
+            let p = d.join(e.unwrap().file_name());
+            if Path::new(ROOT).join(&p).is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                out.push(p);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_file_the_docs_name_exists() {
+    let mut missing = Vec::new();
+    for doc in documents().into_iter().chain(sources()) {
+        let text = std::fs::read_to_string(Path::new(ROOT).join(&doc)).unwrap();
+        for (line, path) in quoted_paths(&text) {
+            if !Path::new(ROOT).join(&path).exists() {
+                missing.push(format!("{}:{line}: {path}", doc.display()));
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "named in the docs, missing:\n{}",
+        missing.join("\n")
+    );
+    assert_eq!(
+        quoted_paths("see `docs/nodes.md`, `docs/a/<b>.md` and `cargo run`; `tests/run.sh -q`."),
+        [
+            (1, "docs/nodes.md".to_string()),
+            (1, "tests/run.sh".to_string())
+        ]
+    );
 }

@@ -360,7 +360,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
 /// A real-size map (1024 x 1024, 1 MB of occupancy) through the wire: the wavefront's
 /// path from corner to corner on `plan` (1,057 poses, about 80 KB) is the one planned in
 /// process. (The shunting field settles such a map in about 45 s, too slow for CI:
-/// rc-planner's `tests/large.rs` measures it.)
+/// `nodes/planner/tests/large.rs` measures it.)
 #[test]
 fn a_1024_map_goes_over_the_wire_and_is_planned() {
     let big = random_map(1024, 1024, &[(0, 0), (1023, 1023)]);

@@ -30,7 +30,7 @@ use rc_ros::ros2_client::{Publisher, Subscription};
 use rc_world::{Instance, MapKind};
 use serde::{Deserialize, Serialize};
 
-#[path = "../cli/files.rs"]
+#[path = "evolver/files.rs"]
 mod files;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ValueEnum)]

@@ -1,6 +1,7 @@
 //! The paper's figures, drawn from this implementation's own runs and model (the
 //! `figures` subcommand). Plotting is I/O, so it lives in the binary, not the library.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
@@ -12,6 +13,8 @@ use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, RunResult, Runner};
 use rc_planner::Shunting;
 use rc_world::{Cell, Class, Event, Grid, Instance, MapKind};
+
+use crate::cli::FiguresArgs;
 
 const FONT: &str = "sans-serif";
 
@@ -364,4 +367,44 @@ pub fn read_runs(path: &PathBuf) -> Result<Vec<RunResult>> {
         bail!("{} holds no runs", path.display());
     }
     Ok(runs.runs)
+}
+
+/// `evolver figures`: every figure into `--out`.
+pub(crate) fn command(args: FiguresArgs) -> Result<()> {
+    load_font(&args.font)?;
+    let runs = read_runs(&args.runs)?;
+    let config = runs[0].params.clone();
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let mut out = std::io::stdout().lock();
+    let path = |name: &str| args.out.join(name);
+    fig2(&config, &path("fig2_landscapes.png"))?;
+    fig3(&config, &path("fig3_maps.png"))?;
+    fig4(&runs, &path("fig4_solves.png"))?;
+    for name in ["fig2_landscapes.png", "fig3_maps.png", "fig4_solves.png"] {
+        writeln!(out, "wrote {}", path(name).display())?;
+    }
+    match champion_path(&runs, &config, &path("champion_map3.png"))? {
+        Some(seed) => writeln!(
+            out,
+            "wrote {} (champion of seed {seed})",
+            path("champion_map3.png").display()
+        )?,
+        None => writeln!(
+            out,
+            "no run met the stopping rule, so there is no champion path to draw"
+        )?,
+    }
+    match fig5(&runs, &config, &path("fig5_dynamic.png"))? {
+        Some(seed) => writeln!(
+            out,
+            "wrote {} (champion of seed {seed})",
+            path("fig5_dynamic.png").display()
+        )?,
+        None => writeln!(
+            out,
+            "no champion re-routed round the moving wall in 100 instances, so no Fig. 5"
+        )?,
+    }
+    Ok(())
 }

@@ -10,6 +10,26 @@ use rc_evolver::strategy::correct_entries;
 use rc_evolver::{Config, Evolution, Runner};
 use rc_world::{Class, Percept};
 
+use crate::cli::AnatomyArgs;
+
+/// `evolver anatomy`: the report into `--out` (default `results/anatomy/seed-<S>.md`).
+pub fn command(args: AnatomyArgs, command: &str) -> Result<()> {
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| format!("results/anatomy/seed-{}.md", args.seed).into());
+    let request = Request {
+        seed: args.seed,
+        tournaments: args.max_tournaments,
+        every: args.every,
+        instances: args.instances,
+        command,
+    };
+    write(&args.model.config()?, &request, &out)?;
+    println!("wrote {}", out.display());
+    Ok(())
+}
+
 /// What the report needs from the command line.
 pub struct Request<'a> {
     pub seed: u64,
