@@ -70,6 +70,12 @@ impl DropCounts {
         self.0[reason as usize] += 1;
     }
 
+    /// Counts `d` and hands it back, for `map_err(|d| drops.count(d))`.
+    pub fn count(&mut self, d: Dropped) -> Dropped {
+        self.add(d.reason);
+        d
+    }
+
     pub fn get(&self, reason: DropReason) -> u64 {
         self.0[reason as usize]
     }

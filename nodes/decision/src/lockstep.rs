@@ -48,16 +48,12 @@ impl DecisionNode {
         self.reanswered
     }
 
-    fn drop(&mut self, d: Dropped) -> Dropped {
-        self.drops.add(d.reason);
-        d
-    }
-
     /// Takes the spec's genome; answers the requests that came before it.
     pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<Decision>, Dropped> {
         let mut gate = self.gate;
-        gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
-        rc_world::wire::admit_spec(spec).map_err(|d| self.drop(d))?;
+        gate.start(spec.episode_id)
+            .map_err(|d| self.drops.count(d))?;
+        rc_world::wire::admit_spec(spec).map_err(|d| self.drops.count(d))?;
         let table = if spec.genome.is_empty() {
             match &self.own {
                 Some(t) => *t,
@@ -69,7 +65,7 @@ impl DecisionNode {
                             spec.episode_id
                         ),
                     );
-                    return Err(self.drop(d));
+                    return Err(self.drops.count(d));
                 }
             }
         } else {
@@ -84,7 +80,7 @@ impl DecisionNode {
                         DropReason::Invalid,
                         format!("spec {}: {e}", spec.episode_id),
                     );
-                    return Err(self.drop(d));
+                    return Err(self.drops.count(d));
                 }
             }
         };
@@ -111,7 +107,7 @@ impl DecisionNode {
                 DropReason::Invalid,
                 format!("request phase {} is not 0-3", s.phase),
             );
-            return Err(self.drop(d));
+            return Err(self.drops.count(d));
         }
         match self.gate.order(s.episode_id) {
             EpisodeOrder::Newer => {
@@ -122,7 +118,7 @@ impl DecisionNode {
             }
             EpisodeOrder::Older => {
                 let d = self.gate.check(s.episode_id, "request").unwrap_err();
-                return Err(self.drop(d));
+                return Err(self.drops.count(d));
             }
             EpisodeOrder::Current => {}
         }
@@ -135,14 +131,14 @@ impl DecisionNode {
                 DropReason::Duplicate,
                 format!("request seq {} already answered", s.seq),
             );
-            return Err(self.drop(d));
+            return Err(self.drops.count(d));
         }
         let Some(class) = Class::from_index(s.underfoot as usize) else {
             let d = Dropped::new(
                 DropReason::Invalid,
                 format!("underfoot class {} is not 0-4", s.underfoot),
             );
-            return Err(self.drop(d));
+            return Err(self.drops.count(d));
         };
         let table = self.table.as_ref().expect("a current episode has a table");
         let d = table.get(Percept {

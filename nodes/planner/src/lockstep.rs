@@ -106,17 +106,13 @@ impl PlannerNode {
         self.reanswered
     }
 
-    fn drop(&mut self, d: Dropped) -> Dropped {
-        self.drops.add(d.reason);
-        d
-    }
-
     pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<Answer>, Dropped> {
         // Refused by the same rule as in the world and the decision node, so that all
         // three start the same episodes.
         let mut gate = self.gate;
-        gate.start(spec.episode_id).map_err(|d| self.drop(d))?;
-        rc_world::wire::admit_spec(spec).map_err(|d| self.drop(d))?;
+        gate.start(spec.episode_id)
+            .map_err(|d| self.drops.count(d))?;
+        rc_world::wire::admit_spec(spec).map_err(|d| self.drops.count(d))?;
         self.gate = gate;
         self.tie_seed = spec.tie_seed;
         self.grid = None;
@@ -157,7 +153,7 @@ impl PlannerNode {
             }
             EpisodeOrder::Older => {
                 let d = self.gate.check(id, what).unwrap_err();
-                Err(self.drop(d))
+                Err(self.drops.count(d))
             }
         }
     }
@@ -171,7 +167,7 @@ impl PlannerNode {
                 DropReason::Duplicate,
                 format!("object grid version {} is not newer", g.version),
             );
-            return Err(self.drop(d));
+            return Err(self.drops.count(d));
         }
         let grid = match rc_world::wire::grid_from_cells(
             "ObjectGrid.cells",
@@ -180,7 +176,11 @@ impl PlannerNode {
             &g.cells,
         ) {
             Ok(grid) => grid,
-            Err(e) => return Err(self.drop(Dropped::new(DropReason::Invalid, e.to_string()))),
+            Err(e) => {
+                return Err(self
+                    .drops
+                    .count(Dropped::new(DropReason::Invalid, e.to_string())));
+            }
         };
         if self
             .net
@@ -210,14 +210,14 @@ impl PlannerNode {
                 DropReason::Invalid,
                 format!("decision seq {}: an iota is not -1, 0 or 1", d.seq),
             );
-            return Err(self.drop(e));
+            return Err(self.drops.count(e));
         };
         if self.decisions.iter().any(|&(s, _)| s == d.seq) {
             let e = Dropped::new(
                 DropReason::Duplicate,
                 format!("decision seq {} already received", d.seq),
             );
-            return Err(self.drop(e));
+            return Err(self.drops.count(e));
         }
         // Only the latest few matter: a move uses the decision just before it.
         if self.decisions.len() == 8 {
@@ -287,14 +287,14 @@ impl PlannerNode {
                 DropReason::Duplicate,
                 format!("move request seq {} already seen", s.seq),
             );
-            return Err(self.drop(d));
+            return Err(self.drops.count(d));
         }
         if s.seq == 0 {
             let d = Dropped::new(
                 DropReason::Invalid,
                 "a move request cannot be seq 0 (it follows a decision)",
             );
-            return Err(self.drop(d));
+            return Err(self.drops.count(d));
         }
         self.request = Some(s.clone());
         Ok(self.try_answer())

@@ -154,11 +154,6 @@ impl World {
         out
     }
 
-    fn drop(&mut self, d: Dropped) -> Dropped {
-        self.drops.add(d.reason);
-        d
-    }
-
     /// Simulated time now.
     pub fn now(&self) -> Time {
         let nanos = self.steps as i128 * self.settings.step_ms as i128 * 1_000_000;
@@ -177,7 +172,7 @@ impl World {
         // Only a newer id may start; commit to it once the spec is known to be good.
         let mut gate = self.gate;
         if let Err(d) = gate.start(spec.episode_id) {
-            return Err(self.drop(d));
+            return Err(self.drops.count(d));
         }
         let instance =
             match check_genome(spec).and_then(|()| instance_from_spec(spec, &self.settings.map)) {
@@ -187,7 +182,7 @@ impl World {
                         DropReason::Invalid,
                         format!("spec {}: {e}", spec.episode_id),
                     );
-                    return Err(self.drop(d));
+                    return Err(self.drops.count(d));
                 }
             };
         self.gate = gate;
@@ -225,7 +220,7 @@ impl World {
     /// Applies a decision to the outstanding decision request.
     pub fn on_decision(&mut self, d: &Decision) -> Result<Vec<Out>, Dropped> {
         self.answerable("decision", d.episode_id, d.step, d.seq, true)
-            .map_err(|e| self.drop(e))?;
+            .map_err(|e| self.drops.count(e))?;
         let action = match d.action {
             Decision::PICK_UP => Action::PickUp,
             Decision::PUT_DOWN => Action::PutDown,
@@ -235,7 +230,7 @@ impl World {
                     DropReason::Invalid,
                     format!("decision action {a} is not -1, 0 or 1"),
                 );
-                return Err(self.drop(e));
+                return Err(self.drops.count(e));
             }
         };
         if let Some(bad) = [d.iota_resource, d.iota_stone, d.iota_water, d.iota_trap]
@@ -246,7 +241,7 @@ impl World {
                 DropReason::Invalid,
                 format!("decision iota {bad} is not -1, 0 or 1"),
             );
-            return Err(self.drop(e));
+            return Err(self.drops.count(e));
         }
         let live = self.live.as_mut().expect("answerable checked it");
         live.episode
@@ -260,14 +255,14 @@ impl World {
     /// Applies the planner's next cell to the outstanding move request.
     pub fn on_next_cell(&mut self, n: &NextCell) -> Result<Vec<Out>, Dropped> {
         self.answerable("next cell", n.episode_id, n.step, n.seq, false)
-            .map_err(|e| self.drop(e))?;
+            .map_err(|e| self.drops.count(e))?;
         let live = self.live.as_mut().expect("answerable checked it");
         if let Err(e) = live.episode.move_to(Cell::new(n.x, n.y)) {
             let e = Dropped::new(
                 DropReason::Invalid,
                 format!("next cell ({}, {}): {e}", n.x, n.y),
             );
-            return Err(self.drop(e));
+            return Err(self.drops.count(e));
         }
         live.path.push(live.episode.position());
         let mut out = Vec::new();
