@@ -1,5 +1,5 @@
 //! The places that restate the contract or the definitions agree with them: the topic
-//! table of `docs/nodes.md`, and the ROS 2 package's CMakeLists.
+//! table and the lockstep protocol of `docs/nodes.md`, and the ROS 2 package's CMakeLists.
 
 use rc_msgs::contract::{Contract, Durability, Reliability};
 use rc_msgs::definitions::DEFINITIONS;
@@ -42,6 +42,25 @@ fn the_nodes_page_topic_table_is_the_contract() {
         );
         assert_eq!(*row, want);
     }
+}
+
+#[test]
+fn the_nodes_page_protocol_is_the_contract() {
+    let steps: Vec<&str> = NODES
+        .lines()
+        .skip_while(|l| *l != "## The lockstep protocol")
+        .skip(1)
+        .skip_while(|l| l.is_empty())
+        .take_while(|l| !l.is_empty())
+        .collect();
+    let want: Vec<String> = Contract::get()
+        .protocol
+        .iter()
+        .enumerate()
+        .map(|(i, step)| format!("{}. {step}", i + 1))
+        .collect();
+    assert!(!want.is_empty());
+    assert_eq!(steps, want, "docs/nodes.md's protocol is not msgs/topics.json's");
 }
 
 #[test]
