@@ -12,7 +12,8 @@ if [ ! -f "$font" ]; then
     apt-get update -qq && apt-get install -y -qq fonts-dejavu-core
 fi
 
-# Independent clients (rosbags, Cyclone DDS's Python binding) in a private venv.
+# Independent clients (rosbags, mcap, Cyclone DDS's Python binding, ROS 2 Jazzy's rclpy on
+# Fast DDS) in a private venv.
 py=target/py
 stamp="$py/.requirements"
 if ! cmp -s tests/requirements.txt "$stamp" 2>/dev/null; then

@@ -60,7 +60,10 @@ fn the_nodes_page_protocol_is_the_contract() {
         .map(|(i, step)| format!("{}. {step}", i + 1))
         .collect();
     assert!(!want.is_empty());
-    assert_eq!(steps, want, "docs/nodes.md's protocol is not msgs/topics.json's");
+    assert_eq!(
+        steps, want,
+        "docs/nodes.md's protocol is not msgs/topics.json's"
+    );
 }
 
 #[test]

@@ -64,6 +64,12 @@ struct Args {
 #[derive(serde::Serialize)]
 struct NoSettings {}
 
+impl rc_msgs::parameters::Described for NoSettings {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        Vec::new()
+    }
+}
+
 /// How often an unanswered request is sent again (the world's resend rule).
 const RESEND: Duration = Duration::from_millis(500);
 /// How long a message that must not be answered is given to be answered anyway.

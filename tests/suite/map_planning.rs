@@ -158,6 +158,11 @@ fn session(label: &str, domain: u16, ns: &str, planner_args: &[&str]) -> Session
         .1;
     #[derive(serde::Serialize)]
     struct NoSettings {}
+    impl rc_msgs::parameters::Described for NoSettings {
+        fn descriptions() -> Vec<(String, &'static str)> {
+            Vec::new()
+        }
+    }
     // The node's spinner is a task of this runtime.
     let node = runtime
         .block_on(async {

@@ -18,7 +18,7 @@ use crate::args::RosArgs;
 use crate::error::{Error, Inbound, Result};
 use crate::names::resolve;
 use crate::network::{self, Range};
-use crate::settings::{apply, leaves};
+use crate::settings::{apply, described};
 
 /// One node: its DDS participant, the ROS node on it, and what it was started with.
 pub struct SuiteNode {
@@ -32,13 +32,17 @@ pub struct SuiteNode {
 impl SuiteNode {
     /// Creates the node `default_name` (or the `__node` remap) with `settings` declared as
     /// its parameters, and starts its spinner on the current tokio runtime.
-    pub fn new<T: Serialize>(default_name: &str, ros: &RosArgs, settings: &T) -> Result<SuiteNode> {
+    pub fn new<T: Serialize + Described>(
+        default_name: &str,
+        ros: &RosArgs,
+        settings: &T,
+    ) -> Result<SuiteNode> {
         Self::on_domain(default_name, ros, settings, None)
     }
 
     /// [`Self::new`] on `domain` instead of `ROS_DOMAIN_ID`'s (`None`: that one), for a
     /// process that joins several domains, as tests do.
-    pub fn on_domain<T: Serialize>(
+    pub fn on_domain<T: Serialize + Described>(
         default_name: &str,
         ros: &RosArgs,
         settings: &T,
@@ -55,9 +59,14 @@ impl SuiteNode {
         let mut options = NodeOptions::new()
             .enable_rosout(true)
             .start_parameter_services(true);
-        let declared: Vec<(String, ParameterValue)> = leaves(&serde_json::to_value(settings)?)
+        // Every parameter is read at start-up, so `ros2 param describe` says read only.
+        let leaves = described(&serde_json::to_value(settings)?, &T::descriptions())?;
+        for (path, _, description) in &leaves {
+            options = options.describe_parameter(path, description, true);
+        }
+        let declared: Vec<(String, ParameterValue)> = leaves
             .into_iter()
-            .map(|(path, value)| (path, parameter_value(&value)))
+            .map(|(path, value, _)| (path, parameter_value(&value)))
             .collect();
         for (path, value) in &declared {
             options = options.declare_parameter(path, value.clone());

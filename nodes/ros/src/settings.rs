@@ -55,11 +55,13 @@ pub fn leaves(value: &Value) -> Vec<(String, Value)> {
     out
 }
 
-/// The leaves of a settings value as YAML, one `name: value` line each (JSON scalars are
-/// YAML) under a `# description` line: what `--print-parameters` prints, and the parameter
-/// blocks of the crate READMEs. Refused unless `descriptions` has exactly one entry per
-/// leaf.
-pub fn yaml(value: &Value, descriptions: &[(String, &str)]) -> Result<String, SettingsError> {
+/// Every leaf of a settings value with its description, in field order. Refused unless
+/// `descriptions` has exactly one entry per leaf (a defect of the node, caught by every
+/// `--print-parameters` and every start).
+pub fn described<'d>(
+    value: &Value,
+    descriptions: &[(String, &'d str)],
+) -> Result<Vec<(String, Value, &'d str)>, SettingsError> {
     let all = leaves(value);
     let described = |k: &str| descriptions.iter().filter(|(p, _)| p == k).count();
     let missing: Vec<String> = all
@@ -81,9 +83,19 @@ pub fn yaml(value: &Value, descriptions: &[(String, &str)]) -> Result<String, Se
             let d = descriptions
                 .iter()
                 .find(|(p, _)| *p == k)
-                .map_or("", |(_, d)| d);
-            format!("# {d}\n{k}: {v}\n")
+                .map_or("", |(_, d)| *d);
+            (k, v, d)
         })
+        .collect())
+}
+
+/// The leaves of a settings value as YAML, one `name: value` line each (JSON scalars are
+/// YAML) under a `# description` line: what `--print-parameters` prints, and the parameter
+/// blocks of the crate READMEs.
+pub fn yaml(value: &Value, descriptions: &[(String, &str)]) -> Result<String, SettingsError> {
+    Ok(described(value, descriptions)?
+        .into_iter()
+        .map(|(k, v, d)| format!("# {d}\n{k}: {v}\n"))
         .collect())
 }
 

@@ -1,0 +1,164 @@
+"""ROS 2 itself (rclpy on rmw_fastrtps_cpp) looking at the suite, as `ros2 node list`,
+`ros2 topic list -t`, `ros2 service list -t`, `ros2 param` and `ros2 topic echo` would.
+
+Usage: rclpy_probe.py REPORT NODE... ; ROS_DOMAIN_ID selects the domain. It waits (30 s at
+most) for every NODE, records the graph and the planner's parameters, then listens to
+/clock, /world/animat and /rosout until the file REPORT.stop appears (or 120 s pass), then
+joins /world/occupancy late (transient local), and writes REPORT as JSON. REPORT.ready
+appears once it listens. Every wait is bounded; a timeout is written into the report.
+"""
+
+import json
+import os
+import sys
+import time
+
+import rclpy
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rcl_interfaces.msg import Log, Parameter, ParameterType, ParameterValue
+from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters, SetParameters
+from nav_msgs.msg import OccupancyGrid
+from rosgraph_msgs.msg import Clock
+from visualization_msgs.msg import MarkerArray
+
+
+def spin_until(node, done, seconds):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        if done():
+            return True
+        rclpy.spin_once(node, timeout_sec=0.05)
+    return done()
+
+
+def call(node, srv_type, name, request, errors):
+    client = node.create_client(srv_type, name)
+    if not client.wait_for_service(timeout_sec=10.0):
+        errors.append(f"no service {name}")
+        return None
+    future = client.call_async(request)
+    if not spin_until(node, future.done, 10.0):
+        errors.append(f"no answer from {name}")
+        return None
+    return future.result()
+
+
+def value_json(v):
+    kinds = {
+        ParameterType.PARAMETER_BOOL: ("bool", v.bool_value),
+        ParameterType.PARAMETER_INTEGER: ("integer", v.integer_value),
+        ParameterType.PARAMETER_DOUBLE: ("double", v.double_value),
+        ParameterType.PARAMETER_STRING: ("string", v.string_value),
+    }
+    return list(kinds.get(v.type, ("other", v.type)))
+
+
+def parameters(node, target, errors):
+    out = {}
+    listed = call(node, ListParameters, f"/{target}/list_parameters", ListParameters.Request(), errors)
+    if listed is None:
+        return out
+    names = list(listed.result.names)
+    out["names"] = names
+    got = call(node, GetParameters, f"/{target}/get_parameters", GetParameters.Request(names=names), errors)
+    if got is not None:
+        out["values"] = {n: value_json(v) for n, v in zip(names, got.values)}
+    described = call(
+        node, DescribeParameters, f"/{target}/describe_parameters", DescribeParameters.Request(names=names), errors
+    )
+    if described is not None:
+        out["descriptors"] = {
+            d.name: {"type": d.type, "description": d.description, "read_only": d.read_only}
+            for d in described.descriptors
+        }
+    request = SetParameters.Request(
+        parameters=[Parameter(name="shunting.a", value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=5.0))]
+    )
+    result = call(node, SetParameters, f"/{target}/set_parameters", request, errors)
+    if result is not None:
+        out["set"] = [[r.successful, r.reason] for r in result.results]
+    return out
+
+
+def main():
+    report, expected = sys.argv[1], sys.argv[2:]
+    rclpy.init()
+    node = rclpy.create_node("rclpy_probe")
+    errors = []
+
+    def seen():
+        return {n for n, _ in node.get_node_names_and_namespaces()}
+
+    if not spin_until(node, lambda: set(expected) <= seen(), 30.0):
+        errors.append(f"nodes missing after 30 s: {sorted(set(expected) - seen())}")
+    # Give discovery a moment to deliver every endpoint of the nodes it has found.
+    spin_until(node, lambda: False, 2.0)
+    graph = {
+        "nodes": sorted([n, ns] for n, ns in node.get_node_names_and_namespaces()),
+        "topics": {t: types for t, types in node.get_topic_names_and_types()},
+        "services": {s: types for s, types in node.get_service_names_and_types()},
+        "by_node": {},
+    }
+    for name in expected:
+        graph["by_node"][name] = {
+            "publishes": {t: ty for t, ty in node.get_publisher_names_and_types_by_node(name, "/")},
+            "subscribes": {t: ty for t, ty in node.get_subscriber_names_and_types_by_node(name, "/")},
+            "services": {s: ty for s, ty in node.get_service_names_and_types_by_node(name, "/")},
+        }
+    params = parameters(node, "planner", errors) if "planner" in expected else {}
+
+    reliable = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+    clock, markers, logs = [], [], []
+    node.create_subscription(Clock, "/clock", lambda m: clock.append(m.clock.sec * 10**9 + m.clock.nanosec), reliable)
+    node.create_subscription(
+        MarkerArray,
+        "/world/animat",
+        lambda m: markers.append(sorted({mk.header.frame_id for mk in m.markers})),
+        reliable,
+    )
+    latched = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    node.create_subscription(Log, "/rosout", lambda m: logs.append([m.name, m.level, m.msg]), latched)
+    spin_until(node, lambda: False, 1.0)
+    open(report + ".ready", "w").close()
+    if not spin_until(node, lambda: os.path.exists(report + ".stop"), 120.0):
+        errors.append("no stop file within 120 s")
+    # What is still in flight.
+    spin_until(node, lambda: False, 1.0)
+
+    grids = []
+    node.create_subscription(
+        OccupancyGrid,
+        "/world/occupancy",
+        lambda m: grids.append(
+            {
+                "width": m.info.width,
+                "height": m.info.height,
+                "frame": m.header.frame_id,
+                "stamp": m.header.stamp.sec * 10**9 + m.header.stamp.nanosec,
+                "values": sorted(set(m.data)),
+            }
+        ),
+        QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL),
+    )
+    if not spin_until(node, lambda: grids, 10.0):
+        errors.append("a late joiner got no /world/occupancy within 10 s")
+    spin_until(node, lambda: False, 0.5)
+
+    out = {
+        "errors": errors,
+        "graph": graph,
+        "parameters": params,
+        "clock": clock,
+        "markers": markers,
+        "rosout": logs,
+        "occupancy": grids,
+    }
+    with open(report + ".tmp", "w") as f:
+        json.dump(out, f)
+    os.rename(report + ".tmp", report)
+    node.destroy_node()
+    rclpy.shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,256 @@
+//! ROS 2 itself as the judge: rclpy 7.1.6 on rmw_fastrtps_cpp (ROS 2 Jazzy's default
+//! middleware, from PyPI), looking at the suite as `ros2 node list`, `ros2 topic list -t`,
+//! `ros2 service list -t`, `ros2 param` and `ros2 topic echo` do
+//! (`tests/interop/rclpy_probe.py`).
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use rc_msgs::contract::Contract;
+use rc_suite_tests::Procs;
+use serde_json::Value;
+
+const MINUTE: Duration = Duration::from_secs(60);
+
+/// Waits for `path` to exist, failing with the probe's log.
+fn wait_for_file(p: &Procs, path: &Path, what: &str, limit: Duration) {
+    let start = Instant::now();
+    while !path.exists() {
+        assert!(
+            start.elapsed() < limit,
+            "{what}: no {} within {limit:?}\n{}",
+            path.display(),
+            p.log("rclpy")
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// The parameters a node prints with `--print-parameters`, by name, as JSON values.
+fn printed_parameters(binary: &str) -> BTreeMap<String, (Value, String)> {
+    let out = std::process::Command::new(rc_suite_tests::bin(binary))
+        .arg("--print-parameters")
+        .output()
+        .expect("the node runs");
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut params = BTreeMap::new();
+    let mut description = String::new();
+    for line in text.lines() {
+        if let Some(d) = line.strip_prefix("# ") {
+            description = d.to_string();
+        } else if let Some((k, v)) = line.split_once(": ") {
+            params.insert(
+                k.to_string(),
+                (serde_json::from_str(v).unwrap(), description.clone()),
+            );
+        }
+    }
+    params
+}
+
+/// rclpy's `[kind, value]` for a parameter value as `--print-parameters` prints it.
+fn as_rclpy(v: &Value) -> Value {
+    match v {
+        Value::Bool(b) => serde_json::json!(["bool", b]),
+        Value::Number(n) if n.is_f64() => serde_json::json!(["double", n]),
+        Value::Number(n) => serde_json::json!(["integer", n]),
+        Value::String(s) => serde_json::json!(["string", s]),
+        other => panic!("no parameter is {other}"),
+    }
+}
+
+#[test]
+fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let mut p = Procs::new("rclpy", 81);
+    p.suite();
+    let report = p.dir.join("rclpy.json");
+    let mut probe = std::process::Command::new(&python);
+    probe
+        .arg(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/interop/rclpy_probe.py"
+        ))
+        .arg(&report)
+        .args(["world", "decision", "planner"])
+        .env("ROS_DOMAIN_ID", p.domain.to_string())
+        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST");
+    p.spawn("rclpy", probe);
+    let ready = report.with_extension("json.ready");
+    wait_for_file(&p, &ready, "rclpy", MINUTE);
+    let demo = p.dir.join("demo.jsonl");
+    let mut cmd = p.command("evolver_node");
+    cmd.args(["demo", "--seed", "1", "--json"]).arg(&demo);
+    p.run_ok("evolver demo", cmd, MINUTE);
+    std::fs::write(report.with_extension("json.stop"), "").unwrap();
+    wait_for_file(&p, &report, "rclpy", MINUTE);
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    assert_eq!(r["errors"], serde_json::json!([]), "{}", p.log("rclpy"));
+
+    // `ros2 node list`: every node under its name, in the root namespace.
+    let nodes = r["graph"]["nodes"].as_array().unwrap();
+    for name in ["world", "decision", "planner"] {
+        assert!(
+            nodes.contains(&serde_json::json!([name, "/"])),
+            "{name} not in {nodes:?}"
+        );
+    }
+
+    // `ros2 topic list -t`: exactly one type per topic (a second type on /clock was
+    // ros2-client's own subscription, vendor/README.md).
+    for (topic, types) in r["graph"]["topics"].as_object().unwrap() {
+        assert_eq!(types.as_array().unwrap().len(), 1, "{topic}: {types}");
+    }
+    assert_eq!(
+        r["graph"]["topics"]["/clock"],
+        serde_json::json!(["rosgraph_msgs/msg/Clock"])
+    );
+
+    // Every node publishes and subscribes exactly the contract's topics, with their types,
+    // besides what every ROS 2 node publishes (/rosout, /parameter_events) and the
+    // planner's nav2 action. (ros2-client's /clock reader for sim time belongs to the
+    // participant, not the node, so the graph lists it under no node.)
+    let contract = Contract::get();
+    for name in ["world", "decision", "planner"] {
+        let by = &r["graph"]["by_node"][name];
+        for (role, side) in [("publishes", true), ("subscribes", false)] {
+            let mut want: BTreeMap<String, Value> = contract
+                .topics
+                .iter()
+                .filter(|t| {
+                    let who = if side { &t.publishers } else { &t.subscribers };
+                    who.iter().any(|w| w == name)
+                })
+                .map(|t| (format!("/{}", t.name), serde_json::json!([t.type_name])))
+                .collect();
+            if side {
+                want.insert(
+                    "/rosout".into(),
+                    serde_json::json!(["rcl_interfaces/msg/Log"]),
+                );
+                want.insert(
+                    "/parameter_events".into(),
+                    serde_json::json!(["rcl_interfaces/msg/ParameterEvent"]),
+                );
+            }
+            let got: BTreeMap<String, Value> = by[role]
+                .as_object()
+                .unwrap()
+                .iter()
+                .filter(|(t, _)| !t.contains("/_action/"))
+                .map(|(t, ty)| (t.clone(), ty.clone()))
+                .collect();
+            assert_eq!(got, want, "{name} {role}");
+        }
+        // `ros2 service list -t`: the parameter services, with rcl_interfaces' types.
+        let services = by["services"].as_object().unwrap();
+        for (service, ty) in [
+            ("describe_parameters", "DescribeParameters"),
+            ("get_parameter_types", "GetParameterTypes"),
+            ("get_parameters", "GetParameters"),
+            ("list_parameters", "ListParameters"),
+            ("set_parameters", "SetParameters"),
+            ("set_parameters_atomically", "SetParametersAtomically"),
+        ] {
+            assert_eq!(
+                services[&format!("/{name}/{service}")],
+                serde_json::json!([format!("rcl_interfaces/srv/{ty}")]),
+                "{name}: {services:?}"
+            );
+        }
+    }
+
+    // `ros2 param list/get/describe/set` on the planner: the declared parameters with the
+    // values, types and descriptions it prints, and a change refused with the reason.
+    let printed = printed_parameters("planner_node");
+    let params = &r["parameters"];
+    let listed: Vec<&str> = params["names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .filter(|n| *n != "use_sim_time")
+        .collect();
+    let mut want: Vec<&str> = printed.keys().map(String::as_str).collect();
+    let mut sorted = listed.clone();
+    sorted.sort();
+    want.sort();
+    assert_eq!(sorted, want);
+    for (name, (value, description)) in &printed {
+        assert_eq!(params["values"][name], as_rclpy(value), "{name}");
+        // `ros2 param describe`: the line --print-parameters prints, and read only
+        // (settings are read at start-up).
+        assert_eq!(params["descriptors"][name]["description"], *description, "{name}");
+        assert_eq!(params["descriptors"][name]["read_only"], true, "{name}");
+        let type_code = match value {
+            Value::Bool(_) => 1,
+            Value::Number(n) if n.is_f64() => 3,
+            Value::Number(_) => 2,
+            _ => 4,
+        };
+        assert_eq!(params["descriptors"][name]["type"], type_code, "{name}");
+    }
+    assert_eq!(
+        params["set"],
+        serde_json::json!([[
+            false,
+            "shunting.a is read at start-up; restart the node with -p shunting.a:=VALUE"
+        ]])
+    );
+
+    // `ros2 topic echo /clock`: sim time moves with the steps, 100 ms a step, and ends at
+    // the demo's total.
+    let episodes: Vec<Value> = std::fs::read_to_string(&demo)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let steps: u64 = episodes
+        .iter()
+        .map(|e| e["report"]["steps"].as_u64().unwrap())
+        .sum();
+    let clock: Vec<u64> = r["clock"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_u64().unwrap())
+        .collect();
+    assert!(clock.windows(2).all(|w| w[0] <= w[1]), "{clock:?}");
+    assert!(clock.iter().all(|c| c % 100_000_000 == 0), "{clock:?}");
+    assert_eq!(clock.last().copied(), Some(steps * 100_000_000));
+    assert!(clock.len() as u64 > steps / 2, "{} of {steps}", clock.len());
+
+    // /world/animat: markers in frame map; /rosout: each node's start-up line.
+    let markers = r["markers"].as_array().unwrap();
+    assert!(!markers.is_empty());
+    assert!(markers.iter().all(|m| *m == serde_json::json!(["map"])));
+    let rosout = r["rosout"].as_array().unwrap();
+    assert!(
+        rosout.contains(&serde_json::json!(["world", 20, "world ready"])),
+        "{rosout:?}"
+    );
+    for name in ["decision", "planner"] {
+        assert!(
+            rosout.iter().any(|l| l[0] == name
+                && l[1] == 20
+                && l[2].as_str().unwrap().starts_with(&format!("{name} ready"))),
+            "{name}: {rosout:?}"
+        );
+    }
+
+    // /world/occupancy is latched: a reader that joins after the demo gets the last grid.
+    let grids = r["occupancy"].as_array().unwrap();
+    assert_eq!(grids.len(), 1, "{grids:?}");
+    let g = &grids[0];
+    assert_eq!(
+        (g["width"].as_u64(), g["height"].as_u64()),
+        (Some(20), Some(20))
+    );
+    assert_eq!(g["frame"], "map");
+    let stamp = g["stamp"].as_u64().unwrap();
+    assert!(stamp > 0 && stamp <= steps * 100_000_000, "{stamp}");
+    assert_eq!(g["values"], serde_json::json!([0, 50, 100]));
+}
