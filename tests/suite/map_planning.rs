@@ -288,6 +288,19 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
             land.data[goal_cell.y as usize * 64 + goal_cell.x as usize],
             0
         );
+        // A goal that cannot be planned publishes nothing on the latched plan (nav2's
+        // planner server publishes successful plans only): the next plan is the next
+        // good one, and the failure is in the log.
+        let blocked = (0..64u16)
+            .flat_map(|x| (0..48u16).map(move |y| rc_world::Cell::new(x, y)))
+            .find(|&c| frame.grid.is_blocked(c))
+            .unwrap();
+        goals.publish(stamped(frame.pose_of(blocked))).unwrap();
+        let refused = rosout(s.p.domain, "planner", "goal_pose: no plan").await;
+        assert_eq!(refused.level, rc_ros::ros2_client::log::Log::WARN);
+        goals.publish(goal_pose.clone()).unwrap();
+        let again = timeout("plan", plans.next()).await.unwrap().unwrap().0;
+        assert_eq!(unstamped(again), want);
 
         // The action: each goal's result, as nav2's planner server would give it.
         let call = |g: Goal| {

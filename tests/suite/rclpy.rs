@@ -183,7 +183,10 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
         assert_eq!(params["values"][name], as_rclpy(value), "{name}");
         // `ros2 param describe`: the line --print-parameters prints, and read only
         // (settings are read at start-up).
-        assert_eq!(params["descriptors"][name]["description"], *description, "{name}");
+        assert_eq!(
+            params["descriptors"][name]["description"], *description,
+            "{name}"
+        );
         assert_eq!(params["descriptors"][name]["read_only"], true, "{name}");
         let type_code = match value {
             Value::Bool(_) => 1,

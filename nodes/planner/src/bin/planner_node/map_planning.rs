@@ -174,33 +174,26 @@ impl State {
             self.warn("goal_pose: no start pose yet (publish one on planner/start)".into());
             return;
         };
-        let (path, landscape) = match self.plan(self.settings.method, start, goal.pose).await {
+        // As nav2's planner server: only a plan is published, on the latched `plan`
+        // topic, so a failure never replaces a viewer's last good path.
+        let plan = match self.plan(self.settings.method, start, goal.pose).await {
             Ok((plan, took)) => {
                 self.info(format!(
                     "plan: {} poses, {:.2} m, in {took:?}",
                     plan.path.poses.len(),
                     plan.length
                 ));
-                (plan.path, Some(plan.landscape))
+                plan
             }
             Err(Refusal(code, why)) => {
                 self.warn(format!("goal_pose: no plan (code {code}): {why}"));
-                let header = goal.header.clone();
-                (
-                    Path {
-                        header,
-                        poses: Vec::new(),
-                    },
-                    None,
-                )
+                return;
             }
         };
-        if let Err(e) = self.plans.publish(path) {
+        if let Err(e) = self.plans.publish(plan.path) {
             self.warn(format!("plan: publish failed: {e:?}"));
         }
-        if let Some(l) = landscape
-            && let Err(e) = self.landscapes.publish(l)
-        {
+        if let Err(e) = self.landscapes.publish(plan.landscape) {
             self.warn(format!("planner/map_landscape: publish failed: {e:?}"));
         }
     }
