@@ -4,7 +4,7 @@
   <name>rc_msgs</name>
   <version>0.1.0</version>
   <description>Messages of the river-crossing animat suite (for ros2 topic echo and rosbag2 on machines with ROS 2; the suite itself needs no ROS installation).</description>
-  <maintainer email="maintainers@invalid">river-crossing maintainers</maintainer>
+  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
   <license>MIT OR Apache-2.0</license>
 
   <buildtool_depend>ament_cmake</buildtool_depend>

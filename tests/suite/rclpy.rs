@@ -257,3 +257,134 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
     assert!(stamp > 0 && stamp <= steps * 100_000_000, "{stamp}");
     assert_eq!(g["values"], serde_json::json!([0, 50, 100]));
 }
+
+/// Where tests/run.sh installed `rc_msgs` as ROS 2's rosidl toolchain built it.
+fn rc_msgs_install() -> std::path::PathBuf {
+    let dir = std::env::var("RC_ROS_MSGS").unwrap_or_else(|_| {
+        panic!(
+            "RC_ROS_MSGS is not set: tests/run.sh builds msgs/rc_msgs with rosidl \
+             (tests/interop/build_rc_msgs.sh) and sets it"
+        )
+    });
+    std::path::PathBuf::from(dir)
+}
+
+/// An rclpy process that can import the generated `rc_msgs`.
+fn rclpy_with_rc_msgs(python: &str, p: &Procs, script: &str) -> std::process::Command {
+    let install = rc_msgs_install();
+    let site = std::fs::read_dir(install.join("lib"))
+        .unwrap_or_else(|e| panic!("{}: {e}", install.display()))
+        .filter_map(|e| e.ok().map(|e| e.path().join("site-packages")))
+        .find(|p| p.join("rc_msgs").is_dir())
+        .unwrap_or_else(|| panic!("no rc_msgs Python package under {}", install.display()));
+    let venv = Path::new(python)
+        .parent()
+        .and_then(Path::parent)
+        .expect("RC_PYTHON is VENV/bin/python");
+    let mut cmd = std::process::Command::new(python);
+    cmd.arg(script)
+        .env("PYTHONPATH", site)
+        .env("LD_LIBRARY_PATH", install.join("lib"))
+        .env(
+            "AMENT_PREFIX_PATH",
+            format!("{}:{}", install.display(), venv.display()),
+        )
+        .env("ROS_DOMAIN_ID", p.domain.to_string())
+        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST");
+    cmd
+}
+
+#[test]
+fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let mut p = Procs::new("rclpy-decision", 82);
+    for (label, binary) in [("world", "world_node"), ("planner", "planner_node")] {
+        let cmd = p.command(binary);
+        p.spawn(label, cmd);
+    }
+    let genome = rc_decision::Genome::bridge_builder();
+    let table = p.dir.join("table.json");
+    std::fs::write(&table, rc_suite_tests::table_json(&genome)).unwrap();
+    let report = p.dir.join("rclpy.json");
+    let mut peer = rclpy_with_rc_msgs(
+        &python,
+        &p,
+        concat!(env!("CARGO_MANIFEST_DIR"), "/interop/rclpy_peer.py"),
+    );
+    peer.arg(&table).arg(&report).arg("4");
+    p.spawn("rclpy", peer);
+    let demo = p.dir.join("demo.jsonl");
+    let mut cmd = p.command("evolver_node");
+    cmd.args(["demo", "--seed", "1", "--json"])
+        .arg(&demo)
+        .args([
+            "--ros-args",
+            "-p",
+            "expect_nodes:=2",
+            "-p",
+            "discovery_timeout_ms:=60000",
+        ]);
+    p.run_ok("evolver demo", cmd, 2 * MINUTE);
+    // rclpy answered every decision request: the episodes are the in-process ones.
+    let got: Vec<Value> = std::fs::read_to_string(&demo)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let want: Vec<Value> =
+        rc_suite_tests::demo_in_process(&genome, 1, rc_planner::PlannerKind::Shunting)
+            .into_iter()
+            .map(|(kind, report, path)| {
+                serde_json::json!({ "map": kind.name(), "seed": 1, "report": report, "path": path })
+            })
+            .collect();
+    assert_eq!(got, want);
+    wait_for_file(&p, &report, "rclpy decision node", MINUTE);
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    // It decoded every rc_msgs topic of the demo with the generated types.
+    for topic in [
+        "/episode/spec",
+        "/episode/result",
+        "/world/objects",
+        "/world/state",
+        "/world/move",
+        "/animat/decision",
+        "/planner/landscape",
+        "/planner/next_cell",
+    ] {
+        assert!(
+            r["received"][topic].as_u64().unwrap_or(0) > 0,
+            "nothing decoded on {topic}: {r}"
+        );
+    }
+    assert!(
+        r["landscape_cells"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|ok| *ok == true)
+    );
+    // The results it decoded are the episodes the evolver reported, path and events.
+    let results = r["results"].as_array().unwrap();
+    assert_eq!(results.len(), 4);
+    for (res, d) in results.iter().zip(&got) {
+        assert_eq!(res["steps"], d["report"]["steps"]);
+        assert_eq!(res["bridges"], d["report"]["bridges"]);
+        let path: Vec<Value> = d["path"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| serde_json::json!([c["x"], c["y"]]))
+            .collect();
+        assert_eq!(res["path"], Value::Array(path));
+        assert_eq!(
+            res["events"].as_array().unwrap().len(),
+            d["report"]["events"].as_array().unwrap().len()
+        );
+    }
+    assert_eq!(
+        r["decisions_sent"].as_u64().unwrap(),
+        r["received"]["/world/state"].as_u64().unwrap()
+    );
+}

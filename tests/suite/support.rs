@@ -331,3 +331,25 @@ pub fn documents() -> Vec<PathBuf> {
     out.sort();
     out
 }
+
+/// A genome's decision table as the Python peers (Cyclone DDS, rclpy) read it: by state
+/// index, [action, iota resource, stone, water, trap].
+pub fn table_json(genome: &rc_decision::Genome) -> String {
+    let table = rc_decision::DecisionTable::new(genome);
+    let mut rows = vec![serde_json::Value::Null; 10];
+    for (state, d) in table.iter() {
+        let action = match d.action {
+            rc_world::Action::None => 0,
+            rc_world::Action::PickUp => 1,
+            rc_world::Action::PutDown => -1,
+        };
+        rows[state.index()] = serde_json::json!([
+            action,
+            d.iota.resource.value(),
+            d.iota.stone.value(),
+            d.iota.water.value(),
+            d.iota.trap.value()
+        ]);
+    }
+    serde_json::Value::Array(rows).to_string()
+}

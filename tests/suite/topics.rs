@@ -5,7 +5,7 @@ use std::time::Duration;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{DecisionTable, Genome};
+use rc_decision::Genome;
 use rc_evolver::{Config, Evolution, RunResult};
 use rc_suite_tests::Procs;
 use serde_json::Value;
@@ -319,28 +319,6 @@ fn a_killed_evolver_resumes_from_its_checkpoint_with_the_same_result() {
     assert_eq!(got, in_process_evolution(7, 40));
 }
 
-/// The bridge builder's decision table as the Cyclone peer reads it: by state index,
-/// [action, iota resource, stone, water, trap].
-fn table_json(genome: &Genome) -> String {
-    let table = DecisionTable::new(genome);
-    let mut rows = vec![Value::Null; 10];
-    for (state, d) in table.iter() {
-        let action = match d.action {
-            rc_world::Action::None => 0,
-            rc_world::Action::PickUp => 1,
-            rc_world::Action::PutDown => -1,
-        };
-        rows[state.index()] = serde_json::json!([
-            action,
-            d.iota.resource.value(),
-            d.iota.stone.value(),
-            d.iota.water.value(),
-            d.iota.trap.value()
-        ]);
-    }
-    Value::Array(rows).to_string()
-}
-
 #[test]
 fn cyclone_dds_sees_the_topics_and_plays_the_decision_node() {
     let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
@@ -351,7 +329,7 @@ fn cyclone_dds_sees_the_topics_and_plays_the_decision_node() {
     }
     let genome = Genome::bridge_builder();
     let table = p.dir.join("table.json");
-    std::fs::write(&table, table_json(&genome)).unwrap();
+    std::fs::write(&table, rc_suite_tests::table_json(&genome)).unwrap();
     let report = p.dir.join("cyclone.json");
     let mut peer = std::process::Command::new(&python);
     peer.arg(concat!(
