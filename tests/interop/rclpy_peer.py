@@ -1,5 +1,5 @@
 """rclpy (ROS 2 Jazzy on rmw_fastrtps_cpp) playing the decision node with the rc_msgs types
-that ROS 2's own rosidl toolchain generated from msgs/rc_msgs (tests/interop/build_rc_msgs.sh).
+that ROS 2's own rosidl toolchain generated from msgs/rc_msgs (tests/interop/build_ros_msgs.sh).
 
 Usage: rclpy_peer.py TABLE_JSON REPORT_JSON EPISODES ; ROS_DOMAIN_ID selects the domain.
 

@@ -523,3 +523,97 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     assert!(want.len() > 50);
     assert_eq!(report["positions"].as_array().unwrap(), &want);
 }
+
+/// A map as `tests/interop/rclpy_nav2_client.py` takes it.
+fn map_json(
+    m: &OccupancyGrid,
+    goals: serde_json::Value,
+    topic_goal: serde_json::Value,
+) -> serde_json::Value {
+    let o = m.info.origin;
+    serde_json::json!({
+        "width": m.info.width,
+        "height": m.info.height,
+        "resolution": m.info.resolution,
+        "origin": [o.position.x, o.position.y, o.orientation.z, o.orientation.w],
+        "data": m.data,
+        "goals": goals,
+        "topic_goal": topic_goal,
+    })
+}
+
+/// A path as the rclpy client reports it: `[x, y, z, qx, qy, qz, qw]` per pose.
+fn path_json(p: &Path) -> serde_json::Value {
+    p.poses
+        .iter()
+        .map(|s| {
+            let (q, r) = (s.pose.position, s.pose.orientation);
+            serde_json::json!([q.x, q.y, q.z, r.x, r.y, r.z, r.w])
+        })
+        .collect()
+}
+
+/// rclpy (ROS 2 Jazzy on Fast DDS) as nav2's map server, as a navigator calling
+/// `ComputePathToPose` with its `ActionClient` (nav2_msgs built by rosidl), and as RViz
+/// planning over `planner/start`, `goal_pose` and `plan`: every path is the one planned in
+/// process, on a 60 x 60 map (a result in one datagram) and on a 900 x 900 one (a result
+/// above 64 KiB, fragmented).
+#[test]
+fn rclpy_serves_maps_and_calls_nav2s_action() {
+    let mut p = Procs::new("map-planning-rclpy", 91);
+    let ns = format!("{NS}_rclpy");
+    let mut planner = p.command("planner_node");
+    planner.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
+    p.spawn("planner", planner);
+    let small = random_map(60, 60, &[(1, 1), (58, 57)]);
+    let big = random_map(900, 900, &[(0, 0), (899, 899)]);
+    // The poses the client sends: cell centres, no rotation.
+    let at = |m: &OccupancyGrid, x: u16, y: u16| {
+        let frame = MapFrame::from_msg(m, &OccupancyRules::default()).unwrap();
+        let mut pose = frame.pose_of(rc_world::Cell::new(x, y));
+        pose.orientation = Quaternion::default();
+        pose
+    };
+    let xy = |pose: &Pose| serde_json::json!([pose.position.x, pose.position.y]);
+    let (s0, g0) = (at(&small, 1, 1), at(&small, 58, 57));
+    let (s1, g1) = (at(&big, 0, 0), at(&big, 899, 899));
+    let request = serde_json::json!({ "maps": [
+        map_json(
+            &small,
+            serde_json::json!([{ "start": xy(&s0), "goal": xy(&g0), "planner_id": "" }]),
+            serde_json::json!([xy(&s0), xy(&g0)]),
+        ),
+        map_json(
+            &big,
+            serde_json::json!([{ "start": xy(&s1), "goal": xy(&g1), "planner_id": "wavefront" }]),
+            serde_json::Value::Null,
+        ),
+    ]});
+    let request_path = p.dir.join("request.json");
+    let report_path = p.dir.join("report.json");
+    std::fs::write(&request_path, request.to_string()).unwrap();
+    let mut client = rc_suite_tests::rclpy("rclpy_nav2_client.py", p.domain);
+    client.arg(&ns).arg(&request_path).arg(&report_path);
+    p.run_ok("rclpy nav2 client", client, Duration::from_secs(240));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report_path).unwrap()).unwrap();
+    assert_eq!(r["errors"], serde_json::json!([]));
+    let small_plan = planned_on(&small, PlannerKind::Shunting, &s0, &g0).unwrap();
+    let big_plan = planned_on(&big, PlannerKind::Wavefront, &s1, &g1).unwrap();
+    // The result does not fit one datagram: RustDDS fragments it.
+    let bytes = rc_msgs::to_cdr(&big_plan).unwrap().len();
+    assert!(bytes > 65_536, "{bytes} bytes");
+    let action = r["action"].as_array().unwrap();
+    assert_eq!(action.len(), 2);
+    for (got, want) in action.iter().zip([&small_plan, &big_plan]) {
+        assert_eq!(
+            (got["error_code"].as_u64(), got["error_msg"].as_str()),
+            (Some(0), Some(""))
+        );
+        assert_eq!(got["frame"], "map");
+        assert_eq!(got["path"], path_json(want));
+    }
+    let topic = r["topic"].as_array().unwrap();
+    assert_eq!(topic.len(), 1);
+    assert_eq!(topic[0]["path"], path_json(&small_plan));
+}

@@ -63,21 +63,11 @@ fn as_rclpy(v: &Value) -> Value {
 
 #[test]
 fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
-    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
     let mut p = Procs::new("rclpy", 81);
     p.suite();
     let report = p.dir.join("rclpy.json");
-    let mut probe = std::process::Command::new(&python);
-    probe
-        .arg(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/interop/rclpy_probe.py"
-        ))
-        .arg(&report)
-        .args(["world", "decision", "planner"])
-        .env("ROS_DOMAIN_ID", p.domain.to_string())
-        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
-        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST");
+    let mut probe = rc_suite_tests::rclpy("rclpy_probe.py", p.domain);
+    probe.arg(&report).args(["world", "decision", "planner"]);
     p.spawn("rclpy", probe);
     let ready = report.with_extension("json.ready");
     wait_for_file(&p, &ready, "rclpy", MINUTE);
@@ -258,46 +248,8 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
     assert_eq!(g["values"], serde_json::json!([0, 50, 100]));
 }
 
-/// Where tests/run.sh installed `rc_msgs` as ROS 2's rosidl toolchain built it.
-fn rc_msgs_install() -> std::path::PathBuf {
-    let dir = std::env::var("RC_ROS_MSGS").unwrap_or_else(|_| {
-        panic!(
-            "RC_ROS_MSGS is not set: tests/run.sh builds msgs/rc_msgs with rosidl \
-             (tests/interop/build_rc_msgs.sh) and sets it"
-        )
-    });
-    std::path::PathBuf::from(dir)
-}
-
-/// An rclpy process that can import the generated `rc_msgs`.
-fn rclpy_with_rc_msgs(python: &str, p: &Procs, script: &str) -> std::process::Command {
-    let install = rc_msgs_install();
-    let site = std::fs::read_dir(install.join("lib"))
-        .unwrap_or_else(|e| panic!("{}: {e}", install.display()))
-        .filter_map(|e| e.ok().map(|e| e.path().join("site-packages")))
-        .find(|p| p.join("rc_msgs").is_dir())
-        .unwrap_or_else(|| panic!("no rc_msgs Python package under {}", install.display()));
-    let venv = Path::new(python)
-        .parent()
-        .and_then(Path::parent)
-        .expect("RC_PYTHON is VENV/bin/python");
-    let mut cmd = std::process::Command::new(python);
-    cmd.arg(script)
-        .env("PYTHONPATH", site)
-        .env("LD_LIBRARY_PATH", install.join("lib"))
-        .env(
-            "AMENT_PREFIX_PATH",
-            format!("{}:{}", install.display(), venv.display()),
-        )
-        .env("ROS_DOMAIN_ID", p.domain.to_string())
-        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
-        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST");
-    cmd
-}
-
 #[test]
 fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
-    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
     let mut p = Procs::new("rclpy-decision", 82);
     for (label, binary) in [("world", "world_node"), ("planner", "planner_node")] {
         let cmd = p.command(binary);
@@ -307,11 +259,7 @@ fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
     let table = p.dir.join("table.json");
     std::fs::write(&table, rc_suite_tests::table_json(&genome)).unwrap();
     let report = p.dir.join("rclpy.json");
-    let mut peer = rclpy_with_rc_msgs(
-        &python,
-        &p,
-        concat!(env!("CARGO_MANIFEST_DIR"), "/interop/rclpy_peer.py"),
-    );
+    let mut peer = rc_suite_tests::rclpy("rclpy_peer.py", p.domain);
     peer.arg(&table).arg(&report).arg("4");
     p.spawn("rclpy", peer);
     let demo = p.dir.join("demo.jsonl");

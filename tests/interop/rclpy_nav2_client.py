@@ -1,0 +1,117 @@
+"""rclpy (ROS 2 Jazzy on rmw_fastrtps_cpp) as nav2's map server, navigator and RViz: it
+serves maps, asks the planner for paths with rclpy's ActionClient on nav2's
+ComputePathToPose (nav2_msgs built by tests/interop/build_ros_msgs.sh), and plans over the
+topics (planner/start and goal_pose in, plan out).
+
+Usage: rclpy_nav2_client.py NAMESPACE REQUEST_JSON REPORT_JSON ; ROS_DOMAIN_ID selects the
+domain. REQUEST_JSON: {"maps": [{"width", "height", "resolution", "origin": [x, y, qz, qw],
+"data", "goals": [{"start": [x, y], "goal": [x, y], "planner_id"}], "topic_goal": [[x, y],
+[x, y]] or null}]}. Each map is published (latched, as map_server does), then each goal
+asked by the action and, if given, the topic goal. Every wait is bounded (60 s); REPORT_JSON
+lists every path as [[x, y, z, qx, qy, qz, qw], ...] with its error code.
+"""
+
+import json
+import os
+import sys
+import time
+
+import rclpy
+from rclpy.action import ActionClient
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import OccupancyGrid, Path
+from nav2_msgs.action import ComputePathToPose
+
+LIMIT = 60.0
+
+
+def spin_until(node, done, seconds=LIMIT):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        if done():
+            return True
+        rclpy.spin_once(node, timeout_sec=0.05)
+    return done()
+
+
+def pose(xy, frame="map"):
+    p = PoseStamped()
+    p.header.frame_id = frame
+    p.pose.position.x, p.pose.position.y = float(xy[0]), float(xy[1])
+    p.pose.orientation.w = 1.0
+    return p
+
+
+def poses(path):
+    return [
+        [p.pose.position.x, p.pose.position.y, p.pose.position.z,
+         p.pose.orientation.x, p.pose.orientation.y, p.pose.orientation.z, p.pose.orientation.w]
+        for p in path.poses
+    ]
+
+
+def main():
+    ns, request_path, report_path = sys.argv[1], sys.argv[2], sys.argv[3]
+    request = json.load(open(request_path))
+    rclpy.init()
+    node = rclpy.create_node("rclpy_nav2_client")
+    latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    maps = node.create_publisher(OccupancyGrid, f"{ns}/map", latched)
+    starts = node.create_publisher(PoseStamped, f"{ns}/planner/start", latched)
+    goals = node.create_publisher(PoseStamped, f"{ns}/goal_pose", QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
+    plans = []
+    node.create_subscription(Path, f"{ns}/plan", lambda m: plans.append(m), latched)
+    action = ActionClient(node, ComputePathToPose, f"{ns}/compute_path_to_pose")
+    report = {"errors": [], "action": [], "topic": []}
+
+    def fail(why):
+        report["errors"].append(why)
+
+    if not action.wait_for_server(timeout_sec=LIMIT):
+        fail("no ComputePathToPose server")
+    for m in request["maps"]:
+        grid = OccupancyGrid()
+        grid.header.frame_id = "map"
+        grid.info.width, grid.info.height, grid.info.resolution = m["width"], m["height"], m["resolution"]
+        ox, oy, qz, qw = m["origin"]
+        grid.info.origin.position.x, grid.info.origin.position.y = ox, oy
+        grid.info.origin.orientation.z, grid.info.origin.orientation.w = qz, qw
+        grid.data = m["data"]
+        maps.publish(grid)
+        # The planner says nothing when it has a map; give it the time to take it.
+        spin_until(node, lambda: False, 2.0 + m["width"] * m["height"] / 200000.0)
+        for g in m["goals"]:
+            goal = ComputePathToPose.Goal()
+            goal.goal, goal.start = pose(g["goal"]), pose(g["start"])
+            goal.planner_id, goal.use_start = g["planner_id"], True
+            sent = action.send_goal_async(goal)
+            if not spin_until(node, sent.done) or not sent.result().accepted:
+                fail(f"goal not accepted: {g}")
+                continue
+            result = sent.result().get_result_async()
+            if not spin_until(node, result.done):
+                fail(f"no result within {LIMIT} s: {g}")
+                continue
+            r = result.result().result
+            report["action"].append({"error_code": r.error_code, "error_msg": r.error_msg, "path": poses(r.path),
+                                     "frame": r.path.header.frame_id})
+        if m.get("topic_goal"):
+            start, goal = m["topic_goal"]
+            before = len(plans)
+            starts.publish(pose(start))
+            spin_until(node, lambda: False, 0.5)
+            goals.publish(pose(goal))
+            if not spin_until(node, lambda: len(plans) > before):
+                fail("no plan on the plan topic")
+            else:
+                report["topic"].append({"path": poses(plans[-1]), "frame": plans[-1].header.frame_id})
+    with open(report_path + ".tmp", "w") as f:
+        json.dump(report, f)
+    os.rename(report_path + ".tmp", report_path)
+    node.destroy_node()
+    rclpy.shutdown()
+
+
+if __name__ == "__main__":
+    main()
