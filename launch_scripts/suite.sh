@@ -128,7 +128,8 @@ cat <<EOF
 == where to look
    occupancy grid   $p/world/occupancy   (nav_msgs/msg/OccupancyGrid, frame map: Foxglove, RViz)
    animat, path     $p/world/animat      (visualization_msgs/msg/MarkerArray)
-   landscape        $p/planner/landscape (rc_msgs/msg/ActivityLandscape)
+   landscape        $p/planner/landscape_grid (nav_msgs/msg/OccupancyGrid on a log scale: Foxglove, RViz)
+                    $p/planner/landscape (rc_msgs/msg/ActivityLandscape, the exact values)
    plans on a map   $p/map + $p/planner/start + $p/goal_pose -> $p/plan (nav_msgs/msg/Path);
                     nav2's action $p/compute_path_to_pose
    results          $p/episode/result    (rc_msgs/msg/EpisodeResult)

@@ -97,6 +97,7 @@ topics! {
     Clock => "clock",
     Decision => "decision",
     Landscape => "landscape",
+    LandscapeGrid => "landscape_grid",
     NextCell => "next_cell",
     Window => "window",
     Map => "map",

@@ -3,7 +3,7 @@
 
 Usage: rclpy_probe.py REPORT NODE... ; ROS_DOMAIN_ID selects the domain. It waits (30 s at
 most) for every NODE, records the graph and the planner's parameters, then listens to
-/clock, /world/animat and /rosout until the file REPORT.stop appears (or 120 s pass), then
+/clock, /world/animat, /planner/landscape_grid and /rosout until the file REPORT.stop appears (or 120 s pass), then
 joins /world/occupancy late (transient local), and writes REPORT as JSON. REPORT.ready
 appears once it listens. Every wait is bounded; a timeout is written into the report.
 """
@@ -116,6 +116,13 @@ def main():
         lambda m: markers.append(sorted({mk.header.frame_id for mk in m.markers})),
         reliable,
     )
+    landscape_grids = []
+    node.create_subscription(
+        OccupancyGrid,
+        "/planner/landscape_grid",
+        lambda m: landscape_grids.append([m.header.frame_id, m.info.width, m.info.height, len(m.data), min(m.data)]),
+        reliable,
+    )
     latched = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
     node.create_subscription(Log, "/rosout", lambda m: logs.append([m.name, m.level, m.msg]), latched)
     spin_until(node, lambda: False, 1.0)
@@ -150,6 +157,7 @@ def main():
         "parameters": params,
         "clock": clock,
         "markers": markers,
+        "landscape_grids": landscape_grids,
         "rosout": logs,
         "occupancy": grids,
     }

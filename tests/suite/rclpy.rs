@@ -216,6 +216,19 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
     assert_eq!(clock.last().copied(), Some(steps * 100_000_000));
     assert!(clock.len() as u64 > steps / 2, "{} of {steps}", clock.len());
 
+    // /planner/landscape_grid: a standard grid per move, on the world's 20 x 20 geometry.
+    let landscapes = r["landscape_grids"].as_array().unwrap();
+    assert!(
+        landscapes.len() as u64 > steps / 2,
+        "{} of {steps}",
+        landscapes.len()
+    );
+    assert!(
+        landscapes
+            .iter()
+            .all(|l| l[0] == "map" && l[1] == 20 && l[2] == 20 && l[3] == 400)
+    );
+
     // /world/animat: markers in frame map; /rosout: each node's start-up line.
     let markers = r["markers"].as_array().unwrap();
     assert!(!markers.is_empty());

@@ -11,6 +11,8 @@ use rc_decision::{ClassIota, Iota};
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
 use rc_msgs::parameters::{Described, leaves, nested};
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
+use rc_msgs::standard::geometry_msgs::Pose;
+use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid};
 use rc_world::{Cell, Grid};
 use serde::{Deserialize, Serialize};
 
@@ -20,7 +22,7 @@ use crate::params::{ParamError, ShuntingParams};
 use crate::planner::{Planner, PlannerKind};
 
 /// The planner node's settings (its ROS parameters).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSettings {
     /// Which planner answers: `-p method:=wavefront` makes this node the wavefront
@@ -29,6 +31,20 @@ pub struct PlannerSettings {
     pub shunting: ShuntingParams,
     /// How a `map`'s occupancy values become obstacles (`-p grid.occupied:=50`).
     pub grid: crate::occupancy::OccupancyRules,
+    /// Publish each landscape also as a standard grid ([`landscape_grid`]), for viewers;
+    /// off, an evolution over topics sends a message less per move.
+    pub viewer_topics: bool,
+}
+
+impl Default for PlannerSettings {
+    fn default() -> Self {
+        PlannerSettings {
+            method: PlannerKind::default(),
+            shunting: ShuntingParams::default(),
+            grid: crate::occupancy::OccupancyRules::default(),
+            viewer_topics: true,
+        }
+    }
 }
 
 impl Described for PlannerSettings {
@@ -39,6 +55,10 @@ impl Described for PlannerSettings {
         )])
         .chain(nested::<ShuntingParams>("shunting"))
         .chain(nested::<crate::occupancy::OccupancyRules>("grid"))
+        .chain(leaves(&[(
+            "viewer_topics",
+            "Publish each landscape also on planner/landscape_grid (a grid RViz and Foxglove draw).",
+        )]))
         .collect()
     }
 }
@@ -72,6 +92,43 @@ pub struct PlannerNode {
     last: Option<(u64, ClassIota, Landscape)>,
     waiting: Waiting<Early>,
     drops: DropCounts,
+}
+
+/// Decades below the peak that [`landscape_grid`] spans.
+const DECADES: f64 = 12.0;
+
+/// A landscape as a standard grid that RViz and Foxglove draw, aligned with the world's
+/// `world/occupancy` (`rc_world::lockstep::occupancy`: its header, 1 m cells, the origin at
+/// the corner, rows from the bottom): 0 at the peak activity to 99 at `1e-12` of it or
+/// less, on a log scale, as the paper's Fig. 2 shades it; 100 where the activity is
+/// negative; -1 (unknown) where it is zero.
+pub fn landscape_grid(l: &ActivityLandscape) -> OccupancyGrid {
+    let (w, h) = (l.width as usize, l.height as usize);
+    let peak = l.activity.iter().copied().fold(0.0f64, f64::max);
+    let mut data = Vec::with_capacity(w * h);
+    for row in (0..h).rev() {
+        for &v in l.activity.get(row * w..(row + 1) * w).unwrap_or(&[]) {
+            data.push(if v < 0.0 {
+                100
+            } else if v > 0.0 && peak > 0.0 {
+                let decades = -(v / peak).log10();
+                (99.0 * (decades / DECADES).min(1.0)).round() as i8
+            } else {
+                -1
+            });
+        }
+    }
+    OccupancyGrid {
+        info: MapMetaData {
+            map_load_time: l.header.stamp,
+            resolution: 1.0,
+            width: u32::from(l.width),
+            height: u32::from(l.height),
+            origin: Pose::default(),
+        },
+        header: l.header.clone(),
+        data,
+    }
 }
 
 /// An answer: the landscape, then the next cell.
@@ -338,5 +395,76 @@ impl PlannerNode {
         };
         self.answered = Some((landscape.clone(), next.clone()));
         Some((landscape, next))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rc_decision::{ClassIota, Iota};
+    use rc_msgs::standard::builtin_interfaces::Time;
+    use rc_msgs::standard::std_msgs::Header;
+    use rc_world::Class;
+
+    use crate::field::{Inputs, Shunting};
+
+    fn header() -> Header {
+        Header {
+            stamp: Time::from_nanos(1_300_000_000),
+            frame_id: "map".into(),
+        }
+    }
+
+    #[test]
+    fn the_landscape_grid_lies_on_the_worlds_occupancy_grid() {
+        // A river down column 2, the resource at the east end of row 0.
+        let mut grid = Grid::new(5, 3, Class::Grass).unwrap();
+        for y in 0..3 {
+            grid.set(Cell::new(2, y), Class::Water);
+        }
+        grid.set(Cell::new(4, 0), Class::Resource);
+        let iota = ClassIota {
+            resource: Iota::Positive,
+            stone: Iota::Zero,
+            water: Iota::Negative,
+            trap: Iota::Negative,
+        };
+        let params = ShuntingParams::default();
+        let field = Shunting::new(5, 3, params).unwrap();
+        let mut land = field.landscape();
+        field.settle(&Inputs::from_grid(&grid, &iota, &params), &mut land);
+        let msg = ActivityLandscape {
+            header: header(),
+            width: 5,
+            height: 3,
+            activity: land.to_vec(),
+            ..ActivityLandscape::default()
+        };
+        let g = landscape_grid(&msg);
+        let o = rc_world::lockstep::occupancy(&grid, header());
+        assert_eq!((&g.header, &g.info), (&o.header, &o.info));
+        // The river is negative where the world draws it; the resource is the peak.
+        for (i, (&a, &b)) in g.data.iter().zip(&o.data).enumerate() {
+            assert_eq!(a == 100, b == 100, "cell {i}: {a} against {b}");
+        }
+        let resource = (3 - 1) * 5 + 4;
+        assert_eq!(g.data[resource], 0);
+    }
+
+    #[test]
+    fn the_landscape_grid_shades_twelve_decades() {
+        let msg = ActivityLandscape {
+            header: header(),
+            width: 6,
+            height: 1,
+            activity: vec![2.0, 2e-6, 0.0, -1.0, 2e-13, 2.0 * 10f64.powf(-0.5)],
+            ..ActivityLandscape::default()
+        };
+        assert_eq!(landscape_grid(&msg).data, [0, 50, -1, 100, 99, 4]);
+        let flat = ActivityLandscape {
+            activity: vec![0.0; 6],
+            ..msg
+        };
+        assert_eq!(landscape_grid(&flat).data, [-1; 6]);
     }
 }

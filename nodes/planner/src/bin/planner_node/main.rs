@@ -13,7 +13,8 @@ use clap::Parser;
 use futures::StreamExt;
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
-use rc_planner::lockstep::{PlannerNode, PlannerSettings};
+use rc_msgs::standard::nav_msgs::OccupancyGrid;
+use rc_planner::lockstep::{PlannerNode, PlannerSettings, landscape_grid};
 use rc_ros::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 
@@ -47,6 +48,7 @@ async fn run() -> Result<()> {
     let decisions = node.subscription::<Decision>(Topic::Decision)?;
     let states = node.subscription::<AnimatState>(Topic::Move)?;
     let landscapes = node.publisher::<ActivityLandscape>(Topic::Landscape)?;
+    let grids_out = node.publisher::<OccupancyGrid>(Topic::LandscapeGrid)?;
     let next_cells = node.publisher::<NextCell>(Topic::NextCell)?;
     // Plans on a map (map, goal_pose, nav2's compute_path_to_pose) beside the RC task.
     let (log, mut map_log) = tokio::sync::mpsc::unbounded_channel();
@@ -70,11 +72,17 @@ async fn run() -> Result<()> {
         };
         if let Some(answers) = node.handled(handled, &mut undecodable) {
             for (landscape, next) in answers {
-                // The answer first (the world waits for it), then the landscape.
+                // The answer first (the world waits for it), then the landscape, then
+                // (for viewers) the landscape as a grid.
+                let grid = settings.viewer_topics.then(|| landscape_grid(&landscape));
                 let r = next_cells
                     .publish(next)
                     .map_err(|e| format!("{e:?}"))
-                    .and_then(|()| landscapes.publish(landscape).map_err(|e| format!("{e:?}")));
+                    .and_then(|()| landscapes.publish(landscape).map_err(|e| format!("{e:?}")))
+                    .and_then(|()| match grid {
+                        Some(g) => grids_out.publish(g).map_err(|e| format!("{e:?}")),
+                        None => Ok(()),
+                    });
                 if let Err(e) = r {
                     node.warn(&format!("publish failed: {e}"));
                 }
