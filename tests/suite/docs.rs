@@ -282,13 +282,28 @@ fn sources() -> Vec<PathBuf> {
     out
 }
 
+/// Whether `path` is in a clean clone: tracked by git (a file, or a folder holding one), or
+/// ignored, which is what the commands' outputs are (`results/replicate.json`), so that a
+/// file that exists only here does not pass.
+fn in_a_clean_clone(path: &str) -> bool {
+    let git = |args: &[&str]| {
+        std::process::Command::new("git")
+            .current_dir(ROOT)
+            .args(args)
+            .output()
+            .expect("git runs")
+    };
+    let tracked = git(&["ls-files", "--", path]);
+    !tracked.stdout.is_empty() || git(&["check-ignore", "-q", "--", path]).status.success()
+}
+
 #[test]
 fn every_file_the_docs_name_exists() {
     let mut missing = Vec::new();
     for doc in documents().into_iter().chain(sources()) {
         let text = std::fs::read_to_string(Path::new(ROOT).join(&doc)).unwrap();
         for (line, path) in quoted_paths(&text) {
-            if !Path::new(ROOT).join(&path).exists() {
+            if !in_a_clean_clone(&path) {
                 missing.push(format!("{}:{line}: {path}", doc.display()));
             }
         }
