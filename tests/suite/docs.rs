@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use rc_suite_tests::{ROOT, documents};
+use rc_suite_tests::{ROOT, documents, files_under};
 
 /// The targets of the inline links `[text](target)` outside code blocks and code spans.
 fn links(text: &str) -> Vec<String> {
@@ -265,23 +265,6 @@ fn quoted_paths(text: &str) -> Vec<(usize, String)> {
     out
 }
 
-/// The Rust sources of the workspace (their doc comments name files too).
-fn sources() -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut dirs: Vec<PathBuf> = ["msgs", "nodes", "tests"].map(PathBuf::from).into();
-    while let Some(d) = dirs.pop() {
-        for e in std::fs::read_dir(Path::new(ROOT).join(&d)).unwrap() {
-            let p = d.join(e.unwrap().file_name());
-            if Path::new(ROOT).join(&p).is_dir() {
-                dirs.push(p);
-            } else if p.extension().is_some_and(|x| x == "rs") {
-                out.push(p);
-            }
-        }
-    }
-    out
-}
-
 /// Whether `path` is in a clean clone: tracked by git (a file, or a folder holding one), or
 /// ignored, which is what the commands' outputs are (`results/replicate.json`), so that a
 /// file that exists only here does not pass.
@@ -300,7 +283,11 @@ fn in_a_clean_clone(path: &str) -> bool {
 #[test]
 fn every_file_the_docs_name_exists() {
     let mut missing = Vec::new();
-    for doc in documents().into_iter().chain(sources()) {
+    // Rust sources too: their doc comments name files.
+    for doc in documents()
+        .into_iter()
+        .chain(files_under(&["msgs", "nodes", "tests"], "rs"))
+    {
         let text = std::fs::read_to_string(Path::new(ROOT).join(&doc)).unwrap();
         for (line, path) in quoted_paths(&text) {
             if !in_a_clean_clone(&path) {

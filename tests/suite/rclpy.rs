@@ -293,14 +293,7 @@ fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    let want: Vec<Value> =
-        rc_suite_tests::demo_in_process(&genome, 1, rc_planner::PlannerKind::Shunting)
-            .into_iter()
-            .map(|(kind, report, path)| {
-                serde_json::json!({ "map": kind.name(), "seed": 1, "report": report, "path": path })
-            })
-            .collect();
-    assert_eq!(got, want);
+    assert_eq!(got, rc_suite_tests::demo_lines(&genome, 1));
     wait_for_file(&p, &report, "rclpy decision node", MINUTE);
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     // It decoded every rc_msgs topic of the demo with the generated types.

@@ -285,6 +285,17 @@ pub fn demo_in_process(
     .collect()
 }
 
+/// [`demo_in_process`] with the shunting planner as `evolver_node demo --json` writes it:
+/// one JSON line per episode.
+pub fn demo_lines(genome: &rc_decision::Genome, seed: u64) -> Vec<serde_json::Value> {
+    demo_in_process(genome, seed, rc_planner::PlannerKind::Shunting)
+        .into_iter()
+        .map(|(kind, report, path)| {
+            serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path })
+        })
+        .collect()
+}
+
 /// The committed champion genome (`launch_scripts/champion.json`).
 pub fn champion() -> rc_decision::Genome {
     let text = std::fs::read_to_string(concat!(
@@ -307,23 +318,31 @@ pub const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 /// the READMEs of the crates, launch scripts and bags.
 pub fn documents() -> Vec<PathBuf> {
     let mut out = vec![PathBuf::from("README.md")];
-    let mut dirs = vec![PathBuf::from("docs")];
-    while let Some(d) = dirs.pop() {
-        for e in std::fs::read_dir(Path::new(ROOT).join(&d)).unwrap() {
-            let p = d.join(e.unwrap().file_name());
-            if Path::new(ROOT).join(&p).is_dir() {
-                dirs.push(p);
-            } else if p.extension().is_some_and(|x| x == "md") {
-                out.push(p);
-            }
-        }
-    }
+    out.extend(files_under(&["docs"], "md"));
     for dir in ["nodes", "."] {
         for e in std::fs::read_dir(Path::new(ROOT).join(dir)).unwrap() {
             let p = Path::new(dir)
                 .join(e.unwrap().file_name())
                 .join("README.md");
             if Path::new(ROOT).join(&p).is_file() && p != Path::new("./README.md") {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Every file ending in `.ext` below `dirs`, relative to [`ROOT`].
+pub fn files_under(dirs: &[&str], ext: &str) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut todo: Vec<PathBuf> = dirs.iter().map(PathBuf::from).collect();
+    while let Some(d) = todo.pop() {
+        for e in std::fs::read_dir(Path::new(ROOT).join(&d)).unwrap() {
+            let p = d.join(e.unwrap().file_name());
+            if Path::new(ROOT).join(&p).is_dir() {
+                todo.push(p);
+            } else if p.extension().is_some_and(|x| x == ext) {
                 out.push(p);
             }
         }

@@ -12,16 +12,6 @@ use serde_json::Value;
 
 const MINUTE: Duration = Duration::from_secs(60);
 
-/// What `evolver_node demo` must print for a genome: the in-process runs.
-fn in_process_demo(genome: &Genome, seed: u64) -> Vec<Value> {
-    rc_suite_tests::demo_in_process(genome, seed, rc_planner::PlannerKind::Shunting)
-        .into_iter()
-        .map(|(kind, report, path)| {
-            serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path })
-        })
-        .collect()
-}
-
 fn lines(path: &std::path::Path) -> Vec<Value> {
     std::fs::read_to_string(path)
         .unwrap()
@@ -41,7 +31,7 @@ fn a_bridge_builder_over_topics_plays_exactly_as_in_process() {
             .arg(&out);
         p.run_ok("evolver demo", cmd, MINUTE);
         let got = lines(&out);
-        let want = in_process_demo(&Genome::bridge_builder(), seed);
+        let want = rc_suite_tests::demo_lines(&Genome::bridge_builder(), seed);
         assert_eq!(got, want, "seed {seed}");
         // Map 3 is bridged and solved; the Fig. 5 wall moved during the episode.
         assert_eq!(got[2]["report"]["outcome"], "success");
@@ -75,7 +65,7 @@ fn several_genomes_over_topics_play_exactly_as_in_process() {
             .arg(&out);
         p.run_ok("evolver demo", cmd, MINUTE);
         let got = lines(&out);
-        assert_eq!(got, in_process_demo(genome, 5), "genome {i}");
+        assert_eq!(got, rc_suite_tests::demo_lines(genome, 5), "genome {i}");
         outcomes.extend(
             got.iter()
                 .map(|l| l["report"]["outcome"].as_str().unwrap().to_string()),
@@ -350,7 +340,7 @@ fn cyclone_dds_sees_the_topics_and_plays_the_decision_node() {
     ]);
     p.run_ok("evolver demo", cmd, 2 * MINUTE);
     // Cyclone answered every decision request: the episodes are the in-process ones.
-    assert_eq!(lines(&out), in_process_demo(&genome, 1));
+    assert_eq!(lines(&out), rc_suite_tests::demo_lines(&genome, 1));
     let deadline = std::time::Instant::now() + MINUTE;
     while !report.exists() {
         assert!(
