@@ -412,3 +412,108 @@ pub fn rclpy(script: &str, domain: u16) -> Command {
     .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST");
     cmd
 }
+
+/// Hosts on a private LAN of their own, for one test: network namespaces, each held by a
+/// sleeping process, joined by veth pairs to a bridge in a namespace of its own, with
+/// private test addresses `10.77.<lan>.<k + 1>/24`. Nothing touches the test's own
+/// namespace; dropping it kills the holders by id, which removes every interface with
+/// them. Needs root (tests/run.sh runs the tests as root in a private namespace).
+pub struct Hosts {
+    switch: Child,
+    hosts: Vec<Child>,
+}
+
+/// Starts a process holding a new network namespace, once it is in it.
+fn holder() -> Child {
+    let own = std::fs::read_link("/proc/self/ns/net").expect("a network namespace");
+    let mut child = Command::new("unshare")
+        .args(["-n", "sleep", "3600"])
+        .stdin(Stdio::null())
+        .spawn()
+        .expect("unshare starts (util-linux)");
+    let start = Instant::now();
+    loop {
+        let ns = std::fs::read_link(format!("/proc/{}/ns/net", child.id()));
+        if ns.is_ok_and(|ns| ns != own) {
+            return child;
+        }
+        if start.elapsed() > Duration::from_secs(10) {
+            child.kill().ok();
+            child.wait().ok();
+            panic!("unshare -n made no network namespace within 10 s (the hosts tests need root)");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+impl Hosts {
+    pub fn new(lan: u8, count: usize) -> Hosts {
+        let switch = holder();
+        let hosts: Vec<Child> = (0..count).map(|_| holder()).collect();
+        let run = |pid: u32, script: &str| {
+            let out = Command::new("nsenter")
+                .args(["-t", &pid.to_string(), "-n", "sh", "-ec", script])
+                .output()
+                .expect("nsenter runs (util-linux)");
+            assert!(
+                out.status.success(),
+                "{script}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        };
+        run(
+            switch.id(),
+            "ip link set lo up; ip link add br0 type bridge; ip link set br0 up",
+        );
+        for (k, host) in hosts.iter().enumerate() {
+            run(
+                switch.id(),
+                &format!(
+                    "ip link add h{k} type veth peer name eth0 netns {}; \
+                     ip link set h{k} master br0; ip link set h{k} up",
+                    host.id()
+                ),
+            );
+            run(
+                host.id(),
+                &format!(
+                    "ip link set lo up; ip link set lo multicast on; \
+                     ip addr add 10.77.{lan}.{}/24 dev eth0; ip link set eth0 up",
+                    k + 1
+                ),
+            );
+        }
+        Hosts { switch, hosts }
+    }
+
+    /// `cmd` (its program, arguments, environment and folder) run on host `k`.
+    pub fn on(&self, k: usize, cmd: &Command) -> Command {
+        let mut out = Command::new("nsenter");
+        out.args(["-t", &self.hosts[k].id().to_string(), "-n", "--"])
+            .arg(cmd.get_program())
+            .args(cmd.get_args());
+        for (key, value) in cmd.get_envs() {
+            match value {
+                Some(v) => out.env(key, v),
+                None => out.env_remove(key),
+            };
+        }
+        if let Some(dir) = cmd.get_current_dir() {
+            out.current_dir(dir);
+        }
+        out
+    }
+}
+
+impl Drop for Hosts {
+    fn drop(&mut self) {
+        for child in self
+            .hosts
+            .iter_mut()
+            .chain(std::iter::once(&mut self.switch))
+        {
+            child.kill().ok();
+            child.wait().ok();
+        }
+    }
+}

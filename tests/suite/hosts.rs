@@ -1,0 +1,136 @@
+//! The suite across hosts: network namespaces joined by a bridge stand in for machines on
+//! one LAN (private test addresses, `rc_suite_tests::Hosts`). With
+//! `ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET` on both sides, ROS 2 (rclpy on Fast DDS) on one
+//! host sees and reads the suite on another, and the suite's own nodes work split over
+//! three hosts; with the default, loopback only, the other host sees nothing of it.
+
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+use rc_suite_tests::{Hosts, Procs};
+use serde_json::Value;
+
+const MINUTE: Duration = Duration::from_secs(60);
+
+/// A node binary as [`Procs::command`] starts it, discovering on the subnet.
+fn on_subnet(p: &Procs, binary: &str) -> Command {
+    let mut cmd = p.command(binary);
+    cmd.env("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET");
+    cmd
+}
+
+fn lines(path: &std::path::Path) -> Vec<Value> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+/// The node names rclpy on host `k` (subnet discovery) sees within five seconds.
+fn seen_from(hosts: &Hosts, k: usize, p: &mut Procs) -> Vec<String> {
+    let mut cmd = rc_suite_tests::rclpy("rclpy_list_nodes.py", p.domain);
+    cmd.env("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET");
+    let out = p.run_ok("rclpy viewer", hosts.on(k, &cmd), MINUTE);
+    serde_json::from_slice(&out.stdout).expect("the viewer prints JSON")
+}
+
+#[test]
+fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
+    let hosts = Hosts::new(1, 2);
+    let mut p = Procs::new("hosts-viewer", 84);
+
+    // The default, loopback only: the other host sees nothing of the suite.
+    let world = p.command("world_node");
+    p.spawn("world-loopback", hosts.on(0, &world));
+    std::thread::sleep(Duration::from_secs(1));
+    let seen = seen_from(&hosts, 1, &mut p);
+    assert_eq!(
+        seen,
+        ["rclpy_viewer"],
+        "loopback only, yet seen from the other host"
+    );
+    p.kill("world-loopback");
+
+    // On the subnet: rclpy on host 1 reads the suite on host 0 while it plays a demo.
+    for (label, binary) in [
+        ("world", "world_node"),
+        ("decision", "decision_node"),
+        ("planner", "planner_node"),
+    ] {
+        let cmd = on_subnet(&p, binary);
+        p.spawn(label, hosts.on(0, &cmd));
+    }
+    let report = p.dir.join("rclpy.json");
+    let mut probe = rc_suite_tests::rclpy("rclpy_probe.py", p.domain);
+    probe
+        .arg(&report)
+        .args(["world", "decision", "planner"])
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET");
+    p.spawn("rclpy", hosts.on(1, &probe));
+    let ready = report.with_extension("json.ready");
+    let start = Instant::now();
+    while !ready.exists() {
+        assert!(
+            start.elapsed() < MINUTE,
+            "the probe never listened:\n{}",
+            p.log("rclpy")
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let demo = p.dir.join("demo.jsonl");
+    let mut cmd = on_subnet(&p, "evolver_node");
+    cmd.args(["demo", "--seed", "1", "--json"]).arg(&demo);
+    p.run_ok("evolver demo", hosts.on(0, &cmd), MINUTE);
+    std::fs::write(report.with_extension("json.stop"), "").unwrap();
+    let start = Instant::now();
+    while !report.exists() {
+        assert!(
+            start.elapsed() < MINUTE,
+            "no probe report:\n{}",
+            p.log("rclpy")
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    assert_eq!(r["errors"], serde_json::json!([]), "{}", p.log("rclpy"));
+    let steps: u64 = lines(&demo)
+        .iter()
+        .map(|e| e["report"]["steps"].as_u64().unwrap())
+        .sum();
+    let clock = r["clock"].as_array().unwrap();
+    assert_eq!(
+        clock.last().and_then(Value::as_u64),
+        Some(steps * 100_000_000)
+    );
+    assert!(!r["markers"].as_array().unwrap().is_empty());
+    let grids = r["occupancy"].as_array().unwrap();
+    assert_eq!(grids.len(), 1, "{grids:?}");
+    assert_eq!(grids[0]["frame"], "map");
+    assert_eq!(
+        r["parameters"]["values"]["method"],
+        serde_json::json!(["string", "shunting"])
+    );
+}
+
+#[test]
+fn the_suite_split_over_three_hosts_plays_as_in_process() {
+    let hosts = Hosts::new(2, 3);
+    let mut p = Procs::new("hosts-split", 85);
+    for (label, binary, host) in [
+        ("world", "world_node", 0),
+        ("planner", "planner_node", 0),
+        ("decision", "decision_node", 1),
+    ] {
+        let cmd = on_subnet(&p, binary);
+        p.spawn(label, hosts.on(host, &cmd));
+    }
+    let demo = p.dir.join("demo.jsonl");
+    let mut cmd = on_subnet(&p, "evolver_node");
+    cmd.args(["demo", "--seed", "1", "--json"]).arg(&demo);
+    p.run_ok("evolver demo", hosts.on(2, &cmd), 2 * MINUTE);
+    assert_eq!(
+        lines(&demo),
+        rc_suite_tests::demo_lines(&rc_decision::Genome::bridge_builder(), 1)
+    );
+}
