@@ -424,6 +424,10 @@ pub struct Hosts {
 }
 
 /// Starts a process holding a new network namespace, once it is in it.
+#[expect(
+    clippy::zombie_processes,
+    reason = "the holder is returned; Hosts kills and reaps it on drop"
+)]
 fn holder() -> Child {
     let own = std::fs::read_link("/proc/self/ns/net").expect("a network namespace");
     let mut child = Command::new("unshare")
