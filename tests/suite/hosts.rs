@@ -19,14 +19,6 @@ fn on_subnet(p: &Procs, binary: &str) -> Command {
     cmd
 }
 
-fn lines(path: &std::path::Path) -> Vec<Value> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
-}
-
 /// The node names rclpy on host `k` (subnet discovery) sees within five seconds.
 fn seen_from(hosts: &Hosts, k: usize, p: &mut Procs) -> Vec<String> {
     let mut cmd = rc_suite_tests::rclpy("rclpy_list_nodes.py", p.domain);
@@ -94,7 +86,7 @@ fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
     }
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     assert_eq!(r["errors"], serde_json::json!([]), "{}", p.log("rclpy"));
-    let steps: u64 = lines(&demo)
+    let steps: u64 = rc_suite_tests::json_lines(&demo)
         .iter()
         .map(|e| e["report"]["steps"].as_u64().unwrap())
         .sum();
@@ -130,7 +122,7 @@ fn the_suite_split_over_three_hosts_plays_as_in_process() {
     cmd.args(["demo", "--seed", "1", "--json"]).arg(&demo);
     p.run_ok("evolver demo", hosts.on(2, &cmd), 2 * MINUTE);
     assert_eq!(
-        lines(&demo),
+        rc_suite_tests::json_lines(&demo),
         rc_suite_tests::demo_lines(&rc_decision::Genome::bridge_builder(), 1)
     );
 }

@@ -196,11 +196,7 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
 
     // `ros2 topic echo /clock`: sim time moves with the steps, 100 ms a step, and ends at
     // the demo's total.
-    let episodes: Vec<Value> = std::fs::read_to_string(&demo)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let episodes = rc_suite_tests::json_lines(&demo);
     let steps: u64 = episodes
         .iter()
         .map(|e| e["report"]["steps"].as_u64().unwrap())
@@ -288,11 +284,7 @@ fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
         ]);
     p.run_ok("evolver demo", cmd, 2 * MINUTE);
     // rclpy answered every decision request: the episodes are the in-process ones.
-    let got: Vec<Value> = std::fs::read_to_string(&demo)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let got = rc_suite_tests::json_lines(&demo);
     assert_eq!(got, rc_suite_tests::demo_lines(&genome, 1));
     wait_for_file(&p, &report, "rclpy decision node", MINUTE);
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
@@ -325,13 +317,7 @@ fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
     for (res, d) in results.iter().zip(&got) {
         assert_eq!(res["steps"], d["report"]["steps"]);
         assert_eq!(res["bridges"], d["report"]["bridges"]);
-        let path: Vec<Value> = d["path"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|c| serde_json::json!([c["x"], c["y"]]))
-            .collect();
-        assert_eq!(res["path"], Value::Array(path));
+        assert_eq!(res["path"], rc_suite_tests::path_pairs(d));
         assert_eq!(
             res["events"].as_array().unwrap().len(),
             d["report"]["events"].as_array().unwrap().len()

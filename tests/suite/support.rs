@@ -285,6 +285,25 @@ pub fn demo_in_process(
     .collect()
 }
 
+/// A JSON-lines file (`evolver_node demo --json`), one value per line.
+pub fn json_lines(path: &Path) -> Vec<serde_json::Value> {
+    std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON value a line"))
+        .collect()
+}
+
+/// A demo episode's path as the Python peers report it: `[[x, y], ...]`.
+pub fn path_pairs(episode: &serde_json::Value) -> serde_json::Value {
+    episode["path"]
+        .as_array()
+        .expect("an episode has a path")
+        .iter()
+        .map(|c| serde_json::json!([c["x"], c["y"]]))
+        .collect()
+}
+
 /// [`demo_in_process`] with the shunting planner as `evolver_node demo --json` writes it:
 /// one JSON line per episode.
 pub fn demo_lines(genome: &rc_decision::Genome, seed: u64) -> Vec<serde_json::Value> {

@@ -12,14 +12,6 @@ use serde_json::Value;
 
 const MINUTE: Duration = Duration::from_secs(60);
 
-fn lines(path: &std::path::Path) -> Vec<Value> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
-}
-
 #[test]
 fn a_bridge_builder_over_topics_plays_exactly_as_in_process() {
     let mut p = Procs::new("demo", 61);
@@ -30,7 +22,7 @@ fn a_bridge_builder_over_topics_plays_exactly_as_in_process() {
         cmd.args(["demo", "--seed", &seed.to_string(), "--json"])
             .arg(&out);
         p.run_ok("evolver demo", cmd, MINUTE);
-        let got = lines(&out);
+        let got = rc_suite_tests::json_lines(&out);
         let want = rc_suite_tests::demo_lines(&Genome::bridge_builder(), seed);
         assert_eq!(got, want, "seed {seed}");
         // Map 3 is bridged and solved; the Fig. 5 wall moved during the episode.
@@ -64,7 +56,7 @@ fn several_genomes_over_topics_play_exactly_as_in_process() {
             .arg("--json")
             .arg(&out);
         p.run_ok("evolver demo", cmd, MINUTE);
-        let got = lines(&out);
+        let got = rc_suite_tests::json_lines(&out);
         assert_eq!(got, rc_suite_tests::demo_lines(genome, 5), "genome {i}");
         outcomes.extend(
             got.iter()
@@ -340,7 +332,10 @@ fn cyclone_dds_sees_the_topics_and_plays_the_decision_node() {
     ]);
     p.run_ok("evolver demo", cmd, 2 * MINUTE);
     // Cyclone answered every decision request: the episodes are the in-process ones.
-    assert_eq!(lines(&out), rc_suite_tests::demo_lines(&genome, 1));
+    assert_eq!(
+        rc_suite_tests::json_lines(&out),
+        rc_suite_tests::demo_lines(&genome, 1)
+    );
     let deadline = std::time::Instant::now() + MINUTE;
     while !report.exists() {
         assert!(
@@ -371,18 +366,12 @@ fn cyclone_dds_sees_the_topics_and_plays_the_decision_node() {
         assert_eq!(g["frame"], "map");
     }
     // And the results it decoded are the episodes the evolver saw.
-    let demo = lines(&out);
+    let demo = rc_suite_tests::json_lines(&out);
     let results = r["results"].as_array().unwrap();
     assert_eq!(results.len(), 4);
     for (res, d) in results.iter().zip(&demo) {
         assert_eq!(res["steps"], d["report"]["steps"]);
-        let path: Vec<Value> = d["path"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|c| serde_json::json!([c["x"], c["y"]]))
-            .collect();
-        assert_eq!(res["path"], Value::Array(path));
+        assert_eq!(res["path"], rc_suite_tests::path_pairs(d));
     }
     assert!(r["decisions_sent"].as_u64().unwrap() > 100);
 }
