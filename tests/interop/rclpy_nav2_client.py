@@ -1,14 +1,15 @@
 """rclpy (ROS 2 Jazzy on rmw_fastrtps_cpp) as nav2's map server, navigator and RViz: it
 serves maps, asks the planner for paths with rclpy's ActionClient on nav2's
 ComputePathToPose (nav2_msgs built by tests/interop/build_ros_msgs.sh), and plans over the
-topics (planner/start and goal_pose in, plan out).
+topics (planner/start and goal_pose in, plan and planner/map_landscape out).
 
 Usage: rclpy_nav2_client.py NAMESPACE REQUEST_JSON REPORT_JSON ; ROS_DOMAIN_ID selects the
 domain. REQUEST_JSON: {"maps": [{"width", "height", "resolution", "origin": [x, y, qz, qw],
 "data", "goals": [{"start": [x, y], "goal": [x, y], "planner_id"}], "topic_goal": [[x, y],
 [x, y]] or null}]}. Each map is published (latched, as map_server does), then each goal
 asked by the action and, if given, the topic goal. Every wait is bounded (60 s); REPORT_JSON
-lists every path as [[x, y, z, qx, qy, qz, qw], ...] with its error code.
+lists every path as [[x, y, z, qx, qy, qz, qw], ...] with its error code, and with each
+topic goal's plan the landscape grid that came with it.
 """
 
 import json
@@ -62,6 +63,8 @@ def main():
     goals = node.create_publisher(PoseStamped, f"{ns}/goal_pose", QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
     plans = []
     node.create_subscription(Path, f"{ns}/plan", lambda m: plans.append(m), latched)
+    landscapes = []
+    node.create_subscription(OccupancyGrid, f"{ns}/planner/map_landscape", lambda m: landscapes.append(m), latched)
     action = ActionClient(node, ComputePathToPose, f"{ns}/compute_path_to_pose")
     report = {"errors": [], "action": [], "topic": []}
 
@@ -98,14 +101,27 @@ def main():
                                      "frame": r.path.header.frame_id})
         if m.get("topic_goal"):
             start, goal = m["topic_goal"]
-            before = len(plans)
+            before, landscapes_before = len(plans), len(landscapes)
             starts.publish(pose(start))
             spin_until(node, lambda: False, 0.5)
             goals.publish(pose(goal))
-            if not spin_until(node, lambda: len(plans) > before):
-                fail("no plan on the plan topic")
+            if not spin_until(node, lambda: len(plans) > before and len(landscapes) > landscapes_before):
+                fail("no plan on the plan topic and landscape on planner/map_landscape")
             else:
-                report["topic"].append({"path": poses(plans[-1]), "frame": plans[-1].header.frame_id})
+                land = landscapes[-1]
+                o = land.info.origin
+                report["topic"].append({
+                    "path": poses(plans[-1]),
+                    "frame": plans[-1].header.frame_id,
+                    "landscape": {
+                        "frame": land.header.frame_id,
+                        "width": land.info.width,
+                        "height": land.info.height,
+                        "resolution": land.info.resolution,
+                        "origin": [o.position.x, o.position.y, o.orientation.z, o.orientation.w],
+                        "data": list(land.data),
+                    },
+                })
     with open(report_path + ".tmp", "w") as f:
         json.dump(report, f)
     os.rename(report_path + ".tmp", report_path)

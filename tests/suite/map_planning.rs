@@ -106,6 +106,16 @@ fn planned_on(
     start: &Pose,
     goal: &Pose,
 ) -> Result<Path, u16> {
+    map_plan(map, kind, start, goal).map(|p| p.path)
+}
+
+/// The whole plan (path and landscape grid) the library makes in process.
+fn map_plan(
+    map: &OccupancyGrid,
+    kind: PlannerKind,
+    start: &Pose,
+    goal: &Pose,
+) -> Result<rc_planner::occupancy::MapPlan, u16> {
     let frame = MapFrame::from_msg(map, &OccupancyRules::default()).unwrap();
     frame
         .plan(
@@ -115,7 +125,6 @@ fn planned_on(
             goal,
             Time::default(),
         )
-        .map(|p| p.path)
         .map_err(|e| e.code())
 }
 
@@ -555,8 +564,8 @@ fn path_json(p: &Path) -> serde_json::Value {
 
 /// rclpy (ROS 2 Jazzy on Fast DDS) as nav2's map server, as a navigator calling
 /// `ComputePathToPose` with its `ActionClient` (nav2_msgs built by rosidl), and as RViz
-/// planning over `planner/start`, `goal_pose` and `plan`: every path is the one planned in
-/// process, on a 60 x 60 map (a result in one datagram) and on a 900 x 900 one (a result
+/// planning over `planner/start`, `goal_pose` and `plan` (and reading the field on
+/// `planner/map_landscape`): every path and grid is the one planned in process, on a 60 x 60 map (a result in one datagram) and on a 900 x 900 one (a result
 /// above 64 KiB, fragmented).
 #[test]
 fn rclpy_serves_maps_and_calls_nav2s_action() {
@@ -598,7 +607,8 @@ fn rclpy_serves_maps_and_calls_nav2s_action() {
     let r: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&report_path).unwrap()).unwrap();
     assert_eq!(r["errors"], serde_json::json!([]));
-    let small_plan = planned_on(&small, PlannerKind::Shunting, &s0, &g0).unwrap();
+    let small_map_plan = map_plan(&small, PlannerKind::Shunting, &s0, &g0).unwrap();
+    let small_plan = small_map_plan.path.clone();
     let big_plan = planned_on(&big, PlannerKind::Wavefront, &s1, &g1).unwrap();
     // The result does not fit one datagram: RustDDS fragments it.
     let bytes = rc_msgs::to_cdr(&big_plan).unwrap().len();
@@ -616,4 +626,22 @@ fn rclpy_serves_maps_and_calls_nav2s_action() {
     let topic = r["topic"].as_array().unwrap();
     assert_eq!(topic.len(), 1);
     assert_eq!(topic[0]["path"], path_json(&small_plan));
+    // The field as a grid, cell for cell, on the map's geometry (rclpy's landscape was
+    // taken from the map message: the same geometry as the map the client sent).
+    let land = &small_map_plan.landscape;
+    assert!(
+        land.data.iter().any(|&v| v > 0 && v < 100),
+        "a graded field"
+    );
+    assert_eq!(
+        topic[0]["landscape"],
+        serde_json::json!({
+            "frame": "map",
+            "width": 60,
+            "height": 60,
+            "resolution": small.info.resolution,
+            "origin": map_json(&small, serde_json::Value::Null, serde_json::Value::Null)["origin"],
+            "data": land.data,
+        })
+    );
 }
