@@ -4,11 +4,18 @@ rosbag2_bagfile_information:
   relative_file_paths:
     - "sample_0.mcap"
   duration:
-    nanoseconds: 638202884
+    nanoseconds: 600240521
   starting_time:
-    nanoseconds_since_epoch: 1797603367097159451
-  message_count: 1019
+    nanoseconds_since_epoch: 1797620081557450285
+  message_count: 1146
   topics_with_message_count:
+    - topic_metadata:
+        name: "/clock"
+        type: "rosgraph_msgs/msg/Clock"
+        serialization_format: cdr
+        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        type_description_hash: ""
+      message_count: 130
     - topic_metadata:
         name: "/parameter_events"
         type: "rcl_interfaces/msg/ParameterEvent"
@@ -22,7 +29,7 @@ rosbag2_bagfile_information:
         serialization_format: cdr
         offered_qos_profiles: "- history: 1\n  depth: 10\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
         type_description_hash: ""
-      message_count: 29
+      message_count: 30
     - topic_metadata:
         name: "/animat/decision"
         type: "rc_msgs/msg/Decision"
@@ -30,13 +37,6 @@ rosbag2_bagfile_information:
         offered_qos_profiles: "- history: 1\n  depth: 64\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
         type_description_hash: ""
       message_count: 147
-    - topic_metadata:
-        name: "/clock"
-        type: "rosgraph_msgs/msg/Clock"
-        serialization_format: cdr
-        offered_qos_profiles: "- history: 1\n  depth: 1\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
-        type_description_hash: ""
-      message_count: 130
     - topic_metadata:
         name: "/episode/result"
         type: "rc_msgs/msg/EpisodeResult"
@@ -84,6 +84,13 @@ rosbag2_bagfile_information:
         type: "rc_msgs/msg/ActivityLandscape"
         serialization_format: cdr
         offered_qos_profiles: "- history: 1\n  depth: 64\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
+        type_description_hash: ""
+      message_count: 126
+    - topic_metadata:
+        name: "/planner/landscape_grid"
+        type: "nav_msgs/msg/OccupancyGrid"
+        serialization_format: cdr
+        offered_qos_profiles: "- history: 1\n  depth: 16\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false"
         type_description_hash: ""
       message_count: 126
     - topic_metadata:
@@ -147,9 +154,9 @@ rosbag2_bagfile_information:
   files:
     - path: "sample_0.mcap"
       starting_time:
-        nanoseconds_since_epoch: 1797603367097159451
+        nanoseconds_since_epoch: 1797620081557450285
       duration:
-        nanoseconds: 638202884
-      message_count: 1019
+        nanoseconds: 600240521
+      message_count: 1146
   custom_data: ~
   ros_distro: jazzy

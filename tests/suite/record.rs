@@ -347,3 +347,130 @@ fn bag_export_draws_every_step_of_an_episode() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("no episode 9: the bag has 4"));
 }
+
+/// The Foxglove layout of the docs (`docs/foxglove/river-crossing.json`) names only what
+/// the committed sample holds, each topic in a panel that draws its type, each 3D panel
+/// in the frame the grids and markers are in and centred on the world; and its tree
+/// holds exactly the panels it configures. (Foxglove itself is not run here: this is
+/// what can go wrong in the file without it.)
+#[test]
+fn the_foxglove_layout_shows_what_the_sample_holds() {
+    use rc_msgs::standard::nav_msgs::OccupancyGrid;
+    use rc_msgs::standard::visualization_msgs::MarkerArray;
+    use std::collections::{BTreeMap, BTreeSet};
+
+    let layout: Value = serde_json::from_str(
+        &std::fs::read_to_string(format!("{ROOT}/docs/foxglove/river-crossing.json")).unwrap(),
+    )
+    .unwrap();
+    let bytes = std::fs::read(format!("{ROOT}/bags/sample/sample_0.mcap")).unwrap();
+    let mut types = BTreeMap::new();
+    let mut frames = BTreeMap::<String, BTreeSet<String>>::new();
+    let mut grid_size = BTreeSet::new();
+    rc_recorder::inspect::for_each_message(&bytes, |topic, ty, _, cdr| {
+        types.insert(topic.to_string(), ty.to_string());
+        let frame = match ty {
+            "nav_msgs/msg/OccupancyGrid" => {
+                let g: OccupancyGrid = rc_msgs::from_cdr(cdr).unwrap();
+                grid_size.insert((g.info.width, g.info.height, g.info.resolution.to_bits()));
+                g.header.frame_id
+            }
+            "visualization_msgs/msg/MarkerArray" => {
+                let m: MarkerArray = rc_msgs::from_cdr(cdr).unwrap();
+                m.markers
+                    .into_iter()
+                    .map(|m| m.header.frame_id)
+                    .next()
+                    .unwrap_or_default()
+            }
+            _ => return,
+        };
+        frames.entry(topic.to_string()).or_default().insert(frame);
+    });
+    let (w, h, res) = *grid_size.iter().next().unwrap();
+    assert_eq!(grid_size.len(), 1, "one grid geometry: {grid_size:?}");
+    let res = f64::from(f32::from_bits(res));
+    let centre = vec![w as f64 * res / 2.0, h as f64 * res / 2.0, 0.0];
+
+    fn leaves(node: &Value, out: &mut Vec<String>) {
+        match node {
+            Value::String(id) => out.push(id.clone()),
+            Value::Object(split) => {
+                leaves(&split["first"], out);
+                leaves(&split["second"], out);
+            }
+            other => panic!("not a layout node: {other}"),
+        }
+    }
+    let mut placed = Vec::new();
+    leaves(&layout["layout"], &mut placed);
+    let configs = layout["configById"].as_object().unwrap();
+    assert_eq!(
+        placed.iter().collect::<BTreeSet<_>>(),
+        configs.keys().collect::<BTreeSet<_>>()
+    );
+    assert_eq!(placed.len(), configs.len(), "a panel placed twice");
+
+    let type_of = |topic: &str| {
+        types
+            .get(topic)
+            .unwrap_or_else(|| panic!("the layout names {topic}, which the sample lacks"))
+            .as_str()
+    };
+    let mut shown = BTreeSet::new();
+    for (id, config) in configs {
+        let (panel, _) = id.split_once('!').expect("Foxglove ids are Type!id");
+        match panel {
+            "3D" => {
+                let offset: Vec<f64> =
+                    serde_json::from_value(config["cameraState"]["targetOffset"].clone()).unwrap();
+                assert_eq!(offset, centre, "{id}: the camera on the world's centre");
+                for topic in config["topics"].as_object().unwrap().keys() {
+                    let ty = type_of(topic);
+                    assert!(
+                        ty == "nav_msgs/msg/OccupancyGrid"
+                            || ty == "visualization_msgs/msg/MarkerArray",
+                        "{id}: {topic} is {ty}, which the 3D panel does not draw"
+                    );
+                    assert_eq!(
+                        frames[topic],
+                        BTreeSet::from([config["followTf"].as_str().unwrap().to_string()]),
+                        "{id}: {topic}'s frame"
+                    );
+                    shown.insert(topic.clone());
+                }
+            }
+            "StateTransitions" => {
+                for path in config["paths"].as_array().unwrap() {
+                    let (topic, field) = path["value"].as_str().unwrap().split_once('.').unwrap();
+                    let ty = type_of(topic);
+                    let name = ty.strip_prefix("rc_msgs/msg/").expect("one of ours");
+                    let msg =
+                        std::fs::read_to_string(format!("{ROOT}/msgs/rc_msgs/msg/{name}.msg"))
+                            .unwrap();
+                    assert!(
+                        msg.lines()
+                            .any(|l| l.split_whitespace().nth(1) == Some(field)),
+                        "{id}: {ty} has no field {field}"
+                    );
+                    shown.insert(topic.to_string());
+                }
+            }
+            "RawMessages" => {
+                let topic = config["topicPath"].as_str().unwrap();
+                type_of(topic);
+                shown.insert(topic.to_string());
+            }
+            "RosOut" => assert_eq!(type_of("/rosout"), "rcl_interfaces/msg/Log"),
+            other => panic!("{id}: {other} is not a panel this layout is meant to use"),
+        }
+    }
+    // Map, animat and landscape are in place.
+    for topic in [
+        "/world/occupancy",
+        "/world/animat",
+        "/planner/landscape_grid",
+    ] {
+        assert!(shown.contains(topic), "{topic} is in no panel");
+    }
+}

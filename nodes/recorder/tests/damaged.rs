@@ -37,7 +37,7 @@ fn scratch(name: &str) -> PathBuf {
 fn truncated_anywhere_the_readable_prefix_is_salvaged_exactly() {
     let bytes = sample();
     let (whole, stopped) = messages(&bytes);
-    assert_eq!((whole.len(), stopped), (1019, None));
+    assert_eq!((whole.len(), stopped), (1146, None));
     let mut last = 0;
     // Every 997th byte (a prime, so cuts land at every offset within records).
     for cut in (0..bytes.len()).step_by(997) {
@@ -58,7 +58,7 @@ fn truncated_anywhere_the_readable_prefix_is_salvaged_exactly() {
             "the salvaged copy of the cut at {cut}"
         );
     }
-    assert!(last > 900, "the last cut kept only {last} messages");
+    assert!(last > 1000, "the last cut kept only {last} messages");
 }
 
 #[test]
@@ -115,7 +115,7 @@ fn bag_info_says_what_is_wrong_and_where_and_recover_mends_it() {
     );
     assert!(
         text.contains(&format!(
-            "metadata.yaml says 1019 messages, the file holds {}",
+            "metadata.yaml says 1146 messages, the file holds {}",
             read.len()
         )),
         "{text}"
