@@ -13,11 +13,10 @@ topic goal's plan the landscape grid that came with it.
 """
 
 import json
-import os
 import sys
-import time
 
 import rclpy
+from rclpy_common import spin_until, write_report
 from rclpy.action import ActionClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from geometry_msgs.msg import PoseStamped
@@ -25,15 +24,6 @@ from nav_msgs.msg import OccupancyGrid, Path
 from nav2_msgs.action import ComputePathToPose
 
 LIMIT = 60.0
-
-
-def spin_until(node, done, seconds=LIMIT):
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        if done():
-            return True
-        rclpy.spin_once(node, timeout_sec=0.05)
-    return done()
 
 
 def pose(xy, frame="map"):
@@ -89,11 +79,11 @@ def main():
             goal.goal, goal.start = pose(g["goal"]), pose(g["start"])
             goal.planner_id, goal.use_start = g["planner_id"], True
             sent = action.send_goal_async(goal)
-            if not spin_until(node, sent.done) or not sent.result().accepted:
+            if not spin_until(node, sent.done, LIMIT) or not sent.result().accepted:
                 fail(f"goal not accepted: {g}")
                 continue
             result = sent.result().get_result_async()
-            if not spin_until(node, result.done):
+            if not spin_until(node, result.done, LIMIT):
                 fail(f"no result within {LIMIT} s: {g}")
                 continue
             r = result.result().result
@@ -105,7 +95,7 @@ def main():
             starts.publish(pose(start))
             spin_until(node, lambda: False, 0.5)
             goals.publish(pose(goal))
-            if not spin_until(node, lambda: len(plans) > before and len(landscapes) > landscapes_before):
+            if not spin_until(node, lambda: len(plans) > before and len(landscapes) > landscapes_before, LIMIT):
                 fail("no plan on the plan topic and landscape on planner/map_landscape")
             else:
                 land = landscapes[-1]
@@ -122,9 +112,7 @@ def main():
                         "data": list(land.data),
                     },
                 })
-    with open(report_path + ".tmp", "w") as f:
-        json.dump(report, f)
-    os.rename(report_path + ".tmp", report_path)
+    write_report(report_path, report)
     node.destroy_node()
     rclpy.shutdown()
 

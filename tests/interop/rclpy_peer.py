@@ -10,11 +10,11 @@ results (120 s at most) and writes REPORT_JSON.
 """
 
 import json
-import os
 import sys
 import time
 
 import rclpy
+from rclpy_common import write_report
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rc_msgs.msg import ActivityLandscape, AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid
 
@@ -89,9 +89,7 @@ def main():
     deadline = time.monotonic() + 120
     while len(report["results"]) < episodes and time.monotonic() < deadline:
         rclpy.spin_once(node, timeout_sec=0.05)
-    with open(report_path + ".tmp", "w") as f:
-        json.dump(report, f)
-    os.rename(report_path + ".tmp", report_path)
+    write_report(report_path, report)
     node.destroy_node()
     rclpy.shutdown()
     if len(report["results"]) < episodes:

@@ -8,27 +8,17 @@ joins /world/occupancy late (transient local), and writes REPORT as JSON. REPORT
 appears once it listens. Every wait is bounded; a timeout is written into the report.
 """
 
-import json
 import os
 import sys
-import time
 
 import rclpy
+from rclpy_common import spin_until, write_report
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rcl_interfaces.msg import Log, Parameter, ParameterType, ParameterValue
 from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters, SetParameters
 from nav_msgs.msg import OccupancyGrid
 from rosgraph_msgs.msg import Clock
 from visualization_msgs.msg import MarkerArray
-
-
-def spin_until(node, done, seconds):
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        if done():
-            return True
-        rclpy.spin_once(node, timeout_sec=0.05)
-    return done()
 
 
 def call(node, srv_type, name, request, errors):
@@ -161,9 +151,7 @@ def main():
         "rosout": logs,
         "occupancy": grids,
     }
-    with open(report + ".tmp", "w") as f:
-        json.dump(out, f)
-    os.rename(report + ".tmp", report)
+    write_report(report, out)
     node.destroy_node()
     rclpy.shutdown()
 

@@ -61,29 +61,13 @@ fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET");
     p.spawn("rclpy", hosts.on(1, &probe));
     let ready = report.with_extension("json.ready");
-    let start = Instant::now();
-    while !ready.exists() {
-        assert!(
-            start.elapsed() < MINUTE,
-            "the probe never listened:\n{}",
-            p.log("rclpy")
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    p.wait_for_file(&ready, "rclpy", MINUTE);
     let demo = p.dir.join("demo.jsonl");
     let mut cmd = on_subnet(&p, "evolver_node");
     cmd.args(["demo", "--seed", "1", "--json"]).arg(&demo);
     p.run_ok("evolver demo", hosts.on(0, &cmd), MINUTE);
     std::fs::write(report.with_extension("json.stop"), "").unwrap();
-    let start = Instant::now();
-    while !report.exists() {
-        assert!(
-            start.elapsed() < MINUTE,
-            "no probe report:\n{}",
-            p.log("rclpy")
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    p.wait_for_file(&report, "rclpy", MINUTE);
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     assert_eq!(r["errors"], serde_json::json!([]), "{}", p.log("rclpy"));
     let steps: u64 = rc_suite_tests::json_lines(&demo)

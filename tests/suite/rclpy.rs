@@ -13,20 +13,6 @@ use serde_json::Value;
 
 const MINUTE: Duration = Duration::from_secs(60);
 
-/// Waits for `path` to exist, failing with the probe's log.
-fn wait_for_file(p: &Procs, path: &Path, what: &str, limit: Duration) {
-    let start = Instant::now();
-    while !path.exists() {
-        assert!(
-            start.elapsed() < limit,
-            "{what}: no {} within {limit:?}\n{}",
-            path.display(),
-            p.log("rclpy")
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
-}
-
 /// The parameters a node prints with `--print-parameters`, by name, as JSON values.
 fn printed_parameters(binary: &str) -> BTreeMap<String, (Value, String)> {
     let out = std::process::Command::new(rc_suite_tests::bin(binary))
@@ -70,13 +56,13 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
     probe.arg(&report).args(["world", "decision", "planner"]);
     p.spawn("rclpy", probe);
     let ready = report.with_extension("json.ready");
-    wait_for_file(&p, &ready, "rclpy", MINUTE);
+    p.wait_for_file(&ready, "rclpy", MINUTE);
     let demo = p.dir.join("demo.jsonl");
     let mut cmd = p.command("evolver_node");
     cmd.args(["demo", "--seed", "1", "--json"]).arg(&demo);
     p.run_ok("evolver demo", cmd, MINUTE);
     std::fs::write(report.with_extension("json.stop"), "").unwrap();
-    wait_for_file(&p, &report, "rclpy", MINUTE);
+    p.wait_for_file(&report, "rclpy", MINUTE);
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     assert_eq!(r["errors"], serde_json::json!([]), "{}", p.log("rclpy"));
 
@@ -286,7 +272,7 @@ fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
     // rclpy answered every decision request: the episodes are the in-process ones.
     let got = rc_suite_tests::json_lines(&demo);
     assert_eq!(got, rc_suite_tests::demo_lines(&genome, 1));
-    wait_for_file(&p, &report, "rclpy decision node", MINUTE);
+    p.wait_for_file(&report, "rclpy", MINUTE);
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     // It decoded every rc_msgs topic of the demo with the generated types.
     for topic in [

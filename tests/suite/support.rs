@@ -146,6 +146,21 @@ impl Procs {
         std::fs::read_to_string(self.dir.join(format!("{label}.log"))).unwrap_or_default()
     }
 
+    /// Waits until `path` exists (a report or a ready mark a child writes), at most
+    /// `limit`; on timeout it fails with the log of the child `label`.
+    pub fn wait_for_file(&self, path: &Path, label: &str, limit: Duration) {
+        let start = Instant::now();
+        while !path.exists() {
+            assert!(
+                start.elapsed() < limit,
+                "{label}: no {} within {limit:?}\n{}",
+                path.display(),
+                self.log(label)
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
     fn logs(&self) -> String {
         let mut s = String::new();
         for (label, _) in &self.children {
