@@ -5,7 +5,7 @@
 //! three hosts; with the default, loopback only, the other host sees nothing of it.
 
 use std::process::Command;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use rc_suite_tests::{Hosts, Procs};
 use serde_json::Value;

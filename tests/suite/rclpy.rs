@@ -4,8 +4,7 @@
 //! (`tests/interop/rclpy_probe.py`).
 
 use std::collections::BTreeMap;
-use std::path::Path;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use rc_msgs::contract::Contract;
 use rc_suite_tests::Procs;
