@@ -89,6 +89,9 @@ fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
     );
 }
 
+/// World and planner on one host, decision on another, evolver and recorder on a third:
+/// a demo and an evolution over topics as in process, and the bag on the third host holds
+/// every episode.
 #[test]
 fn the_suite_split_over_three_hosts_plays_as_in_process() {
     let hosts = Hosts::new(2, 3);
@@ -109,4 +112,39 @@ fn the_suite_split_over_three_hosts_plays_as_in_process() {
         rc_suite_tests::json_lines(&demo),
         rc_suite_tests::demo_lines(&rc_decision::Genome::bridge_builder(), 1)
     );
+
+    let bag = p.dir.join("bag");
+    let mut recorder = on_subnet(&p, "recorder_node");
+    recorder
+        .args(["--ros-args", "-p"])
+        .arg(format!("out:={}", bag.display()));
+    p.spawn("recorder", hosts.on(2, &recorder));
+    let run = p.dir.join("evolve.json");
+    let mut cmd = on_subnet(&p, "evolver_node");
+    cmd.args(["evolve", "--eval", "topics", "--seed", "5"])
+        .args(["--max-tournaments", "8", "--json"])
+        .arg(&run)
+        .args(["--ros-args", "-p", "expect_nodes:=4"])
+        .args(rc_suite_tests::SMALL_CONFIG_PARAMETERS);
+    p.run_ok("evolver evolve", hosts.on(2, &cmd), 2 * MINUTE);
+    let got: rc_evolver::RunResult =
+        serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
+    assert_eq!(got, rc_suite_tests::in_process_evolution(5, 8));
+    let status = p.terminate("recorder", MINUTE);
+    assert!(
+        status.success(),
+        "recorder: {status}\n{}",
+        p.log("recorder")
+    );
+    let bytes = std::fs::read(bag.join("bag_0.mcap")).unwrap();
+    let (mut specs, mut results) = (0, 0);
+    let info = rc_recorder::inspect::for_each_message(&bytes, |topic, _, _, _| match topic {
+        "/episode/spec" => specs += 1,
+        "/episode/result" => results += 1,
+        _ => {}
+    });
+    assert_eq!(info.stopped, None);
+    // Eight tournaments of nine episodes, each started and finished once (no re-sends
+    // on this LAN: a re-send would be a spec without its result).
+    assert_eq!((specs, results), (72, 72), "{}", p.log("evolver evolve"));
 }

@@ -319,6 +319,32 @@ pub fn path_pairs(episode: &serde_json::Value) -> serde_json::Value {
         .collect()
 }
 
+/// The evolver's configuration with small windows (4 tournaments, solved at 10), so that a
+/// few tournaments make several windows.
+pub fn small_config() -> rc_evolver::Config {
+    let mut c = rc_evolver::Config::default();
+    c.ga.window = 4;
+    c.ga.solved_threshold = 10;
+    c
+}
+
+/// [`small_config`] as the evolver node's `-p` arguments (after `--ros-args`).
+pub const SMALL_CONFIG_PARAMETERS: [&str; 4] = [
+    "-p",
+    "config.ga.window:=4",
+    "-p",
+    "config.ga.solved_threshold:=10",
+];
+
+/// The in-process run of `seed` with [`small_config`] for `tournaments`, its settle
+/// counters zeroed (the nodes' settles are not the evolver's to count).
+pub fn in_process_evolution(seed: u64, tournaments: u64) -> rc_evolver::RunResult {
+    let mut e = rc_evolver::Evolution::new(seed, &small_config()).unwrap();
+    let mut r = e.run(tournaments, &mut |_| {}).unwrap();
+    (r.settles, r.settle_sweeps) = (0, 0);
+    r
+}
+
 /// [`demo_in_process`] with the shunting planner as `evolver_node demo --json` writes it:
 /// one JSON line per episode.
 pub fn demo_lines(genome: &rc_decision::Genome, seed: u64) -> Vec<serde_json::Value> {

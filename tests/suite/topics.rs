@@ -7,7 +7,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_decision::Genome;
 use rc_evolver::{Config, Evolution, RunResult};
-use rc_suite_tests::Procs;
+use rc_suite_tests::{Procs, in_process_evolution, small_config};
 use serde_json::Value;
 
 const MINUTE: Duration = Duration::from_secs(60);
@@ -71,20 +71,6 @@ fn several_genomes_over_topics_play_exactly_as_in_process() {
     );
 }
 
-fn small_config() -> Config {
-    let mut c = Config::default();
-    c.ga.window = 4;
-    c.ga.solved_threshold = 10;
-    c
-}
-
-fn in_process_evolution(seed: u64, tournaments: u64) -> RunResult {
-    let mut e = Evolution::new(seed, &small_config()).unwrap();
-    let mut r = e.run(tournaments, &mut |_| {}).unwrap();
-    (r.settles, r.settle_sweeps) = (0, 0);
-    r
-}
-
 /// `evolver_node evolve --eval topics` with the small windows of [`small_config`];
 /// the command and the JSON file it will write.
 fn evolve_command(
@@ -99,13 +85,8 @@ fn evolve_command(
         .args(["--max-tournaments", &tournaments.to_string(), "--json"])
         .arg(&out)
         .args(extra)
-        .args([
-            "--ros-args",
-            "-p",
-            "config.ga.window:=4",
-            "-p",
-            "config.ga.solved_threshold:=10",
-        ]);
+        .args(["--ros-args"])
+        .args(rc_suite_tests::SMALL_CONFIG_PARAMETERS);
     (cmd, out)
 }
 
