@@ -1,12 +1,13 @@
 //! The suite across hosts: network namespaces joined by a bridge stand in for machines on
 //! one LAN (private test addresses, `rc_suite_tests::Hosts`). With
 //! `ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET` on both sides, ROS 2 (rclpy on Fast DDS) on one
-//! host sees and reads the suite on another, and the suite's own nodes work split over
+//! host sees and reads the suite on another and plans with its planner, and the suite's own nodes work split over
 //! three hosts; with the default, loopback only, the other host sees nothing of it.
 
 use std::process::Command;
 use std::time::Duration;
 
+use rc_suite_tests::maps::{cell_pose, map_json, map_plan, path_json, random_map, xy};
 use rc_suite_tests::{Hosts, Procs};
 use serde_json::Value;
 
@@ -70,6 +71,7 @@ fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
     p.wait_for_file(&report, "rclpy", MINUTE);
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     assert_eq!(r["errors"], serde_json::json!([]), "{}", p.log("rclpy"));
+    assert!(p.finished("rclpy", MINUTE).success(), "{}", p.log("rclpy"));
     let steps: u64 = rc_suite_tests::json_lines(&demo)
         .iter()
         .map(|e| e["report"]["steps"].as_u64().unwrap())
@@ -87,6 +89,35 @@ fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
         r["parameters"]["values"]["method"],
         serde_json::json!(["string", "shunting"])
     );
+
+    // And it plans there as RViz and nav2 would: rclpy on host 1 serves a map, sets a start
+    // and a goal, and calls ComputePathToPose; both paths are the in-process plan.
+    let map = random_map(60, 60, &[(1, 1), (58, 57)]);
+    let (start, goal) = (cell_pose(&map, 1, 1), cell_pose(&map, 58, 57));
+    let request = serde_json::json!({ "maps": [map_json(
+        &map,
+        serde_json::json!([{ "start": xy(&start), "goal": xy(&goal), "planner_id": "" }]),
+        serde_json::json!([xy(&start), xy(&goal)]),
+    )]});
+    let (request_path, report_path) = (p.dir.join("request.json"), p.dir.join("plans.json"));
+    std::fs::write(&request_path, request.to_string()).unwrap();
+    let mut client = rc_suite_tests::rclpy("rclpy_nav2_client.py", p.domain);
+    client
+        .arg("")
+        .arg(&request_path)
+        .arg(&report_path)
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET");
+    p.run_ok("rclpy nav2 client", hosts.on(1, &client), 2 * MINUTE);
+    let plans: Value =
+        serde_json::from_str(&std::fs::read_to_string(&report_path).unwrap()).unwrap();
+    assert_eq!(plans["errors"], serde_json::json!([]));
+    let want = path_json(
+        &map_plan(&map, rc_planner::PlannerKind::Shunting, &start, &goal)
+            .unwrap()
+            .path,
+    );
+    assert_eq!(plans["action"][0]["path"], want);
+    assert_eq!(plans["topic"][0]["path"], want);
 }
 
 /// World and planner on one host, decision on another, evolver and recorder on a third:

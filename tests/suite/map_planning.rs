@@ -8,22 +8,21 @@ use std::pin::pin;
 use std::time::Duration;
 
 use futures::StreamExt;
-use rand::SeedableRng;
 use rc_msgs::contract::Topic;
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
-use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
+use rc_msgs::standard::nav_msgs::{OccupancyGrid, Path};
 use rc_msgs::standard::nav2_msgs::{
     COMPUTE_PATH_TO_POSE, COMPUTE_PATH_TO_POSE_NAME, ComputePathToPoseFeedback as Feedback,
     ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
 };
 use rc_msgs::standard::std_msgs::Header;
-use rc_planner::movingai::GridMap;
+use rc_planner::PlannerKind;
 use rc_planner::occupancy::{MapFrame, OccupancyRules};
-use rc_planner::{PlannerKind, ShuntingParams};
 use rc_ros::action::{Client, Wire};
 use rc_ros::{RosArgs, SuiteNode};
 use rc_suite_tests::Procs;
+use rc_suite_tests::maps::{cell_pose as at, map_json, map_plan, path_json, random_map, xy};
 
 const NS: &str = "/map_planning_test";
 const LIMIT: Duration = Duration::from_secs(30);
@@ -32,56 +31,6 @@ const LIMIT: Duration = Duration::from_secs(30);
 /// (-3, 2) turned by 0.3 rad; (1, 1), (60, 44) and (30, 3) free.
 fn map() -> OccupancyGrid {
     random_map(64, 48, &[(1, 1), (60, 44), (30, 3)])
-}
-
-/// A random map of `width` x `height` as [`map`] describes, with `free` cells free.
-fn random_map(width: u16, height: u16, free: &[(usize, usize)]) -> OccupancyGrid {
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
-    let grid = GridMap::random(width, height, 0.10, &mut rng);
-    let mut data: Vec<i8> = grid
-        .blocked
-        .iter()
-        .enumerate()
-        .map(|(i, &b)| {
-            if b {
-                100
-            } else if i % 97 == 13 {
-                -1
-            } else {
-                0
-            }
-        })
-        .collect();
-    for &(x, y) in free {
-        data[y * width as usize + x] = 0;
-    }
-    let half = 0.15f64;
-    OccupancyGrid {
-        header: Header {
-            frame_id: "map".into(),
-            ..Default::default()
-        },
-        info: MapMetaData {
-            resolution: 0.25,
-            width: width as u32,
-            height: height as u32,
-            origin: Pose {
-                position: Point {
-                    x: -3.0,
-                    y: 2.0,
-                    z: 0.0,
-                },
-                orientation: Quaternion {
-                    x: 0.0,
-                    y: 0.0,
-                    z: half.sin(),
-                    w: half.cos(),
-                },
-            },
-            ..Default::default()
-        },
-        data,
-    }
 }
 
 fn stamped(pose: Pose) -> PoseStamped {
@@ -107,25 +56,6 @@ fn planned_on(
     goal: &Pose,
 ) -> Result<Path, u16> {
     map_plan(map, kind, start, goal).map(|p| p.path)
-}
-
-/// The whole plan (path and landscape grid) the library makes in process.
-fn map_plan(
-    map: &OccupancyGrid,
-    kind: PlannerKind,
-    start: &Pose,
-    goal: &Pose,
-) -> Result<rc_planner::occupancy::MapPlan, u16> {
-    let frame = MapFrame::from_msg(map, &OccupancyRules::default()).unwrap();
-    frame
-        .plan(
-            kind,
-            &ShuntingParams::default(),
-            start,
-            goal,
-            Time::default(),
-        )
-        .map_err(|e| e.code())
 }
 
 fn unstamped(mut p: Path) -> Path {
@@ -533,35 +463,6 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     assert_eq!(report["positions"].as_array().unwrap(), &want);
 }
 
-/// A map as `tests/interop/rclpy_nav2_client.py` takes it.
-fn map_json(
-    m: &OccupancyGrid,
-    goals: serde_json::Value,
-    topic_goal: serde_json::Value,
-) -> serde_json::Value {
-    let o = m.info.origin;
-    serde_json::json!({
-        "width": m.info.width,
-        "height": m.info.height,
-        "resolution": m.info.resolution,
-        "origin": [o.position.x, o.position.y, o.orientation.z, o.orientation.w],
-        "data": m.data,
-        "goals": goals,
-        "topic_goal": topic_goal,
-    })
-}
-
-/// A path as the rclpy client reports it: `[x, y, z, qx, qy, qz, qw]` per pose.
-fn path_json(p: &Path) -> serde_json::Value {
-    p.poses
-        .iter()
-        .map(|s| {
-            let (q, r) = (s.pose.position, s.pose.orientation);
-            serde_json::json!([q.x, q.y, q.z, r.x, r.y, r.z, r.w])
-        })
-        .collect()
-}
-
 /// rclpy (ROS 2 Jazzy on Fast DDS) as nav2's map server, as a navigator calling
 /// `ComputePathToPose` with its `ActionClient` (nav2_msgs built by rosidl), and as RViz
 /// planning over `planner/start`, `goal_pose` and `plan` (and reading the field on
@@ -577,13 +478,6 @@ fn rclpy_serves_maps_and_calls_nav2s_action() {
     let small = random_map(60, 60, &[(1, 1), (58, 57)]);
     let big = random_map(900, 900, &[(0, 0), (899, 899)]);
     // The poses the client sends: cell centres, no rotation.
-    let at = |m: &OccupancyGrid, x: u16, y: u16| {
-        let frame = MapFrame::from_msg(m, &OccupancyRules::default()).unwrap();
-        let mut pose = frame.pose_of(rc_world::Cell::new(x, y));
-        pose.orientation = Quaternion::default();
-        pose
-    };
-    let xy = |pose: &Pose| serde_json::json!([pose.position.x, pose.position.y]);
     let (s0, g0) = (at(&small, 1, 1), at(&small, 58, 57));
     let (s1, g1) = (at(&big, 0, 0), at(&big, 899, 899));
     let request = serde_json::json!({ "maps": [

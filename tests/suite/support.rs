@@ -2,6 +2,9 @@
 //! DDS domain (and `tests/run.sh` runs them all inside a private network namespace),
 //! every wait is bounded, and every process started is killed by its id on drop.
 
+#[path = "support/maps.rs"]
+pub mod maps;
+
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
@@ -110,21 +113,9 @@ impl Procs {
         self.children.remove(i).1
     }
 
-    /// SIGKILLs one node.
-    pub fn kill(&mut self, label: &str) {
+    /// Waits (bounded) for a background process that ends by itself; its status.
+    pub fn finished(&mut self, label: &str, timeout: Duration) -> std::process::ExitStatus {
         let mut child = self.take(label);
-        child.kill().expect("kill");
-        child.wait().expect("reap");
-    }
-
-    /// Sends SIGTERM to one node and waits (bounded) for it to exit; its status.
-    pub fn terminate(&mut self, label: &str, timeout: Duration) -> std::process::ExitStatus {
-        let mut child = self.take(label);
-        let sent = Command::new("kill")
-            .args(["-TERM", &child.id().to_string()])
-            .status()
-            .expect("kill");
-        assert!(sent.success());
         let start = Instant::now();
         loop {
             if let Some(status) = child.try_wait().expect("wait") {
@@ -134,12 +125,32 @@ impl Procs {
                 child.kill().ok();
                 child.wait().ok();
                 panic!(
-                    "{label} did not exit within {timeout:?} of SIGTERM\n{}",
+                    "{label} did not end within {timeout:?}\n{}",
                     self.log(label)
                 );
             }
             std::thread::sleep(Duration::from_millis(20));
         }
+    }
+
+    /// SIGKILLs one node.
+    pub fn kill(&mut self, label: &str) {
+        let mut child = self.take(label);
+        child.kill().expect("kill");
+        child.wait().expect("reap");
+    }
+
+    /// Sends SIGTERM to one node and waits (bounded) for it to exit; its status.
+    pub fn terminate(&mut self, label: &str, timeout: Duration) -> std::process::ExitStatus {
+        let pid = self
+            .pid(label)
+            .unwrap_or_else(|| panic!("no process {label}"));
+        let sent = Command::new("kill")
+            .args(["-TERM", &pid.to_string()])
+            .status()
+            .expect("kill");
+        assert!(sent.success());
+        self.finished(label, timeout)
     }
 
     pub fn log(&self, label: &str) -> String {
