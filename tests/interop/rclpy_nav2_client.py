@@ -91,12 +91,13 @@ def main():
                                      "frame": r.path.header.frame_id})
         if m.get("topic_goal"):
             start, goal = m["topic_goal"]
-            before, landscapes_before = len(plans), len(landscapes)
+            before = len(plans)
             starts.publish(pose(start))
             spin_until(node, lambda: False, 0.5)
             goals.publish(pose(goal))
-            if not spin_until(node, lambda: len(plans) > before and len(landscapes) > landscapes_before, LIMIT):
-                fail("no plan on the plan topic and landscape on planner/map_landscape")
+            # The landscape comes with the field: latched, from whichever request settled it.
+            if not spin_until(node, lambda: len(plans) > before and landscapes, LIMIT):
+                fail(f"no plan on the plan topic or no landscape on planner/map_landscape ({len(plans) - before} plans, {len(landscapes)} landscapes)")
             else:
                 land = landscapes[-1]
                 o = land.info.origin

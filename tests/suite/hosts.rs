@@ -114,6 +114,7 @@ fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
     let want = path_json(
         &map_plan(&map, rc_planner::PlannerKind::Shunting, &start, &goal)
             .unwrap()
+            .1
             .path,
     );
     assert_eq!(plans["action"][0]["path"], want);

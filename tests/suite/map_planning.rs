@@ -55,7 +55,7 @@ fn planned_on(
     start: &Pose,
     goal: &Pose,
 ) -> Result<Path, u16> {
-    map_plan(map, kind, start, goal).map(|p| p.path)
+    map_plan(map, kind, start, goal).map(|(_, p)| p.path)
 }
 
 fn unstamped(mut p: Path) -> Path {
@@ -240,6 +240,45 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
         goals.publish(goal_pose.clone()).unwrap();
         let again = timeout("plan", plans.next()).await.unwrap().unwrap().0;
         assert_eq!(unstamped(again), want);
+        // A new start for the same goal on the same map: the kept field answers, with
+        // the path a cold settle gives, and no new landscape.
+        let moved = free(30, 3);
+        starts.publish(stamped(moved)).unwrap();
+        tokio::time::sleep(Duration::from_millis(300)).await;
+        goals.publish(goal_pose.clone()).unwrap();
+        let from_moved = timeout("plan", plans.next()).await.unwrap().unwrap().0;
+        assert_eq!(
+            unstamped(from_moved),
+            planned(PlannerKind::Shunting, &moved, &goal_pose.pose).unwrap()
+        );
+        let kinds = timeout("three plans in the planner's log", async {
+            loop {
+                let kinds: Vec<String> =
+                    s.p.log("planner")
+                        .lines()
+                        .filter_map(|l| l.split_once("INFO rc_ros::node: plan: ").map(|(_, r)| r))
+                        .filter_map(|r| {
+                            r.split_once(" (")
+                                .map(|(_, k)| k.split(':').next().unwrap().to_string())
+                        })
+                        .collect();
+                if kinds.len() >= 3 {
+                    return kinds;
+                }
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        })
+        .await;
+        assert_eq!(kinds, ["cold", "same map and goal", "same map and goal"]);
+        assert!(
+            tokio::time::timeout(Duration::from_millis(500), landscapes.next())
+                .await
+                .is_err(),
+            "a kept field's landscape was sent again"
+        );
+        // The action's goals without a start of their own start here.
+        starts.publish(stamped(start)).unwrap();
+        tokio::time::sleep(Duration::from_millis(300)).await;
 
         // The action: each goal's result, as nav2's planner server would give it.
         let call = |g: Goal| {
@@ -270,6 +309,20 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
             assert_eq!((o.error_code, o.error_msg.as_str()), (Outcome::NONE, ""));
             assert_eq!(unstamped(o.path), planned(kind, &start, &goal).unwrap());
         }
+        // The wavefront's field was settled for the action: its landscape went out.
+        let wave = timeout("the wavefront's landscape", landscapes.next())
+            .await
+            .unwrap()
+            .unwrap()
+            .0;
+        assert_eq!(
+            wave.data,
+            map_plan(&map(), PlannerKind::Wavefront, &start, &goal)
+                .unwrap()
+                .0
+                .landscape
+                .data
+        );
         // use_start false: the robot's pose from planner/start (here: the same start).
         let elsewhere = free(30, 3);
         let o = call(goal_of(elsewhere, goal, "wavefront", false)).await;
@@ -501,8 +554,8 @@ fn rclpy_serves_maps_and_calls_nav2s_action() {
     let r: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&report_path).unwrap()).unwrap();
     assert_eq!(r["errors"], serde_json::json!([]));
-    let small_map_plan = map_plan(&small, PlannerKind::Shunting, &s0, &g0).unwrap();
-    let small_plan = small_map_plan.path.clone();
+    let (small_field, small_plan) = map_plan(&small, PlannerKind::Shunting, &s0, &g0).unwrap();
+    let small_plan = small_plan.path;
     let big_plan = planned_on(&big, PlannerKind::Wavefront, &s1, &g1).unwrap();
     // The result does not fit one datagram: RustDDS fragments it.
     let bytes = rc_msgs::to_cdr(&big_plan).unwrap().len();
@@ -522,7 +575,7 @@ fn rclpy_serves_maps_and_calls_nav2s_action() {
     assert_eq!(topic[0]["path"], path_json(&small_plan));
     // The field as a grid, cell for cell, on the map's geometry (rclpy's landscape was
     // taken from the map message: the same geometry as the map the client sent).
-    let land = &small_map_plan.landscape;
+    let land = &small_field.landscape;
     assert!(
         land.data.iter().any(|&v| v > 0 && v < 100),
         "a graded field"

@@ -219,42 +219,72 @@ impl MapFrame {
         }
     }
 
-    /// Plans from `start` to `goal` with `kind`'s field. `stamp` goes into the headers.
-    pub fn plan(
-        &self,
-        kind: PlannerKind,
-        params: &ShuntingParams,
-        start: &Pose,
-        goal: &Pose,
-        stamp: Time,
-    ) -> Result<MapPlan, PlanError> {
-        let p = |pose: &Pose| (pose.position.x, pose.position.y);
+    /// The cell of a start pose, if a plan can start there.
+    fn start_cell(&self, start: &Pose) -> Result<Cell, PlanError> {
         let from = self
             .cell_of(start)
-            .ok_or_else(|| PlanError::StartOutside(p(start).0, p(start).1))?;
-        let to = self
-            .cell_of(goal)
-            .ok_or_else(|| PlanError::GoalOutside(p(goal).0, p(goal).1))?;
+            .ok_or(PlanError::StartOutside(start.position.x, start.position.y))?;
         if self.grid.is_blocked(from) {
             return Err(PlanError::StartOccupied(from));
         }
+        Ok(from)
+    }
+
+    /// Settles `kind`'s field towards `goal` (the costly part of a plan: seconds on a
+    /// 1024 x 1024 map for the shunting field); `stamp` goes into the landscape's header.
+    pub fn settle(
+        &self,
+        kind: PlannerKind,
+        params: &ShuntingParams,
+        goal: &Pose,
+        stamp: Time,
+    ) -> Result<SettledGoal, PlanError> {
+        let to = self
+            .cell_of(goal)
+            .ok_or(PlanError::GoalOutside(goal.position.x, goal.position.y))?;
         if self.grid.is_blocked(to) {
             return Err(PlanError::GoalOccupied(to));
         }
         let field = GoalField::settle(kind, &self.grid, to, params).map_err(PlanError::Params)?;
+        let landscape = self.costmap(
+            &field,
+            Header {
+                stamp,
+                frame_id: self.header.frame_id.clone(),
+            },
+        );
+        Ok(SettledGoal {
+            goal: to,
+            kind,
+            field,
+            landscape,
+        })
+    }
+
+    /// The path from `start` up `settled`'s field (settled on this map) to its goal,
+    /// which `goal` gives the final orientation; `stamp` goes into the headers.
+    /// Milliseconds where [`Self::settle`] takes seconds: the field depends on the map
+    /// and the goal only, so every start shares it.
+    pub fn follow(
+        &self,
+        settled: &SettledGoal,
+        start: &Pose,
+        goal: &Pose,
+        stamp: Time,
+    ) -> Result<MapPlan, PlanError> {
+        let (from, to) = (self.start_cell(start)?, settled.goal);
+        let field = &settled.field;
+        if field.pull(from).is_none() {
+            return Err(PlanError::NoPath(from, to));
+        }
+        let plan = field.follow(from, to, self.grid.blocked.len());
+        if !plan.reached {
+            return Err(PlanError::NoPath(from, to));
+        }
         let header = Header {
             stamp,
             frame_id: self.header.frame_id.clone(),
         };
-        let landscape = self.costmap(&field, header.clone());
-        if field.pull(from).is_none() {
-            return Err(PlanError::NoPath(from, to));
-        }
-        let cells = self.grid.blocked.len();
-        let plan = field.follow(from, to, cells);
-        if !plan.reached {
-            return Err(PlanError::NoPath(from, to));
-        }
         let mut poses: Vec<PoseStamped> = plan
             .path
             .iter()
@@ -270,8 +300,23 @@ impl MapFrame {
             path: Path { header, poses },
             cells: plan.path,
             length: plan.length * self.resolution(),
-            landscape,
         })
+    }
+
+    /// Plans from `start` to `goal` with `kind`'s field: [`Self::settle`], then
+    /// [`Self::follow`]. `stamp` goes into the headers.
+    pub fn plan(
+        &self,
+        kind: PlannerKind,
+        params: &ShuntingParams,
+        start: &Pose,
+        goal: &Pose,
+        stamp: Time,
+    ) -> Result<(SettledGoal, MapPlan), PlanError> {
+        self.start_cell(start)?;
+        let settled = self.settle(kind, params, goal, stamp)?;
+        let plan = self.follow(&settled, start, goal, stamp)?;
+        Ok((settled, plan))
     }
 
     /// The field as a costmap on the map's geometry (see the `planner/map_landscape`
@@ -315,6 +360,14 @@ pub struct MapPlan {
     pub cells: Vec<Cell>,
     /// In metres.
     pub length: f64,
+}
+
+/// A field settled towards one goal on one map, for plans from any start.
+pub struct SettledGoal {
+    pub goal: Cell,
+    pub kind: PlannerKind,
+    field: GoalField,
+    /// The field as the `planner/map_landscape` costmap.
     pub landscape: OccupancyGrid,
 }
 
@@ -393,6 +446,56 @@ mod tests {
     }
 
     #[test]
+    fn a_kept_field_plans_from_every_start_as_a_cold_settle_does() {
+        use rand::SeedableRng;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let grid = GridMap::random(48, 40, 0.15, &mut rng);
+        let msg = OccupancyGrid {
+            header: map().header,
+            info: MapMetaData {
+                width: 48,
+                height: 40,
+                ..map().info
+            },
+            data: grid
+                .blocked
+                .iter()
+                .map(|&b| if b { 100 } else { 0 })
+                .collect(),
+        };
+        let m = MapFrame::from_msg(&msg, &OccupancyRules::default()).unwrap();
+        let p = ShuntingParams::default();
+        let free: Vec<Cell> = (0..40)
+            .flat_map(|y| (0..48).map(move |x| Cell::new(x, y)))
+            .filter(|&c| !grid.is_blocked(c))
+            .collect();
+        let goal = m.pose_of(free[free.len() / 2]);
+        for kind in [PlannerKind::Shunting, PlannerKind::Wavefront] {
+            let kept = m.settle(kind, &p, &goal, Time::default()).unwrap();
+            let mut planned = 0;
+            for &c in free.iter().step_by(7) {
+                let start = m.pose_of(c);
+                let cold = m.plan(kind, &p, &start, &goal, Time::default());
+                let again = m.follow(&kept, &start, &goal, Time::default());
+                match (cold, again) {
+                    (Ok((settled, cold)), Ok(again)) => {
+                        assert_eq!(again, cold, "{kind:?} from {c}");
+                        assert_eq!(settled.landscape, kept.landscape);
+                        planned += 1;
+                    }
+                    (Err(cold), Err(again)) => assert_eq!(again, cold, "{kind:?} from {c}"),
+                    (cold, again) => panic!(
+                        "{kind:?} from {c}: cold {:?}, kept {:?}",
+                        cold.map(|(_, p)| p.length),
+                        again.map(|p| p.length)
+                    ),
+                }
+            }
+            assert!(planned > 100, "{kind:?}: {planned} plans");
+        }
+    }
+
+    #[test]
     fn bad_maps_are_refused_with_the_reason() {
         let rules = OccupancyRules::default();
         let mut m = map();
@@ -434,7 +537,7 @@ mod tests {
         let p = ShuntingParams::default();
         let (start, goal) = (at(10.25, 20.25), at(12.75, 20.25));
         for kind in [PlannerKind::Shunting, PlannerKind::Wavefront] {
-            let plan = m.plan(kind, &p, &start, &goal, Time::default()).unwrap();
+            let (settled, plan) = m.plan(kind, &p, &start, &goal, Time::default()).unwrap();
             let cells: Vec<(u16, u16)> = plan.cells.iter().map(|c| (c.x, c.y)).collect();
             // Up the left side, through the gap at y = 3, down to the goal.
             assert_eq!(cells.first(), Some(&(0, 0)), "{kind:?}");
@@ -443,12 +546,16 @@ mod tests {
             assert_eq!(plan.path.poses.len(), cells.len());
             assert_eq!(plan.path.header.frame_id, "map");
             // Cell (2, 0) is a wall: 100; the goal pulls hardest: 0.
-            assert_eq!(plan.landscape.data[2], 100);
-            assert_eq!(plan.landscape.data[5], 0);
-            assert_eq!(plan.landscape.info, map().info);
+            assert_eq!(settled.landscape.data[2], 100);
+            assert_eq!(settled.landscape.data[5], 0);
+            assert_eq!(settled.landscape.info, map().info);
         }
         let w = PlannerKind::Wavefront;
-        let err = |s: Pose, g: Pose| m.plan(w, &p, &s, &g, Time::default()).unwrap_err();
+        let err = |s: Pose, g: Pose| {
+            m.plan(w, &p, &s, &g, Time::default())
+                .err()
+                .expect("refused")
+        };
         assert_eq!(err(at(0.0, 0.0), goal).code(), Codes::START_OUTSIDE_MAP);
         assert_eq!(err(start, at(99.0, 20.0)).code(), Codes::GOAL_OUTSIDE_MAP);
         assert_eq!(err(at(11.25, 20.25), goal).code(), Codes::START_OCCUPIED);
@@ -457,7 +564,10 @@ mod tests {
         let mut closed = map();
         closed.data[3 * 6 + 2] = 100;
         let c = MapFrame::from_msg(&closed, &rules).unwrap();
-        let e = c.plan(w, &p, &start, &goal, Time::default()).unwrap_err();
+        let e = c
+            .plan(w, &p, &start, &goal, Time::default())
+            .err()
+            .expect("no path");
         assert_eq!(e.code(), Codes::NO_VALID_PATH);
         assert_eq!(e.to_string(), "no path from (0, 0) to (5, 0)");
         let strict = OccupancyRules {
@@ -467,7 +577,8 @@ mod tests {
         let s = MapFrame::from_msg(&map(), &strict).unwrap();
         assert_eq!(
             s.plan(w, &p, &start, &goal, Time::default())
-                .unwrap_err()
+                .err()
+                .expect("refused")
                 .code(),
             Codes::GOAL_OCCUPIED
         );

@@ -8,7 +8,7 @@ use rc_msgs::standard::geometry_msgs::{Point, Pose, Quaternion};
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
 use rc_msgs::standard::std_msgs::Header;
 use rc_planner::movingai::GridMap;
-use rc_planner::occupancy::{MapFrame, MapPlan, OccupancyRules};
+use rc_planner::occupancy::{MapFrame, MapPlan, OccupancyRules, SettledGoal};
 use rc_planner::{PlannerKind, ShuntingParams};
 
 /// A random map of `width` x `height` (seed 11, 10% obstacles, every 97th cell from the 13th
@@ -62,13 +62,14 @@ pub fn random_map(width: u16, height: u16, free: &[(usize, usize)]) -> Occupancy
     }
 }
 
-/// The whole plan (path and landscape grid) the library makes in process.
+/// The whole plan (path, and the field with its landscape grid) the library makes in
+/// process.
 pub fn map_plan(
     map: &OccupancyGrid,
     kind: PlannerKind,
     start: &Pose,
     goal: &Pose,
-) -> Result<MapPlan, u16> {
+) -> Result<(SettledGoal, MapPlan), u16> {
     let frame = MapFrame::from_msg(map, &OccupancyRules::default()).unwrap();
     frame
         .plan(

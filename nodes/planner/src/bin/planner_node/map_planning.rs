@@ -1,5 +1,6 @@
 //! The planner node's general-grid side: plans on a ROS map for `goal_pose` (answered
-//! on `plan` and `planner/map_landscape`) and for nav2's `ComputePathToPose` action.
+//! on `plan`) and for nav2's `ComputePathToPose` action, and publishes each field it
+//! settles on `planner/map_landscape`.
 //! It runs as its own task, so that the RC task's lockstep answers never wait for a
 //! plan on a large map; the planning itself runs on a blocking thread. Its log lines go
 //! to the node's task, which owns the node, and from there to the terminal and
@@ -21,7 +22,7 @@ use rc_msgs::standard::nav2_msgs::{
 };
 use rc_planner::PlannerKind;
 use rc_planner::lockstep::PlannerSettings;
-use rc_planner::occupancy::{MapFrame, MapPlan};
+use rc_planner::occupancy::{MapFrame, MapPlan, SettledGoal};
 use rc_ros::SuiteNode;
 use rc_ros::action::{Server, Wire};
 use rc_ros::received;
@@ -47,8 +48,48 @@ struct State {
     landscapes: Publisher<OccupancyGrid>,
     action: Server<Goal, Outcome, Feedback>,
     map: Option<Arc<MapFrame>>,
+    /// Counts the maps taken: a kept field belongs to one of them.
+    map_version: u64,
+    /// The last field settled and the map version it was settled on. A request on the
+    /// same map for a goal in the same cell, with the same planner, follows it again:
+    /// the field depends on the map and the goal, not on the start.
+    kept: Option<(u64, Arc<SettledGoal>)>,
     start: Option<Pose>,
     log: UnboundedSender<Line>,
+}
+
+/// A plan, how it was made, and what it took.
+struct Planned {
+    plan: MapPlan,
+    /// The field, when this request settled it (its landscape is new).
+    settled: Option<Arc<SettledGoal>>,
+    settle_time: Duration,
+    follow_time: Duration,
+}
+
+impl Planned {
+    fn total(&self) -> Duration {
+        self.settle_time + self.follow_time
+    }
+
+    /// The log line: the path, whether the field was settled or kept, and the times.
+    fn describe(&self) -> String {
+        let how = match self.settled {
+            Some(_) => format!(
+                "cold: settled in {:?}, path in {:?}",
+                self.settle_time, self.follow_time
+            ),
+            None => format!(
+                "same map and goal: the kept field, path in {:?}",
+                self.follow_time
+            ),
+        };
+        format!(
+            "plan: {} poses, {:.2} m ({how})",
+            self.plan.path.poses.len(),
+            self.plan.length
+        )
+    }
 }
 
 /// How long a finished action goal waits for its client to ask for the result.
@@ -80,6 +121,8 @@ impl MapPlanning {
                 landscapes: node.publisher(Topic::MapLandscape)?,
                 action: node.action_server(COMPUTE_PATH_TO_POSE_NAME, COMPUTE_PATH_TO_POSE)?,
                 map: None,
+                map_version: 0,
+                kept: None,
                 start: None,
                 log,
             },
@@ -138,35 +181,67 @@ impl State {
                     m.info.width, m.info.height, m.info.resolution
                 ));
                 self.map = Some(Arc::new(frame));
+                self.map_version += 1;
+                self.kept = None;
             }
             Err(e) => self.warn(format!("map refused (the previous one stays): {e}")),
         }
     }
 
-    /// Plans from `start` to `goal` with `kind` on a blocking thread.
+    /// Plans from `start` to `goal` with `kind`, on blocking threads: on the kept field
+    /// when it is this map's and this goal's, else on a field settled now (and kept).
     async fn plan(
-        &self,
+        &mut self,
         kind: PlannerKind,
         start: Pose,
         goal: Pose,
-    ) -> Result<(MapPlan, Duration), Refusal> {
+    ) -> Result<Planned, Refusal> {
         let Some(map) = self.map.clone() else {
             return Err(Refusal(
                 Outcome::UNKNOWN,
                 "no map has been received on the map topic".into(),
             ));
         };
-        let params = self.settings.shunting;
+        let failed =
+            |e: tokio::task::JoinError| Refusal(Outcome::UNKNOWN, format!("planning failed: {e}"));
+        let refused = |e: rc_planner::occupancy::PlanError| Refusal(e.code(), e.to_string());
+        let kept = self.kept.as_ref().and_then(|(version, settled)| {
+            (*version == self.map_version
+                && settled.kind == kind
+                && map.cell_of(&goal) == Some(settled.goal))
+            .then(|| settled.clone())
+        });
+        let (field, settled, settle_time) = match kept {
+            Some(field) => (field, None, Duration::ZERO),
+            None => {
+                let params = self.settings.shunting;
+                let (m, t) = (map.clone(), Instant::now());
+                let field =
+                    tokio::task::spawn_blocking(move || m.settle(kind, &params, &goal, now()))
+                        .await
+                        .map_err(failed)?
+                        .map_err(refused)?;
+                let field = Arc::new(field);
+                self.kept = Some((self.map_version, field.clone()));
+                // Every field settled goes out once, for goal_pose and the action alike;
+                // a kept field's is already there (the topic is latched).
+                if let Err(e) = self.landscapes.publish(field.landscape.clone()) {
+                    self.warn(format!("planner/map_landscape: publish failed: {e:?}"));
+                }
+                (field.clone(), Some(field), t.elapsed())
+            }
+        };
         let t = Instant::now();
-        let planned =
-            tokio::task::spawn_blocking(move || map.plan(kind, &params, &start, &goal, now()))
-                .await;
-        let took = t.elapsed();
-        match planned {
-            Ok(Ok(plan)) => Ok((plan, took)),
-            Ok(Err(e)) => Err(Refusal(e.code(), e.to_string())),
-            Err(e) => Err(Refusal(Outcome::UNKNOWN, format!("planning failed: {e}"))),
-        }
+        let plan = tokio::task::spawn_blocking(move || map.follow(&field, &start, &goal, now()))
+            .await
+            .map_err(failed)?
+            .map_err(refused)?;
+        Ok(Planned {
+            plan,
+            settled,
+            settle_time,
+            follow_time: t.elapsed(),
+        })
     }
 
     async fn on_goal_pose(&mut self, goal: PoseStamped) {
@@ -176,25 +251,16 @@ impl State {
         };
         // As nav2's planner server: only a plan is published, on the latched `plan`
         // topic, so a failure never replaces a viewer's last good path.
-        let plan = match self.plan(self.settings.method, start, goal.pose).await {
-            Ok((plan, took)) => {
-                self.info(format!(
-                    "plan: {} poses, {:.2} m, in {took:?}",
-                    plan.path.poses.len(),
-                    plan.length
-                ));
-                plan
-            }
+        let planned = match self.plan(self.settings.method, start, goal.pose).await {
+            Ok(planned) => planned,
             Err(Refusal(code, why)) => {
                 self.warn(format!("goal_pose: no plan (code {code}): {why}"));
                 return;
             }
         };
-        if let Err(e) = self.plans.publish(plan.path) {
+        self.info(planned.describe());
+        if let Err(e) = self.plans.publish(planned.plan.path) {
             self.warn(format!("plan: publish failed: {e:?}"));
-        }
-        if let Err(e) = self.landscapes.publish(plan.landscape) {
-            self.warn(format!("planner/map_landscape: publish failed: {e:?}"));
         }
     }
 
@@ -207,7 +273,7 @@ impl State {
         }
     }
 
-    async fn answer(&self, goal: &Goal) -> Outcome {
+    async fn answer(&mut self, goal: &Goal) -> Outcome {
         let refused = |Refusal(error_code, error_msg)| Outcome {
             error_code,
             error_msg,
@@ -236,15 +302,22 @@ impl State {
             }
         };
         match self.plan(kind, start, goal.goal.pose).await {
-            Ok((plan, took)) => Outcome {
-                path: plan.path,
-                planning_time: RosDuration {
-                    sec: took.as_secs().min(i32::MAX as u64) as i32,
-                    nanosec: took.subsec_nanos(),
-                },
-                error_code: Outcome::NONE,
-                error_msg: String::new(),
-            },
+            Ok(planned) => {
+                self.info(format!(
+                    "{COMPUTE_PATH_TO_POSE_NAME}: {}",
+                    planned.describe()
+                ));
+                let took = planned.total();
+                Outcome {
+                    path: planned.plan.path,
+                    planning_time: RosDuration {
+                        sec: took.as_secs().min(i32::MAX as u64) as i32,
+                        nanosec: took.subsec_nanos(),
+                    },
+                    error_code: Outcome::NONE,
+                    error_msg: String::new(),
+                }
+            }
             Err(r) => refused(r),
         }
     }
