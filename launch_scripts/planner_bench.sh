@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The planner comparison of the README: generates Moving AI maps and scenarios (seed 1)
-# and runs `planner bench` with both planners on each, printing one summary line a run.
+# and runs `planner bench` with both planners on each, printing one summary line a run:
+# cold plans (settle and climb) and plans from other starts on the field kept for the
+# same goal. About a minute, most of it the shunting settles of the 1024 x 1024 map.
 # Maps and JSON results go to target/planner-bench/.
 #
 #   launch_scripts/planner_bench.sh [--no-build]
@@ -10,15 +12,19 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 p="$root/target/release/planner"
 out="$root/target/planner-bench"
 mkdir -p "$out"
-"$p" generate --kind rc --scenarios 30 --out "$out/rc"
+# The RC map keeps the animat's moves (corners cut); the others follow the Moving AI rule.
+"$p" generate --kind rc --scenarios 30 --cut-corners --out "$out/rc"
 "$p" generate --kind random --size 64 --scenarios 20 --out "$out/random-64"
 "$p" generate --kind maze --size 63 --scenarios 20 --out "$out/maze-63"
 "$p" generate --kind rooms --size 64 --scenarios 20 --out "$out/rooms-64"
 "$p" generate --kind random --size 256 --scenarios 5 --out "$out/random-256"
 "$p" generate --kind rooms --size 256 --room 16 --scenarios 5 --out "$out/rooms-256"
-for m in rc random-64 maze-63 rooms-64 random-256 rooms-256; do
+"$p" generate --kind random --size 1024 --scenarios 3 --out "$out/random-1024"
+for m in rc random-64 maze-63 rooms-64 random-256 rooms-256 random-1024; do
     for planner in shunting wavefront; do
+        rule=()
+        [ "$m" = rc ] && rule=(--cut-corners)
         "$p" bench --map "$out/$m.map" --scen "$out/$m.map.scen" --planner "$planner" \
-            --json "$out/$m-$planner.json" 2>/dev/null
+            "${rule[@]}" --json "$out/$m-$planner.json" 2>/dev/null
     done
 done

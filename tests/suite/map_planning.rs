@@ -368,19 +368,26 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
 }
 
 /// A real-size map (1024 x 1024, 1 MB of occupancy) through the wire: the wavefront's
-/// path from corner to corner on `plan` (1,057 poses, about 80 KB) is the one planned in
+/// path from corner to corner on `plan` (1,169 poses, about 85 KB) is the one planned in
 /// process. (The shunting field settles such a map in about 45 s, too slow for CI:
 /// `nodes/planner/tests/large.rs` measures it.)
 #[test]
 fn a_1024_map_goes_over_the_wire_and_is_planned() {
-    let big = random_map(1024, 1024, &[(0, 0), (1023, 1023)]);
+    // Three by three free at both corners: without corner cutting, a corner cell can be
+    // boxed in by diagonal obstacles (this map's far corner is, with two free cells
+    // beside it).
+    let free: Vec<(usize, usize)> = (0..3)
+        .flat_map(|x| (0..3).map(move |y| (x, y)))
+        .flat_map(|(x, y)| [(x, y), (1023 - x, 1023 - y)])
+        .collect();
+    let big = random_map(1024, 1024, &free);
     let frame = MapFrame::from_msg(&big, &OccupancyRules::default()).unwrap();
     let (start, goal) = (
         frame.pose_of(rc_world::Cell::new(0, 0)),
         frame.pose_of(rc_world::Cell::new(1023, 1023)),
     );
     let want = planned_on(&big, PlannerKind::Wavefront, &start, &goal).unwrap();
-    assert_eq!(want.poses.len(), 1057);
+    assert_eq!(want.poses.len(), 1169);
     let got = plan_over_topics(88, &big, start, goal, "wavefront");
     assert_eq!(unstamped(got), want);
 }
@@ -424,7 +431,7 @@ fn plan_over_topics(
     })
 }
 
-/// A result too large for one datagram (here 931 poses, about 67 KB) goes out in
+/// A result too large for one datagram (here 1,025 poses, about 74 KB) goes out in
 /// fragments with the request's identity in inline QoS, which RustDDS 0.15.1 as
 /// published mis-serialised (one byte too many: lost). With the patched copy in
 /// `vendor/rustdds` it arrives.

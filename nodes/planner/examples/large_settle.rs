@@ -1,11 +1,12 @@
 //! Times the log-space settle on random maps of growing size (10% obstacles, the target
-//! in one corner), each against a breadth-first distance map of the same map timed
-//! right after it in the same process:
+//! in one corner), with corners cut (the animat's moves) and without (map planning's
+//! default), each against a breadth-first distance map of the same map timed right after
+//! them in the same process:
 //! `cargo run --release -p rc-planner --example large_settle -- [SIZE...]`.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_planner::{LogField, ShuntingParams, Sign, bfs};
+use rc_planner::{Corners, LogField, ShuntingParams, Sign, bfs};
 use rc_world::{Cell, Class, Grid};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -33,9 +34,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .collect();
         signs[0] = Sign::Positive;
         signs[n - 1] = Sign::Zero;
+        let p = ShuntingParams::default();
         let t = std::time::Instant::now();
-        let (_, s) = LogField::settle(&ShuntingParams::default(), size, size, &signs)?;
+        let (_, s) = LogField::settle_on(&p, size, size, &signs, Corners::Cut)?;
         let settle = t.elapsed();
+        let t = std::time::Instant::now();
+        let (_, a) = LogField::settle_on(&p, size, size, &signs, Corners::Avoid)?;
+        let avoid = t.elapsed();
 
         let cells = signs
             .iter()
@@ -53,11 +58,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let bfs = t.elapsed();
         std::hint::black_box(d);
         println!(
-            "{size}x{size}: settle {settle:.2?} ({} linear and {} log-space sweep pairs, converged: {}), BFS {bfs:.2?}; settle/BFS = {:.0}x",
+            "{size}x{size}: settle {settle:.2?} ({} linear and {} log-space sweep pairs, converged: {}), BFS {bfs:.2?}; settle/BFS = {:.0}x; corners avoided: {avoid:.2?} ({} + {} pairs, converged: {}), {:.0}x",
             s.linear_sweeps,
             s.sweeps,
             s.converged,
-            settle.as_secs_f64() / bfs.as_secs_f64()
+            settle.as_secs_f64() / bfs.as_secs_f64(),
+            a.linear_sweeps,
+            a.sweeps,
+            a.converged,
+            avoid.as_secs_f64() / bfs.as_secs_f64()
         );
     }
     Ok(())

@@ -3,6 +3,8 @@
 
 use rc_world::{Cell, Grid, NEIGHBOURS};
 
+use crate::corners::{Corners, allowed, removed_steps};
+
 /// Unreachable cells.
 pub const UNREACHABLE: u32 = u32::MAX;
 
@@ -58,19 +60,22 @@ pub fn distances(
 /// grid of `blocked` flags; `f64::INFINITY` where unreachable. Dijkstra: the exact
 /// reference for path lengths.
 pub fn octile_distances(width: u16, height: u16, blocked: &[bool], target: Cell) -> Vec<f64> {
-    octile_distances_from(width, height, blocked, [target])
+    octile_distances_from(width, height, blocked, Corners::Cut, [target])
 }
 
-/// As [`octile_distances`], to the nearest of several targets (which count as free).
+/// As [`octile_distances`], under `corners`, to the nearest of several targets (which
+/// count as free).
 pub fn octile_distances_from(
     width: u16,
     height: u16,
     blocked: &[bool],
+    corners: Corners,
     targets: impl IntoIterator<Item = Cell>,
 ) -> Vec<f64> {
     use std::cmp::Reverse;
     let (w, h) = (width as i32, height as i32);
     assert_eq!(blocked.len(), (w * h) as usize, "one flag per cell");
+    let removed = removed_steps(corners, w as usize, h as usize, |i| blocked[i]);
     let mut dist = vec![f64::INFINITY; blocked.len()];
     let mut heap = std::collections::BinaryHeap::new();
     for target in targets {
@@ -85,9 +90,9 @@ pub fn octile_distances_from(
             continue;
         }
         let (x, y) = ((i as i32) % w, (i as i32) / w);
-        for &(dx, dy) in &NEIGHBOURS {
+        for (k, &(dx, dy)) in NEIGHBOURS.iter().enumerate() {
             let (nx, ny) = (x + dx as i32, y + dy as i32);
-            if nx < 0 || ny < 0 || nx >= w || ny >= h {
+            if nx < 0 || ny < 0 || nx >= w || ny >= h || !allowed(removed.as_deref(), i, k) {
                 continue;
             }
             let j = (ny * w + nx) as usize;
@@ -138,5 +143,11 @@ mod tests {
         // Corners may be cut, as the animat moves: (1, 0) to (2, 1) is one diagonal.
         assert_eq!(d[5], 1.0 + r2);
         assert_eq!(d[8], 2.0 + r2);
+        // Without cutting corners (1, 0) to (2, 1) is not a step: all the way round.
+        let d = octile_distances_from(3, 3, &blocked, Corners::Avoid, [Cell::new(0, 0)]);
+        assert_eq!(d[1], 1.0);
+        assert_eq!(d[5], 5.0);
+        assert_eq!(d[8], 4.0);
+        assert_eq!(d[4], f64::INFINITY);
     }
 }

@@ -18,6 +18,7 @@
 //! - [`movingai`]: the Moving AI `.map`/`.scen` formats and a map and scenario generator.
 //! - [`occupancy`]: planning on a ROS map between two poses (topics and nav2's action).
 //! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
+//! - [`corners`]: whether diagonal steps may cut corners (the animat's) or not (a robot's).
 //!
 //! ```
 //! use rc_decision::{ClassIota, Iota};
@@ -41,6 +42,7 @@
 
 pub mod ascent;
 pub mod bfs;
+pub mod corners;
 pub mod field;
 pub mod lockstep;
 pub mod logfield;
@@ -52,6 +54,7 @@ pub mod route;
 pub mod wavefront;
 
 pub use ascent::{next_cell, tie_draw};
+pub use corners::Corners;
 pub use field::{Inputs, Landscape, Settle, Shunting, Sign, class_signs};
 pub use logfield::{Activity, LogField, LogSettle};
 pub use params::{MoveTies, ParamError, Plateau, ShuntingParams, WeightRule, ZeroIota};

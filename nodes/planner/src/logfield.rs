@@ -65,6 +65,7 @@ use std::collections::BinaryHeap;
 
 use rc_world::{Cell, NEIGHBOURS};
 
+use crate::corners::{self, Corners};
 use crate::field::{Settle, Sign};
 use crate::params::{MoveTies, ParamError, ShuntingParams};
 
@@ -77,6 +78,9 @@ pub struct LogField {
     log: Vec<f64>,
     /// The activity where it is negative (obstacles), 0 elsewhere.
     negative: Vec<f64>,
+    /// The steps [`Corners::Avoid`] removed ([`corners::removed_steps`]); `None` when
+    /// corners may be cut.
+    removed: Option<Vec<u8>>,
 }
 
 /// How a log-space settle went.
@@ -134,28 +138,45 @@ impl Ord for Entry {
 }
 
 impl LogField {
-    /// Settles Eq. 1 for one sign per cell (row-major).
+    /// Settles Eq. 1 for one sign per cell (row-major), every cell connected to its 8
+    /// neighbours (the animat's moves).
     pub fn settle(
         params: &ShuntingParams,
         width: u16,
         height: u16,
         signs: &[Sign],
     ) -> Result<(LogField, LogSettle), ParamError> {
-        Self::settle_with(params, width, height, signs, true)
+        Self::settle_with(params, width, height, signs, Corners::Cut, true)
     }
 
-    /// [`Self::settle`] with or without the linear sweeps: the tests' handle on the
+    /// [`Self::settle`] under a corner rule: with [`Corners::Avoid`], two diagonal
+    /// neighbours are not connected where a cell beside the step conducts nothing
+    /// (an obstacle), and gradient ascent never takes that step.
+    pub fn settle_on(
+        params: &ShuntingParams,
+        width: u16,
+        height: u16,
+        signs: &[Sign],
+        corners: Corners,
+    ) -> Result<(LogField, LogSettle), ParamError> {
+        Self::settle_with(params, width, height, signs, corners, true)
+    }
+
+    /// [`Self::settle_on`] with or without the linear sweeps: the tests' handle on the
     /// accelerator.
     fn settle_with(
         params: &ShuntingParams,
         width: u16,
         height: u16,
         signs: &[Sign],
+        corners: Corners,
         accelerate: bool,
     ) -> Result<(LogField, LogSettle), ParamError> {
         params.validate()?;
         let (w, h) = (width as usize, height as usize);
         assert_eq!(signs.len(), w * h, "one sign per cell");
+        let removed = corners::removed_steps(corners, w, h, |i| !signs[i].conducts());
+        let allowed = |i: usize, k: usize| corners::allowed(removed.as_deref(), i, k);
         let (wo, wd) = params.weights();
         let (ln_a, ln_e) = (params.a.ln(), params.e.ln());
         let (ln_wo, ln_wd) = (wo.ln(), wd.ln());
@@ -188,9 +209,9 @@ impl LogField {
             queued[i] = true;
             order.push(i);
             let (x0, y0) = ((i % w) as i32, (i / w) as i32);
-            for &(dx, dy, lw) in &steps {
+            for (k, &(dx, dy, lw)) in steps.iter().enumerate() {
                 let (x, yy) = (x0 + dx, y0 + dy);
-                if x < 0 || yy < 0 || x >= w as i32 || yy >= h as i32 {
+                if x < 0 || yy < 0 || x >= w as i32 || yy >= h as i32 || !allowed(i, k) {
                     continue;
                 }
                 let j = yy as usize * w + x as usize;
@@ -223,7 +244,14 @@ impl LogField {
         // 2. Gauss-Seidel sweeps of the linear equations, each activity a multiple of its
         // own scale: most of the way to the fixed point at a fraction of the cost.
         let linear = if accelerate {
-            scaled_sweeps(params, (w, h), signs, &order[..reached], &mut log)
+            scaled_sweeps(
+                params,
+                (w, h),
+                signs,
+                removed.as_deref(),
+                &order[..reached],
+                &mut log,
+            )
         } else {
             Linear::default()
         };
@@ -239,7 +267,7 @@ impl LogField {
             let mut top = f64::NEG_INFINITY;
             for (k, &(dx, dy, lw)) in steps.iter().enumerate() {
                 let (x, yy) = (x0 + dx, y0 + dy);
-                if x < 0 || yy < 0 || x >= w as i32 || yy >= h as i32 {
+                if x < 0 || yy < 0 || x >= w as i32 || yy >= h as i32 || !allowed(i, k) {
                     continue;
                 }
                 let t = log[yy as usize * w + x as usize] + lw;
@@ -298,6 +326,7 @@ impl LogField {
                 height,
                 log,
                 negative,
+                removed,
             },
             settle,
         ))
@@ -340,9 +369,11 @@ impl LogField {
     /// episode tie stream: [`crate::params::MoveTies`]).
     pub fn next_cell(&self, at: Cell, params: &ShuntingParams) -> Cell {
         let tie = params.tie_tolerance;
-        let neighbours = NEIGHBOURS.iter().filter_map(|&(dx, dy)| {
+        let here = self.index(at);
+        let neighbours = NEIGHBOURS.iter().enumerate().filter_map(|(k, &(dx, dy))| {
             let (x, y) = (at.x as i32 + dx as i32, at.y as i32 + dy as i32);
-            (x >= 0 && y >= 0 && x < self.width as i32 && y < self.height as i32).then(|| {
+            let on = x >= 0 && y >= 0 && x < self.width as i32 && y < self.height as i32;
+            (on && corners::allowed(self.removed.as_deref(), here, k)).then(|| {
                 let c = Cell::new(x as u16, y as u16);
                 (c, self.get(c))
             })
@@ -386,6 +417,33 @@ const fn pow2(n: i32) -> f64 {
 /// another scale.
 const GENERAL: u8 = 1;
 const TARGET: u8 = 2;
+/// Bits 4 to 7 of a cell's flags: its diagonal steps NE, SE, SW and NW that
+/// [`Corners::Avoid`] removed (neighbours `NEIGHBOURS[1]`, `[3]`, `[5]`, `[7]`).
+const REMOVED_SHIFT: u32 = 4;
+
+/// The factors of the diagonal terms NE, SE, SW, NW for each set of removed diagonals:
+/// 0 for a removed one, else 1 (exact: a term times 1 is the term).
+const KEEP: [[f64; 4]; 16] = {
+    let mut t = [[1.0; 4]; 16];
+    let mut i = 0;
+    while i < 16 {
+        let mut b = 0;
+        while b < 4 {
+            if i >> b & 1 == 1 {
+                t[i][b] = 0.0;
+            }
+            b += 1;
+        }
+        i += 1;
+    }
+    t
+};
+
+/// Whether neighbour `k` (in [`NEIGHBOURS`] order) is connected, given the removed
+/// diagonals `removed` (a flags byte shifted down by [`REMOVED_SHIFT`]).
+fn connected(removed: u8, k: usize) -> bool {
+    k.is_multiple_of(2) || removed >> (k / 2) & 1 == 0
+}
 
 /// Eq. 1's linear equations over the free and target cells that activity reaches
 /// (obstacles, held and unreached cells are 0 here and pass nothing; the log-space
@@ -430,25 +488,34 @@ impl Scaled {
             return; // not a cell of the system
         }
         let k = self.k[p];
+        let removed = self.flags[p] >> REMOVED_SHIFT;
         let mixed = self
             .neighbours(p)
             .iter()
-            .any(|&q| self.m[q] != 0.0 && self.k[q] != k);
-        self.flags[p] = (self.flags[p] & TARGET) | if mixed { GENERAL } else { 0 };
+            .enumerate()
+            .any(|(n, &q)| connected(removed, n) && self.m[q] != 0.0 && self.k[q] != k);
+        self.flags[p] = (self.flags[p] & !GENERAL) | if mixed { GENERAL } else { 0 };
     }
 
     /// One Gauss-Seidel update of cell p; returns the relative change of its activity.
+    /// `MASKED`: some cells have removed diagonals ([`Corners::Avoid`]); without them
+    /// the loop carries no factors at all.
     #[inline(always)]
-    fn update(&mut self, p: usize) -> f64 {
-        if self.flags[p] != 0 {
+    fn update<const MASKED: bool>(&mut self, p: usize) -> f64 {
+        if self.flags[p] & (GENERAL | TARGET) != 0 {
             return self.update_general(p);
         }
         let s = self.stride;
         let up: &[f64; 3] = self.m[p - s - 1..p - s + 2].try_into().unwrap();
         let mid: &[f64; 3] = self.m[p - 1..p + 2].try_into().unwrap();
         let down: &[f64; 3] = self.m[p + s - 1..p + s + 2].try_into().unwrap();
-        let sum = self.wo * ((up[1] + down[1]) + (mid[0] + mid[2]))
-            + self.wd * ((up[0] + up[2]) + (down[0] + down[2]));
+        let orth = self.wo * ((up[1] + down[1]) + (mid[0] + mid[2]));
+        let sum = if MASKED {
+            let [ne, se, sw, nw] = KEEP[(self.flags[p] >> REMOVED_SHIFT) as usize];
+            orth + self.wd * ((up[0] * nw + up[2] * ne) + (down[0] * sw + down[2] * se))
+        } else {
+            orth + self.wd * ((up[0] + up[2]) + (down[0] + down[2]))
+        };
         let change = (sum - mid[1]).abs() / sum;
         self.m[p] = sum;
         if sum >= HIGH {
@@ -460,14 +527,23 @@ impl Scaled {
     #[inline(never)]
     fn update_general(&mut self, p: usize) -> f64 {
         let nb = self.neighbours(p);
-        let top = nb
-            .iter()
-            .filter(|&&q| self.m[q] != 0.0)
-            .map(|&q| self.k[q])
+        let removed = self.flags[p] >> REMOVED_SHIFT;
+        // The largest scale among the connected neighbours (a removed one's must not
+        // set it: the others would underflow against it).
+        let top = (0..8)
+            .filter(|&n| connected(removed, n) && self.m[nb[n]] != 0.0)
+            .map(|n| self.k[nb[n]])
             .fold(self.k[p], i32::max);
         let rel = |q: usize| self.m[q] * pow2(SPAN.saturating_mul(self.k[q] - top));
-        let orth = (rel(nb[0]) + rel(nb[4])) + (rel(nb[6]) + rel(nb[2]));
-        let diag = (rel(nb[7]) + rel(nb[1])) + (rel(nb[5]) + rel(nb[3]));
+        let term = |n: usize| {
+            if connected(removed, n) {
+                rel(nb[n])
+            } else {
+                0.0
+            }
+        };
+        let orth = (term(0) + term(4)) + (term(6) + term(2));
+        let diag = (term(7) + term(1)) + (term(5) + term(3));
         let mut sum = self.wo * orth + self.wd * diag;
         if self.flags[p] & TARGET != 0 {
             sum += self.e_over_a * pow2(SPAN.saturating_mul(-top));
@@ -526,6 +602,7 @@ fn scaled_sweeps(
     params: &ShuntingParams,
     (w, h): (usize, usize),
     signs: &[Sign],
+    removed: Option<&[u8]>,
     order: &[usize],
     log: &mut [f64],
 ) -> Linear {
@@ -554,6 +631,13 @@ fn scaled_sweeps(
             if signs[i] == Sign::Positive {
                 grid.flags[p] = TARGET;
             }
+            if let Some(r) = removed {
+                // Bits 1, 3, 5, 7 of the mask to bits 4 to 7 of the flags.
+                let m = r[i];
+                let diagonals =
+                    (m >> 1 & 1) | (m >> 3 & 1) << 1 | (m >> 5 & 1) << 2 | (m >> 7 & 1) << 3;
+                grid.flags[p] |= diagonals << REMOVED_SHIFT;
+            }
             // Neighbours already placed are the ones before p in `order`.
             depth[p] = grid
                 .neighbours(p)
@@ -570,9 +654,12 @@ fn scaled_sweeps(
     }
     cells.sort_unstable_by_key(|&p| (depth[p as usize], p));
     drop(depth);
-    let sweeps = sweep_pairs(&cells, params.max_sweeps, params.tolerance, |p| {
-        grid.update(p as usize)
-    })
+    let (max, tolerance) = (params.max_sweeps, params.tolerance);
+    let sweeps = if removed.is_some() {
+        sweep_pairs(&cells, max, tolerance, |p| grid.update::<true>(p as usize))
+    } else {
+        sweep_pairs(&cells, max, tolerance, |p| grid.update::<false>(p as usize))
+    }
     .sweeps;
     let (mut low, mut high) = (i32::MAX, i32::MIN);
     for &p in &cells {
@@ -739,16 +826,81 @@ mod tests {
             ("random", 96, random_signs(96, 3), 1),
             ("serpentine", 64, serpentine_signs(64), 14),
         ] {
-            let (plain, plain_settle) =
-                LogField::settle_with(&p, size, size, &signs, false).unwrap();
-            assert!(plain_settle.converged, "{name}: {plain_settle:?}");
-            let (fast, settle) = LogField::settle_with(&p, size, size, &signs, true).unwrap();
-            assert!(settle.converged, "{name}: {settle:?}");
-            // The log-space sweeps find nothing left to do.
-            assert_eq!(settle.sweeps, 1, "{name}: {settle:?}");
-            assert_eq!(settle.scales, scales, "{name}: {settle:?}");
-            assert_same_field(&plain, &fast, &p, 0.0, name);
+            for corners in [Corners::Cut, Corners::Avoid] {
+                let name = &format!("{name}, {corners:?}");
+                let (plain, plain_settle) =
+                    LogField::settle_with(&p, size, size, &signs, corners, false).unwrap();
+                assert!(plain_settle.converged, "{name}: {plain_settle:?}");
+                let (fast, settle) =
+                    LogField::settle_with(&p, size, size, &signs, corners, true).unwrap();
+                assert!(settle.converged, "{name}: {settle:?}");
+                // The log-space sweeps find nothing left to do.
+                assert_eq!(settle.sweeps, 1, "{name}: {settle:?}");
+                if corners == Corners::Cut {
+                    assert_eq!(settle.scales, scales, "{name}: {settle:?}");
+                }
+                assert_same_field(&plain, &fast, &p, 0.0, name);
+            }
         }
+    }
+
+    #[test]
+    fn without_corner_cutting_no_step_passes_an_obstacle() {
+        let p = ShuntingParams::default();
+        let signs = random_signs(64, 9);
+        let blocked = |x: i32, y: i32| {
+            (0..64).contains(&x)
+                && (0..64).contains(&y)
+                && signs[y as usize * 64 + x as usize] == Sign::Negative
+        };
+        let (cut, _) = LogField::settle_on(&p, 64, 64, &signs, Corners::Cut).unwrap();
+        let (avoid, _) = LogField::settle_on(&p, 64, 64, &signs, Corners::Avoid).unwrap();
+        let (mut passed, mut differ) = (0, 0);
+        for y in 0..64u16 {
+            for x in 0..64u16 {
+                let c = Cell::new(x, y);
+                if signs[y as usize * 64 + x as usize] == Sign::Negative {
+                    continue;
+                }
+                let (dx, dy) = {
+                    let n = avoid.next_cell(c, &p);
+                    (n.x as i32 - x as i32, n.y as i32 - y as i32)
+                };
+                if dx != 0 && dy != 0 {
+                    let (x, y) = (x as i32, y as i32);
+                    assert!(
+                        !blocked(x + dx, y) && !blocked(x, y + dy),
+                        "{c:?} steps by ({dx}, {dy}) past a corner"
+                    );
+                }
+                let n = cut.next_cell(c, &p);
+                let (ex, ey) = (n.x as i32 - x as i32, n.y as i32 - y as i32);
+                if ex != 0
+                    && ey != 0
+                    && (blocked(x as i32 + ex, y as i32) || blocked(x as i32, y as i32 + ey))
+                {
+                    passed += 1;
+                }
+                differ += usize::from(cut.get(c) != avoid.get(c));
+            }
+        }
+        // The rule matters here: with corners cut, some moves pass one.
+        assert!(
+            passed > 0 && differ > 0,
+            "{passed} corner moves, {differ} cells differ"
+        );
+        // Without obstacles there is no corner to keep off: the same field, bit for bit.
+        let open: Vec<Sign> = signs
+            .iter()
+            .map(|&s| if s == Sign::Negative { Sign::Zero } else { s })
+            .collect();
+        let (a, a_settle) = LogField::settle_on(&p, 64, 64, &open, Corners::Avoid).unwrap();
+        let (c, c_settle) = LogField::settle_on(&p, 64, 64, &open, Corners::Cut).unwrap();
+        assert_eq!(a_settle, c_settle);
+        assert!(
+            a.log == c.log && a.negative == c.negative,
+            "the open fields differ"
+        );
     }
 
     #[test]
@@ -764,8 +916,9 @@ mod tests {
             (3, 2, vec![N, P, N, H, Z, N]),
         ];
         for (w, h, signs) in cases {
-            let (plain, _) = LogField::settle_with(&p, w, h, &signs, false).unwrap();
-            let (fast, settle) = LogField::settle_with(&p, w, h, &signs, true).unwrap();
+            let (plain, _) = LogField::settle_with(&p, w, h, &signs, Corners::Cut, false).unwrap();
+            let (fast, settle) =
+                LogField::settle_with(&p, w, h, &signs, Corners::Cut, true).unwrap();
             assert!(settle.converged, "{w}x{h} {signs:?}: {settle:?}");
             // Obstacles next to the target settle up to about 2e-9 apart here.
             assert_same_field(&plain, &fast, &p, 1e-6, &format!("{w}x{h} {signs:?}"));

@@ -11,7 +11,8 @@
 use rand::Rng;
 use thiserror::Error;
 
-use crate::bfs::octile_distances;
+use crate::bfs::octile_distances_from;
+use crate::corners::Corners;
 use rc_world::Cell;
 
 /// A grid of passable and blocked cells.
@@ -279,11 +280,13 @@ pub fn scenarios_text(map: &GridMap, scenarios: &[Scenario]) -> String {
 }
 
 /// `count` scenarios with a random passable start and goal joined by a path, with the
-/// exact optimal length (Dijkstra, the animat's moves); bucket = optimal / 4, as the
-/// benchmark groups its scenarios.
+/// exact optimal length (Dijkstra) under `corners` ([`Corners::Avoid`] is the rule of the
+/// Moving AI benchmark's own scenarios); bucket = optimal / 4, as the benchmark groups
+/// its scenarios.
 pub fn generate_scenarios<R: Rng + ?Sized>(
     map: &GridMap,
     name: &str,
+    corners: Corners,
     count: usize,
     rng: &mut R,
 ) -> Vec<Scenario> {
@@ -300,7 +303,8 @@ pub fn generate_scenarios<R: Rng + ?Sized>(
     while out.len() < count && attempts < 100 * count {
         attempts += 1;
         let goal = free[rng.random_range(0..free.len())];
-        let dist = octile_distances(map.width, map.height, &map.blocked, cell(goal));
+        let dist =
+            octile_distances_from(map.width, map.height, &map.blocked, corners, [cell(goal)]);
         let start = free[rng.random_range(0..free.len())];
         let optimal = dist[start];
         if start == goal || !optimal.is_finite() {
@@ -320,6 +324,7 @@ pub fn generate_scenarios<R: Rng + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bfs::octile_distances;
     use rand::SeedableRng;
 
     #[test]
@@ -331,7 +336,7 @@ mod tests {
             GridMap::rooms(20, 12, 4, &mut rng),
         ] {
             assert_eq!(GridMap::parse(&map.to_text()).unwrap(), map);
-            let sc = generate_scenarios(&map, "m.map", 5, &mut rng);
+            let sc = generate_scenarios(&map, "m.map", Corners::Avoid, 5, &mut rng);
             assert!(!sc.is_empty());
             let back = parse_scenarios(&scenarios_text(&map, &sc)).unwrap();
             for (a, b) in sc.iter().zip(&back) {

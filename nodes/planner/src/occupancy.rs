@@ -17,6 +17,7 @@ use rc_world::Cell;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::corners::Corners;
 use crate::movingai::GridMap;
 use crate::params::{ParamError, ShuntingParams};
 use crate::planner::PlannerKind;
@@ -35,6 +36,10 @@ pub struct OccupancyRules {
     pub occupied: i8,
     /// Whether unknown cells (-1) may be crossed (nav2's `allow_unknown`, default true).
     pub allow_unknown: bool,
+    /// Whether a diagonal step may pass an obstacle's corner. False (the default), as
+    /// for nav2's grid planners and the Moving AI benchmarks: a robot a cell wide cannot
+    /// squeeze between two diagonal obstacles. The RC task keeps the animat's moves.
+    pub cut_corners: bool,
 }
 
 impl Default for OccupancyRules {
@@ -42,6 +47,17 @@ impl Default for OccupancyRules {
         OccupancyRules {
             occupied: 65,
             allow_unknown: true,
+            cut_corners: false,
+        }
+    }
+}
+
+impl OccupancyRules {
+    pub fn corners(&self) -> Corners {
+        if self.cut_corners {
+            Corners::Cut
+        } else {
+            Corners::Avoid
         }
     }
 }
@@ -56,6 +72,10 @@ impl Described for OccupancyRules {
             (
                 "allow_unknown",
                 "Whether unknown map cells (-1) may be crossed.",
+            ),
+            (
+                "cut_corners",
+                "Whether a diagonal step on a map may pass an obstacle's corner (false: both cells beside it must be free, as in nav2's grid planners).",
             ),
         ])
         .collect()
@@ -120,6 +140,7 @@ pub struct MapFrame {
     info: MapMetaData,
     /// The origin's position and yaw.
     origin: (f64, f64, f64),
+    corners: Corners,
 }
 
 fn yaw_of(q: &Quaternion) -> f64 {
@@ -182,6 +203,7 @@ impl MapFrame {
             header: msg.header.clone(),
             info,
             origin: (p.x, p.y, yaw_of(&q)),
+            corners: rules.corners(),
         })
     }
 
@@ -245,7 +267,8 @@ impl MapFrame {
         if self.grid.is_blocked(to) {
             return Err(PlanError::GoalOccupied(to));
         }
-        let field = GoalField::settle(kind, &self.grid, to, params).map_err(PlanError::Params)?;
+        let field = GoalField::settle(kind, &self.grid, to, params, self.corners)
+            .map_err(PlanError::Params)?;
         let landscape = self.costmap(
             &field,
             Header {

@@ -3,7 +3,8 @@
 
 use rc_world::{Cell, NEIGHBOURS};
 
-use crate::bfs::octile_distances;
+use crate::bfs::octile_distances_from;
+use crate::corners::{self, Corners};
 use crate::field::Sign;
 use crate::logfield::LogField;
 use crate::movingai::GridMap;
@@ -63,17 +64,20 @@ pub enum GoalField {
         height: u16,
         blocked: Vec<bool>,
         dist: Vec<f64>,
+        /// The steps the corner rule removed ([`corners::removed_steps`]).
+        removed: Option<Vec<u8>>,
     },
 }
 
 impl GoalField {
     /// Settles `kind`'s field on `map` with `goal` the only target and blocked cells
-    /// obstacles.
+    /// obstacles, diagonal steps under `corners`.
     pub fn settle(
         kind: PlannerKind,
         map: &GridMap,
         goal: Cell,
         params: &ShuntingParams,
+        corners: Corners,
     ) -> Result<GoalField, ParamError> {
         let w = map.width as usize;
         let goal_index = goal.y as usize * w + goal.x as usize;
@@ -90,7 +94,8 @@ impl GoalField {
                         }
                     })
                     .collect();
-                let (field, _) = LogField::settle(params, map.width, map.height, &signs)?;
+                let (field, _) =
+                    LogField::settle_on(params, map.width, map.height, &signs, corners)?;
                 GoalField::Shunting {
                     field,
                     params: *params,
@@ -102,7 +107,16 @@ impl GoalField {
                     width: map.width,
                     height: map.height,
                     blocked: map.blocked.clone(),
-                    dist: octile_distances(map.width, map.height, &map.blocked, goal),
+                    dist: octile_distances_from(
+                        map.width,
+                        map.height,
+                        &map.blocked,
+                        corners,
+                        [goal],
+                    ),
+                    removed: corners::removed_steps(corners, w, map.height as usize, |i| {
+                        map.blocked[i]
+                    }),
                 }
             }
         })
@@ -133,13 +147,20 @@ impl GoalField {
                 height,
                 blocked,
                 dist,
+                removed,
             } => {
                 let w = *width as usize;
+                let here = at.y as usize * w + at.x as usize;
                 // The neighbour nearest the goal; ties to the first clockwise from north.
                 let mut best = (at, f64::INFINITY);
-                for &(dx, dy) in &NEIGHBOURS {
+                for (k, &(dx, dy)) in NEIGHBOURS.iter().enumerate() {
                     let (x, y) = (at.x as i32 + dx as i32, at.y as i32 + dy as i32);
-                    if x < 0 || y < 0 || x >= *width as i32 || y >= *height as i32 {
+                    if x < 0
+                        || y < 0
+                        || x >= *width as i32
+                        || y >= *height as i32
+                        || !corners::allowed(removed.as_deref(), here, k)
+                    {
                         continue;
                     }
                     let c = Cell::new(x as u16, y as u16);
@@ -150,7 +171,7 @@ impl GoalField {
                     }
                 }
                 // On a shortest path the best neighbour accounts for all of the distance.
-                if best.1 <= dist[at.y as usize * w + at.x as usize] + 1e-9 {
+                if best.1 <= dist[here] + 1e-9 {
                     best.0
                 } else {
                     at
@@ -165,16 +186,16 @@ impl GoalField {
     }
 }
 
-/// Plans from `start` to `goal` on `map`, at most `limit` moves.
+/// Plans from `start` to `goal` on `map` under `corners`, at most `limit` moves.
 pub fn plan(
     kind: PlannerKind,
     map: &GridMap,
-    start: Cell,
-    goal: Cell,
+    (start, goal): (Cell, Cell),
     params: &ShuntingParams,
+    corners: Corners,
     limit: usize,
 ) -> Result<Plan, ParamError> {
-    Ok(GoalField::settle(kind, map, goal, params)?.follow(start, goal, limit))
+    Ok(GoalField::settle(kind, map, goal, params, corners)?.follow(start, goal, limit))
 }
 
 #[cfg(test)]
@@ -188,19 +209,38 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
         let map = GridMap::random(40, 30, 0.2, &mut rng);
         let p = ShuntingParams::default();
-        for sc in generate_scenarios(&map, "r.map", 10, &mut rng) {
-            let wave = plan(PlannerKind::Wavefront, &map, sc.start, sc.goal, &p, 10_000).unwrap();
-            assert!(wave.reached);
-            assert!(
-                (wave.length - sc.optimal).abs() < 1e-9,
-                "{} vs {}",
-                wave.length,
-                sc.optimal
-            );
-            let field = plan(PlannerKind::Shunting, &map, sc.start, sc.goal, &p, 10_000).unwrap();
-            assert!(field.reached, "{:?} to {:?}", sc.start, sc.goal);
-            assert!(field.length >= sc.optimal - 1e-9);
-            assert!(field.path.iter().all(|&c| !map.is_blocked(c)));
+        for corners in [Corners::Cut, Corners::Avoid] {
+            for sc in generate_scenarios(&map, "r.map", corners, 10, &mut rng) {
+                let ends = (sc.start, sc.goal);
+                let wave = plan(PlannerKind::Wavefront, &map, ends, &p, corners, 10_000).unwrap();
+                assert!(wave.reached);
+                assert!(
+                    (wave.length - sc.optimal).abs() < 1e-9,
+                    "{corners:?}: {} vs {}",
+                    wave.length,
+                    sc.optimal
+                );
+                let field = plan(PlannerKind::Shunting, &map, ends, &p, corners, 10_000).unwrap();
+                assert!(
+                    field.reached,
+                    "{corners:?}: {:?} to {:?}",
+                    sc.start, sc.goal
+                );
+                assert!(field.length >= sc.optimal - 1e-9, "{corners:?}");
+                assert!(field.path.iter().all(|&c| !map.is_blocked(c)));
+                if corners == Corners::Avoid {
+                    for path in [&wave.path, &field.path] {
+                        for pair in path.windows(2) {
+                            let (a, b) = (pair[0], pair[1]);
+                            assert!(
+                                !map.is_blocked(Cell::new(b.x, a.y))
+                                    && !map.is_blocked(Cell::new(a.x, b.y)),
+                                "{a} to {b} cuts a corner"
+                            );
+                        }
+                    }
+                }
+            }
         }
     }
 }

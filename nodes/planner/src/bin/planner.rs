@@ -1,10 +1,12 @@
 //! `planner`: the planners on general grids, without ROS.
 //!
-//! - `planner generate --kind random|maze|rooms|rc --size N --out PREFIX`: a Moving AI
-//!   `.map` and `.map.scen` with exact optimal lengths.
-//! - `planner bench --map F.map --scen F.scen [--planner shunting|wavefront] [--json OUT]`:
-//!   plans every scenario and reports the success rate, path length against the
-//!   scenario's optimal length, and time per plan.
+//! - `planner generate --kind random|maze|rooms|rc --size N --out PREFIX [--cut-corners]`:
+//!   a Moving AI `.map` and `.map.scen` with exact optimal lengths.
+//! - `planner bench --map F.map --scen F.scen [--planner shunting|wavefront] [--starts N]
+//!   [--cut-corners] [--json OUT]`: plans every scenario and reports the success rate, path length
+//!   against the scenario's optimal length, and time per plan: cold (the field settled
+//!   for the goal), and for N more starts on the field kept for the same goal (what the
+//!   planner node does when only the start moved).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -12,10 +14,10 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use rand::SeedableRng;
-use rc_planner::PlannerKind;
 use rc_planner::ShuntingParams;
 use rc_planner::movingai::{GridMap, generate_scenarios, parse_scenarios, scenarios_text};
-use rc_planner::route::plan;
+use rc_planner::route::GoalField;
+use rc_planner::{Corners, PlannerKind};
 use rc_world::{Class, Instance, MapConfig, MapKind};
 use serde::Serialize;
 
@@ -64,6 +66,10 @@ enum Command {
         seed: u64,
         #[arg(long)]
         out: PathBuf,
+        /// Optimal lengths with the animat's moves, corners cut (the default is the
+        /// Moving AI rule: a diagonal step only where both cells beside it are free).
+        #[arg(long)]
+        cut_corners: bool,
     },
     /// Plan every scenario of a `.scen` file on its `.map`.
     Bench {
@@ -73,9 +79,17 @@ enum Command {
         scen: PathBuf,
         #[arg(long, value_enum, default_value_t = Planner::Shunting)]
         planner: Planner,
+        /// After each cold plan, plan to the same goal from this many more starts (the
+        /// next scenarios' starts) on the kept field.
+        #[arg(long, default_value_t = 5)]
+        starts: usize,
         /// Write the per-scenario results and the summary as JSON here.
         #[arg(long)]
         json: Option<PathBuf>,
+        /// Plan with the animat's moves, corners cut (the default is the Moving AI rule,
+        /// which the `.scen` optimal lengths follow: compare like with like).
+        #[arg(long)]
+        cut_corners: bool,
     },
 }
 
@@ -86,7 +100,13 @@ struct Row {
     optimal: f64,
     reached: bool,
     length: f64,
+    /// The cold plan: settle and climb.
     seconds: f64,
+    /// Plans from other starts to the same goal on the kept field: how many reached
+    /// the goal, and the mean time of one.
+    kept_plans: usize,
+    kept_reached: usize,
+    kept_mean_seconds: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -100,6 +120,17 @@ struct Summary {
     mean_ratio: Option<f64>,
     worst_ratio: Option<f64>,
     mean_seconds: f64,
+    /// Over every plan on a kept field.
+    kept_mean_seconds: Option<f64>,
+    kept_worst_seconds: Option<f64>,
+}
+
+fn corners_of(cut_corners: bool) -> Corners {
+    if cut_corners {
+        Corners::Cut
+    } else {
+        Corners::Avoid
+    }
 }
 
 fn main() -> Result<()> {
@@ -112,7 +143,9 @@ fn main() -> Result<()> {
             scenarios,
             seed,
             out,
+            cut_corners,
         } => {
+            let corners = corners_of(cut_corners);
             if !(0.0..1.0).contains(&density) {
                 bail!("--density {density} must be at least 0 and below 1");
             }
@@ -141,16 +174,17 @@ fn main() -> Result<()> {
                 .context("--out needs a file name")?
                 .to_string()
                 + ".map";
-            let mut sc = generate_scenarios(&map, &name, scenarios, &mut rng);
+            let mut sc = generate_scenarios(&map, &name, corners, scenarios, &mut rng);
             if let Kind::Rc = kind {
                 // Every scenario ends at the resource.
                 let mut r2 = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
                 let i = Instance::generate(MapKind::Bridged, &MapConfig::default(), &mut r2)?;
-                let dist = rc_planner::bfs::octile_distances(
+                let dist = rc_planner::bfs::octile_distances_from(
                     map.width,
                     map.height,
                     &map.blocked,
-                    i.resource,
+                    corners,
+                    [i.resource],
                 );
                 sc.retain(|s| s.start != i.resource);
                 for s in &mut sc {
@@ -178,8 +212,11 @@ fn main() -> Result<()> {
             map,
             scen,
             planner,
+            starts,
             json,
+            cut_corners,
         } => {
+            let corners = corners_of(cut_corners);
             let text = std::fs::read_to_string(&map)
                 .with_context(|| format!("reading {}", map.display()))?;
             let grid =
@@ -194,6 +231,7 @@ fn main() -> Result<()> {
             };
             let params = ShuntingParams::default();
             let mut rows = Vec::new();
+            let mut all_kept = Vec::new();
             for (k, s) in scenarios.iter().enumerate() {
                 for c in [s.start, s.goal] {
                     if c.x >= grid.width || c.y >= grid.height || grid.is_blocked(c) {
@@ -207,10 +245,26 @@ fn main() -> Result<()> {
                 }
                 let limit = (4.0 * s.optimal) as usize + 100;
                 let t = Instant::now();
-                let p = plan(kind, &grid, s.start, s.goal, &params, limit)?;
+                let field = GoalField::settle(kind, &grid, s.goal, &params, corners)?;
+                let p = field.follow(s.start, s.goal, limit);
                 let seconds = t.elapsed().as_secs_f64();
+                // Other starts, same goal: the kept field, climbed again.
+                let mut kept = Vec::new();
+                for other in scenarios
+                    .iter()
+                    .cycle()
+                    .skip(k + 1)
+                    .take(starts.min(scenarios.len() - 1))
+                {
+                    let t = Instant::now();
+                    let q = field.follow(other.start, s.goal, grid.blocked.len());
+                    kept.push((q.reached, t.elapsed().as_secs_f64()));
+                    all_kept.push(t.elapsed().as_secs_f64());
+                }
+                let kept_mean_seconds = (!kept.is_empty())
+                    .then(|| kept.iter().map(|k| k.1).sum::<f64>() / kept.len() as f64);
                 eprintln!(
-                    "scenario {}/{}: {} {:.1} (optimal {:.1}) in {:.3} s",
+                    "scenario {}/{}: {} {:.1} (optimal {:.1}) in {:.3} s{}",
                     k + 1,
                     scenarios.len(),
                     if p.reached {
@@ -220,7 +274,12 @@ fn main() -> Result<()> {
                     },
                     p.length,
                     s.optimal,
-                    seconds
+                    seconds,
+                    kept_mean_seconds.map_or(String::new(), |m| format!(
+                        "; {} more starts on the kept field: {:.3} ms each",
+                        kept.len(),
+                        m * 1e3
+                    ))
                 );
                 rows.push(Row {
                     start: [s.start.x, s.start.y],
@@ -229,6 +288,9 @@ fn main() -> Result<()> {
                     reached: p.reached,
                     length: p.length,
                     seconds,
+                    kept_plans: kept.len(),
+                    kept_reached: kept.iter().filter(|k| k.0).count(),
+                    kept_mean_seconds,
                 });
             }
             let ratios: Vec<f64> = rows
@@ -248,9 +310,12 @@ fn main() -> Result<()> {
                 worst_ratio: ratios.iter().copied().reduce(f64::max),
                 mean_seconds: rows.iter().map(|r| r.seconds).sum::<f64>()
                     / rows.len().max(1) as f64,
+                kept_mean_seconds: (!all_kept.is_empty())
+                    .then(|| all_kept.iter().sum::<f64>() / all_kept.len() as f64),
+                kept_worst_seconds: all_kept.iter().copied().reduce(f64::max),
             };
             println!(
-                "{:?} on {} ({}x{}): reached {} of {}; length / optimal mean {} worst {}; {:.4} s per plan",
+                "{:?} on {} ({}x{}): reached {} of {}; length / optimal mean {} worst {}; {:.4} s per cold plan; {} per plan on a kept field (worst {})",
                 kind,
                 summary.map,
                 summary.width,
@@ -261,7 +326,13 @@ fn main() -> Result<()> {
                 summary
                     .worst_ratio
                     .map_or("-".into(), |v| format!("{v:.4}")),
-                summary.mean_seconds
+                summary.mean_seconds,
+                summary
+                    .kept_mean_seconds
+                    .map_or("-".into(), |v| format!("{:.3} ms", v * 1e3)),
+                summary
+                    .kept_worst_seconds
+                    .map_or("-".into(), |v| format!("{:.3} ms", v * 1e3)),
             );
             if let Some(path) = json {
                 let text = serde_json::to_string_pretty(
