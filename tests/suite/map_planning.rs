@@ -251,25 +251,10 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
             unstamped(from_moved),
             planned(PlannerKind::Shunting, &moved, &goal_pose.pose).unwrap()
         );
-        let kinds = timeout("three plans in the planner's log", async {
-            loop {
-                let kinds: Vec<String> =
-                    s.p.log("planner")
-                        .lines()
-                        .filter_map(|l| l.split_once("INFO rc_ros::node: plan: ").map(|(_, r)| r))
-                        .filter_map(|r| {
-                            r.split_once(" (")
-                                .map(|(_, k)| k.split(':').next().unwrap().to_string())
-                        })
-                        .collect();
-                if kinds.len() >= 3 {
-                    return kinds;
-                }
-                tokio::time::sleep(Duration::from_millis(50)).await;
-            }
-        })
-        .await;
-        assert_eq!(kinds, ["cold", "same map and goal", "same map and goal"]);
+        assert_eq!(
+            plan_kinds(&s.p, 3).await,
+            ["cold", "same map and goal", "same map and goal"]
+        );
         assert!(
             tokio::time::timeout(Duration::from_millis(500), landscapes.next())
                 .await
@@ -390,6 +375,91 @@ fn a_1024_map_goes_over_the_wire_and_is_planned() {
     assert_eq!(want.poses.len(), 1169);
     let got = plan_over_topics(88, &big, start, goal, "wavefront");
     assert_eq!(unstamped(got), want);
+}
+
+/// How the planner had the field of each of its first `n` plans on `goal_pose`, from
+/// its log lines (`plan: ... (cold: ...)`): waits (bounded) until there are `n`.
+async fn plan_kinds(p: &Procs, n: usize) -> Vec<String> {
+    timeout(&format!("{n} plans in the planner's log"), async {
+        loop {
+            let kinds: Vec<String> = p
+                .log("planner")
+                .lines()
+                .filter_map(|l| l.split_once("INFO rc_ros::node: plan: ").map(|(_, r)| r))
+                .filter_map(|r| {
+                    r.split_once(" (")
+                        .map(|(_, k)| k.split(':').next().unwrap().to_string())
+                })
+                .collect();
+            if kinds.len() >= n {
+                return kinds;
+            }
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    })
+    .await
+}
+
+/// A new map with a block of obstacles across the plan: the goal's kept field is the
+/// warm start of the settle, and the path is the one a cold settle of the new map gives;
+/// the same goal again is the kept field; another goal settles cold.
+#[test]
+fn a_changed_map_resettles_from_the_kept_field() {
+    let mut s = session("map-planning-warm", 93, &format!("{NS}_warm"), &[]);
+    let (p, node) = (&s.p, &mut s.node);
+    s.runtime.block_on(async {
+        let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
+        let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
+        let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
+        let plans = node.latched_subscription::<Path>(Topic::Plan).unwrap();
+        let n = node.node();
+        timeout("planner subscribing to goal_pose", async {
+            while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        })
+        .await;
+        let before = map();
+        let frame = MapFrame::from_msg(&before, &OccupancyRules::default()).unwrap();
+        let cell = |x, y| frame.pose_of(rc_world::Cell::new(x, y));
+        let (a, b, c) = (cell(1, 1), cell(60, 44), cell(30, 3));
+        let mut after = before.clone();
+        for y in 20..26 {
+            for x in 28..34 {
+                after.data[y * 64 + x] = 100;
+            }
+        }
+        let mut plans = pin!(plans.async_stream());
+        let mut maps_sent = 0;
+        // (the map to send first, if any; start; goal; the map planned on)
+        for (send, start, goal, on) in [
+            (Some(&before), a, b, &before),
+            (Some(&after), a, b, &after),
+            (None, c, b, &after),
+            (None, a, c, &after),
+        ] {
+            if let Some(m) = send {
+                maps.publish(m.clone()).unwrap();
+                maps_sent += 1;
+                timeout("the map in the planner's log", async {
+                    while p.log("planner").matches("map: ").count() < maps_sent {
+                        tokio::time::sleep(Duration::from_millis(50)).await;
+                    }
+                })
+                .await;
+            }
+            starts.publish(stamped(start)).unwrap();
+            tokio::time::sleep(Duration::from_millis(300)).await;
+            goals.publish(stamped(goal)).unwrap();
+            let got = timeout("plan", plans.next()).await.unwrap().unwrap().0;
+            let want = planned_on(on, PlannerKind::Shunting, &start, &goal).unwrap();
+            assert_eq!(unstamped(got), want);
+        }
+        assert_eq!(
+            plan_kinds(p, 4).await,
+            ["cold", "warm", "same map and goal", "cold"]
+        );
+    });
 }
 
 /// Starts a planner of `method` on `domain`, gives it `map`, a start and a goal over

@@ -146,7 +146,7 @@ impl LogField {
         height: u16,
         signs: &[Sign],
     ) -> Result<(LogField, LogSettle), ParamError> {
-        Self::settle_with(params, width, height, signs, Corners::Cut, true)
+        Self::settle_with(params, width, height, signs, Corners::Cut, true, None)
     }
 
     /// [`Self::settle`] under a corner rule: with [`Corners::Avoid`], two diagonal
@@ -159,11 +159,36 @@ impl LogField {
         signs: &[Sign],
         corners: Corners,
     ) -> Result<(LogField, LogSettle), ParamError> {
-        Self::settle_with(params, width, height, signs, corners, true)
+        Self::settle_with(params, width, height, signs, corners, true, None)
     }
 
-    /// [`Self::settle_on`] with or without the linear sweeps: the tests' handle on the
-    /// accelerator.
+    /// Settles Eq. 1 for new `signs` (a changed map: obstacles appeared, vanished or
+    /// moved) starting from this field instead of from the single-path bound: the
+    /// same fixed point within the settle's tolerance (the iteration is a contraction
+    /// from any start), in fewer sweeps when the change is local. `None` when the grid's
+    /// size differs. From a field of another goal it is no faster than a cold settle
+    /// (measured in decision record 0007), so callers keep it for map changes.
+    pub fn resettle(
+        &self,
+        params: &ShuntingParams,
+        signs: &[Sign],
+        corners: Corners,
+    ) -> Option<Result<(LogField, LogSettle), ParamError>> {
+        (signs.len() == self.log.len()).then(|| {
+            Self::settle_with(
+                params,
+                self.width,
+                self.height,
+                signs,
+                corners,
+                true,
+                Some(self),
+            )
+        })
+    }
+
+    /// [`Self::settle_on`] with or without the linear sweeps (the tests' handle on the
+    /// accelerator), from the bound or from a previous field.
     fn settle_with(
         params: &ShuntingParams,
         width: u16,
@@ -171,7 +196,11 @@ impl LogField {
         signs: &[Sign],
         corners: Corners,
         accelerate: bool,
+        warm: Option<&LogField>,
     ) -> Result<(LogField, LogSettle), ParamError> {
+        // Every use of a warm start goes through the accelerated path (the linear
+        // sweeps are what take the start).
+        debug_assert!(warm.is_none() || accelerate);
         params.validate()?;
         let (w, h) = (width as usize, height as usize);
         assert_eq!(signs.len(), w * h, "one sign per cell");
@@ -231,6 +260,17 @@ impl LogField {
             }
         }
         let reached = order.len();
+        // A warm start: the previous field wherever it reached a cell that still
+        // conducts (the bound where it did not). Not a sub-solution any more (a new
+        // obstacle lowers what lies behind it), so the linear sweeps' result replaces
+        // the start instead of raising it.
+        if let Some(previous) = warm {
+            for (i, y) in log.iter_mut().enumerate() {
+                if signs[i].conducts() && y.is_finite() && previous.log[i].is_finite() {
+                    *y = previous.log[i];
+                }
+            }
+        }
         for (i, &s) in signs.iter().enumerate() {
             if s == Sign::Negative {
                 negative[i] = -params.e / params.a;
@@ -251,6 +291,7 @@ impl LogField {
                 removed.as_deref(),
                 &order[..reached],
                 &mut log,
+                warm.is_some(),
             )
         } else {
             Linear::default()
@@ -590,9 +631,10 @@ struct Linear {
 
 /// Gauss-Seidel sweeps of [`Scaled`], forward and back over Dijkstra's `order`, until a
 /// backward pass changes no activity by more than `tolerance`; then `log` is raised to
-/// the result. The iterates start at `log`, a sub-solution, from which they rise
-/// monotonically: `log` stays a sub-solution, and the log-space sweeps after this only
-/// polish it.
+/// the result (`replace`: set to it). The iterates start at `log`; from a sub-solution
+/// (the bound) they rise monotonically, `log` stays a sub-solution, and the log-space
+/// sweeps after this only polish it. From a previous field (`replace`) they converge
+/// to the same limit, not monotonically.
 ///
 /// The cells are visited not in `order` itself but sorted by their depth in it (one
 /// more than the deepest neighbour before them) and then by position: neighbours keep
@@ -605,6 +647,7 @@ fn scaled_sweeps(
     removed: Option<&[u8]>,
     order: &[usize],
     log: &mut [f64],
+    replace: bool,
 ) -> Linear {
     let stride = w + 2;
     let at = |i: usize| (i / w + 1) * stride + i % w + 1;
@@ -666,7 +709,7 @@ fn scaled_sweeps(
         let p = p as usize;
         let v = grid.k[p] as f64 * step + grid.m[p].ln();
         let i = (p / stride - 1) * w + p % stride - 1;
-        if v > log[i] {
+        if v > log[i] || replace {
             log[i] = v;
         }
         low = low.min(grid.k[p]);
@@ -829,10 +872,10 @@ mod tests {
             for corners in [Corners::Cut, Corners::Avoid] {
                 let name = &format!("{name}, {corners:?}");
                 let (plain, plain_settle) =
-                    LogField::settle_with(&p, size, size, &signs, corners, false).unwrap();
+                    LogField::settle_with(&p, size, size, &signs, corners, false, None).unwrap();
                 assert!(plain_settle.converged, "{name}: {plain_settle:?}");
                 let (fast, settle) =
-                    LogField::settle_with(&p, size, size, &signs, corners, true).unwrap();
+                    LogField::settle_with(&p, size, size, &signs, corners, true, None).unwrap();
                 assert!(settle.converged, "{name}: {settle:?}");
                 // The log-space sweeps find nothing left to do.
                 assert_eq!(settle.sweeps, 1, "{name}: {settle:?}");
@@ -842,6 +885,71 @@ mod tests {
                 assert_same_field(&plain, &fast, &p, 0.0, name);
             }
         }
+    }
+
+    #[test]
+    fn a_warm_resettle_after_a_map_change_is_the_cold_settle() {
+        use crate::movingai::GridMap;
+        use rand::SeedableRng;
+        let p = ShuntingParams::default();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+        for (name, map) in [
+            ("random", GridMap::random(80, 80, 0.1, &mut rng)),
+            ("rooms", GridMap::rooms(80, 80, 10, &mut rng)),
+            ("maze", GridMap::maze(63, 63, &mut rng)),
+        ] {
+            let (w, h) = (map.width, map.height);
+            let n = w as usize;
+            let signs_of = |blocked: &[bool]| -> Vec<Sign> {
+                let mut s: Vec<Sign> = blocked
+                    .iter()
+                    .map(|&b| if b { Sign::Negative } else { Sign::Zero })
+                    .collect();
+                s[n + 1] = Sign::Positive;
+                s
+            };
+            // A 6 x 6 block of obstacles placed at (x, y), the goal's cell kept free.
+            let with_block = |x: usize, y: usize| {
+                let mut b = map.blocked.clone();
+                for yy in y..y + 6 {
+                    for xx in x..x + 6 {
+                        b[yy * n + xx] = true;
+                    }
+                }
+                b[n + 1] = false;
+                b
+            };
+            let (c, m) = (n / 2, n / 2 + 4);
+            let changes = [
+                ("appears", map.blocked.clone(), with_block(c, c)),
+                ("vanishes", with_block(c, c), map.blocked.clone()),
+                ("moves", with_block(c, c), with_block(m, c)),
+            ];
+            for corners in [Corners::Cut, Corners::Avoid] {
+                for (change, before, after) in &changes {
+                    let label = format!("{name}, {corners:?}, a block {change}");
+                    let (old, _) =
+                        LogField::settle_on(&p, w, h, &signs_of(before), corners).unwrap();
+                    let signs = signs_of(after);
+                    let (cold, cold_settle) =
+                        LogField::settle_on(&p, w, h, &signs, corners).unwrap();
+                    let (warm, warm_settle) = old.resettle(&p, &signs, corners).unwrap().unwrap();
+                    assert!(warm_settle.converged, "{label}: {warm_settle:?}");
+                    assert_same_field(&cold, &warm, &p, 1e-6, &label);
+                    assert!(
+                        warm_settle.linear_sweeps <= cold_settle.linear_sweeps,
+                        "{label}: warm {warm_settle:?}, cold {cold_settle:?}"
+                    );
+                }
+            }
+        }
+        // Another grid's field is no start.
+        let (small, _) = LogField::settle(&p, 4, 4, &[Sign::Positive; 16]).unwrap();
+        assert!(
+            small
+                .resettle(&p, &[Sign::Zero; 25], Corners::Cut)
+                .is_none()
+        );
     }
 
     #[test]
@@ -916,9 +1024,10 @@ mod tests {
             (3, 2, vec![N, P, N, H, Z, N]),
         ];
         for (w, h, signs) in cases {
-            let (plain, _) = LogField::settle_with(&p, w, h, &signs, Corners::Cut, false).unwrap();
+            let (plain, _) =
+                LogField::settle_with(&p, w, h, &signs, Corners::Cut, false, None).unwrap();
             let (fast, settle) =
-                LogField::settle_with(&p, w, h, &signs, Corners::Cut, true).unwrap();
+                LogField::settle_with(&p, w, h, &signs, Corners::Cut, true, None).unwrap();
             assert!(settle.converged, "{w}x{h} {signs:?}: {settle:?}");
             // Obstacles next to the target settle up to about 2e-9 apart here.
             assert_same_field(&plain, &fast, &p, 1e-6, &format!("{w}x{h} {signs:?}"));

@@ -261,27 +261,62 @@ impl MapFrame {
         goal: &Pose,
         stamp: Time,
     ) -> Result<SettledGoal, PlanError> {
+        let to = self.goal_cell(goal)?;
+        let field = GoalField::settle(kind, &self.grid, to, params, self.corners)
+            .map_err(PlanError::Params)?;
+        Ok(self.settled(kind, to, field, stamp))
+    }
+
+    /// [`Self::settle`] for the goal of `previous`, a field settled on an earlier
+    /// version of this map, from that field ([`GoalField::resettle`]): the same field
+    /// in fewer sweeps. `None` where it does not apply: another goal cell, the
+    /// wavefront, another size.
+    pub fn resettle(
+        &self,
+        previous: &SettledGoal,
+        params: &ShuntingParams,
+        goal: &Pose,
+        stamp: Time,
+    ) -> Option<Result<SettledGoal, PlanError>> {
+        if self.cell_of(goal) != Some(previous.goal) {
+            return None;
+        }
+        let to = match self.goal_cell(goal) {
+            Ok(to) => to,
+            Err(e) => return Some(Err(e)),
+        };
+        let field = previous
+            .field
+            .resettle(&self.grid, to, params, self.corners)?;
+        Some(
+            field
+                .map_err(PlanError::Params)
+                .map(|field| self.settled(previous.kind, to, field, stamp)),
+        )
+    }
+
+    /// The cell of a goal pose, if a plan can end there.
+    fn goal_cell(&self, goal: &Pose) -> Result<Cell, PlanError> {
         let to = self
             .cell_of(goal)
             .ok_or(PlanError::GoalOutside(goal.position.x, goal.position.y))?;
         if self.grid.is_blocked(to) {
             return Err(PlanError::GoalOccupied(to));
         }
-        let field = GoalField::settle(kind, &self.grid, to, params, self.corners)
-            .map_err(PlanError::Params)?;
-        let landscape = self.costmap(
-            &field,
-            Header {
-                stamp,
-                frame_id: self.header.frame_id.clone(),
-            },
-        );
-        Ok(SettledGoal {
-            goal: to,
+        Ok(to)
+    }
+
+    fn settled(&self, kind: PlannerKind, goal: Cell, field: GoalField, stamp: Time) -> SettledGoal {
+        let header = Header {
+            stamp,
+            frame_id: self.header.frame_id.clone(),
+        };
+        SettledGoal {
+            goal,
             kind,
+            landscape: self.costmap(&field, header),
             field,
-            landscape,
-        })
+        }
     }
 
     /// The path from `start` up `settled`'s field (settled on this map) to its goal,
@@ -516,6 +551,66 @@ mod tests {
             }
             assert!(planned > 100, "{kind:?}: {planned} plans");
         }
+    }
+
+    #[test]
+    fn after_a_map_change_the_warm_field_plans_as_a_cold_one() {
+        use rand::SeedableRng;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(6);
+        let grid = GridMap::random(48, 40, 0.1, &mut rng);
+        let msg = |blocked: &[bool]| OccupancyGrid {
+            header: map().header,
+            info: MapMetaData {
+                width: 48,
+                height: 40,
+                ..map().info
+            },
+            data: blocked.iter().map(|&b| if b { 100 } else { 0 }).collect(),
+        };
+        let rules = OccupancyRules::default();
+        let p = ShuntingParams::default();
+        let mut blocked = grid.blocked.clone();
+        blocked[3 * 48 + 3] = false;
+        let before = MapFrame::from_msg(&msg(&blocked), &rules).unwrap();
+        let goal = before.pose_of(Cell::new(3, 3));
+        let kept = before
+            .settle(PlannerKind::Shunting, &p, &goal, Time::default())
+            .unwrap();
+        // A 5 x 5 obstacle appears in the middle.
+        for y in 18..23 {
+            for x in 22..27 {
+                blocked[y * 48 + x] = true;
+            }
+        }
+        let after = MapFrame::from_msg(&msg(&blocked), &rules).unwrap();
+        let warm = after
+            .resettle(&kept, &p, &goal, Time::default())
+            .unwrap()
+            .unwrap();
+        let cold = after
+            .settle(PlannerKind::Shunting, &p, &goal, Time::default())
+            .unwrap();
+        assert_eq!(warm.landscape.info, cold.landscape.info);
+        let mut planned = 0;
+        for y in (0..40).step_by(3) {
+            for x in (0..48).step_by(3) {
+                let start = after.pose_of(Cell::new(x, y));
+                let (a, b) = (
+                    after.follow(&warm, &start, &goal, Time::default()),
+                    after.follow(&cold, &start, &goal, Time::default()),
+                );
+                assert_eq!(a, b, "from ({x}, {y})");
+                planned += usize::from(a.is_ok());
+            }
+        }
+        assert!(planned > 150, "{planned}");
+        // Not for another goal, nor for the wavefront.
+        let other = after.pose_of(Cell::new(40, 30));
+        assert!(after.resettle(&kept, &p, &other, Time::default()).is_none());
+        let wave = before
+            .settle(PlannerKind::Wavefront, &p, &goal, Time::default())
+            .unwrap();
+        assert!(after.resettle(&wave, &p, &goal, Time::default()).is_none());
     }
 
     #[test]

@@ -80,20 +80,9 @@ impl GoalField {
         corners: Corners,
     ) -> Result<GoalField, ParamError> {
         let w = map.width as usize;
-        let goal_index = goal.y as usize * w + goal.x as usize;
         Ok(match kind {
             PlannerKind::Shunting => {
-                let signs: Vec<Sign> = (0..map.blocked.len())
-                    .map(|i| {
-                        if i == goal_index {
-                            Sign::Positive
-                        } else if map.blocked[i] {
-                            Sign::Negative
-                        } else {
-                            Sign::Zero
-                        }
-                    })
-                    .collect();
+                let signs = goal_signs(map, goal);
                 let (field, _) =
                     LogField::settle_on(params, map.width, map.height, &signs, corners)?;
                 GoalField::Shunting {
@@ -120,6 +109,26 @@ impl GoalField {
                 }
             }
         })
+    }
+
+    /// The field towards the same `goal` on a changed `map` of the same size, settled
+    /// from this one ([`LogField::resettle`]); `None` where there is no warm form (the
+    /// wavefront's distance map is one Dijkstra) or the size differs.
+    pub fn resettle(
+        &self,
+        map: &GridMap,
+        goal: Cell,
+        params: &ShuntingParams,
+        corners: Corners,
+    ) -> Option<Result<GoalField, ParamError>> {
+        let GoalField::Shunting { field, .. } = self else {
+            return None;
+        };
+        let resettled = field.resettle(params, &goal_signs(map, goal), corners)?;
+        Some(resettled.map(|(field, _)| GoalField::Shunting {
+            field,
+            params: *params,
+        }))
     }
 
     /// How strongly `cell` is drawn to the goal, in an order that gradient ascent
@@ -184,6 +193,23 @@ impl GoalField {
     pub fn follow(&self, start: Cell, goal: Cell, limit: usize) -> Plan {
         follow(start, goal, limit, |at| self.next_cell(at))
     }
+}
+
+/// Eq. 1's signs on `map` towards `goal`: the goal the only target, blocked cells
+/// obstacles.
+fn goal_signs(map: &GridMap, goal: Cell) -> Vec<Sign> {
+    let goal_index = goal.y as usize * map.width as usize + goal.x as usize;
+    (0..map.blocked.len())
+        .map(|i| {
+            if i == goal_index {
+                Sign::Positive
+            } else if map.blocked[i] {
+                Sign::Negative
+            } else {
+                Sign::Zero
+            }
+        })
+        .collect()
 }
 
 /// Plans from `start` to `goal` on `map` under `corners`, at most `limit` moves.

@@ -50,19 +50,30 @@ struct State {
     map: Option<Arc<MapFrame>>,
     /// Counts the maps taken: a kept field belongs to one of them.
     map_version: u64,
-    /// The last field settled and the map version it was settled on. A request on the
-    /// same map for a goal in the same cell, with the same planner, follows it again:
-    /// the field depends on the map and the goal, not on the start.
+    /// The last field settled and the map version it was settled on. A request for a
+    /// goal in the same cell, with the same planner, follows it again on the same map
+    /// (the field depends on the map and the goal, not on the start), and starts the
+    /// settle from it on a changed one.
     kept: Option<(u64, Arc<SettledGoal>)>,
     start: Option<Pose>,
     log: UnboundedSender<Line>,
 }
 
+/// How a plan's field was had.
+#[derive(Clone, Copy, PartialEq)]
+enum Field {
+    /// Settled from the single-path bound.
+    Cold,
+    /// The map changed since the kept field (same goal, same size): settled from it.
+    Warm,
+    /// The kept field itself: same map, same goal.
+    Kept,
+}
+
 /// A plan, how it was made, and what it took.
 struct Planned {
     plan: MapPlan,
-    /// The field, when this request settled it (its landscape is new).
-    settled: Option<Arc<SettledGoal>>,
+    field: Field,
     settle_time: Duration,
     follow_time: Duration,
 }
@@ -72,17 +83,15 @@ impl Planned {
         self.settle_time + self.follow_time
     }
 
-    /// The log line: the path, whether the field was settled or kept, and the times.
+    /// The log line: the path, how the field was had, and the times.
     fn describe(&self) -> String {
-        let how = match self.settled {
-            Some(_) => format!(
-                "cold: settled in {:?}, path in {:?}",
-                self.settle_time, self.follow_time
+        let (settle, path) = (self.settle_time, self.follow_time);
+        let how = match self.field {
+            Field::Cold => format!("cold: settled in {settle:?}, path in {path:?}"),
+            Field::Warm => format!(
+                "warm: the map changed, re-settled from the last field in {settle:?}, path in {path:?}"
             ),
-            None => format!(
-                "same map and goal: the kept field, path in {:?}",
-                self.follow_time
-            ),
+            Field::Kept => format!("same map and goal: the kept field, path in {path:?}"),
         };
         format!(
             "plan: {} poses, {:.2} m ({how})",
@@ -181,15 +190,16 @@ impl State {
                     m.info.width, m.info.height, m.info.resolution
                 ));
                 self.map = Some(Arc::new(frame));
+                // The kept field stays: for its goal on the new map it is a warm start.
                 self.map_version += 1;
-                self.kept = None;
             }
             Err(e) => self.warn(format!("map refused (the previous one stays): {e}")),
         }
     }
 
     /// Plans from `start` to `goal` with `kind`, on blocking threads: on the kept field
-    /// when it is this map's and this goal's, else on a field settled now (and kept).
+    /// when it is this map's and this goal's; else on a field settled now (warm from the
+    /// kept one when only the map changed) and kept.
     async fn plan(
         &mut self,
         kind: PlannerKind,
@@ -205,22 +215,29 @@ impl State {
         let failed =
             |e: tokio::task::JoinError| Refusal(Outcome::UNKNOWN, format!("planning failed: {e}"));
         let refused = |e: rc_planner::occupancy::PlanError| Refusal(e.code(), e.to_string());
-        let kept = self.kept.as_ref().and_then(|(version, settled)| {
-            (*version == self.map_version
-                && settled.kind == kind
-                && map.cell_of(&goal) == Some(settled.goal))
-            .then(|| settled.clone())
+        let same_goal = self.kept.as_ref().filter(|(_, settled)| {
+            settled.kind == kind && map.cell_of(&goal) == Some(settled.goal)
         });
-        let (field, settled, settle_time) = match kept {
-            Some(field) => (field, None, Duration::ZERO),
-            None => {
+        let (field, how, settle_time) = match same_goal {
+            Some((version, settled)) if *version == self.map_version => {
+                (settled.clone(), Field::Kept, Duration::ZERO)
+            }
+            previous => {
+                let previous = previous.map(|(_, settled)| settled.clone());
                 let params = self.settings.shunting;
                 let (m, t) = (map.clone(), Instant::now());
-                let field =
-                    tokio::task::spawn_blocking(move || m.settle(kind, &params, &goal, now()))
-                        .await
-                        .map_err(failed)?
-                        .map_err(refused)?;
+                let (field, how) = tokio::task::spawn_blocking(move || {
+                    let warm = previous.and_then(|p| m.resettle(&p, &params, &goal, now()));
+                    match warm {
+                        Some(field) => field.map(|f| (f, Field::Warm)),
+                        None => m
+                            .settle(kind, &params, &goal, now())
+                            .map(|f| (f, Field::Cold)),
+                    }
+                })
+                .await
+                .map_err(failed)?
+                .map_err(refused)?;
                 let field = Arc::new(field);
                 self.kept = Some((self.map_version, field.clone()));
                 // Every field settled goes out once, for goal_pose and the action alike;
@@ -228,7 +245,7 @@ impl State {
                 if let Err(e) = self.landscapes.publish(field.landscape.clone()) {
                     self.warn(format!("planner/map_landscape: publish failed: {e:?}"));
                 }
-                (field.clone(), Some(field), t.elapsed())
+                (field, how, t.elapsed())
             }
         };
         let t = Instant::now();
@@ -238,7 +255,7 @@ impl State {
             .map_err(refused)?;
         Ok(Planned {
             plan,
-            settled,
+            field: how,
             settle_time,
             follow_time: t.elapsed(),
         })

@@ -1,0 +1,96 @@
+//! A changed map settled warm (from the previous field, `LogField::resettle`) against
+//! cold (from the single-path bound), on a random map with 10% obstacles and the goal in
+//! a corner, corners avoided as in map planning: a 10 x 10 block appearing in the middle,
+//! vanishing, moving by 5 cells, and the goal moving. For each: both times, the sweep
+//! pairs, the largest difference of the two fields in log-activity, the cells from which
+//! the move differs, and the share of cells the change moved by more than 1e-8 in log:
+//! `cargo run --release -p rc-planner --example warm_settle -- [SIZE]` (256 by default).
+
+use rand::{Rng, SeedableRng};
+use rc_planner::{Activity, Corners, LogField, ShuntingParams, Sign};
+use rc_world::Cell;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let size: u16 = match std::env::args().nth(1) {
+        Some(a) => a.parse().map_err(|e| format!("size {a:?}: {e}"))?,
+        None => 256,
+    };
+    if size < 64 {
+        return Err("the size must be at least 64".into());
+    }
+    let n = size as usize;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let mut open: Vec<Sign> = (0..n * n)
+        .map(|_| {
+            if rng.random_bool(0.1) {
+                Sign::Negative
+            } else {
+                Sign::Zero
+            }
+        })
+        .collect();
+    open[0] = Sign::Positive;
+    let with_block = |at: usize| {
+        let mut s = open.clone();
+        for y in at..at + 10 {
+            for x in at..at + 10 {
+                s[y * n + x] = Sign::Negative;
+            }
+        }
+        s
+    };
+    let blocked = with_block(n / 2);
+    let goal_to = |i: usize| {
+        let mut s = open.clone();
+        s[0] = Sign::Zero;
+        s[i] = Sign::Positive;
+        s
+    };
+    let p = ShuntingParams::default();
+    let settle = |s: &[Sign]| LogField::settle_on(&p, size, size, s, Corners::Avoid);
+    let (without, _) = settle(&open)?;
+    let (with, _) = settle(&blocked)?;
+    let cases = [
+        ("a block appears", &without, blocked.clone()),
+        ("the block vanishes", &with, open.clone()),
+        ("the block moves 5 cells", &with, with_block(n / 2 + 5)),
+        ("the goal moves 1 cell", &without, goal_to(n + 1)),
+        ("the goal moves to the middle", &without, goal_to(n / 2 * n + n / 2 - 20)),
+    ];
+    for (label, previous, signs) in cases {
+        let t = std::time::Instant::now();
+        let (cold, cs) = settle(&signs)?;
+        let cold_time = t.elapsed();
+        let t = std::time::Instant::now();
+        let (warm, ws) = previous.resettle(&p, &signs, Corners::Avoid).ok_or("size")??;
+        let warm_time = t.elapsed();
+        let (mut worst, mut moves, mut changed) = (0f64, 0, 0);
+        for y in 0..size {
+            for x in 0..size {
+                let c = Cell::new(x, y);
+                if let (Activity::Positive { log: a }, Activity::Positive { log: b }) =
+                    (cold.get(c), warm.get(c))
+                {
+                    worst = worst.max((a - b).abs());
+                }
+                moves += usize::from(cold.next_cell(c, &p) != warm.next_cell(c, &p));
+                changed += usize::from(match (previous.get(c), cold.get(c)) {
+                    (Activity::Positive { log: a }, Activity::Positive { log: b }) => {
+                        (a - b).abs() > 1e-8
+                    }
+                    (a, b) => a != b,
+                });
+            }
+        }
+        println!(
+            "{size} x {size}, {label}: cold {cold_time:.1?} ({} + {} pairs), warm {warm_time:.1?} ({} + {} pairs): {:.2}x; fields within {worst:.1e} in log, {moves} moves differ; {:.0}% of cells changed",
+            cs.linear_sweeps,
+            cs.sweeps,
+            ws.linear_sweeps,
+            ws.sweeps,
+            cold_time.as_secs_f64() / warm_time.as_secs_f64(),
+            100.0 * changed as f64 / (n * n) as f64
+        );
+    }
+    Ok(())
+}
