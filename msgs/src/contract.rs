@@ -101,6 +101,7 @@ topics! {
     NextCell => "next_cell",
     Window => "window",
     Map => "map",
+    MapUpdates => "map_updates",
     Goal => "goal",
     Start => "start",
     Plan => "plan",

@@ -72,6 +72,7 @@ definitions! {
     "std" => "nav_msgs" / "MapMetaData",
     "std" => "nav_msgs" / "OccupancyGrid",
     "std" => "nav_msgs" / "Path",
+    "std" => "map_msgs" / "OccupancyGridUpdate",
     "std" => "rosgraph_msgs" / "Clock",
     "std" => "rcl_interfaces" / "Log",
     "std" => "rcl_interfaces" / "ParameterEvent",

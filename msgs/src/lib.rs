@@ -77,6 +77,7 @@ message_types! {
     standard::nav_msgs::MapMetaData => "nav_msgs" / "MapMetaData",
     standard::nav_msgs::OccupancyGrid => "nav_msgs" / "OccupancyGrid",
     standard::nav_msgs::Path => "nav_msgs" / "Path",
+    standard::map_msgs::OccupancyGridUpdate => "map_msgs" / "OccupancyGridUpdate",
     standard::rosgraph_msgs::Clock => "rosgraph_msgs" / "Clock",
     standard::sensor_msgs::CompressedImage => "sensor_msgs" / "CompressedImage",
     standard::visualization_msgs::Marker => "visualization_msgs" / "Marker",

@@ -148,6 +148,25 @@ pub mod nav_msgs {
     }
 }
 
+pub mod map_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::std_msgs::Header;
+
+    /// A rectangle of new occupancy values for a map already sent: `width` x `height`
+    /// cells from cell (`x`, `y`), row-major (nav2's costmaps publish these on
+    /// `<costmap>/costmap_updates` between full maps).
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct OccupancyGridUpdate {
+        pub header: Header,
+        pub x: i32,
+        pub y: i32,
+        pub width: u32,
+        pub height: u32,
+        pub data: Vec<i8>,
+    }
+}
+
 pub mod rosgraph_msgs {
     use serde::{Deserialize, Serialize};
 

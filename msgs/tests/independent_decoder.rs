@@ -160,6 +160,14 @@ fn samples() -> Samples {
         },
         data: vec![0, 100, 50, -1],
     });
+    s.add(rc_msgs::standard::map_msgs::OccupancyGridUpdate {
+        header: header(11),
+        x: -3,
+        y: 7,
+        width: 3,
+        height: 1,
+        data: vec![100, -1, 0],
+    });
     s.add(Clock {
         clock: Time {
             sec: 42,

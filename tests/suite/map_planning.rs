@@ -400,21 +400,30 @@ async fn plan_kinds(p: &Procs, n: usize) -> Vec<String> {
     .await
 }
 
-/// A new map with a block of obstacles across the plan: the goal's kept field is the
-/// warm start of the settle, and the path is the one a cold settle of the new map gives;
-/// the same goal again is the kept field; another goal settles cold.
+/// A block of obstacles across the plan, first as an update on `map_updates` (as nav2's
+/// costmaps send them), then in a whole new map: each time the goal's kept field is the
+/// warm start of the settle, and the path is the one a cold settle of the changed map
+/// gives; the same goal again is the kept field; another goal settles cold; a bad update
+/// is refused with the reason and changes nothing.
 #[test]
 fn a_changed_map_resettles_from_the_kept_field() {
+    use rc_msgs::standard::map_msgs::OccupancyGridUpdate;
     let mut s = session("map-planning-warm", 93, &format!("{NS}_warm"), &[]);
     let (p, node) = (&s.p, &mut s.node);
     s.runtime.block_on(async {
         let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
+        let updates = node
+            .publisher::<OccupancyGridUpdate>(Topic::MapUpdates)
+            .unwrap();
         let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
         let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
         let plans = node.latched_subscription::<Path>(Topic::Plan).unwrap();
         let n = node.node();
-        timeout("planner subscribing to goal_pose", async {
-            while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
+        timeout("planner subscribing", async {
+            while goals.get_subscription_count(n) == 0
+                || maps.get_subscription_count(n) == 0
+                || updates.get_subscription_count(n) == 0
+            {
                 tokio::time::sleep(Duration::from_millis(50)).await;
             }
         })
@@ -423,42 +432,91 @@ fn a_changed_map_resettles_from_the_kept_field() {
         let frame = MapFrame::from_msg(&before, &OccupancyRules::default()).unwrap();
         let cell = |x, y| frame.pose_of(rc_world::Cell::new(x, y));
         let (a, b, c) = (cell(1, 1), cell(60, 44), cell(30, 3));
-        let mut after = before.clone();
-        for y in 20..26 {
-            for x in 28..34 {
-                after.data[y * 64 + x] = 100;
+        let block = |x: i32, y: i32| OccupancyGridUpdate {
+            header: before.header.clone(),
+            x,
+            y,
+            width: 6,
+            height: 6,
+            data: vec![100; 36],
+        };
+        let apply = |m: &OccupancyGrid, u: &OccupancyGridUpdate| {
+            let mut m = m.clone();
+            for row in 0..6 {
+                for col in 0..6 {
+                    m.data[(u.y as usize + row) * 64 + u.x as usize + col] = 100;
+                }
             }
-        }
+            m
+        };
+        // The first block on the middle of the first path, so that the path must change.
+        let first = planned_on(&before, PlannerKind::Shunting, &a, &b).unwrap();
+        let mid = frame.cell_of(&first.poses[first.poses.len() / 2].pose).unwrap();
+        let (bx, by) = (mid.x as i32 - 3, mid.y as i32 - 3);
+        let once = apply(&before, &block(bx, by));
+        let twice = apply(&once, &block(40, 30));
+        assert_ne!(
+            planned_on(&once, PlannerKind::Shunting, &a, &b).unwrap(),
+            first,
+            "the block is not in the way"
+        );
         let mut plans = pin!(plans.async_stream());
-        let mut maps_sent = 0;
-        // (the map to send first, if any; start; goal; the map planned on)
-        for (send, start, goal, on) in [
-            (Some(&before), a, b, &before),
-            (Some(&after), a, b, &after),
-            (None, c, b, &after),
-            (None, a, c, &after),
-        ] {
-            if let Some(m) = send {
-                maps.publish(m.clone()).unwrap();
-                maps_sent += 1;
-                timeout("the map in the planner's log", async {
-                    while p.log("planner").matches("map: ").count() < maps_sent {
-                        tokio::time::sleep(Duration::from_millis(50)).await;
-                    }
-                })
-                .await;
+        let wait_for = |line: &'static str, count: usize| async move {
+            timeout(&format!("{count} x {line:?} in the planner's log"), async {
+                while p.log("planner").matches(line).count() < count {
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                }
+            })
+            .await
+        };
+        enum Change<'a> {
+            Map(&'a OccupancyGrid),
+            Update(OccupancyGridUpdate),
+            None,
+        }
+        // (the change first; start; goal; the map as it then is)
+        for (k, (change, start, goal, on)) in [
+            (Change::Map(&before), a, b, &before),
+            (Change::Update(block(bx, by)), a, b, &once),
+            (Change::None, c, b, &once),
+            (Change::None, a, c, &once),
+            (Change::Map(&twice), a, c, &twice),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            match change {
+                Change::Map(m) => {
+                    maps.publish(m.clone()).unwrap();
+                    wait_for("map: ", if k == 0 { 1 } else { 2 }).await;
+                }
+                Change::Update(u) => {
+                    updates.publish(u).unwrap();
+                    wait_for("map update: 6 x 6 cells from (", 1).await;
+                }
+                Change::None => {}
             }
             starts.publish(stamped(start)).unwrap();
             tokio::time::sleep(Duration::from_millis(300)).await;
             goals.publish(stamped(goal)).unwrap();
             let got = timeout("plan", plans.next()).await.unwrap().unwrap().0;
             let want = planned_on(on, PlannerKind::Shunting, &start, &goal).unwrap();
-            assert_eq!(unstamped(got), want);
+            assert_eq!(unstamped(got), want, "plan {k}");
         }
         assert_eq!(
-            plan_kinds(p, 4).await,
-            ["cold", "warm", "same map and goal", "cold"]
+            plan_kinds(p, 5).await,
+            ["cold", "warm", "same map and goal", "cold", "warm"]
         );
+        // An update off the map is refused, and the map stays as it was.
+        updates.publish(block(60, 0)).unwrap();
+        wait_for("map update refused (the map stays as it was): the update's 6 x 6 cells from (60, 0) do not lie on the 64 x 48 map", 1).await;
+        goals.publish(stamped(c)).unwrap();
+        let got = timeout("plan", plans.next()).await.unwrap().unwrap().0;
+        assert_eq!(
+            unstamped(got),
+            planned_on(&twice, PlannerKind::Shunting, &a, &c).unwrap()
+        );
+        assert_eq!(plan_kinds(p, 6).await[5], "same map and goal");
     });
 }
 

@@ -55,14 +55,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("the block vanishes", &with, open.clone()),
         ("the block moves 5 cells", &with, with_block(n / 2 + 5)),
         ("the goal moves 1 cell", &without, goal_to(n + 1)),
-        ("the goal moves to the middle", &without, goal_to(n / 2 * n + n / 2 - 20)),
+        (
+            "the goal moves to the middle",
+            &without,
+            goal_to(n / 2 * n + n / 2 - 20),
+        ),
     ];
     for (label, previous, signs) in cases {
         let t = std::time::Instant::now();
         let (cold, cs) = settle(&signs)?;
         let cold_time = t.elapsed();
         let t = std::time::Instant::now();
-        let (warm, ws) = previous.resettle(&p, &signs, Corners::Avoid).ok_or("size")??;
+        let (warm, ws) = previous
+            .resettle(&p, &signs, Corners::Avoid)
+            .ok_or("size")??;
         let warm_time = t.elapsed();
         let (mut worst, mut moves, mut changed) = (0f64, 0, 0);
         for y in 0..size {

@@ -10,6 +10,7 @@
 use rc_msgs::parameters::{Described, leaves};
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
+use rc_msgs::standard::map_msgs::OccupancyGridUpdate;
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
 use rc_msgs::standard::nav2_msgs::ComputePathToPoseResult as Codes;
 use rc_msgs::standard::std_msgs::Header;
@@ -53,6 +54,15 @@ impl Default for OccupancyRules {
 }
 
 impl OccupancyRules {
+    /// Whether a cell of occupancy `v` is an obstacle.
+    pub fn blocks(&self, v: i8) -> bool {
+        if v < 0 {
+            !self.allow_unknown
+        } else {
+            v >= self.occupied
+        }
+    }
+
     pub fn corners(&self) -> Corners {
         if self.cut_corners {
             Corners::Cut
@@ -99,6 +109,19 @@ pub enum MapError {
     Origin,
     #[error("cell {index} holds {value}: occupancy is -1 (unknown) or 0 to 100")]
     Value { index: usize, value: i8 },
+    #[error(
+        "the update's {width} x {height} cells from ({x}, {y}) do not lie on the {map_width} x {map_height} map"
+    )]
+    UpdateOutside {
+        x: i32,
+        y: i32,
+        width: u32,
+        height: u32,
+        map_width: u16,
+        map_height: u16,
+    },
+    #[error("the update has {len} values for {width} x {height} cells")]
+    UpdateLength { len: usize, width: u32, height: u32 },
 }
 
 /// Why no path was planned, with nav2's error code for each.
@@ -183,17 +206,7 @@ impl MapFrame {
         {
             return Err(MapError::Value { index, value });
         }
-        let blocked = msg
-            .data
-            .iter()
-            .map(|&v| {
-                if v < 0 {
-                    !rules.allow_unknown
-                } else {
-                    v >= rules.occupied
-                }
-            })
-            .collect();
+        let blocked = msg.data.iter().map(|&v| rules.blocks(v)).collect();
         Ok(MapFrame {
             grid: GridMap {
                 width: width as u16,
@@ -205,6 +218,54 @@ impl MapFrame {
             origin: (p.x, p.y, yaw_of(&q)),
             corners: rules.corners(),
         })
+    }
+
+    /// This map with the rectangle of `update` (nav2's costmap updates) written over it,
+    /// its values read by `rules` as the map's were. An update that does not lie on the
+    /// map, or whose values are not one per cell or out of range, is refused.
+    pub fn with_update(
+        &self,
+        update: &OccupancyGridUpdate,
+        rules: &OccupancyRules,
+    ) -> Result<MapFrame, MapError> {
+        let (mw, mh) = (self.grid.width, self.grid.height);
+        let outside = MapError::UpdateOutside {
+            x: update.x,
+            y: update.y,
+            width: update.width,
+            height: update.height,
+            map_width: mw,
+            map_height: mh,
+        };
+        let fits = |at: i32, len: u32, side: u16| at >= 0 && at as u64 + len as u64 <= side as u64;
+        if !fits(update.x, update.width, mw) || !fits(update.y, update.height, mh) {
+            return Err(outside);
+        }
+        let (w, h) = (update.width as usize, update.height as usize);
+        if update.data.len() != w * h {
+            return Err(MapError::UpdateLength {
+                len: update.data.len(),
+                width: update.width,
+                height: update.height,
+            });
+        }
+        if let Some((index, &value)) = update
+            .data
+            .iter()
+            .enumerate()
+            .find(|(_, v)| !(-1..=100).contains(*v))
+        {
+            return Err(MapError::Value { index, value });
+        }
+        let mut next = self.clone();
+        let (x0, y0) = (update.x as usize, update.y as usize);
+        for (row, values) in update.data.chunks(w.max(1)).enumerate().take(h) {
+            let start = (y0 + row) * mw as usize + x0;
+            for (cell, &v) in next.grid.blocked[start..start + w].iter_mut().zip(values) {
+                *cell = rules.blocks(v);
+            }
+        }
+        Ok(next)
     }
 
     fn resolution(&self) -> f64 {
@@ -611,6 +672,68 @@ mod tests {
             .settle(PlannerKind::Wavefront, &p, &goal, Time::default())
             .unwrap();
         assert!(after.resettle(&wave, &p, &goal, Time::default()).is_none());
+    }
+
+    #[test]
+    fn an_update_writes_its_rectangle_and_a_bad_one_is_refused() {
+        let rules = OccupancyRules::default();
+        let m = MapFrame::from_msg(&map(), &rules).unwrap();
+        let update = |x, y, width, height, data: Vec<i8>| OccupancyGridUpdate {
+            header: map().header,
+            x,
+            y,
+            width,
+            height,
+            data,
+        };
+        // Close the gap at (2, 3) and open (2, 0): a 1 x 4 column at x = 2.
+        let u = m
+            .with_update(&update(2, 0, 1, 4, vec![0, 100, 100, 100]), &rules)
+            .unwrap();
+        let column: Vec<bool> = (0..4).map(|y| u.grid.is_blocked(Cell::new(2, y))).collect();
+        assert_eq!(column, [false, true, true, true]);
+        // Nothing else changed.
+        let others = |f: &MapFrame| -> Vec<bool> {
+            (0..24)
+                .filter(|i| i % 6 != 2)
+                .map(|i| f.grid.blocked[i])
+                .collect()
+        };
+        assert_eq!(others(&u), others(&m));
+        // A 2 x 2 rectangle in the corner, row-major.
+        let u = m
+            .with_update(&update(4, 2, 2, 2, vec![100, 0, 0, 100]), &rules)
+            .unwrap();
+        let corner: Vec<bool> = [(4, 2), (5, 2), (4, 3), (5, 3)]
+            .iter()
+            .map(|&(x, y)| u.grid.is_blocked(Cell::new(x, y)))
+            .collect();
+        assert_eq!(corner, [true, false, false, true]);
+        assert_eq!(
+            m.with_update(&update(5, 0, 2, 1, vec![0, 0]), &rules)
+                .unwrap_err()
+                .to_string(),
+            "the update's 2 x 1 cells from (5, 0) do not lie on the 6 x 4 map"
+        );
+        assert!(matches!(
+            m.with_update(&update(-1, 0, 1, 1, vec![0]), &rules),
+            Err(MapError::UpdateOutside { .. })
+        ));
+        assert_eq!(
+            m.with_update(&update(0, 0, 2, 2, vec![0, 0, 0]), &rules),
+            Err(MapError::UpdateLength {
+                len: 3,
+                width: 2,
+                height: 2
+            })
+        );
+        assert_eq!(
+            m.with_update(&update(0, 0, 1, 1, vec![-2]), &rules),
+            Err(MapError::Value {
+                index: 0,
+                value: -2
+            })
+        );
     }
 
     #[test]

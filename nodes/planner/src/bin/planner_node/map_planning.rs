@@ -1,5 +1,6 @@
-//! The planner node's general-grid side: plans on a ROS map for `goal_pose` (answered
-//! on `plan`) and for nav2's `ComputePathToPose` action, and publishes each field it
+//! The planner node's general-grid side: plans on a ROS map (and its updates on
+//! `map_updates`) for `goal_pose` (answered on `plan`) and for nav2's
+//! `ComputePathToPose` action, and publishes each field it
 //! settles on `planner/map_landscape`.
 //! It runs as its own task, so that the RC task's lockstep answers never wait for a
 //! plan on a large map; the planning itself runs on a blocking thread. Its log lines go
@@ -15,6 +16,7 @@ use futures::StreamExt;
 use rc_msgs::contract::Topic;
 use rc_msgs::standard::builtin_interfaces::{Duration as RosDuration, Time};
 use rc_msgs::standard::geometry_msgs::{Pose, PoseStamped};
+use rc_msgs::standard::map_msgs::OccupancyGridUpdate;
 use rc_msgs::standard::nav_msgs::{OccupancyGrid, Path};
 use rc_msgs::standard::nav2_msgs::{
     COMPUTE_PATH_TO_POSE, COMPUTE_PATH_TO_POSE_NAME, ComputePathToPoseFeedback as Feedback,
@@ -37,6 +39,7 @@ pub type Line = (LogLevel, String);
 /// Everything the task owns: its subscriptions, and the state they change.
 pub struct MapPlanning {
     maps: Subscription<OccupancyGrid>,
+    updates: Subscription<OccupancyGridUpdate>,
     goals: Subscription<PoseStamped>,
     starts: Subscription<PoseStamped>,
     state: State,
@@ -122,6 +125,7 @@ impl MapPlanning {
     ) -> Result<MapPlanning> {
         Ok(MapPlanning {
             maps: node.latched_subscription(Topic::Map)?,
+            updates: node.subscription(Topic::MapUpdates)?,
             goals: node.subscription(Topic::Goal)?,
             starts: node.latched_subscription(Topic::Start)?,
             state: State {
@@ -142,11 +146,13 @@ impl MapPlanning {
     pub async fn run(self) {
         let MapPlanning {
             maps,
+            updates,
             goals,
             starts,
             mut state,
         } = self;
         let mut maps = pin!(maps.async_stream());
+        let mut updates = pin!(updates.async_stream());
         let mut goals = pin!(goals.async_stream());
         let mut starts = pin!(starts.async_stream());
         loop {
@@ -154,6 +160,10 @@ impl MapPlanning {
                 Some(m) = maps.next() => match received(m) {
                     Ok(m) => state.on_map(&m),
                     Err(e) => state.warn(format!("map: {e}")),
+                },
+                Some(u) = updates.next() => match received(u) {
+                    Ok(u) => state.on_update(&u),
+                    Err(e) => state.warn(format!("map_updates: {e}")),
                 },
                 Some(m) = starts.next() => match received(m) {
                     Ok(s) => state.start = Some(s.pose),
@@ -194,6 +204,23 @@ impl State {
                 self.map_version += 1;
             }
             Err(e) => self.warn(format!("map refused (the previous one stays): {e}")),
+        }
+    }
+
+    fn on_update(&mut self, u: &OccupancyGridUpdate) {
+        let Some(map) = &self.map else {
+            return self.warn("map update refused: no map has been received to update".into());
+        };
+        match map.with_update(u, &self.settings.grid) {
+            Ok(frame) => {
+                self.info(format!(
+                    "map update: {} x {} cells from ({}, {})",
+                    u.width, u.height, u.x, u.y
+                ));
+                self.map = Some(Arc::new(frame));
+                self.map_version += 1;
+            }
+            Err(e) => self.warn(format!("map update refused (the map stays as it was): {e}")),
         }
     }
 
