@@ -2,7 +2,8 @@
 //! cold (from the single-path bound), on a random map with 10% obstacles and the goal in
 //! a corner, corners avoided as in map planning: a 10 x 10 block appearing in the middle,
 //! vanishing, moving by 5 cells, and the goal moving. For each: both times, the sweep
-//! pairs, the largest difference of the two fields in log-activity, the cells from which
+//! pairs and cell updates (a warm re-settle updates only the cells the change reaches),
+//! the largest difference of the two fields in log-activity, the cells from which
 //! the move differs, and the share of cells the change moved by more than 1e-8 in log:
 //! `cargo run --release -p rc-planner --example warm_settle -- [SIZE]` (256 by default).
 
@@ -89,11 +90,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
         println!(
-            "{size} x {size}, {label}: cold {cold_time:.1?} ({} + {} pairs), warm {warm_time:.1?} ({} + {} pairs): {:.2}x; fields within {worst:.1e} in log, {moves} moves differ; {:.0}% of cells changed",
+            "{size} x {size}, {label}: cold {cold_time:.1?} ({} + {} pairs, {:.1}M updates), warm {warm_time:.1?} ({} + {} pairs, {:.1}M updates): {:.2}x; fields within {worst:.1e} in log, {moves} moves differ; {:.0}% of cells changed",
             cs.linear_sweeps,
             cs.sweeps,
+            cs.updates as f64 / 1e6,
             ws.linear_sweeps,
             ws.sweeps,
+            ws.updates as f64 / 1e6,
             cold_time.as_secs_f64() / warm_time.as_secs_f64(),
             100.0 * changed as f64 / (n * n) as f64
         );

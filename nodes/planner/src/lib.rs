@@ -19,6 +19,7 @@
 //! - [`occupancy`]: planning on a ROS map between two poses (topics and nav2's action).
 //! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
 //! - [`corners`]: whether diagonal steps may cut corners (the animat's) or not (a robot's).
+//! - [`worklist`]: sweeps over only the cells that may still change (warm re-settles).
 //!
 //! ```
 //! use rc_decision::{ClassIota, Iota};
@@ -52,6 +53,7 @@ pub mod params;
 pub mod planner;
 pub mod route;
 pub mod wavefront;
+pub mod worklist;
 
 pub use ascent::{next_cell, tie_draw};
 pub use corners::Corners;

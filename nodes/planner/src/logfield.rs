@@ -68,6 +68,7 @@ use rc_world::{Cell, NEIGHBOURS};
 use crate::corners::{self, Corners};
 use crate::field::{Settle, Sign};
 use crate::params::{MoveTies, ParamError, ShuntingParams};
+use crate::worklist::{self, Dirty};
 
 /// Eq. 1's steady state on a grid, as log-activities.
 #[derive(Clone, Debug, PartialEq)]
@@ -81,20 +82,26 @@ pub struct LogField {
     /// The steps [`Corners::Avoid`] removed ([`corners::removed_steps`]); `None` when
     /// corners may be cut.
     removed: Option<Vec<u8>>,
+    /// What it was settled for: a warm re-settle compares the new signs with these.
+    signs: Vec<Sign>,
 }
 
 /// How a log-space settle went.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LogSettle {
-    /// Forward-and-backward sweep pairs of the linear equations, in scaled form.
+    /// Forward-and-backward sweep pairs of the linear equations, in scaled form (for a
+    /// local re-settle, pairs of passes over the cells it visits).
     pub linear_sweeps: u32,
     /// Forward-and-backward sweep pairs in log space after them (the two together stay
     /// within `max_sweeps`).
     pub sweeps: u32,
     pub converged: bool,
     /// How many scales of `2^512` the linear sweeps' activities spanned at the end (1
-    /// when they all fit one `f64` range; 0 without linear sweeps).
+    /// when they all fit one `f64` range; 0 without linear sweeps). A local re-settle
+    /// counts the cells it touched only.
     pub scales: u32,
+    /// Cell updates, linear and log-space: the settle's work.
+    pub updates: u64,
 }
 
 /// A cell's activity in an order that compares like the activity itself: positive
@@ -165,16 +172,20 @@ impl LogField {
     /// Settles Eq. 1 for new `signs` (a changed map: obstacles appeared, vanished or
     /// moved) starting from this field instead of from the single-path bound: the
     /// same fixed point within the settle's tolerance (the iteration is a contraction
-    /// from any start), in fewer sweeps when the change is local. `None` when the grid's
-    /// size differs. From a field of another goal it is no faster than a cold settle
-    /// (measured in decision record 0007), so callers keep it for map changes.
+    /// from any start), updating only the cells the change reaches. `None` when the
+    /// grid's size differs. With other targets it sweeps the whole grid from this field,
+    /// which is no faster than a cold settle (decision record 0007), so callers keep it
+    /// for map changes.
     pub fn resettle(
         &self,
         params: &ShuntingParams,
         signs: &[Sign],
         corners: Corners,
     ) -> Option<Result<(LogField, LogSettle), ParamError>> {
-        (signs.len() == self.log.len()).then(|| {
+        if signs.len() != self.log.len() {
+            return None;
+        }
+        let whole = || {
             Self::settle_with(
                 params,
                 self.width,
@@ -184,7 +195,233 @@ impl LogField {
                 true,
                 Some(self),
             )
-        })
+        };
+        if let Err(e) = params.validate() {
+            return Some(Err(e));
+        }
+        Some(Ok(match self.resettle_locally(params, signs, corners) {
+            Some(done) => done,
+            None => match whole() {
+                Ok(done) => done,
+                Err(e) => return Some(Err(e)),
+            },
+        }))
+    }
+
+    /// [`Self::resettle`] touching only the cells the change can reach
+    /// ([`crate::worklist`]), in the new map's Dijkstra order (the old order would carry
+    /// the correction against the flow: in a maze whose corridor a block cuts, twenty
+    /// times the sweeps): the changed cells and their neighbours first, then whatever
+    /// moves by more than the tolerance spreads to its neighbours. `None` when the
+    /// targets changed: the caller re-settles the whole grid from the old field.
+    fn resettle_locally(
+        &self,
+        params: &ShuntingParams,
+        signs: &[Sign],
+        corners: Corners,
+    ) -> Option<(LogField, LogSettle)> {
+        let (w, h) = (self.width as usize, self.height as usize);
+        let n = w * h;
+        let targets = |s: &[Sign]| s.iter().map(|&x| x == Sign::Positive).collect::<Vec<_>>();
+        if targets(signs) != targets(&self.signs) {
+            return None;
+        }
+        let removed = corners::removed_steps(corners, w, h, |i| !signs[i].conducts());
+        let mask = |r: &Option<Vec<u8>>, i: usize| r.as_ref().map_or(0, |m| m[i]);
+        let rule = LogRule::new(params, w, h);
+        // The cells beside cell i (every one of the eight: a removed diagonal's cell
+        // only takes an update too many).
+        let neighbours = |i: usize| {
+            let (x0, y0) = ((i % w) as i32, (i / w) as i32);
+            NEIGHBOURS.iter().filter_map(move |&(dx, dy)| {
+                let (x, y) = (x0 + dx as i32, y0 + dy as i32);
+                (x >= 0 && y >= 0 && x < w as i32 && y < h as i32)
+                    .then(|| y as usize * w + x as usize)
+            })
+        };
+        // The new map's bound and order: from the old field, cells start at their old
+        // values where the new bound reaches them, at the bound where only it does, and
+        // at no activity where it does not (a region the change closed off); obstacles
+        // keep theirs, and new ones start as in a cold settle.
+        let mut log = vec![f64::NEG_INFINITY; n];
+        let (order, _) = single_path_bound(&rule, signs, removed.as_deref(), &mut log);
+        let mut negative = vec![0.0; n];
+        for i in 0..n {
+            if signs[i].conducts() && log[i].is_finite() && self.log[i].is_finite() {
+                log[i] = self.log[i];
+            } else if signs[i] == Sign::Negative {
+                (log[i], negative[i]) = if self.signs[i] == Sign::Negative {
+                    (self.log[i], self.negative[i])
+                } else {
+                    (f64::NEG_INFINITY, -params.e / params.a)
+                };
+            }
+        }
+        let mut position = vec![0u32; n];
+        for (q, &i) in order.iter().enumerate() {
+            position[i] = q as u32;
+        }
+        // Where the start is not the old field, or the cell changed, sweeping begins.
+        let starts: Vec<usize> = (0..n)
+            .filter(|&i| {
+                log[i].to_bits() != self.log[i].to_bits()
+                    || signs[i] != self.signs[i]
+                    || mask(&removed, i) != mask(&self.removed, i)
+            })
+            .collect();
+
+        // The linear sweeps, on every reached cell that conducts, from the old values.
+        let mut grid = Scaled::new(params, w, h);
+        for i in 0..n {
+            if signs[i].conducts() && log[i].is_finite() {
+                let p = grid.at(i, w);
+                grid.place(p, log[i], signs[i] == Sign::Positive, mask(&removed, i));
+            }
+        }
+        for i in 0..n {
+            grid.refresh_flag(grid.at(i, w));
+        }
+        let seed = |dirty: &mut Dirty| {
+            for &i in &starts {
+                dirty.insert(position[i] as usize);
+                for j in neighbours(i) {
+                    dirty.insert(position[j] as usize);
+                }
+            }
+        };
+        let spread = |q: usize, dirty: &mut Dirty| {
+            for j in neighbours(order[q]) {
+                dirty.insert(position[j] as usize);
+            }
+        };
+        // The linear sweeps' hot loop works on bordered indices: each position's cell,
+        // and each bordered cell's position (none on the border), so that spreading needs
+        // no bounds checks.
+        let bordered: Vec<u32> = order.iter().map(|&i| grid.at(i, w) as u32).collect();
+        let mut position_of = vec![u32::MAX; grid.m.len()];
+        for (q, &p) in bordered.iter().enumerate() {
+            position_of[p as usize] = q as u32;
+        }
+        let stride = grid.stride;
+        let spread_bordered = |q: usize, dirty: &mut Dirty| {
+            let p = bordered[q] as usize;
+            for r in [
+                p - stride - 1,
+                p - stride,
+                p - stride + 1,
+                p - 1,
+                p + 1,
+                p + stride - 1,
+                p + stride,
+                p + stride + 1,
+            ] {
+                let at = position_of[r];
+                if at != u32::MAX {
+                    dirty.insert(at as usize);
+                }
+            }
+        };
+        let mut touched = vec![false; grid.m.len()];
+        let mut dirty = Dirty::new(n);
+        seed(&mut dirty);
+        // A tenth of the tolerance: a cell skipped because no neighbour drifted is not
+        // checked as a full sweep checks every cell, and at the full tolerance the fixed
+        // point came out about ten times less accurate than a cold settle's (1.2e-6 in log
+        // against 9e-8 on a 63 x 63 maze; a tenth: 1.3e-7).
+        let (max, tolerance) = (params.max_sweeps, params.tolerance * 0.1);
+        // Each cell's value when it last dirtied its neighbours: a cell spreads when it
+        // has drifted from it by more than the tolerance, however small its steps, so
+        // no neighbour's input is ever staler than the tolerance.
+        let mut spread_at: Vec<(f64, i32)> =
+            grid.m.iter().copied().zip(grid.k.iter().copied()).collect();
+        let linear = {
+            let mut update = |q: usize| {
+                let p = bordered[q] as usize;
+                if grid.m[p] == 0.0 {
+                    return 0.0;
+                }
+                touched[p] = true;
+                if removed.is_some() {
+                    grid.update::<true>(p);
+                } else {
+                    grid.update::<false>(p);
+                }
+                let (m, k) = spread_at[p];
+                let drift = if k == grid.k[p] {
+                    (grid.m[p] - m).abs() / grid.m[p]
+                } else {
+                    1.0
+                };
+                if worklist::beyond(drift, tolerance) {
+                    spread_at[p] = (grid.m[p], grid.k[p]);
+                }
+                drift
+            };
+            worklist::dirty_pairs(&mut dirty, max, tolerance, &mut update, spread_bordered)
+        };
+        drop(spread_at);
+        let (mut low, mut high) = (i32::MAX, i32::MIN);
+        let touched: Vec<usize> = (0..n).filter(|&i| touched[grid.at(i, w)]).collect();
+        for &i in &touched {
+            let p = grid.at(i, w);
+            log[i] = grid.log(p);
+            (low, high) = (low.min(grid.k[p]), high.max(grid.k[p]));
+        }
+        drop(grid);
+
+        // The log-space sweeps over what the linear ones touched, their neighbours and
+        // the changed cells (obstacles pass nothing in the linear sweeps).
+        let mut dirty = Dirty::new(n);
+        seed(&mut dirty);
+        for &i in &touched {
+            dirty.insert(position[i] as usize);
+            for j in neighbours(i) {
+                dirty.insert(position[j] as usize);
+            }
+        }
+        let mut spread_at = log.clone();
+        let polish = worklist::dirty_pairs(
+            &mut dirty,
+            max.saturating_sub(linear.pairs),
+            tolerance,
+            |q| {
+                let i = order[q];
+                rule.update(signs, removed.as_deref(), &mut log, &mut negative, i);
+                let drift = if log[i] == spread_at[i] {
+                    0.0
+                } else if log[i].is_finite() && spread_at[i].is_finite() {
+                    (log[i] - spread_at[i]).abs()
+                } else {
+                    1.0
+                };
+                if worklist::beyond(drift, tolerance) {
+                    spread_at[i] = log[i];
+                }
+                drift
+            },
+            spread,
+        );
+        Some((
+            LogField {
+                width: self.width,
+                height: self.height,
+                log,
+                negative,
+                removed,
+                signs: signs.to_vec(),
+            },
+            LogSettle {
+                linear_sweeps: linear.pairs,
+                sweeps: polish.pairs,
+                converged: linear.converged && polish.converged,
+                scales: if low <= high {
+                    (high - low + 1) as u32
+                } else {
+                    0
+                },
+                updates: linear.updates + polish.updates,
+            },
+        ))
     }
 
     /// [`Self::settle_on`] with or without the linear sweeps (the tests' handle on the
@@ -205,61 +442,13 @@ impl LogField {
         let (w, h) = (width as usize, height as usize);
         assert_eq!(signs.len(), w * h, "one sign per cell");
         let removed = corners::removed_steps(corners, w, h, |i| !signs[i].conducts());
-        let allowed = |i: usize, k: usize| corners::allowed(removed.as_deref(), i, k);
-        let (wo, wd) = params.weights();
-        let (ln_a, ln_e) = (params.a.ln(), params.e.ln());
-        let (ln_wo, ln_wd) = (wo.ln(), wd.ln());
+        let rule = LogRule::new(params, w, h);
         let mut log = vec![f64::NEG_INFINITY; w * h];
         let mut negative = vec![0.0; w * h];
-        // Neighbour offsets with their log-weights, in NEIGHBOURS order.
-        let steps: Vec<(i32, i32, f64)> = NEIGHBOURS
-            .iter()
-            .map(|&(dx, dy)| {
-                let diagonal = dx != 0 && dy != 0;
-                (dx as i32, dy as i32, if diagonal { ln_wd } else { ln_wo })
-            })
-            .collect();
 
         // 1. The single-path lower bound, and the order in which Dijkstra settled the
         // cells (most active first): the sweeps below visit cells in it.
-        let mut order: Vec<usize> = Vec::with_capacity(w * h);
-        let mut queued = vec![false; w * h];
-        let mut heap = BinaryHeap::new();
-        for (i, &s) in signs.iter().enumerate() {
-            if s == Sign::Positive {
-                log[i] = ln_e - ln_a;
-                heap.push(Entry(log[i], i));
-            }
-        }
-        while let Some(Entry(y, i)) = heap.pop() {
-            if y < log[i] || queued[i] {
-                continue;
-            }
-            queued[i] = true;
-            order.push(i);
-            let (x0, y0) = ((i % w) as i32, (i / w) as i32);
-            for (k, &(dx, dy, lw)) in steps.iter().enumerate() {
-                let (x, yy) = (x0 + dx, y0 + dy);
-                if x < 0 || yy < 0 || x >= w as i32 || yy >= h as i32 || !allowed(i, k) {
-                    continue;
-                }
-                let j = yy as usize * w + x as usize;
-                if !signs[j].conducts() {
-                    // An obstacle next to activity: updated right after this cell.
-                    if signs[j] == Sign::Negative && !queued[j] {
-                        queued[j] = true;
-                        order.push(j);
-                    }
-                    continue;
-                }
-                let v = y + lw - ln_a;
-                if v > log[j] {
-                    log[j] = v;
-                    heap.push(Entry(v, j));
-                }
-            }
-        }
-        let reached = order.len();
+        let (order, reached) = single_path_bound(&rule, signs, removed.as_deref(), &mut log);
         // A warm start: the previous field wherever it reached a cell that still
         // conducts (the bound where it did not). Not a sub-solution any more (a new
         // obstacle lowers what lies behind it), so the linear sweeps' result replaces
@@ -274,10 +463,6 @@ impl LogField {
         for (i, &s) in signs.iter().enumerate() {
             if s == Sign::Negative {
                 negative[i] = -params.e / params.a;
-            }
-            // The rest (behind obstacles that may turn positive, or never reached).
-            if !queued[i] {
-                order.push(i);
             }
         }
 
@@ -298,68 +483,21 @@ impl LogField {
         };
 
         // 3. Gauss-Seidel sweeps in log space to the fixed point.
-        let update = |log: &mut [f64], negative: &mut [f64], i: usize| -> f64 {
-            let s = signs[i];
-            if s == Sign::Held {
-                return 0.0;
-            }
-            let (x0, y0) = ((i % w) as i32, (i / w) as i32);
-            let mut terms = [f64::NEG_INFINITY; 8];
-            let mut top = f64::NEG_INFINITY;
-            for (k, &(dx, dy, lw)) in steps.iter().enumerate() {
-                let (x, yy) = (x0 + dx, y0 + dy);
-                if x < 0 || yy < 0 || x >= w as i32 || yy >= h as i32 || !allowed(i, k) {
-                    continue;
-                }
-                let t = log[yy as usize * w + x as usize] + lw;
-                terms[k] = t;
-                if t > top {
-                    top = t;
-                }
-            }
-            // ln(sum_j w_ij x_j^+), or -inf when no neighbour is positive.
-            let sum = if top == f64::NEG_INFINITY {
-                f64::NEG_INFINITY
-            } else {
-                top + terms.iter().map(|&t| (t - top).exp()).sum::<f64>().ln()
-            };
-            let old = log[i];
-            let target = match s {
-                Sign::Positive => log_add(ln_e, sum) - ln_a,
-                Sign::Negative => {
-                    if sum > ln_e {
-                        negative[i] = 0.0;
-                        sum + (-(ln_e - sum).exp()).ln_1p() - ln_a
-                    } else {
-                        negative[i] = (sum.exp() - params.e) / params.a;
-                        f64::NEG_INFINITY
-                    }
-                }
-                Sign::Zero | Sign::Held => sum - ln_a,
-            };
-            let new = target;
-            log[i] = new;
-            if new == old {
-                0.0
-            } else if old == f64::NEG_INFINITY || new == f64::NEG_INFINITY {
-                // Turning positive, or an obstacle turning negative: not converged.
-                1.0
-            } else {
-                (new - old).abs()
-            }
-        };
         // The linear sweeps' pairs count against the same budget.
         let polish = sweep_pairs(
             &order,
             params.max_sweeps.saturating_sub(linear.sweeps),
             params.tolerance,
-            |i| update(&mut log, &mut negative, i),
+            |i| rule.update(signs, removed.as_deref(), &mut log, &mut negative, i),
         );
         let settle = LogSettle {
             linear_sweeps: linear.sweeps,
             sweeps: polish.sweeps,
             converged: polish.converged,
             scales: linear.scales,
+            updates: 2
+                * (linear.sweeps as u64 * linear.cells as u64
+                    + polish.sweeps as u64 * order.len() as u64),
         };
         Ok((
             LogField {
@@ -368,6 +506,7 @@ impl LogField {
                 log,
                 negative,
                 removed,
+                signs: signs.to_vec(),
             },
             settle,
         ))
@@ -429,6 +568,106 @@ impl LogField {
             0,
         )
         .unwrap_or(at)
+    }
+}
+
+/// The log-space form of Eq. 1's steady state at one cell (the module docs' equations).
+struct LogRule {
+    w: usize,
+    h: usize,
+    /// Neighbour offsets with their log-weights, in [`NEIGHBOURS`] order.
+    steps: [(i32, i32, f64); 8],
+    ln_a: f64,
+    ln_e: f64,
+    e: f64,
+    a: f64,
+}
+
+impl LogRule {
+    fn new(params: &ShuntingParams, w: usize, h: usize) -> LogRule {
+        let (wo, wd) = params.weights();
+        LogRule {
+            w,
+            h,
+            steps: NEIGHBOURS.map(|(dx, dy)| {
+                let diagonal = dx != 0 && dy != 0;
+                (
+                    dx as i32,
+                    dy as i32,
+                    if diagonal { wd.ln() } else { wo.ln() },
+                )
+            }),
+            ln_a: params.a.ln(),
+            ln_e: params.e.ln(),
+            e: params.e,
+            a: params.a,
+        }
+    }
+
+    /// One Gauss-Seidel update of cell `i`; returns the change of its log-activity (1
+    /// where it turns positive or an obstacle turns negative).
+    fn update(
+        &self,
+        signs: &[Sign],
+        removed: Option<&[u8]>,
+        log: &mut [f64],
+        negative: &mut [f64],
+        i: usize,
+    ) -> f64 {
+        let (w, h) = (self.w, self.h);
+        let (ln_a, ln_e) = (self.ln_a, self.ln_e);
+        let s = signs[i];
+        if s == Sign::Held {
+            return 0.0;
+        }
+        let (x0, y0) = ((i % w) as i32, (i / w) as i32);
+        let mut terms = [f64::NEG_INFINITY; 8];
+        let mut top = f64::NEG_INFINITY;
+        for (k, &(dx, dy, lw)) in self.steps.iter().enumerate() {
+            let (x, yy) = (x0 + dx, y0 + dy);
+            if x < 0
+                || yy < 0
+                || x >= w as i32
+                || yy >= h as i32
+                || !corners::allowed(removed, i, k)
+            {
+                continue;
+            }
+            let t = log[yy as usize * w + x as usize] + lw;
+            terms[k] = t;
+            if t > top {
+                top = t;
+            }
+        }
+        // ln(sum_j w_ij x_j^+), or -inf when no neighbour is positive.
+        let sum = if top == f64::NEG_INFINITY {
+            f64::NEG_INFINITY
+        } else {
+            top + terms.iter().map(|&t| (t - top).exp()).sum::<f64>().ln()
+        };
+        let old = log[i];
+        let new = match s {
+            Sign::Positive => log_add(ln_e, sum) - ln_a,
+            Sign::Negative => {
+                if sum > ln_e {
+                    negative[i] = 0.0;
+                    sum + (-(ln_e - sum).exp()).ln_1p() - ln_a
+                } else {
+                    negative[i] = (sum.exp() - self.e) / self.a;
+                    f64::NEG_INFINITY
+                }
+            }
+            Sign::Zero | Sign::Held => sum - ln_a,
+        };
+        log[i] = new;
+        if new == old {
+            0.0
+        } else if old == f64::NEG_INFINITY || new == f64::NEG_INFINITY {
+            // Turning positive, or an obstacle turning negative: not converged.
+            1.0
+        } else {
+            (new - old).abs()
+        }
     }
 }
 
@@ -627,6 +866,8 @@ struct Linear {
     sweeps: u32,
     /// How many scales the settled activities span (1 when no cell needed another).
     scales: u32,
+    /// The cells swept.
+    cells: usize,
 }
 
 /// Gauss-Seidel sweeps of [`Scaled`], forward and back over Dijkstra's `order`, until a
@@ -640,6 +881,113 @@ struct Linear {
 /// more than the deepest neighbour before them) and then by position: neighbours keep
 /// their order, so every update sees the same values and the sweeps are the same to
 /// the bit, while cells of one depth, never neighbours, come in memory order.
+/// Dijkstra from the targets through conducting cells with step cost `ln A - ln w`:
+/// `log` (all `-inf` but what it sets) raised to each reached cell's largest single-path
+/// contribution, a lower bound of the fixed point. Returns every cell in the order it was
+/// settled (most active first; an obstacle right after its first active neighbour;
+/// then the cells never reached) and how many were reached.
+fn single_path_bound(
+    rule: &LogRule,
+    signs: &[Sign],
+    removed: Option<&[u8]>,
+    log: &mut [f64],
+) -> (Vec<usize>, usize) {
+    let (w, h) = (rule.w, rule.h);
+    let mut order: Vec<usize> = Vec::with_capacity(w * h);
+    let mut queued = vec![false; w * h];
+    let mut heap = BinaryHeap::new();
+    for (i, &s) in signs.iter().enumerate() {
+        if s == Sign::Positive {
+            log[i] = rule.ln_e - rule.ln_a;
+            heap.push(Entry(log[i], i));
+        }
+    }
+    while let Some(Entry(y, i)) = heap.pop() {
+        if y < log[i] || queued[i] {
+            continue;
+        }
+        queued[i] = true;
+        order.push(i);
+        let (x0, y0) = ((i % w) as i32, (i / w) as i32);
+        for (k, &(dx, dy, lw)) in rule.steps.iter().enumerate() {
+            let (x, yy) = (x0 + dx, y0 + dy);
+            if x < 0
+                || yy < 0
+                || x >= w as i32
+                || yy >= h as i32
+                || !corners::allowed(removed, i, k)
+            {
+                continue;
+            }
+            let j = yy as usize * w + x as usize;
+            if !signs[j].conducts() {
+                // An obstacle next to activity: updated right after this cell.
+                if signs[j] == Sign::Negative && !queued[j] {
+                    queued[j] = true;
+                    order.push(j);
+                }
+                continue;
+            }
+            let v = y + lw - rule.ln_a;
+            if v > log[j] {
+                log[j] = v;
+                heap.push(Entry(v, j));
+            }
+        }
+    }
+    let reached = order.len();
+    // The rest (behind obstacles that may turn positive, or never reached).
+    order.extend((0..w * h).filter(|&i| !queued[i]));
+    (order, reached)
+}
+
+/// Log-activity spanned by one scale step.
+const STEP: f64 = SPAN as f64 * std::f64::consts::LN_2;
+
+impl Scaled {
+    /// An empty grid of `w` x `h` cells (and its border).
+    fn new(params: &ShuntingParams, w: usize, h: usize) -> Scaled {
+        let size = (w + 2) * (h + 2);
+        let (wo, wd) = params.weights();
+        Scaled {
+            stride: w + 2,
+            m: vec![0.0; size],
+            k: vec![0; size],
+            flags: vec![0; size],
+            wo: wo / params.a,
+            wd: wd / params.a,
+            e_over_a: params.e / params.a,
+        }
+    }
+
+    /// The bordered index of cell `i` of a grid `w` wide.
+    fn at(&self, i: usize, w: usize) -> usize {
+        (i / w + 1) * self.stride + i % w + 1
+    }
+
+    /// Cell `i`'s index in a grid `w` wide from its bordered index `p`.
+    fn cell(&self, p: usize, w: usize) -> usize {
+        (p / self.stride - 1) * w + p % self.stride - 1
+    }
+
+    /// Puts cell `i` (bordered `p`) into the system at log-activity `y`, with its
+    /// target flag and removed diagonals (flags of the neighbours are refreshed later).
+    fn place(&mut self, p: usize, y: f64, target: bool, removed_mask: u8) {
+        let k = (y / STEP).round();
+        self.k[p] = k as i32;
+        self.m[p] = (y - k * STEP).exp();
+        // Bits 1, 3, 5, 7 of the mask to bits 4 to 7 of the flags.
+        let m = removed_mask;
+        let diagonals = (m >> 1 & 1) | (m >> 3 & 1) << 1 | (m >> 5 & 1) << 2 | (m >> 7 & 1) << 3;
+        self.flags[p] = if target { TARGET } else { 0 } | diagonals << REMOVED_SHIFT;
+    }
+
+    /// The log-activity of bordered cell `p`.
+    fn log(&self, p: usize) -> f64 {
+        self.k[p] as f64 * STEP + self.m[p].ln()
+    }
+}
+
 fn scaled_sweeps(
     params: &ShuntingParams,
     (w, h): (usize, usize),
@@ -649,38 +997,19 @@ fn scaled_sweeps(
     log: &mut [f64],
     replace: bool,
 ) -> Linear {
-    let stride = w + 2;
-    let at = |i: usize| (i / w + 1) * stride + i % w + 1;
-    let (wo, wd) = params.weights();
-    let size = stride * (h + 2);
-    let mut grid = Scaled {
-        stride,
-        m: vec![0.0; size],
-        k: vec![0; size],
-        flags: vec![0; size],
-        wo: wo / params.a,
-        wd: wd / params.a,
-        e_over_a: params.e / params.a,
-    };
-    let step = SPAN as f64 * std::f64::consts::LN_2;
+    let mut grid = Scaled::new(params, w, h);
+    let size = grid.m.len();
     let mut depth = vec![0u32; size];
     let mut cells: Vec<u32> = Vec::with_capacity(order.len());
     for &i in order {
         if signs[i].conducts() && log[i].is_finite() {
-            let p = at(i);
-            let k = (log[i] / step).round();
-            grid.k[p] = k as i32;
-            grid.m[p] = (log[i] - k * step).exp();
-            if signs[i] == Sign::Positive {
-                grid.flags[p] = TARGET;
-            }
-            if let Some(r) = removed {
-                // Bits 1, 3, 5, 7 of the mask to bits 4 to 7 of the flags.
-                let m = r[i];
-                let diagonals =
-                    (m >> 1 & 1) | (m >> 3 & 1) << 1 | (m >> 5 & 1) << 2 | (m >> 7 & 1) << 3;
-                grid.flags[p] |= diagonals << REMOVED_SHIFT;
-            }
+            let p = grid.at(i, w);
+            grid.place(
+                p,
+                log[i],
+                signs[i] == Sign::Positive,
+                removed.map_or(0, |r| r[i]),
+            );
             // Neighbours already placed are the ones before p in `order`.
             depth[p] = grid
                 .neighbours(p)
@@ -707,8 +1036,8 @@ fn scaled_sweeps(
     let (mut low, mut high) = (i32::MAX, i32::MIN);
     for &p in &cells {
         let p = p as usize;
-        let v = grid.k[p] as f64 * step + grid.m[p].ln();
-        let i = (p / stride - 1) * w + p % stride - 1;
+        let v = grid.log(p);
+        let i = grid.cell(p, w);
         if v > log[i] || replace {
             log[i] = v;
         }
@@ -722,6 +1051,7 @@ fn scaled_sweeps(
         } else {
             (high - low + 1) as u32
         },
+        cells: cells.len(),
     }
 }
 
@@ -800,13 +1130,19 @@ mod tests {
         let signs = random_signs(96, 3);
         let (_, settle) = LogField::settle(&p, 96, 96, &signs).unwrap();
         // The map needs more than 20 pairs; the linear ones use the whole budget.
+        assert!(
+            (20 * 96 * 96 * 8 / 10..20 * 96 * 96).contains(&(settle.updates as usize)),
+            "{settle:?}"
+        );
         assert_eq!(
             settle,
             LogSettle {
                 linear_sweeps: 10,
                 sweeps: 0,
                 converged: false,
-                scales: 1
+                scales: 1,
+                // Ten pairs over the cells the bound reached (about 90% of them).
+                updates: settle.updates,
             }
         );
     }
