@@ -2,7 +2,8 @@
 # The planner comparison of the README: generates Moving AI maps and scenarios (seed 1)
 # and runs `planner bench` with both planners on each, printing one summary line a run:
 # cold plans (settle and climb) and plans from other starts on the field kept for the
-# same goal. About a minute, most of it the shunting settles of the 1024 x 1024 map.
+# same goal, and a replan after a 10 x 10 block appears on each path (warm for the
+# shunting field). About a minute, most of it the shunting settles of the 1024 x 1024 map.
 # Maps and JSON results go to target/planner-bench/.
 #
 #   launch_scripts/planner_bench.sh [--no-build]
@@ -25,6 +26,6 @@ for m in rc random-64 maze-63 rooms-64 random-256 rooms-256 random-1024; do
         rule=()
         [ "$m" = rc ] && rule=(--cut-corners)
         "$p" bench --map "$out/$m.map" --scen "$out/$m.map.scen" --planner "$planner" \
-            "${rule[@]}" --json "$out/$m-$planner.json" 2>/dev/null
+            "${rule[@]}" --changed-map --json "$out/$m-$planner.json" 2>/dev/null
     done
 done

@@ -3,10 +3,13 @@
 Usage: cyclone_map_client.py DOMAIN NAMESPACE REQUEST_JSON REPORT_JSON
 
 Publishes the map in REQUEST_JSON on NAMESPACE/map (reliable, transient local, as nav2's
-map_server does) and its start pose on NAMESPACE/planner/start, then sends the goal on
-NAMESPACE/goal_pose once a second until a path arrives on NAMESPACE/plan (reliable,
-transient local, as RViz subscribes to it). Writes the path's frame and positions to
-REPORT_JSON. Gives up after 60 s.
+map_server does) and its start pose on NAMESPACE/planner/start, then, once the planner has matched, sends the goal on
+NAMESPACE/goal_pose and waits for the path on NAMESPACE/plan (reliable, transient local,
+as RViz subscribes to it). Then, as a costmap would, for each of the
+request's "updates" ([x, y, width, height, data]) at most 10 a second: the update on
+NAMESPACE/map_updates, the goal again, and the next path. Writes the first path's frame
+and positions to REPORT_JSON, with the paths after the updates and the rate achieved.
+Gives up after 60 s.
 """
 
 import json
@@ -19,7 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cyclone_peer as t  # noqa: E402  (sets the loopback-only configuration)
 from cyclone_peer import DataReader, DataWriter, DomainParticipant, Policy, Qos, Topic, duration  # noqa: E402
 from cyclonedds.idl import IdlStruct  # noqa: E402
-from cyclonedds.idl.types import sequence  # noqa: E402
+from cyclonedds.idl.types import int8, int32, sequence, uint32  # noqa: E402
 
 
 @dataclass
@@ -32,6 +35,29 @@ class PoseStamped(IdlStruct, typename="geometry_msgs::msg::dds_::PoseStamped_"):
 class Path(IdlStruct, typename="nav_msgs::msg::dds_::Path_"):
     header: t.Header
     poses: sequence[PoseStamped]
+
+
+@dataclass
+class OccupancyGridUpdate(IdlStruct, typename="map_msgs::msg::dds_::OccupancyGridUpdate_"):
+    header: t.Header
+    x: int32
+    y: int32
+    width: uint32
+    height: uint32
+    data: sequence[int8]
+
+
+def positions(p):
+    return [[q.pose.position.x, q.pose.position.y] for q in p.poses]
+
+
+def next_path(plans, deadline):
+    while time.time() < deadline:
+        for p in plans.take(N=8):
+            if isinstance(p, Path) and p.poses:
+                return p
+        time.sleep(0.002)
+    return None
 
 
 def pose(x, y, qz=0.0, qw=1.0):
@@ -59,21 +85,37 @@ def main():
     maps.write(t.OccupancyGrid(header, info, req["data"]))
     starts.write(PoseStamped(header, pose(*req["start"])))
     deadline = time.time() + 60
-    next_goal = 0.0
-    while time.time() < deadline:
-        if time.time() >= next_goal:
-            goals.write(PoseStamped(header, pose(*req["goal"])))
-            next_goal = time.time() + 1.0
-        for p in plans.take(N=8):
-            if isinstance(p, Path) and p.poses:
-                report = {
-                    "frame": p.header.frame_id,
-                    "positions": [[q.pose.position.x, q.pose.position.y] for q in p.poses],
-                }
-                json.dump(report, open(report_path, "w"))
-                return
+    # A goal written before the planner's reader matched would be lost: wait for it, then
+    # send the goal once (so that every path read below answers exactly one goal).
+    while goals.get_matched_subscriptions() == [] and time.time() < deadline:
         time.sleep(0.01)
-    sys.exit("no path on plan within 60 s")
+    goals.write(PoseStamped(header, pose(*req["goal"])))
+    first = next_path(plans, deadline)
+    if first is None:
+        sys.exit("no path on plan within 60 s")
+    report = {"frame": first.header.frame_id, "positions": positions(first), "after_updates": []}
+    updates = req.get("updates", [])
+    if updates:
+        writer = DataWriter(dp, Topic(dp, f"rt{ns}/map_updates", OccupancyGridUpdate), qos=volatile)
+        # Until the planner's reader has matched, an update would be lost.
+        while writer.get_matched_subscriptions() == [] and time.time() < deadline:
+            time.sleep(0.01)
+        began = time.time()
+        for k, (x, y, w, h, data) in enumerate(updates):
+            # At most 10 a second: the next update waits for its tick and for the last path.
+            time.sleep(max(0.0, began + 0.1 * k - time.time()))
+            writer.write(OccupancyGridUpdate(header, x, y, w, h, data))
+            # DDS orders samples per writer only: the goal goes once the planner has the
+            # update (it takes map messages before goals).
+            if not writer.wait_for_acks(duration(seconds=10)):
+                sys.exit(f"update {k} not acknowledged within 10 s")
+            goals.write(PoseStamped(header, pose(*req["goal"])))
+            p = next_path(plans, deadline)
+            if p is None:
+                sys.exit(f"no path after update {k} within 60 s of the start")
+            report["after_updates"].append(positions(p))
+        report["updates_per_second"] = len(updates) / (time.time() - began)
+    json.dump(report, open(report_path, "w"))
 
 
 if __name__ == "__main__":

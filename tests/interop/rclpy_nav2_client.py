@@ -63,6 +63,10 @@ def main():
 
     if not action.wait_for_server(timeout_sec=LIMIT):
         fail("no ComputePathToPose server")
+    # A map or goal sent before the planner's readers matched would come late or not at
+    # all (on another host discovery takes a while): wait for them.
+    if not spin_until(node, lambda: maps.get_subscription_count() > 0 and goals.get_subscription_count() > 0, LIMIT):
+        fail("the planner never subscribed to map and goal_pose")
     for m in request["maps"]:
         grid = OccupancyGrid()
         grid.header.frame_id = "map"

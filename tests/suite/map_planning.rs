@@ -597,9 +597,12 @@ fn an_action_result_above_64_kib_arrives() {
     });
 }
 
-/// Cyclone DDS (Python) in the roles of nav2's map_server and RViz: it publishes the
-/// map, the start and the goal, and reads the path on `plan`, which is the one the
-/// library plans in process (`tests/interop/cyclone_map_client.py`).
+/// Cyclone DDS (Python) in the roles of nav2's map_server, a costmap and RViz: it
+/// publishes the map, the start and the goal, and reads the path on `plan`, which is the
+/// one the library plans in process (`tests/interop/cyclone_map_client.py`); then it
+/// sends 20 updates on `map_updates` at up to 10 a second, each a block on the latest
+/// path, and gets a fresh path after each: the one planned in process on the map with
+/// every update so far, from a warm re-settle.
 #[test]
 fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     let mut p = Procs::new("map-planning-cyclone", 90);
@@ -622,7 +625,55 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
         "data": m.data,
         "start": [start.position.x, start.position.y],
         "goal": [goal.position.x, goal.position.y],
+        "updates": [],
     });
+    // Each update a 3 x 3 block on the middle of the path before it (never on the start
+    // or the goal), and the path it leaves.
+    let (mut updates, mut paths_after) = (Vec::new(), Vec::new());
+    let (mut current, mut path) = (
+        m.clone(),
+        planned(PlannerKind::Shunting, &start, &goal).unwrap(),
+    );
+    for _ in 0..20 {
+        let cells: Vec<rc_world::Cell> = path
+            .poses
+            .iter()
+            .map(|q| frame.cell_of(&q.pose).unwrap())
+            .collect();
+        let ends = [cells[0], *cells.last().unwrap()];
+        // The first of a few places along the path where a block leaves a way round.
+        let mut along: Vec<usize> = (2..cells.len().saturating_sub(2)).collect();
+        along.sort_by_key(|&i| (i as i64 - cells.len() as i64 / 2).abs());
+        let (update, next, after) = along
+            .iter()
+            .find_map(|&i| {
+                let mid = cells[i];
+                let (x, y) = ((mid.x as i32 - 1).max(0), (mid.y as i32 - 1).max(0));
+                let mut next = current.clone();
+                let mut data = Vec::new();
+                for yy in y..y + 3 {
+                    for xx in x..x + 3 {
+                        let c = rc_world::Cell::new(xx as u16, yy as u16);
+                        let v = if ends.contains(&c) { 0 } else { 100 };
+                        next.data[yy as usize * 64 + xx as usize] = v;
+                        data.push(v);
+                    }
+                }
+                let after = planned_on(&next, PlannerKind::Shunting, &start, &goal).ok()?;
+                Some((serde_json::json!([x, y, 3, 3, data]), next, after))
+            })
+            .expect("somewhere to put a block");
+        updates.push(update);
+        (current, path) = (next, after);
+        paths_after.push(
+            path.poses
+                .iter()
+                .map(|q| serde_json::json!([q.pose.position.x, q.pose.position.y]))
+                .collect::<Vec<_>>(),
+        );
+    }
+    let mut request = request;
+    request["updates"] = serde_json::Value::Array(updates);
     let request_path = p.dir.join("request.json");
     let report_path = p.dir.join("report.json");
     std::fs::write(&request_path, request.to_string()).unwrap();
@@ -649,6 +700,20 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
         .collect();
     assert!(want.len() > 50);
     assert_eq!(report["positions"].as_array().unwrap(), &want);
+    let after = report["after_updates"].as_array().unwrap();
+    assert_eq!(after.len(), 20);
+    for (k, (got, want)) in after.iter().zip(&paths_after).enumerate() {
+        assert_eq!(got.as_array().unwrap(), want, "the path after update {k}");
+    }
+    // The blocks lie on the paths: they keep changing.
+    assert!(paths_after.windows(2).filter(|w| w[0] != w[1]).count() >= 15);
+    let kinds = p.log("planner");
+    let warm = kinds.matches("(warm: the map changed").count();
+    assert_eq!((kinds.matches("(cold: ").count(), warm), (1, 20), "{kinds}");
+    eprintln!(
+        "map updates: {:.1} a second with a fresh path after each",
+        report["updates_per_second"].as_f64().unwrap()
+    );
 }
 
 /// rclpy (ROS 2 Jazzy on Fast DDS) as nav2's map server, as a navigator calling

@@ -206,8 +206,9 @@ impl SuiteNode {
 
     /// A subscription with the contract's QoS as it is (reliable, transient local for a
     /// latched topic such as `map`): for messages published once, which a volatile
-    /// reader that joins later would never see. Only for topics whose writers are
-    /// not the suite's lockstep nodes.
+    /// reader that joins later would never see, or that must not be lost (`map_updates`,
+    /// reliable and volatile). Only for topics whose writers are not the suite's
+    /// lockstep nodes.
     pub fn latched_subscription<M: Message + DeserializeOwned>(
         &mut self,
         topic: Topic,

@@ -6,7 +6,8 @@
 //!   [--cut-corners] [--json OUT]`: plans every scenario and reports the success rate, path length
 //!   against the scenario's optimal length, and time per plan: cold (the field settled
 //!   for the goal), and for N more starts on the field kept for the same goal (what the
-//!   planner node does when only the start moved).
+//!   planner node does when only the start moved); with `--changed-map`, also a replan
+//!   after a 10 x 10 block appears on each path (warm for the shunting field).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -83,6 +84,11 @@ enum Command {
         /// next scenarios' starts) on the kept field.
         #[arg(long, default_value_t = 5)]
         starts: usize,
+        /// After each cold plan, put a 10 x 10 block of obstacles on the middle of its
+        /// path and replan: warm from the kept field where the planner has a warm form
+        /// (the shunting field), cold otherwise.
+        #[arg(long)]
+        changed_map: bool,
         /// Write the per-scenario results and the summary as JSON here.
         #[arg(long)]
         json: Option<PathBuf>,
@@ -107,6 +113,16 @@ struct Row {
     kept_plans: usize,
     kept_reached: usize,
     kept_mean_seconds: Option<f64>,
+    /// With `--changed-map`: the replan after the block appeared, whether it settled
+    /// warm, and whether it reached the goal.
+    changed: Option<Changed>,
+}
+
+#[derive(Serialize)]
+struct Changed {
+    seconds: f64,
+    warm: bool,
+    reached: bool,
 }
 
 #[derive(Serialize)]
@@ -123,6 +139,8 @@ struct Summary {
     /// Over every plan on a kept field.
     kept_mean_seconds: Option<f64>,
     kept_worst_seconds: Option<f64>,
+    /// Over every replan after a block appeared (`--changed-map`).
+    changed_mean_seconds: Option<f64>,
 }
 
 fn corners_of(cut_corners: bool) -> Corners {
@@ -213,6 +231,7 @@ fn main() -> Result<()> {
             scen,
             planner,
             starts,
+            changed_map,
             json,
             cut_corners,
         } => {
@@ -263,8 +282,37 @@ fn main() -> Result<()> {
                 }
                 let kept_mean_seconds = (!kept.is_empty())
                     .then(|| kept.iter().map(|k| k.1).sum::<f64>() / kept.len() as f64);
+                let changed = if changed_map && p.reached {
+                    let mid = p.path[p.path.len() / 2];
+                    let mut blocked = grid.clone();
+                    let (x0, y0) = (mid.x.saturating_sub(5), mid.y.saturating_sub(5));
+                    for y in y0..(y0 + 10).min(grid.height) {
+                        for x in x0..(x0 + 10).min(grid.width) {
+                            blocked.blocked[y as usize * grid.width as usize + x as usize] = true;
+                        }
+                    }
+                    for c in [s.start, s.goal] {
+                        blocked.blocked[c.y as usize * grid.width as usize + c.x as usize] = false;
+                    }
+                    let t = Instant::now();
+                    let (field, warm) = match field.resettle(&blocked, s.goal, &params, corners) {
+                        Some(f) => (f?, true),
+                        None => (
+                            GoalField::settle(kind, &blocked, s.goal, &params, corners)?,
+                            false,
+                        ),
+                    };
+                    let q = field.follow(s.start, s.goal, blocked.blocked.len());
+                    Some(Changed {
+                        seconds: t.elapsed().as_secs_f64(),
+                        warm,
+                        reached: q.reached,
+                    })
+                } else {
+                    None
+                };
                 eprintln!(
-                    "scenario {}/{}: {} {:.1} (optimal {:.1}) in {:.3} s{}",
+                    "scenario {}/{}: {} {:.1} (optimal {:.1}) in {:.3} s{}{}",
                     k + 1,
                     scenarios.len(),
                     if p.reached {
@@ -279,6 +327,11 @@ fn main() -> Result<()> {
                         "; {} more starts on the kept field: {:.3} ms each",
                         kept.len(),
                         m * 1e3
+                    )),
+                    changed.as_ref().map_or(String::new(), |c| format!(
+                        "; a block on the path: replanned {} in {:.3} s",
+                        if c.warm { "warm" } else { "cold" },
+                        c.seconds
                     ))
                 );
                 rows.push(Row {
@@ -291,6 +344,7 @@ fn main() -> Result<()> {
                     kept_plans: kept.len(),
                     kept_reached: kept.iter().filter(|k| k.0).count(),
                     kept_mean_seconds,
+                    changed,
                 });
             }
             let ratios: Vec<f64> = rows
@@ -313,9 +367,17 @@ fn main() -> Result<()> {
                 kept_mean_seconds: (!all_kept.is_empty())
                     .then(|| all_kept.iter().sum::<f64>() / all_kept.len() as f64),
                 kept_worst_seconds: all_kept.iter().copied().reduce(f64::max),
+                changed_mean_seconds: {
+                    let c: Vec<f64> = rows
+                        .iter()
+                        .filter_map(|r| r.changed.as_ref())
+                        .map(|c| c.seconds)
+                        .collect();
+                    (!c.is_empty()).then(|| c.iter().sum::<f64>() / c.len() as f64)
+                },
             };
             println!(
-                "{:?} on {} ({}x{}): reached {} of {}; length / optimal mean {} worst {}; {:.4} s per cold plan; {} per plan on a kept field (worst {})",
+                "{:?} on {} ({}x{}): reached {} of {}; length / optimal mean {} worst {}; {:.4} s per cold plan; {} per plan on a kept field (worst {}){}",
                 kind,
                 summary.map,
                 summary.width,
@@ -333,6 +395,11 @@ fn main() -> Result<()> {
                 summary
                     .kept_worst_seconds
                     .map_or("-".into(), |v| format!("{:.3} ms", v * 1e3)),
+                summary
+                    .changed_mean_seconds
+                    .map_or(String::new(), |v| format!(
+                        "; {v:.4} s per replan after a block appeared on the path"
+                    )),
             );
             if let Some(path) = json {
                 let text = serde_json::to_string_pretty(

@@ -125,7 +125,8 @@ impl MapPlanning {
     ) -> Result<MapPlanning> {
         Ok(MapPlanning {
             maps: node.latched_subscription(Topic::Map)?,
-            updates: node.subscription(Topic::MapUpdates)?,
+            // Reliable: an update lost would leave the map wrong until the next whole one.
+            updates: node.latched_subscription(Topic::MapUpdates)?,
             goals: node.subscription(Topic::Goal)?,
             starts: node.latched_subscription(Topic::Start)?,
             state: State {
@@ -157,6 +158,11 @@ impl MapPlanning {
         let mut starts = pin!(starts.async_stream());
         loop {
             tokio::select! {
+                // Maps and their updates before goals: a goal plans on every map message
+                // that had arrived when it did (DDS orders messages per writer only, so
+                // a client that wants its update planned on waits for its
+                // acknowledgement before sending the goal).
+                biased;
                 Some(m) = maps.next() => match received(m) {
                     Ok(m) => state.on_map(&m),
                     Err(e) => state.warn(format!("map: {e}")),
