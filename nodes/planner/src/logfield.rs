@@ -604,6 +604,26 @@ impl LogRule {
         }
     }
 
+    /// Cell `i`'s connections: (neighbour index in [`NEIGHBOURS`] order, its cell, the
+    /// log-weight), on the grid and not removed by the corner rule.
+    fn links<'a>(
+        &'a self,
+        i: usize,
+        removed: Option<&'a [u8]>,
+    ) -> impl Iterator<Item = (usize, usize, f64)> + 'a {
+        let (w, h) = (self.w, self.h);
+        let (x0, y0) = ((i % w) as i32, (i / w) as i32);
+        self.steps
+            .iter()
+            .enumerate()
+            .filter_map(move |(k, &(dx, dy, lw))| {
+                let (x, y) = (x0 + dx, y0 + dy);
+                let on = x >= 0 && y >= 0 && x < w as i32 && y < h as i32;
+                (on && corners::allowed(removed, i, k))
+                    .then(|| (k, y as usize * w + x as usize, lw))
+            })
+    }
+
     /// One Gauss-Seidel update of cell `i`; returns the change of its log-activity (1
     /// where it turns positive or an obstacle turns negative).
     fn update(
@@ -614,26 +634,15 @@ impl LogRule {
         negative: &mut [f64],
         i: usize,
     ) -> f64 {
-        let (w, h) = (self.w, self.h);
         let (ln_a, ln_e) = (self.ln_a, self.ln_e);
         let s = signs[i];
         if s == Sign::Held {
             return 0.0;
         }
-        let (x0, y0) = ((i % w) as i32, (i / w) as i32);
         let mut terms = [f64::NEG_INFINITY; 8];
         let mut top = f64::NEG_INFINITY;
-        for (k, &(dx, dy, lw)) in self.steps.iter().enumerate() {
-            let (x, yy) = (x0 + dx, y0 + dy);
-            if x < 0
-                || yy < 0
-                || x >= w as i32
-                || yy >= h as i32
-                || !corners::allowed(removed, i, k)
-            {
-                continue;
-            }
-            let t = log[yy as usize * w + x as usize] + lw;
+        for (k, j, lw) in self.links(i, removed) {
+            let t = log[j] + lw;
             terms[k] = t;
             if t > top {
                 top = t;
@@ -908,18 +917,7 @@ fn single_path_bound(
         }
         queued[i] = true;
         order.push(i);
-        let (x0, y0) = ((i % w) as i32, (i / w) as i32);
-        for (k, &(dx, dy, lw)) in rule.steps.iter().enumerate() {
-            let (x, yy) = (x0 + dx, y0 + dy);
-            if x < 0
-                || yy < 0
-                || x >= w as i32
-                || yy >= h as i32
-                || !corners::allowed(removed, i, k)
-            {
-                continue;
-            }
-            let j = yy as usize * w + x as usize;
+        for (_, j, lw) in rule.links(i, removed) {
             if !signs[j].conducts() {
                 // An obstacle next to activity: updated right after this cell.
                 if signs[j] == Sign::Negative && !queued[j] {
