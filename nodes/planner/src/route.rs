@@ -230,6 +230,75 @@ mod tests {
     use crate::movingai::generate_scenarios;
     use rand::SeedableRng;
 
+    /// A moving obstacle as in the paper's Fig. 5, on a corridor map: a wall 10 cells
+    /// long slides down across the corridor, a cell a step, while a robot follows the
+    /// plan, replanning after every step on the field re-settled warm from the last
+    /// one. Each move is the one a cold settle of that step's map gives, the robot never
+    /// stands on an obstacle, and it reaches the goal.
+    #[test]
+    fn a_robot_follows_warm_replans_past_a_sliding_wall() {
+        let (w, h) = (48u16, 20u16);
+        let p = ShuntingParams::default();
+        let goal = Cell::new(44, 10);
+        let map_at = |step: u16, robot: Cell| {
+            let mut map = GridMap {
+                width: w,
+                height: h,
+                blocked: vec![false; w as usize * h as usize],
+            };
+            // The wall: x = 24, from row `step - 10` to `step`, sliding down and wrapping.
+            for k in 0..10 {
+                let y = (step + k) % (h + 10);
+                let c = Cell::new(24, y.saturating_sub(10));
+                if y >= 10 && c != robot {
+                    map.blocked[c.y as usize * w as usize + c.x as usize] = true;
+                }
+            }
+            map
+        };
+        for corners in [Corners::Cut, Corners::Avoid] {
+            let mut robot = Cell::new(3, 10);
+            let mut map = map_at(0, robot);
+            let mut field =
+                GoalField::settle(PlannerKind::Shunting, &map, goal, &p, corners).unwrap();
+            let mut step = 0;
+            let mut rows = Vec::new();
+            let mut blocked_ahead = 0;
+            while robot != goal {
+                rows.push(robot.y);
+                if robot.x < 24 && map.is_blocked(Cell::new(24, robot.y)) {
+                    blocked_ahead += 1;
+                }
+                assert!(
+                    step < 200,
+                    "{corners:?}: still at {robot} after {step} steps"
+                );
+                let next = field.next_cell(robot);
+                let cold = GoalField::settle(PlannerKind::Shunting, &map, goal, &p, corners)
+                    .unwrap()
+                    .next_cell(robot);
+                assert_eq!(next, cold, "{corners:?}, step {step}, at {robot}");
+                assert!(
+                    !map.is_blocked(next),
+                    "{corners:?}: onto the wall at {next}"
+                );
+                robot = next;
+                step += 1;
+                map = map_at(step, robot);
+                field = field.resettle(&map, goal, &p, corners).unwrap().unwrap();
+            }
+            // The wall was in the way: it stood in the robot's row ahead of it for a
+            // while, and the robot went down round its lower end, by the bottom row, in
+            // 46 steps where the straight run is 41.
+            assert!(blocked_ahead >= 6, "{corners:?}: {blocked_ahead}");
+            assert_eq!(
+                (step, rows.iter().max()),
+                (46, Some(&19)),
+                "{corners:?}: {rows:?}"
+            );
+        }
+    }
+
     #[test]
     fn both_planners_reach_the_goal_and_the_wavefront_is_optimal() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
