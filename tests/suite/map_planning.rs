@@ -707,6 +707,12 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     }
     // The blocks lie on the paths: they keep changing.
     assert!(paths_after.windows(2).filter(|w| w[0] != w[1]).count() >= 15);
+    // The planner logs each plan as it publishes it: wait (bounded) for the 21 lines.
+    p.wait_for_log(
+        "planner",
+        |log| log.matches("INFO rc_ros::node: plan: ").count() >= 21,
+        LIMIT,
+    );
     let kinds = p.log("planner");
     let warm = kinds.matches("(warm: the map changed").count();
     assert_eq!((kinds.matches("(cold: ").count(), warm), (1, 20), "{kinds}");

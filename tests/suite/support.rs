@@ -113,6 +113,20 @@ impl Procs {
         self.children.remove(i).1
     }
 
+    /// Waits until the log of the child `label` satisfies `done`, at most `limit`; on
+    /// timeout it fails with that log.
+    pub fn wait_for_log(&self, label: &str, done: impl Fn(&str) -> bool, limit: Duration) {
+        let start = Instant::now();
+        while !done(&self.log(label)) {
+            assert!(
+                start.elapsed() < limit,
+                "{label}: the log never showed what was awaited within {limit:?}\n{}",
+                self.log(label)
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
     /// Waits (bounded) for a background process that ends by itself; its status.
     pub fn finished(&mut self, label: &str, timeout: Duration) -> std::process::ExitStatus {
         let mut child = self.take(label);

@@ -1,7 +1,7 @@
 //! A changed map settled warm (from the previous field, `LogField::resettle`) against
 //! cold (from the single-path bound), on a random map with 10% obstacles and the goal in
 //! a corner, corners avoided as in map planning: a 10 x 10 block appearing in the middle,
-//! vanishing, moving by 5 cells, and the goal moving. For each: both times, the sweep
+//! vanishing, and moving by 5 cells. For each: both times, the sweep
 //! pairs and cell updates (a warm re-settle updates only the cells the change reaches),
 //! the largest difference of the two fields in log-activity, the cells from which
 //! the move differs, and the share of cells the change moved by more than 1e-8 in log:
@@ -41,12 +41,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s
     };
     let blocked = with_block(n / 2);
-    let goal_to = |i: usize| {
-        let mut s = open.clone();
-        s[0] = Sign::Zero;
-        s[i] = Sign::Positive;
-        s
-    };
     let p = ShuntingParams::default();
     let settle = |s: &[Sign]| LogField::settle_on(&p, size, size, s, Corners::Avoid);
     let (without, _) = settle(&open)?;
@@ -55,12 +49,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("a block appears", &without, blocked.clone()),
         ("the block vanishes", &with, open.clone()),
         ("the block moves 5 cells", &with, with_block(n / 2 + 5)),
-        ("the goal moves 1 cell", &without, goal_to(n + 1)),
-        (
-            "the goal moves to the middle",
-            &without,
-            goal_to(n / 2 * n + n / 2 - 20),
-        ),
     ];
     for (label, previous, signs) in cases {
         let t = std::time::Instant::now();
@@ -69,7 +57,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let t = std::time::Instant::now();
         let (warm, ws) = previous
             .resettle(&p, &signs, Corners::Avoid)
-            .ok_or("size")??;
+            .ok_or("no warm form")??;
         let warm_time = t.elapsed();
         let (mut worst, mut moves, mut changed) = (0f64, 0, 0);
         for y in 0..size {

@@ -153,7 +153,7 @@ impl LogField {
         height: u16,
         signs: &[Sign],
     ) -> Result<(LogField, LogSettle), ParamError> {
-        Self::settle_with(params, width, height, signs, Corners::Cut, true, None)
+        Self::settle_with(params, width, height, signs, Corners::Cut, true)
     }
 
     /// [`Self::settle`] under a corner rule: with [`Corners::Avoid`], two diagonal
@@ -166,16 +166,16 @@ impl LogField {
         signs: &[Sign],
         corners: Corners,
     ) -> Result<(LogField, LogSettle), ParamError> {
-        Self::settle_with(params, width, height, signs, corners, true, None)
+        Self::settle_with(params, width, height, signs, corners, true)
     }
 
     /// Settles Eq. 1 for new `signs` (a changed map: obstacles appeared, vanished or
     /// moved) starting from this field instead of from the single-path bound: the
     /// same fixed point within the settle's tolerance (the iteration is a contraction
     /// from any start), updating only the cells the change reaches. `None` when the
-    /// grid's size differs. With other targets it sweeps the whole grid from this field,
-    /// which is no faster than a cold settle (decision record 0007), so callers keep it
-    /// for map changes.
+    /// grid's size or the targets differ: from another goal's field nearly every cell
+    /// changes, and a start from it was measured no faster than a cold settle (decision
+    /// record 0007), so that takes a cold settle.
     pub fn resettle(
         &self,
         params: &ShuntingParams,
@@ -185,27 +185,10 @@ impl LogField {
         if signs.len() != self.log.len() {
             return None;
         }
-        let whole = || {
-            Self::settle_with(
-                params,
-                self.width,
-                self.height,
-                signs,
-                corners,
-                true,
-                Some(self),
-            )
-        };
         if let Err(e) = params.validate() {
             return Some(Err(e));
         }
-        Some(Ok(match self.resettle_locally(params, signs, corners) {
-            Some(done) => done,
-            None => match whole() {
-                Ok(done) => done,
-                Err(e) => return Some(Err(e)),
-            },
-        }))
+        self.resettle_locally(params, signs, corners).map(Ok)
     }
 
     /// [`Self::resettle`] touching only the cells the change can reach
@@ -213,7 +196,7 @@ impl LogField {
     /// the correction against the flow: in a maze whose corridor a block cuts, twenty
     /// times the sweeps): the changed cells and their neighbours first, then whatever
     /// moves by more than the tolerance spreads to its neighbours. `None` when the
-    /// targets changed: the caller re-settles the whole grid from the old field.
+    /// targets changed.
     fn resettle_locally(
         &self,
         params: &ShuntingParams,
@@ -424,8 +407,8 @@ impl LogField {
         ))
     }
 
-    /// [`Self::settle_on`] with or without the linear sweeps (the tests' handle on the
-    /// accelerator), from the bound or from a previous field.
+    /// [`Self::settle_on`] with or without the linear sweeps: the tests' handle on the
+    /// accelerator.
     fn settle_with(
         params: &ShuntingParams,
         width: u16,
@@ -433,11 +416,7 @@ impl LogField {
         signs: &[Sign],
         corners: Corners,
         accelerate: bool,
-        warm: Option<&LogField>,
     ) -> Result<(LogField, LogSettle), ParamError> {
-        // Every use of a warm start goes through the accelerated path (the linear
-        // sweeps are what take the start).
-        debug_assert!(warm.is_none() || accelerate);
         params.validate()?;
         let (w, h) = (width as usize, height as usize);
         assert_eq!(signs.len(), w * h, "one sign per cell");
@@ -449,17 +428,6 @@ impl LogField {
         // 1. The single-path lower bound, and the order in which Dijkstra settled the
         // cells (most active first): the sweeps below visit cells in it.
         let (order, reached) = single_path_bound(&rule, signs, removed.as_deref(), &mut log);
-        // A warm start: the previous field wherever it reached a cell that still
-        // conducts (the bound where it did not). Not a sub-solution any more (a new
-        // obstacle lowers what lies behind it), so the linear sweeps' result replaces
-        // the start instead of raising it.
-        if let Some(previous) = warm {
-            for (i, y) in log.iter_mut().enumerate() {
-                if signs[i].conducts() && y.is_finite() && previous.log[i].is_finite() {
-                    *y = previous.log[i];
-                }
-            }
-        }
         for (i, &s) in signs.iter().enumerate() {
             if s == Sign::Negative {
                 negative[i] = -params.e / params.a;
@@ -476,7 +444,6 @@ impl LogField {
                 removed.as_deref(),
                 &order[..reached],
                 &mut log,
-                warm.is_some(),
             )
         } else {
             Linear::default()
@@ -881,10 +848,9 @@ struct Linear {
 
 /// Gauss-Seidel sweeps of [`Scaled`], forward and back over Dijkstra's `order`, until a
 /// backward pass changes no activity by more than `tolerance`; then `log` is raised to
-/// the result (`replace`: set to it). The iterates start at `log`; from a sub-solution
-/// (the bound) they rise monotonically, `log` stays a sub-solution, and the log-space
-/// sweeps after this only polish it. From a previous field (`replace`) they converge
-/// to the same limit, not monotonically.
+/// the result. The iterates start at `log`, a sub-solution, from which they rise
+/// monotonically: `log` stays a sub-solution, and the log-space sweeps after this only
+/// polish it.
 ///
 /// The cells are visited not in `order` itself but sorted by their depth in it (one
 /// more than the deepest neighbour before them) and then by position: neighbours keep
@@ -993,7 +959,6 @@ fn scaled_sweeps(
     removed: Option<&[u8]>,
     order: &[usize],
     log: &mut [f64],
-    replace: bool,
 ) -> Linear {
     let mut grid = Scaled::new(params, w, h);
     let size = grid.m.len();
@@ -1036,7 +1001,7 @@ fn scaled_sweeps(
         let p = p as usize;
         let v = grid.log(p);
         let i = grid.cell(p, w);
-        if v > log[i] || replace {
+        if v > log[i] {
             log[i] = v;
         }
         low = low.min(grid.k[p]);
@@ -1206,10 +1171,10 @@ mod tests {
             for corners in [Corners::Cut, Corners::Avoid] {
                 let name = &format!("{name}, {corners:?}");
                 let (plain, plain_settle) =
-                    LogField::settle_with(&p, size, size, &signs, corners, false, None).unwrap();
+                    LogField::settle_with(&p, size, size, &signs, corners, false).unwrap();
                 assert!(plain_settle.converged, "{name}: {plain_settle:?}");
                 let (fast, settle) =
-                    LogField::settle_with(&p, size, size, &signs, corners, true, None).unwrap();
+                    LogField::settle_with(&p, size, size, &signs, corners, true).unwrap();
                 assert!(settle.converged, "{name}: {settle:?}");
                 // The log-space sweeps find nothing left to do.
                 assert_eq!(settle.sweeps, 1, "{name}: {settle:?}");
@@ -1277,13 +1242,16 @@ mod tests {
                 }
             }
         }
-        // Another grid's field is no start.
+        // Another grid's field is no start, nor another goal's.
         let (small, _) = LogField::settle(&p, 4, 4, &[Sign::Positive; 16]).unwrap();
         assert!(
             small
                 .resettle(&p, &[Sign::Zero; 25], Corners::Cut)
                 .is_none()
         );
+        let mut moved = [Sign::Positive; 16];
+        moved[5] = Sign::Zero;
+        assert!(small.resettle(&p, &moved, Corners::Cut).is_none());
     }
 
     #[test]
@@ -1358,10 +1326,9 @@ mod tests {
             (3, 2, vec![N, P, N, H, Z, N]),
         ];
         for (w, h, signs) in cases {
-            let (plain, _) =
-                LogField::settle_with(&p, w, h, &signs, Corners::Cut, false, None).unwrap();
+            let (plain, _) = LogField::settle_with(&p, w, h, &signs, Corners::Cut, false).unwrap();
             let (fast, settle) =
-                LogField::settle_with(&p, w, h, &signs, Corners::Cut, true, None).unwrap();
+                LogField::settle_with(&p, w, h, &signs, Corners::Cut, true).unwrap();
             assert!(settle.converged, "{w}x{h} {signs:?}: {settle:?}");
             // Obstacles next to the target settle up to about 2e-9 apart here.
             assert_same_field(&plain, &fast, &p, 1e-6, &format!("{w}x{h} {signs:?}"));
