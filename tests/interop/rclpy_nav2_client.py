@@ -18,6 +18,7 @@ import sys
 import rclpy
 from rclpy_common import spin_until, write_report
 from rclpy.action import ActionClient
+from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Path
@@ -76,7 +77,11 @@ def main():
         grid.info.origin.orientation.z, grid.info.origin.orientation.w = qz, qw
         grid.data = m["data"]
         maps.publish(grid)
-        # The planner says nothing when it has a map; give it the time to take it.
+        # Delivered once the planner's reliable reader acknowledges it (a repair after a
+        # lost first send can wait for a heartbeat); then give it the time to take it (it
+        # says nothing when it has).
+        if not maps.wait_for_all_acked(Duration(seconds=LIMIT)):
+            fail(f"the {m['width']} x {m['height']} map was not acknowledged within {LIMIT} s")
         spin_until(node, lambda: False, 2.0 + m["width"] * m["height"] / 200000.0)
         for g in m["goals"]:
             goal = ComputePathToPose.Goal()
