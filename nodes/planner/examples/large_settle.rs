@@ -1,7 +1,8 @@
 //! Times the log-space settle on random maps of growing size (10% obstacles, the target
-//! in one corner), with corners cut (the animat's moves) and without (map planning's
-//! default), each against a breadth-first distance map of the same map timed right after
-//! them in the same process:
+//! in one corner), with corners cut (the animat's moves) on one thread, and without
+//! (map planning's default) on one thread and on every core (checking the fields are the
+//! same to the bit), each against a breadth-first distance map of the same map timed
+//! right after them in the same process:
 //! `cargo run --release -p rc-planner --example large_settle -- [SIZE...]`.
 
 use rand::{Rng, SeedableRng};
@@ -36,11 +37,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         signs[n - 1] = Sign::Zero;
         let p = ShuntingParams::default();
         let t = std::time::Instant::now();
-        let (_, s) = LogField::settle_on(&p, size, size, &signs, Corners::Cut)?;
+        let (_, s) = LogField::settle_on(&p, size, size, &signs, Corners::Cut, 1)?;
         let settle = t.elapsed();
         let t = std::time::Instant::now();
-        let (_, a) = LogField::settle_on(&p, size, size, &signs, Corners::Avoid)?;
+        let (one, a) = LogField::settle_on(&p, size, size, &signs, Corners::Avoid, 1)?;
         let avoid = t.elapsed();
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let t = std::time::Instant::now();
+        let (all, _) = LogField::settle_on(&p, size, size, &signs, Corners::Avoid, threads)?;
+        let parallel = t.elapsed();
+        if one != all {
+            return Err(format!("{size}: the field on {threads} threads differs").into());
+        }
 
         let cells = signs
             .iter()
@@ -57,16 +65,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let d = bfs::distances(&grid, [Cell::new(0, 0)], |c| grid.get(c) != Class::Trap);
         let bfs = t.elapsed();
         std::hint::black_box(d);
+        let x = |t: std::time::Duration| t.as_secs_f64() / bfs.as_secs_f64();
         println!(
-            "{size}x{size}: settle {settle:.2?} ({} linear and {} log-space sweep pairs, converged: {}), BFS {bfs:.2?}; settle/BFS = {:.0}x; corners avoided: {avoid:.2?} ({} + {} pairs, converged: {}), {:.0}x",
+            "{size}x{size}: settle {settle:.2?} ({} linear and {} log-space sweep pairs, converged: {}), BFS {bfs:.2?}; settle/BFS = {:.0}x; corners avoided: {avoid:.2?} ({} + {} pairs, converged: {}), {:.0}x; on {threads} threads {parallel:.2?}, {:.0}x (the same field, {:.2}x faster)",
             s.linear_sweeps,
             s.sweeps,
             s.converged,
-            settle.as_secs_f64() / bfs.as_secs_f64(),
+            x(settle),
             a.linear_sweeps,
             a.sweeps,
             a.converged,
-            avoid.as_secs_f64() / bfs.as_secs_f64()
+            x(avoid),
+            x(parallel),
+            avoid.as_secs_f64() / parallel.as_secs_f64(),
         );
     }
     Ok(())

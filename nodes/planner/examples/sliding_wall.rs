@@ -43,8 +43,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         map
     };
     let p = ShuntingParams::default();
-    let settle =
-        |map: &GridMap| GoalField::settle(PlannerKind::Shunting, map, goal, &p, Corners::Avoid);
+    // Cold settles as the planner node makes them, on every core.
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let settle = |map: &GridMap| {
+        GoalField::settle(
+            PlannerKind::Shunting,
+            map,
+            goal,
+            &p,
+            Corners::Avoid,
+            threads,
+        )
+    };
     let mut robot = Cell::new(3, h / 2);
     let mut map = map_at(0, robot);
     let mut field = settle(&map)?;

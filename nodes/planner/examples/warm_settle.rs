@@ -42,7 +42,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let blocked = with_block(n / 2);
     let p = ShuntingParams::default();
-    let settle = |s: &[Sign]| LogField::settle_on(&p, size, size, s, Corners::Avoid);
+    // Cold settles as the planner node makes them, on every core.
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let settle = |s: &[Sign]| LogField::settle_on(&p, size, size, s, Corners::Avoid, threads);
     let (without, _) = settle(&open)?;
     let (with, _) = settle(&blocked)?;
     let cases = [

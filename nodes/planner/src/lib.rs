@@ -45,6 +45,7 @@ pub mod ascent;
 pub mod bfs;
 pub mod corners;
 pub mod field;
+mod levels;
 pub mod lockstep;
 pub mod logfield;
 pub mod movingai;
@@ -52,6 +53,7 @@ pub mod occupancy;
 pub mod params;
 pub mod planner;
 pub mod route;
+mod scaled;
 pub mod wavefront;
 pub mod worklist;
 

@@ -68,6 +68,7 @@ use rc_world::{Cell, NEIGHBOURS};
 use crate::corners::{self, Corners};
 use crate::field::{Settle, Sign};
 use crate::params::{MoveTies, ParamError, ShuntingParams};
+use crate::scaled::{Linear, Scaled, scaled_sweeps};
 use crate::worklist::{self, Dirty};
 
 /// Eq. 1's steady state on a grid, as log-activities.
@@ -153,20 +154,23 @@ impl LogField {
         height: u16,
         signs: &[Sign],
     ) -> Result<(LogField, LogSettle), ParamError> {
-        Self::settle_with(params, width, height, signs, Corners::Cut, true)
+        Self::settle_with(params, width, height, signs, Corners::Cut, true, 1)
     }
 
-    /// [`Self::settle`] under a corner rule: with [`Corners::Avoid`], two diagonal
-    /// neighbours are not connected where a cell beside the step conducts nothing
-    /// (an obstacle), and gradient ascent never takes that step.
+    /// [`Self::settle`] under a corner rule, on `threads` threads: with
+    /// [`Corners::Avoid`], two diagonal neighbours are not connected where a cell beside
+    /// the step conducts nothing (an obstacle), and gradient ascent never takes that
+    /// step. The field is the same to the bit for any number of threads (the linear
+    /// sweeps split each depth level, `crate::levels`; the rest runs on one).
     pub fn settle_on(
         params: &ShuntingParams,
         width: u16,
         height: u16,
         signs: &[Sign],
         corners: Corners,
+        threads: usize,
     ) -> Result<(LogField, LogSettle), ParamError> {
-        Self::settle_with(params, width, height, signs, corners, true)
+        Self::settle_with(params, width, height, signs, corners, true, threads)
     }
 
     /// Settles Eq. 1 for new `signs` (a changed map: obstacles appeared, vanished or
@@ -281,7 +285,7 @@ impl LogField {
         // and each bordered cell's position (none on the border), so that spreading needs
         // no bounds checks.
         let bordered: Vec<u32> = order.iter().map(|&i| grid.at(i, w) as u32).collect();
-        let mut position_of = vec![u32::MAX; grid.m.len()];
+        let mut position_of = vec![u32::MAX; grid.len()];
         for (q, &p) in bordered.iter().enumerate() {
             position_of[p as usize] = q as u32;
         }
@@ -304,7 +308,8 @@ impl LogField {
                 }
             }
         };
-        let mut touched = vec![false; grid.m.len()];
+        let mut touched = vec![false; grid.len()];
+        let mut rescaled = Vec::new();
         let mut dirty = Dirty::new(n);
         seed(&mut dirty);
         // A tenth of the tolerance: a cell skipped because no neighbour drifted is not
@@ -316,27 +321,30 @@ impl LogField {
         // has drifted from it by more than the tolerance, however small its steps, so
         // no neighbour's input is ever staler than the tolerance.
         let mut spread_at: Vec<(f64, i32)> =
-            grid.m.iter().copied().zip(grid.k.iter().copied()).collect();
+            (0..grid.len()).map(|p| (grid.m(p), grid.k(p))).collect();
         let linear = {
             let mut update = |q: usize| {
                 let p = bordered[q] as usize;
-                if grid.m[p] == 0.0 {
+                if grid.m(p) == 0.0 {
                     return 0.0;
                 }
                 touched[p] = true;
                 if removed.is_some() {
-                    grid.update::<true>(p);
+                    grid.update::<true>(p, &mut rescaled);
                 } else {
-                    grid.update::<false>(p);
+                    grid.update::<false>(p, &mut rescaled);
+                }
+                for r in rescaled.drain(..) {
+                    grid.refresh_around(r as usize);
                 }
                 let (m, k) = spread_at[p];
-                let drift = if k == grid.k[p] {
-                    (grid.m[p] - m).abs() / grid.m[p]
+                let drift = if k == grid.k(p) {
+                    (grid.m(p) - m).abs() / grid.m(p)
                 } else {
                     1.0
                 };
                 if worklist::beyond(drift, tolerance) {
-                    spread_at[p] = (grid.m[p], grid.k[p]);
+                    spread_at[p] = (grid.m(p), grid.k(p));
                 }
                 drift
             };
@@ -348,7 +356,7 @@ impl LogField {
         for &i in &touched {
             let p = grid.at(i, w);
             log[i] = grid.log(p);
-            (low, high) = (low.min(grid.k[p]), high.max(grid.k[p]));
+            (low, high) = (low.min(grid.k(p)), high.max(grid.k(p)));
         }
         drop(grid);
 
@@ -416,6 +424,7 @@ impl LogField {
         signs: &[Sign],
         corners: Corners,
         accelerate: bool,
+        threads: usize,
     ) -> Result<(LogField, LogSettle), ParamError> {
         params.validate()?;
         let (w, h) = (width as usize, height as usize);
@@ -444,6 +453,7 @@ impl LogField {
                 removed.as_deref(),
                 &order[..reached],
                 &mut log,
+                threads,
             )
         } else {
             Linear::default()
@@ -647,215 +657,6 @@ impl LogRule {
     }
 }
 
-/// Activities are kept as `m 2^(SPAN k)`: a scale step spans this many binary orders.
-const SPAN: i32 = 512;
-/// `m` stays within `2^-(SPAN/2) .. 2^(SPAN/2)`, so a neighbour one scale step above or
-/// below is still a normal, finite `f64` in a cell's own scale.
-const HALF: i32 = SPAN / 2;
-const HIGH: f64 = pow2(HALF);
-
-/// `2^n` as an `f64`, built from its exponent bits: 0 for `n` below -1022 (such a term
-/// is far below the sum it joins, which is taken in the largest scale around it), and
-/// `2^1023` for `n` above 1023 (never asked for: a rescale moves by one scale step, as a
-/// sum is at least the share of its largest neighbour, whose `m` is at least `2^-HALF`).
-const fn pow2(n: i32) -> f64 {
-    let n = if n < -1023 {
-        -1023
-    } else if n > 1023 {
-        1023
-    } else {
-        n
-    };
-    f64::from_bits(((n + 1023) as u64) << 52)
-}
-
-/// A cell that takes the general update: a target, or one with a neighbour in
-/// another scale.
-const GENERAL: u8 = 1;
-const TARGET: u8 = 2;
-/// Bits 4 to 7 of a cell's flags: its diagonal steps NE, SE, SW and NW that
-/// [`Corners::Avoid`] removed (neighbours `NEIGHBOURS[1]`, `[3]`, `[5]`, `[7]`).
-const REMOVED_SHIFT: u32 = 4;
-
-/// The factors of the diagonal terms NE, SE, SW, NW for each set of removed diagonals:
-/// 0 for a removed one, else 1 (exact: a term times 1 is the term).
-const KEEP: [[f64; 4]; 16] = {
-    let mut t = [[1.0; 4]; 16];
-    let mut i = 0;
-    while i < 16 {
-        let mut b = 0;
-        while b < 4 {
-            if i >> b & 1 == 1 {
-                t[i][b] = 0.0;
-            }
-            b += 1;
-        }
-        i += 1;
-    }
-    t
-};
-
-/// Whether neighbour `k` (in [`NEIGHBOURS`] order) is connected, given the removed
-/// diagonals `removed` (a flags byte shifted down by [`REMOVED_SHIFT`]).
-fn connected(removed: u8, k: usize) -> bool {
-    k.is_multiple_of(2) || removed >> (k / 2) & 1 == 0
-}
-
-/// Eq. 1's linear equations over the free and target cells that activity reaches
-/// (obstacles, held and unreached cells are 0 here and pass nothing; the log-space
-/// sweeps settle them), on a grid with a border of empty cells.
-///
-/// Each activity is `m 2^(SPAN k)` with `m` within `2^-256 .. 2^256` and `k` an integer
-/// scale per cell. Activity changes by at most `A / w` from a cell to a neighbour at the
-/// fixed point and in the bound, so a scale changes only along a few contours of the
-/// landscape: a cell whose eight neighbours share its scale (99% of them on a random
-/// 1024 x 1024 map) is updated with eight additions and two multiplications, from no
-/// stored row; the rest take every term relative to the largest scale around them.
-/// Nothing overflows or underflows whatever the range of activities.
-struct Scaled {
-    stride: usize,
-    m: Vec<f64>,
-    k: Vec<i32>,
-    flags: Vec<u8>,
-    /// Orthogonal and diagonal `w / A`.
-    wo: f64,
-    wd: f64,
-    e_over_a: f64,
-}
-
-impl Scaled {
-    /// In [`NEIGHBOURS`] order.
-    fn neighbours(&self, p: usize) -> [usize; 8] {
-        let s = self.stride;
-        [
-            p - s,
-            p - s + 1,
-            p + 1,
-            p + s + 1,
-            p + s,
-            p + s - 1,
-            p - 1,
-            p - s - 1,
-        ]
-    }
-
-    fn refresh_flag(&mut self, p: usize) {
-        if self.m[p] == 0.0 {
-            return; // not a cell of the system
-        }
-        let k = self.k[p];
-        let removed = self.flags[p] >> REMOVED_SHIFT;
-        let mixed = self
-            .neighbours(p)
-            .iter()
-            .enumerate()
-            .any(|(n, &q)| connected(removed, n) && self.m[q] != 0.0 && self.k[q] != k);
-        self.flags[p] = (self.flags[p] & !GENERAL) | if mixed { GENERAL } else { 0 };
-    }
-
-    /// One Gauss-Seidel update of cell p; returns the relative change of its activity.
-    /// `MASKED`: some cells have removed diagonals ([`Corners::Avoid`]); without them
-    /// the loop carries no factors at all.
-    #[inline(always)]
-    fn update<const MASKED: bool>(&mut self, p: usize) -> f64 {
-        if self.flags[p] & (GENERAL | TARGET) != 0 {
-            return self.update_general(p);
-        }
-        let s = self.stride;
-        let up: &[f64; 3] = self.m[p - s - 1..p - s + 2].try_into().unwrap();
-        let mid: &[f64; 3] = self.m[p - 1..p + 2].try_into().unwrap();
-        let down: &[f64; 3] = self.m[p + s - 1..p + s + 2].try_into().unwrap();
-        let orth = self.wo * ((up[1] + down[1]) + (mid[0] + mid[2]));
-        let sum = if MASKED {
-            let [ne, se, sw, nw] = KEEP[(self.flags[p] >> REMOVED_SHIFT) as usize];
-            orth + self.wd * ((up[0] * nw + up[2] * ne) + (down[0] * sw + down[2] * se))
-        } else {
-            orth + self.wd * ((up[0] + up[2]) + (down[0] + down[2]))
-        };
-        let change = (sum - mid[1]).abs() / sum;
-        self.m[p] = sum;
-        if sum >= HIGH {
-            self.lift(p);
-        }
-        change
-    }
-
-    #[inline(never)]
-    fn update_general(&mut self, p: usize) -> f64 {
-        let nb = self.neighbours(p);
-        let removed = self.flags[p] >> REMOVED_SHIFT;
-        // The largest scale among the connected neighbours (a removed one's must not
-        // set it: the others would underflow against it).
-        let top = (0..8)
-            .filter(|&n| connected(removed, n) && self.m[nb[n]] != 0.0)
-            .map(|n| self.k[nb[n]])
-            .fold(self.k[p], i32::max);
-        let rel = |q: usize| self.m[q] * pow2(SPAN.saturating_mul(self.k[q] - top));
-        let term = |n: usize| {
-            if connected(removed, n) {
-                rel(nb[n])
-            } else {
-                0.0
-            }
-        };
-        let orth = (term(0) + term(4)) + (term(6) + term(2));
-        let diag = (term(7) + term(1)) + (term(5) + term(3));
-        let mut sum = self.wo * orth + self.wd * diag;
-        if self.flags[p] & TARGET != 0 {
-            sum += self.e_over_a * pow2(SPAN.saturating_mul(-top));
-        }
-        let change = (sum - rel(p)).abs() / sum;
-        let before = self.k[p];
-        self.m[p] = sum;
-        self.k[p] = top;
-        self.rescale(p, before);
-        change
-    }
-
-    /// [`Self::rescale`] after a fast update passed `2^HALF`; a call of its own, out of
-    /// line, because passing the scale from the hot loop cost it about 12% at 1024.
-    #[inline(never)]
-    fn lift(&mut self, p: usize) {
-        self.rescale(p, self.k[p]);
-    }
-
-    /// Brings `m[p]` back within `2^-HALF .. 2^HALF` by whole scale steps (exact: a
-    /// power of two), and redoes the flags around p if its scale is not `before`.
-    #[inline(never)]
-    fn rescale(&mut self, p: usize, before: i32) {
-        let exponent = ((self.m[p].to_bits() >> 52) & 0x7ff) as i32 - 1023;
-        let steps = (exponent + HALF).div_euclid(SPAN);
-        self.m[p] *= pow2(-SPAN * steps);
-        self.k[p] += steps;
-        if self.k[p] != before {
-            self.refresh_flag(p);
-            for q in self.neighbours(p) {
-                self.refresh_flag(q);
-            }
-        }
-    }
-}
-
-/// How the linear sweeps went.
-#[derive(Clone, Copy, Debug, Default)]
-struct Linear {
-    sweeps: u32,
-    /// How many scales the settled activities span (1 when no cell needed another).
-    scales: u32,
-    /// The cells swept.
-    cells: usize,
-}
-
-/// Gauss-Seidel sweeps of [`Scaled`], forward and back over Dijkstra's `order`, until a
-/// backward pass changes no activity by more than `tolerance`; then `log` is raised to
-/// the result. The iterates start at `log`, a sub-solution, from which they rise
-/// monotonically: `log` stays a sub-solution, and the log-space sweeps after this only
-/// polish it.
-///
-/// The cells are visited not in `order` itself but sorted by their depth in it (one
-/// more than the deepest neighbour before them) and then by position: neighbours keep
-/// their order, so every update sees the same values and the sweeps are the same to
-/// the bit, while cells of one depth, never neighbours, come in memory order.
 /// Dijkstra from the targets through conducting cells with step cost `ln A - ln w`:
 /// `log` (all `-inf` but what it sets) raised to each reached cell's largest single-path
 /// contribution, a lower bound of the fixed point. Returns every cell in the order it was
@@ -903,119 +704,6 @@ fn single_path_bound(
     // The rest (behind obstacles that may turn positive, or never reached).
     order.extend((0..w * h).filter(|&i| !queued[i]));
     (order, reached)
-}
-
-/// Log-activity spanned by one scale step.
-const STEP: f64 = SPAN as f64 * std::f64::consts::LN_2;
-
-impl Scaled {
-    /// An empty grid of `w` x `h` cells (and its border).
-    fn new(params: &ShuntingParams, w: usize, h: usize) -> Scaled {
-        let size = (w + 2) * (h + 2);
-        let (wo, wd) = params.weights();
-        Scaled {
-            stride: w + 2,
-            m: vec![0.0; size],
-            k: vec![0; size],
-            flags: vec![0; size],
-            wo: wo / params.a,
-            wd: wd / params.a,
-            e_over_a: params.e / params.a,
-        }
-    }
-
-    /// The bordered index of cell `i` of a grid `w` wide.
-    fn at(&self, i: usize, w: usize) -> usize {
-        (i / w + 1) * self.stride + i % w + 1
-    }
-
-    /// Cell `i`'s index in a grid `w` wide from its bordered index `p`.
-    fn cell(&self, p: usize, w: usize) -> usize {
-        (p / self.stride - 1) * w + p % self.stride - 1
-    }
-
-    /// Puts cell `i` (bordered `p`) into the system at log-activity `y`, with its
-    /// target flag and removed diagonals (flags of the neighbours are refreshed later).
-    fn place(&mut self, p: usize, y: f64, target: bool, removed_mask: u8) {
-        let k = (y / STEP).round();
-        self.k[p] = k as i32;
-        self.m[p] = (y - k * STEP).exp();
-        // Bits 1, 3, 5, 7 of the mask to bits 4 to 7 of the flags.
-        let m = removed_mask;
-        let diagonals = (m >> 1 & 1) | (m >> 3 & 1) << 1 | (m >> 5 & 1) << 2 | (m >> 7 & 1) << 3;
-        self.flags[p] = if target { TARGET } else { 0 } | diagonals << REMOVED_SHIFT;
-    }
-
-    /// The log-activity of bordered cell `p`.
-    fn log(&self, p: usize) -> f64 {
-        self.k[p] as f64 * STEP + self.m[p].ln()
-    }
-}
-
-fn scaled_sweeps(
-    params: &ShuntingParams,
-    (w, h): (usize, usize),
-    signs: &[Sign],
-    removed: Option<&[u8]>,
-    order: &[usize],
-    log: &mut [f64],
-) -> Linear {
-    let mut grid = Scaled::new(params, w, h);
-    let size = grid.m.len();
-    let mut depth = vec![0u32; size];
-    let mut cells: Vec<u32> = Vec::with_capacity(order.len());
-    for &i in order {
-        if signs[i].conducts() && log[i].is_finite() {
-            let p = grid.at(i, w);
-            grid.place(
-                p,
-                log[i],
-                signs[i] == Sign::Positive,
-                removed.map_or(0, |r| r[i]),
-            );
-            // Neighbours already placed are the ones before p in `order`.
-            depth[p] = grid
-                .neighbours(p)
-                .iter()
-                .filter(|&&q| grid.m[q] != 0.0)
-                .map(|&q| depth[q] + 1)
-                .max()
-                .unwrap_or(0);
-            cells.push(p as u32);
-        }
-    }
-    for &p in &cells {
-        grid.refresh_flag(p as usize);
-    }
-    cells.sort_unstable_by_key(|&p| (depth[p as usize], p));
-    drop(depth);
-    let (max, tolerance) = (params.max_sweeps, params.tolerance);
-    let sweeps = if removed.is_some() {
-        sweep_pairs(&cells, max, tolerance, |p| grid.update::<true>(p as usize))
-    } else {
-        sweep_pairs(&cells, max, tolerance, |p| grid.update::<false>(p as usize))
-    }
-    .sweeps;
-    let (mut low, mut high) = (i32::MAX, i32::MIN);
-    for &p in &cells {
-        let p = p as usize;
-        let v = grid.log(p);
-        let i = grid.cell(p, w);
-        if v > log[i] {
-            log[i] = v;
-        }
-        low = low.min(grid.k[p]);
-        high = high.max(grid.k[p]);
-    }
-    Linear {
-        sweeps,
-        scales: if cells.is_empty() {
-            0
-        } else {
-            (high - low + 1) as u32
-        },
-        cells: cells.len(),
-    }
 }
 
 /// Forward-and-backward Gauss-Seidel pairs over `order`, at most `max`, until a backward
@@ -1171,10 +859,10 @@ mod tests {
             for corners in [Corners::Cut, Corners::Avoid] {
                 let name = &format!("{name}, {corners:?}");
                 let (plain, plain_settle) =
-                    LogField::settle_with(&p, size, size, &signs, corners, false).unwrap();
+                    LogField::settle_with(&p, size, size, &signs, corners, false, 1).unwrap();
                 assert!(plain_settle.converged, "{name}: {plain_settle:?}");
                 let (fast, settle) =
-                    LogField::settle_with(&p, size, size, &signs, corners, true).unwrap();
+                    LogField::settle_with(&p, size, size, &signs, corners, true, 1).unwrap();
                 assert!(settle.converged, "{name}: {settle:?}");
                 // The log-space sweeps find nothing left to do.
                 assert_eq!(settle.sweeps, 1, "{name}: {settle:?}");
@@ -1228,10 +916,10 @@ mod tests {
                 for (change, before, after) in &changes {
                     let label = format!("{name}, {corners:?}, a block {change}");
                     let (old, _) =
-                        LogField::settle_on(&p, w, h, &signs_of(before), corners).unwrap();
+                        LogField::settle_on(&p, w, h, &signs_of(before), corners, 1).unwrap();
                     let signs = signs_of(after);
                     let (cold, cold_settle) =
-                        LogField::settle_on(&p, w, h, &signs, corners).unwrap();
+                        LogField::settle_on(&p, w, h, &signs, corners, 1).unwrap();
                     let (warm, warm_settle) = old.resettle(&p, &signs, corners).unwrap().unwrap();
                     assert!(warm_settle.converged, "{label}: {warm_settle:?}");
                     assert_same_field(&cold, &warm, &p, 1e-6, &label);
@@ -1255,6 +943,63 @@ mod tests {
     }
 
     #[test]
+    fn the_field_is_the_same_to_the_bit_on_any_number_of_threads() {
+        use crate::movingai::GridMap;
+        use rand::SeedableRng;
+        let p = ShuntingParams::default();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        // Levels wide enough to split over threads (the random map's reach 300 cells),
+        // with activities over two scales, so that updates in a split level rescale
+        // cells; the maze's levels are too small to split.
+        for (name, map, corners, threads) in [
+            (
+                "random",
+                GridMap::random(256, 256, 0.1, &mut rng),
+                Corners::Avoid,
+                &[2, 3][..],
+            ),
+            (
+                "rooms",
+                GridMap::rooms(300, 200, 12, &mut rng),
+                Corners::Cut,
+                &[2],
+            ),
+            (
+                "maze",
+                GridMap::maze(127, 127, &mut rng),
+                Corners::Avoid,
+                &[2],
+            ),
+        ] {
+            let n = map.width as usize;
+            let mut signs: Vec<Sign> = map
+                .blocked
+                .iter()
+                .map(|&b| if b { Sign::Negative } else { Sign::Zero })
+                .collect();
+            signs[n + 1] = Sign::Positive;
+            let settle = |threads| {
+                LogField::settle_on(&p, map.width, map.height, &signs, corners, threads).unwrap()
+            };
+            let (one, one_settle) = settle(1);
+            assert!(one_settle.converged, "{name}: {one_settle:?}");
+            assert!(one_settle.scales >= 2, "{name}: {one_settle:?}");
+            for &threads in threads {
+                let (many, many_settle) = settle(threads);
+                assert_eq!(many_settle, one_settle, "{name}, {threads} threads");
+                assert!(
+                    many.log
+                        .iter()
+                        .zip(&one.log)
+                        .all(|(a, b)| a.to_bits() == b.to_bits())
+                        && many == one,
+                    "{name}: the field on {threads} threads differs"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn without_corner_cutting_no_step_passes_an_obstacle() {
         let p = ShuntingParams::default();
         let signs = random_signs(64, 9);
@@ -1263,8 +1008,8 @@ mod tests {
                 && (0..64).contains(&y)
                 && signs[y as usize * 64 + x as usize] == Sign::Negative
         };
-        let (cut, _) = LogField::settle_on(&p, 64, 64, &signs, Corners::Cut).unwrap();
-        let (avoid, _) = LogField::settle_on(&p, 64, 64, &signs, Corners::Avoid).unwrap();
+        let (cut, _) = LogField::settle_on(&p, 64, 64, &signs, Corners::Cut, 1).unwrap();
+        let (avoid, _) = LogField::settle_on(&p, 64, 64, &signs, Corners::Avoid, 1).unwrap();
         let (mut passed, mut differ) = (0, 0);
         for y in 0..64u16 {
             for x in 0..64u16 {
@@ -1304,8 +1049,8 @@ mod tests {
             .iter()
             .map(|&s| if s == Sign::Negative { Sign::Zero } else { s })
             .collect();
-        let (a, a_settle) = LogField::settle_on(&p, 64, 64, &open, Corners::Avoid).unwrap();
-        let (c, c_settle) = LogField::settle_on(&p, 64, 64, &open, Corners::Cut).unwrap();
+        let (a, a_settle) = LogField::settle_on(&p, 64, 64, &open, Corners::Avoid, 1).unwrap();
+        let (c, c_settle) = LogField::settle_on(&p, 64, 64, &open, Corners::Cut, 1).unwrap();
         assert_eq!(a_settle, c_settle);
         assert!(
             a.log == c.log && a.negative == c.negative,
@@ -1326,41 +1071,13 @@ mod tests {
             (3, 2, vec![N, P, N, H, Z, N]),
         ];
         for (w, h, signs) in cases {
-            let (plain, _) = LogField::settle_with(&p, w, h, &signs, Corners::Cut, false).unwrap();
+            let (plain, _) =
+                LogField::settle_with(&p, w, h, &signs, Corners::Cut, false, 1).unwrap();
             let (fast, settle) =
-                LogField::settle_with(&p, w, h, &signs, Corners::Cut, true).unwrap();
+                LogField::settle_with(&p, w, h, &signs, Corners::Cut, true, 1).unwrap();
             assert!(settle.converged, "{w}x{h} {signs:?}: {settle:?}");
             // Obstacles next to the target settle up to about 2e-9 apart here.
             assert_same_field(&plain, &fast, &p, 1e-6, &format!("{w}x{h} {signs:?}"));
         }
-    }
-
-    #[test]
-    fn the_grids_neighbours_are_in_neighbours_order() {
-        let grid = Scaled {
-            stride: 12,
-            m: Vec::new(),
-            k: Vec::new(),
-            flags: Vec::new(),
-            wo: 0.0,
-            wd: 0.0,
-            e_over_a: 0.0,
-        };
-        let p = 5 * 12 + 7;
-        for (slot, &(dx, dy)) in NEIGHBOURS.iter().enumerate() {
-            let q = p as isize + dy as isize * 12 + dx as isize;
-            assert_eq!(grid.neighbours(p)[slot], q as usize, "slot {slot}");
-        }
-    }
-
-    #[test]
-    fn pow2_is_exact_and_clamped() {
-        assert_eq!(pow2(0), 1.0);
-        assert_eq!(pow2(512), 2f64.powi(512));
-        assert_eq!(pow2(-512), 2f64.powi(-512));
-        assert_eq!(pow2(1023), f64::MAX / (2.0 - f64::EPSILON));
-        assert_eq!(pow2(-1023), 0.0);
-        assert_eq!(pow2(-5000), 0.0);
-        assert_eq!(pow2(5000), pow2(1023));
     }
 }

@@ -41,6 +41,10 @@ pub struct OccupancyRules {
     /// for nav2's grid planners and the Moving AI benchmarks: a robot a cell wide cannot
     /// squeeze between two diagonal obstacles. The RC task keeps the animat's moves.
     pub cut_corners: bool,
+    /// Threads for a cold settle of the shunting field, 0 for one per core: the field is
+    /// the same to the bit for any number, so this only trades the settle's time against
+    /// the other work on the machine.
+    pub threads: u16,
 }
 
 impl Default for OccupancyRules {
@@ -49,6 +53,7 @@ impl Default for OccupancyRules {
             occupied: 65,
             allow_unknown: true,
             cut_corners: false,
+            threads: 0,
         }
     }
 }
@@ -60,6 +65,14 @@ impl OccupancyRules {
             !self.allow_unknown
         } else {
             v >= self.occupied
+        }
+    }
+
+    /// The threads a cold settle uses: `threads`, or one per core.
+    pub fn settle_threads(&self) -> usize {
+        match self.threads {
+            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            n => n as usize,
         }
     }
 
@@ -86,6 +99,10 @@ impl Described for OccupancyRules {
             (
                 "cut_corners",
                 "Whether a diagonal step on a map may pass an obstacle's corner (false: both cells beside it must be free, as in nav2's grid planners).",
+            ),
+            (
+                "threads",
+                "Threads for a cold settle of a map's shunting field (0: one per core); the field is the same for any number.",
             ),
         ])
         .collect()
@@ -164,6 +181,7 @@ pub struct MapFrame {
     /// The origin's position and yaw.
     origin: (f64, f64, f64),
     corners: Corners,
+    threads: usize,
 }
 
 fn yaw_of(q: &Quaternion) -> f64 {
@@ -217,6 +235,7 @@ impl MapFrame {
             info,
             origin: (p.x, p.y, yaw_of(&q)),
             corners: rules.corners(),
+            threads: rules.settle_threads(),
         })
     }
 
@@ -323,7 +342,7 @@ impl MapFrame {
         stamp: Time,
     ) -> Result<SettledGoal, PlanError> {
         let to = self.goal_cell(goal)?;
-        let field = GoalField::settle(kind, &self.grid, to, params, self.corners)
+        let field = GoalField::settle(kind, &self.grid, to, params, self.corners, self.threads)
             .map_err(PlanError::Params)?;
         Ok(self.settled(kind, to, field, stamp))
     }

@@ -71,20 +71,22 @@ pub enum GoalField {
 
 impl GoalField {
     /// Settles `kind`'s field on `map` with `goal` the only target and blocked cells
-    /// obstacles, diagonal steps under `corners`.
+    /// obstacles, diagonal steps under `corners`, the shunting field's sweeps on
+    /// `threads` threads (the same field for any number).
     pub fn settle(
         kind: PlannerKind,
         map: &GridMap,
         goal: Cell,
         params: &ShuntingParams,
         corners: Corners,
+        threads: usize,
     ) -> Result<GoalField, ParamError> {
         let w = map.width as usize;
         Ok(match kind {
             PlannerKind::Shunting => {
                 let signs = goal_signs(map, goal);
                 let (field, _) =
-                    LogField::settle_on(params, map.width, map.height, &signs, corners)?;
+                    LogField::settle_on(params, map.width, map.height, &signs, corners, threads)?;
                 GoalField::Shunting {
                     field,
                     params: *params,
@@ -221,7 +223,7 @@ pub fn plan(
     corners: Corners,
     limit: usize,
 ) -> Result<Plan, ParamError> {
-    Ok(GoalField::settle(kind, map, goal, params, corners)?.follow(start, goal, limit))
+    Ok(GoalField::settle(kind, map, goal, params, corners, 1)?.follow(start, goal, limit))
 }
 
 #[cfg(test)]
@@ -260,7 +262,7 @@ mod tests {
             let mut robot = Cell::new(3, 10);
             let mut map = map_at(0, robot);
             let mut field =
-                GoalField::settle(PlannerKind::Shunting, &map, goal, &p, corners).unwrap();
+                GoalField::settle(PlannerKind::Shunting, &map, goal, &p, corners, 1).unwrap();
             let mut step = 0;
             let mut rows = Vec::new();
             let mut blocked_ahead = 0;
@@ -274,7 +276,7 @@ mod tests {
                     "{corners:?}: still at {robot} after {step} steps"
                 );
                 let next = field.next_cell(robot);
-                let cold = GoalField::settle(PlannerKind::Shunting, &map, goal, &p, corners)
+                let cold = GoalField::settle(PlannerKind::Shunting, &map, goal, &p, corners, 1)
                     .unwrap()
                     .next_cell(robot);
                 assert_eq!(next, cold, "{corners:?}, step {step}, at {robot}");

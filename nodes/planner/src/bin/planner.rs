@@ -17,6 +17,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use rand::SeedableRng;
 use rc_planner::ShuntingParams;
 use rc_planner::movingai::{GridMap, generate_scenarios, parse_scenarios, scenarios_text};
+use rc_planner::occupancy::OccupancyRules;
 use rc_planner::route::GoalField;
 use rc_planner::{Corners, PlannerKind};
 use rc_world::{Class, Instance, MapConfig, MapKind};
@@ -96,6 +97,10 @@ enum Command {
         /// which the `.scen` optimal lengths follow: compare like with like).
         #[arg(long)]
         cut_corners: bool,
+        /// Threads for each cold settle (0: one per core, as the planner node's
+        /// `grid.threads`); the fields are the same for any number.
+        #[arg(long, default_value_t = 0)]
+        threads: u16,
     },
 }
 
@@ -234,7 +239,13 @@ fn main() -> Result<()> {
             changed_map,
             json,
             cut_corners,
+            threads,
         } => {
+            let threads = OccupancyRules {
+                threads,
+                ..OccupancyRules::default()
+            }
+            .settle_threads();
             let corners = corners_of(cut_corners);
             let text = std::fs::read_to_string(&map)
                 .with_context(|| format!("reading {}", map.display()))?;
@@ -264,7 +275,7 @@ fn main() -> Result<()> {
                 }
                 let limit = (4.0 * s.optimal) as usize + 100;
                 let t = Instant::now();
-                let field = GoalField::settle(kind, &grid, s.goal, &params, corners)?;
+                let field = GoalField::settle(kind, &grid, s.goal, &params, corners, threads)?;
                 let p = field.follow(s.start, s.goal, limit);
                 let seconds = t.elapsed().as_secs_f64();
                 // Other starts, same goal: the kept field, climbed again.
@@ -298,7 +309,7 @@ fn main() -> Result<()> {
                     let (field, warm) = match field.resettle(&blocked, s.goal, &params, corners) {
                         Some(f) => (f?, true),
                         None => (
-                            GoalField::settle(kind, &blocked, s.goal, &params, corners)?,
+                            GoalField::settle(kind, &blocked, s.goal, &params, corners, threads)?,
                             false,
                         ),
                     };

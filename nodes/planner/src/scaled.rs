@@ -1,0 +1,436 @@
+//! Eq. 1's linear equations in scaled form (`m 2^(512 k)` per cell), the log-space
+//! settle's accelerator ([`crate::logfield`], step 2 of its method), and their sweeps.
+
+use std::cell::UnsafeCell;
+use std::sync::atomic::Ordering::Relaxed;
+use std::sync::atomic::{AtomicI32, AtomicU8};
+
+use crate::field::Sign;
+use crate::levels::Levels;
+use crate::params::ShuntingParams;
+
+/// Activities are kept as `m 2^(SPAN k)`: a scale step spans this many binary orders.
+const SPAN: i32 = 512;
+/// `m` stays within `2^-(SPAN/2) .. 2^(SPAN/2)`, so a neighbour one scale step above or
+/// below is still a normal, finite `f64` in a cell's own scale.
+const HALF: i32 = SPAN / 2;
+const HIGH: f64 = pow2(HALF);
+/// Log-activity spanned by one scale step.
+const STEP: f64 = SPAN as f64 * std::f64::consts::LN_2;
+
+/// `2^n` as an `f64`, built from its exponent bits: 0 for `n` below -1022 (such a term
+/// is far below the sum it joins, which is taken in the largest scale around it), and
+/// `2^1023` for `n` above 1023 (never asked for: a rescale moves by one scale step, as a
+/// sum is at least the share of its largest neighbour, whose `m` is at least `2^-HALF`).
+const fn pow2(n: i32) -> f64 {
+    let n = if n < -1023 {
+        -1023
+    } else if n > 1023 {
+        1023
+    } else {
+        n
+    };
+    f64::from_bits(((n + 1023) as u64) << 52)
+}
+
+/// A cell that takes the general update: a target, or one with a neighbour in
+/// another scale.
+const GENERAL: u8 = 1;
+const TARGET: u8 = 2;
+/// Bits 4 to 7 of a cell's flags: its diagonal steps NE, SE, SW and NW that
+/// [`crate::Corners::Avoid`] removed (neighbours `NEIGHBOURS[1]`, `[3]`, `[5]`, `[7]`).
+const REMOVED_SHIFT: u32 = 4;
+
+/// The factors of the diagonal terms NE, SE, SW, NW for each set of removed diagonals:
+/// 0 for a removed one, else 1 (exact: a term times 1 is the term).
+const KEEP: [[f64; 4]; 16] = {
+    let mut t = [[1.0; 4]; 16];
+    let mut i = 0;
+    while i < 16 {
+        let mut b = 0;
+        while b < 4 {
+            if i >> b & 1 == 1 {
+                t[i][b] = 0.0;
+            }
+            b += 1;
+        }
+        i += 1;
+    }
+    t
+};
+
+/// Whether neighbour `k` (in [`rc_world::NEIGHBOURS`] order) is connected, given the removed
+/// diagonals `removed` (a flags byte shifted down by [`REMOVED_SHIFT`]).
+fn connected(removed: u8, k: usize) -> bool {
+    k.is_multiple_of(2) || removed >> (k / 2) & 1 == 0
+}
+
+/// Eq. 1's linear equations over the free and target cells that activity reaches
+/// (obstacles, held and unreached cells are 0 here and pass nothing; the log-space
+/// sweeps settle them), on a grid with a border of empty cells.
+///
+/// Each activity is `m 2^(SPAN k)` with `m` within `2^-256 .. 2^256` and `k` an integer
+/// scale per cell. Activity changes by at most `A / w` from a cell to a neighbour at the
+/// fixed point and in the bound, so a scale changes only along a few contours of the
+/// landscape: a cell whose eight neighbours share its scale (99% of them on a random
+/// 1024 x 1024 map) is updated with eight additions and two multiplications, from no
+/// stored row; the rest take every term relative to the largest scale around them.
+/// Nothing overflows or underflows whatever the range of activities.
+///
+/// Threads sweeping one depth level ([`crate::levels`]) share the grid through
+/// [`Shared`]. The scales and flags are atomics (relaxed: plain moves; the levels'
+/// barriers order them), and the activities plain cells: as atomics they made a sweep
+/// about 1.4x slower on one thread (measured at 256, `examples/large_settle`).
+pub(crate) struct Scaled {
+    pub(crate) stride: usize,
+    m: Vec<Slot>,
+    k: Vec<AtomicI32>,
+    flags: Vec<AtomicU8>,
+    /// Orthogonal and diagonal `w / A`.
+    wo: f64,
+    wd: f64,
+    e_over_a: f64,
+}
+
+impl Scaled {
+    /// An empty grid of `w` x `h` cells (and its border).
+    pub(crate) fn new(params: &ShuntingParams, w: usize, h: usize) -> Scaled {
+        let size = (w + 2) * (h + 2);
+        let (wo, wd) = params.weights();
+        Scaled {
+            stride: w + 2,
+            m: (0..size).map(|_| Slot(UnsafeCell::new(0.0))).collect(),
+            k: (0..size).map(|_| AtomicI32::new(0)).collect(),
+            flags: (0..size).map(|_| AtomicU8::new(0)).collect(),
+            wo: wo / params.a,
+            wd: wd / params.a,
+            e_over_a: params.e / params.a,
+        }
+    }
+
+    /// Bordered cells.
+    pub(crate) fn len(&self) -> usize {
+        self.m.len()
+    }
+
+    /// The mantissa-like factor of bordered cell `p` (0: not a cell of the system).
+    #[inline(always)]
+    pub(crate) fn m(&self, p: usize) -> f64 {
+        // SAFETY: `Scaled` is not `Sync`; only `Shared` gives other threads a view,
+        // under its rule that no cell is written while another thread reads it.
+        unsafe { *self.m[p].0.get() }
+    }
+
+    #[inline(always)]
+    fn set_m(&self, p: usize, v: f64) {
+        // SAFETY: as in `m`.
+        unsafe { *self.m[p].0.get() = v }
+    }
+
+    /// The scale of bordered cell `p`.
+    #[inline(always)]
+    pub(crate) fn k(&self, p: usize) -> i32 {
+        self.k[p].load(Relaxed)
+    }
+
+    #[inline(always)]
+    fn flags(&self, p: usize) -> u8 {
+        self.flags[p].load(Relaxed)
+    }
+
+    /// The bordered index of cell `i` of a grid `w` wide.
+    pub(crate) fn at(&self, i: usize, w: usize) -> usize {
+        (i / w + 1) * self.stride + i % w + 1
+    }
+
+    /// Cell `i`'s index in a grid `w` wide from its bordered index `p`.
+    pub(crate) fn cell(&self, p: usize, w: usize) -> usize {
+        (p / self.stride - 1) * w + p % self.stride - 1
+    }
+
+    /// In [`rc_world::NEIGHBOURS`] order.
+    pub(crate) fn neighbours(&self, p: usize) -> [usize; 8] {
+        let s = self.stride;
+        [
+            p - s,
+            p - s + 1,
+            p + 1,
+            p + s + 1,
+            p + s,
+            p + s - 1,
+            p - 1,
+            p - s - 1,
+        ]
+    }
+
+    /// Puts cell `i` (bordered `p`) into the system at log-activity `y`, with its
+    /// target flag and removed diagonals (flags of the neighbours are refreshed later).
+    pub(crate) fn place(&mut self, p: usize, y: f64, target: bool, removed_mask: u8) {
+        let k = (y / STEP).round();
+        *self.k[p].get_mut() = k as i32;
+        *self.m[p].0.get_mut() = (y - k * STEP).exp();
+        // Bits 1, 3, 5, 7 of the mask to bits 4 to 7 of the flags.
+        let m = removed_mask;
+        let diagonals = (m >> 1 & 1) | (m >> 3 & 1) << 1 | (m >> 5 & 1) << 2 | (m >> 7 & 1) << 3;
+        *self.flags[p].get_mut() = if target { TARGET } else { 0 } | diagonals << REMOVED_SHIFT;
+    }
+
+    /// The log-activity of bordered cell `p`.
+    pub(crate) fn log(&self, p: usize) -> f64 {
+        self.k(p) as f64 * STEP + self.m(p).ln()
+    }
+
+    /// Whether `p` takes the general update: whether a connected neighbour has another
+    /// scale.
+    pub(crate) fn refresh_flag(&self, p: usize) {
+        let m = self.m(p);
+        if m == 0.0 {
+            return; // not a cell of the system
+        }
+        let k = self.k(p);
+        let flags = self.flags(p);
+        let removed = flags >> REMOVED_SHIFT;
+        let mixed = self
+            .neighbours(p)
+            .iter()
+            .enumerate()
+            .any(|(n, &q)| connected(removed, n) && self.m(q) != 0.0 && self.k(q) != k);
+        self.flags[p].store(
+            (flags & !GENERAL) | if mixed { GENERAL } else { 0 },
+            Relaxed,
+        );
+    }
+
+    /// The flags of `p` and its neighbours, after `p`'s scale changed.
+    pub(crate) fn refresh_around(&self, p: usize) {
+        self.refresh_flag(p);
+        for q in self.neighbours(p) {
+            self.refresh_flag(q);
+        }
+    }
+
+    /// One Gauss-Seidel update of cell p; returns the relative change of its activity,
+    /// and names p in `rescaled` if its scale changed (then the flags around it need
+    /// [`Self::refresh_around`] before a neighbour's update). `MASKED`: some cells have
+    /// removed diagonals ([`crate::Corners::Avoid`]); without them the loop carries no factors
+    /// at all.
+    #[inline(always)]
+    pub(crate) fn update<const MASKED: bool>(&self, p: usize, rescaled: &mut Vec<u32>) -> f64 {
+        let flags = self.flags(p);
+        if flags & (GENERAL | TARGET) != 0 {
+            return self.update_general(p, rescaled);
+        }
+        let s = self.stride;
+        // Three rows of three, each bounds-checked once.
+        let row = |q: usize| -> [f64; 3] {
+            let r: &[Slot; 3] = self.m[q - 1..q + 2].try_into().unwrap();
+            // SAFETY: as in `m`.
+            r.each_ref().map(|v| unsafe { *v.0.get() })
+        };
+        let ([nw, n, ne], [w, here, e], [sw, so, se]) = (row(p - s), row(p), row(p + s));
+        let orth = self.wo * ((n + so) + (w + e));
+        let sum = if MASKED {
+            let [kne, kse, ksw, knw] = KEEP[(flags >> REMOVED_SHIFT) as usize];
+            orth + self.wd * ((nw * knw + ne * kne) + (sw * ksw + se * kse))
+        } else {
+            orth + self.wd * ((nw + ne) + (sw + se))
+        };
+        let change = (sum - here).abs() / sum;
+        self.set_m(p, sum);
+        if sum >= HIGH {
+            self.lift(p, rescaled);
+        }
+        change
+    }
+
+    #[inline(never)]
+    fn update_general(&self, p: usize, rescaled: &mut Vec<u32>) -> f64 {
+        let nb = self.neighbours(p);
+        let flags = self.flags(p);
+        let removed = flags >> REMOVED_SHIFT;
+        // The largest scale among the connected neighbours (a removed one's must not
+        // set it: the others would underflow against it).
+        let top = (0..8)
+            .filter(|&n| connected(removed, n) && self.m(nb[n]) != 0.0)
+            .map(|n| self.k(nb[n]))
+            .fold(self.k(p), i32::max);
+        let rel = |q: usize| self.m(q) * pow2(SPAN.saturating_mul(self.k(q) - top));
+        let term = |n: usize| {
+            if connected(removed, n) {
+                rel(nb[n])
+            } else {
+                0.0
+            }
+        };
+        let orth = (term(0) + term(4)) + (term(6) + term(2));
+        let diag = (term(7) + term(1)) + (term(5) + term(3));
+        let mut sum = self.wo * orth + self.wd * diag;
+        if flags & TARGET != 0 {
+            sum += self.e_over_a * pow2(SPAN.saturating_mul(-top));
+        }
+        let change = (sum - rel(p)).abs() / sum;
+        let before = self.k(p);
+        self.set_m(p, sum);
+        self.k[p].store(top, Relaxed);
+        if self.rescale(p) != before {
+            rescaled.push(p as u32);
+        }
+        change
+    }
+
+    /// [`Self::rescale`] after a fast update passed `2^HALF` (always a new scale); a
+    /// call of its own, out of line, because passing the scale from the hot loop cost it
+    /// about 12% at 1024.
+    #[inline(never)]
+    fn lift(&self, p: usize, rescaled: &mut Vec<u32>) {
+        self.rescale(p);
+        rescaled.push(p as u32);
+    }
+
+    /// Brings `m[p]` back within `2^-HALF .. 2^HALF` by whole scale steps (exact: a
+    /// power of two); returns the scale.
+    fn rescale(&self, p: usize) -> i32 {
+        let m = self.m(p);
+        let exponent = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        let steps = (exponent + HALF).div_euclid(SPAN);
+        self.set_m(p, m * pow2(-SPAN * steps));
+        let k = self.k(p) + steps;
+        self.k[p].store(k, Relaxed);
+        k
+    }
+}
+
+/// A cell's activity factor, read and written in place by the threads of one level.
+struct Slot(UnsafeCell<f64>);
+
+/// A [`Scaled`] grid shared by the threads of [`Levels::sweep_pairs`], which updates the
+/// cells of one depth level at once and no others: an update writes its own cell and
+/// reads its neighbours, which lie in other levels, and a refresh writes flags
+/// (atomics) and reads activities no thread is writing. So no activity is written while
+/// another thread reads it.
+struct Shared<'a>(&'a Scaled);
+
+// SAFETY: the sharing rule above; `scaled_sweeps` hands it only to `Levels::sweep_pairs`.
+unsafe impl Sync for Shared<'_> {}
+
+impl Shared<'_> {
+    fn grid(&self) -> &Scaled {
+        self.0
+    }
+}
+
+/// How the linear sweeps went.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Linear {
+    pub(crate) sweeps: u32,
+    /// How many scales the settled activities span (1 when no cell needed another).
+    pub(crate) scales: u32,
+    /// The cells swept.
+    pub(crate) cells: usize,
+}
+
+/// Gauss-Seidel sweeps of [`Scaled`], forward and back over Dijkstra's `order`, until a
+/// backward pass changes no activity by more than `tolerance`; then `log` is raised to
+/// the result. The iterates start at `log`, a sub-solution, from which they rise
+/// monotonically: `log` stays a sub-solution, and the log-space sweeps after this only
+/// polish it.
+///
+/// The cells are visited not in `order` itself but by their depth in it
+/// ([`crate::levels`]): the same sweeps to the bit, with the cells of one depth in
+/// memory order, and on `threads` threads.
+pub(crate) fn scaled_sweeps(
+    params: &ShuntingParams,
+    (w, h): (usize, usize),
+    signs: &[Sign],
+    removed: Option<&[u8]>,
+    order: &[usize],
+    log: &mut [f64],
+    threads: usize,
+) -> Linear {
+    let mut grid = Scaled::new(params, w, h);
+    let mut depth = vec![0u32; grid.len()];
+    let mut cells: Vec<u32> = Vec::with_capacity(order.len());
+    for &i in order {
+        if signs[i].conducts() && log[i].is_finite() {
+            let p = grid.at(i, w);
+            grid.place(
+                p,
+                log[i],
+                signs[i] == Sign::Positive,
+                removed.map_or(0, |r| r[i]),
+            );
+            // Neighbours already placed are the ones before p in `order`.
+            depth[p] = grid
+                .neighbours(p)
+                .iter()
+                .filter(|&&q| grid.m(q) != 0.0)
+                .map(|&q| depth[q] + 1)
+                .max()
+                .unwrap_or(0);
+            cells.push(p as u32);
+        }
+    }
+    for &p in &cells {
+        grid.refresh_flag(p as usize);
+    }
+    let levels = Levels::new(cells, |p| depth[p as usize]);
+    drop(depth);
+    let (max, tolerance) = (params.max_sweeps, params.tolerance);
+    let shared = Shared(&grid);
+    let refresh = |p: u32| shared.grid().refresh_around(p as usize);
+    let sweeps = if removed.is_some() {
+        let update = |p: u32, r: &mut Vec<u32>| shared.grid().update::<true>(p as usize, r);
+        levels.sweep_pairs(threads, max, tolerance, update, refresh)
+    } else {
+        let update = |p: u32, r: &mut Vec<u32>| shared.grid().update::<false>(p as usize, r);
+        levels.sweep_pairs(threads, max, tolerance, update, refresh)
+    }
+    .sweeps;
+    let (mut low, mut high) = (i32::MAX, i32::MIN);
+    for &p in levels.cells() {
+        let p = p as usize;
+        let v = grid.log(p);
+        let i = grid.cell(p, w);
+        if v > log[i] {
+            log[i] = v;
+        }
+        low = low.min(grid.k(p));
+        high = high.max(grid.k(p));
+    }
+    Linear {
+        sweeps,
+        scales: if low <= high {
+            (high - low + 1) as u32
+        } else {
+            0
+        },
+        cells: levels.cells().len(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rc_world::NEIGHBOURS;
+
+    #[test]
+    fn the_grids_neighbours_are_in_neighbours_order() {
+        let grid = Scaled::new(&ShuntingParams::default(), 10, 10);
+        let p = 5 * 12 + 7;
+        for (slot, &(dx, dy)) in NEIGHBOURS.iter().enumerate() {
+            let q = p as isize + dy as isize * 12 + dx as isize;
+            assert_eq!(grid.neighbours(p)[slot], q as usize, "slot {slot}");
+        }
+    }
+
+    #[test]
+    fn pow2_is_exact_and_clamped() {
+        assert_eq!(pow2(0), 1.0);
+        assert_eq!(pow2(512), 2f64.powi(512));
+        assert_eq!(pow2(-512), 2f64.powi(-512));
+        assert_eq!(pow2(1023), f64::MAX / (2.0 - f64::EPSILON));
+        assert_eq!(pow2(-1023), 0.0);
+        assert_eq!(pow2(-5000), 0.0);
+        assert_eq!(pow2(5000), pow2(1023));
+    }
+}
