@@ -3,7 +3,8 @@
 # and runs `planner bench` with both planners on each, printing one summary line a run:
 # cold plans (settle and climb) and plans from other starts on the field kept for the
 # same goal, and a replan after a 10 x 10 block appears on each path (warm for the
-# shunting field). About a minute, most of it the shunting settles of the 1024 x 1024 map.
+# shunting field); with each path's length against the optimum as planned, shortcut
+# within line of sight, and the best its route allows (within two cells of it). About a minute, most of it the shunting settles of the 1024 x 1024 map.
 # Maps and JSON results go to target/planner-bench/.
 #
 #   launch_scripts/planner_bench.sh [--no-build]
@@ -16,12 +17,13 @@ mkdir -p "$out"
 # The RC map keeps the animat's moves (corners cut); the others follow the Moving AI rule.
 "$p" generate --kind rc --scenarios 30 --cut-corners --out "$out/rc"
 "$p" generate --kind random --size 64 --scenarios 20 --out "$out/random-64"
+"$p" generate --kind random --size 128 --scenarios 50 --out "$out/random-128"
 "$p" generate --kind maze --size 63 --scenarios 20 --out "$out/maze-63"
 "$p" generate --kind rooms --size 64 --scenarios 20 --out "$out/rooms-64"
 "$p" generate --kind random --size 256 --scenarios 5 --out "$out/random-256"
 "$p" generate --kind rooms --size 256 --room 16 --scenarios 5 --out "$out/rooms-256"
 "$p" generate --kind random --size 1024 --scenarios 3 --out "$out/random-1024"
-for m in rc random-64 maze-63 rooms-64 random-256 rooms-256 random-1024; do
+for m in rc random-64 random-128 maze-63 rooms-64 random-256 rooms-256 random-1024; do
     for planner in shunting wavefront; do
         rule=()
         [ "$m" = rc ] && rule=(--cut-corners)

@@ -4,6 +4,8 @@
 //! same to the bit), each against a breadth-first distance map of the same map timed
 //! right after them in the same process:
 //! `cargo run --release -p rc-planner --example large_settle -- [SIZE...]`.
+//! With `--once`, only the settle map planning makes (corners avoided, every core) and
+//! the BFS, then the process's peak resident memory: the 4096 x 4096 figure.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -12,7 +14,12 @@ use rc_world::{Cell, Class, Grid};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut sizes = Vec::new();
+    let mut once = false;
     for a in std::env::args().skip(1) {
+        if a == "--once" {
+            once = true;
+            continue;
+        }
         sizes.push(
             a.parse::<u16>()
                 .map_err(|e| format!("size {a:?}: {e} (a side from 1 to 65535)"))?,
@@ -36,13 +43,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         signs[0] = Sign::Positive;
         signs[n - 1] = Sign::Zero;
         let p = ShuntingParams::default();
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        if once {
+            let t = std::time::Instant::now();
+            let (field, s) = LogField::settle_on(&p, size, size, &signs, Corners::Avoid, threads)?;
+            let settle = t.elapsed();
+            let bfs = time_bfs(size, &signs)?;
+            println!(
+                "{size}x{size}, corners avoided, on {threads} threads: settle {settle:.2?} ({} + {} pairs, converged: {}), BFS {bfs:.2?}; settle/BFS = {:.0}x; peak resident memory {}",
+                s.linear_sweeps,
+                s.sweeps,
+                s.converged,
+                settle.as_secs_f64() / bfs.as_secs_f64(),
+                peak_memory().unwrap_or_else(|| "unknown".into()),
+            );
+            drop(field);
+            continue;
+        }
         let t = std::time::Instant::now();
         let (_, s) = LogField::settle_on(&p, size, size, &signs, Corners::Cut, 1)?;
         let settle = t.elapsed();
         let t = std::time::Instant::now();
         let (one, a) = LogField::settle_on(&p, size, size, &signs, Corners::Avoid, 1)?;
         let avoid = t.elapsed();
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
         let t = std::time::Instant::now();
         let (all, _) = LogField::settle_on(&p, size, size, &signs, Corners::Avoid, threads)?;
         let parallel = t.elapsed();
@@ -50,21 +73,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             return Err(format!("{size}: the field on {threads} threads differs").into());
         }
 
-        let cells = signs
-            .iter()
-            .map(|&s| {
-                if s == Sign::Negative {
-                    Class::Trap
-                } else {
-                    Class::Grass
-                }
-            })
-            .collect();
-        let grid = Grid::from_cells(size, size, cells)?;
-        let t = std::time::Instant::now();
-        let d = bfs::distances(&grid, [Cell::new(0, 0)], |c| grid.get(c) != Class::Trap);
-        let bfs = t.elapsed();
-        std::hint::black_box(d);
+        let bfs = time_bfs(size, &signs)?;
         let x = |t: std::time::Duration| t.as_secs_f64() / bfs.as_secs_f64();
         println!(
             "{size}x{size}: settle {settle:.2?} ({} linear and {} log-space sweep pairs, converged: {}), BFS {bfs:.2?}; settle/BFS = {:.0}x; corners avoided: {avoid:.2?} ({} + {} pairs, converged: {}), {:.0}x; on {threads} threads {parallel:.2?}, {:.0}x (the same field, {:.2}x faster)",
@@ -81,4 +90,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     Ok(())
+}
+
+/// A breadth-first distance map of the same map from the same target, timed.
+fn time_bfs(size: u16, signs: &[Sign]) -> Result<std::time::Duration, Box<dyn std::error::Error>> {
+    let cells = signs
+        .iter()
+        .map(|&s| {
+            if s == Sign::Negative {
+                Class::Trap
+            } else {
+                Class::Grass
+            }
+        })
+        .collect();
+    let grid = Grid::from_cells(size, size, cells)?;
+    let t = std::time::Instant::now();
+    let d = bfs::distances(&grid, [Cell::new(0, 0)], |c| grid.get(c) != Class::Trap);
+    let bfs = t.elapsed();
+    std::hint::black_box(d);
+    Ok(bfs)
+}
+
+/// The process's peak resident memory so far (Linux's `VmHWM`).
+fn peak_memory() -> Option<String> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    Some(line["VmHWM:".len()..].trim().to_string())
 }

@@ -12,7 +12,9 @@
 //! and `refresh` runs on it before the next level. On one thread that is done after
 //! each update, which the same argument makes the same.
 
+use std::sync::OnceLock;
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicUsize, Ordering};
+use std::thread::Thread;
 
 use crate::field::Settle;
 
@@ -77,8 +79,10 @@ impl Levels {
             return self.sweep_alone(max, tolerance, &update, &refresh);
         }
         let barrier = Barrier::new(threads);
-        let run =
-            |t: usize| self.sweep_share(t, threads, &barrier, max, tolerance, &update, &refresh);
+        let run = |t: usize| {
+            barrier.register(t);
+            self.sweep_share(t, threads, &barrier, max, tolerance, &update, &refresh)
+        };
         std::thread::scope(|s| {
             for t in 1..threads {
                 let run = &run;
@@ -203,11 +207,15 @@ impl Levels {
     }
 }
 
-/// A barrier for a few threads that spin (then yield) rather than sleep: the sweeps meet
-/// thousands of times a second, where a sleeping barrier's wake-up costs more than a
-/// level's work. Each meeting also tells every thread whether any of them passed `true`.
+/// A barrier for a few threads that spin before they sleep: the sweeps meet thousands of
+/// times a second, where a sleeping barrier's wake-up costs more than a level's work;
+/// but a thread that has spun for a few microseconds parks, so that on a busy machine
+/// the one it waits for gets the core. Each meeting also tells every thread whether any
+/// of them passed `true`.
 struct Barrier {
     threads: usize,
+    /// Each thread's handle, to wake it from `park`.
+    parked: Vec<OnceLock<Thread>>,
     arrived: AtomicUsize,
     generation: AtomicU32,
     /// Whether any thread passed `true`, per generation's parity: the last to arrive
@@ -219,10 +227,16 @@ impl Barrier {
     fn new(threads: usize) -> Barrier {
         Barrier {
             threads,
+            parked: (0..threads).map(|_| OnceLock::new()).collect(),
             arrived: AtomicUsize::new(0),
             generation: AtomicU32::new(0),
             any: [AtomicBool::new(false), AtomicBool::new(false)],
         }
+    }
+
+    /// Names the calling thread as thread `t`, before its first [`Self::wait`].
+    fn register(&self, t: usize) {
+        let _ = self.parked[t].set(std::thread::current());
     }
 
     /// Waits for every thread; returns whether any passed `flag`. Every write before a
@@ -238,6 +252,13 @@ impl Barrier {
             self.any[(generation as usize + 1) & 1].store(false, Ordering::Relaxed);
             self.generation
                 .store(generation.wrapping_add(1), Ordering::Release);
+            // Every thread has arrived, so every one has registered. Waking one that is
+            // not parked leaves it a token: its next park returns at once.
+            // (This one's own token costs it one more look at the generation.)
+            self.parked
+                .iter()
+                .filter_map(OnceLock::get)
+                .for_each(Thread::unpark);
         } else {
             let mut spins = 0u32;
             while self.generation.load(Ordering::Acquire) == generation {
@@ -245,8 +266,7 @@ impl Barrier {
                     spins += 1;
                     std::hint::spin_loop();
                 } else {
-                    // Another process has the core the other thread needs.
-                    std::thread::yield_now();
+                    std::thread::park();
                 }
             }
         }
@@ -288,6 +308,7 @@ mod tests {
         let barrier = Barrier::new(2);
         let rounds = 2_000u32;
         let answers = |t: u32| -> Vec<bool> {
+            barrier.register(t as usize);
             (0..rounds)
                 .map(|r| barrier.wait(r % 3 == 0 && (r / 3) % 2 == t))
                 .collect()

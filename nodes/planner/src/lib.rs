@@ -54,6 +54,7 @@ pub mod params;
 pub mod planner;
 pub mod route;
 mod scaled;
+pub mod shortcut;
 pub mod wavefront;
 pub mod worklist;
 

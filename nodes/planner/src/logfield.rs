@@ -71,6 +71,12 @@ use crate::params::{MoveTies, ParamError, ShuntingParams};
 use crate::scaled::{Linear, Scaled, scaled_sweeps};
 use crate::worklist::{self, Dirty};
 
+/// Grids of fewer cells than this settle on one thread whatever they are given: at 256
+/// x 256 (65,536 cells) two threads gained nothing measurable (`examples/large_settle`),
+/// and on a busy machine each meeting of the threads can wait for one the scheduler has
+/// put aside.
+const MIN_PARALLEL: usize = 1 << 17;
+
 /// Eq. 1's steady state on a grid, as log-activities.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LogField {
@@ -161,7 +167,8 @@ impl LogField {
     /// [`Corners::Avoid`], two diagonal neighbours are not connected where a cell beside
     /// the step conducts nothing (an obstacle), and gradient ascent never takes that
     /// step. The field is the same to the bit for any number of threads (the linear
-    /// sweeps split each depth level, `crate::levels`; the rest runs on one).
+    /// sweeps split each depth level, `crate::levels`; the rest runs on one); grids of
+    /// fewer than 2^17 cells settle on one.
     pub fn settle_on(
         params: &ShuntingParams,
         width: u16,
@@ -170,6 +177,8 @@ impl LogField {
         corners: Corners,
         threads: usize,
     ) -> Result<(LogField, LogSettle), ParamError> {
+        let cells = width as usize * height as usize;
+        let threads = if cells >= MIN_PARALLEL { threads } else { 1 };
         Self::settle_with(params, width, height, signs, corners, true, threads)
     }
 
@@ -978,8 +987,10 @@ mod tests {
                 .map(|&b| if b { Sign::Negative } else { Sign::Zero })
                 .collect();
             signs[n + 1] = Sign::Positive;
+            // Below `MIN_PARALLEL` cells: `settle_with` takes the threads it is given.
             let settle = |threads| {
-                LogField::settle_on(&p, map.width, map.height, &signs, corners, threads).unwrap()
+                LogField::settle_with(&p, map.width, map.height, &signs, corners, true, threads)
+                    .unwrap()
             };
             let (one, one_settle) = settle(1);
             assert!(one_settle.converged, "{name}: {one_settle:?}");

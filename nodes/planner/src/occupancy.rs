@@ -23,6 +23,7 @@ use crate::movingai::GridMap;
 use crate::params::{ParamError, ShuntingParams};
 use crate::planner::PlannerKind;
 use crate::route::GoalField;
+use crate::shortcut::shortcut;
 
 /// The largest map accepted, in cells (4096 x 4096; the log-space field takes about
 /// 40 bytes a cell).
@@ -45,6 +46,10 @@ pub struct OccupancyRules {
     /// the same to the bit for any number, so this only trades the settle's time against
     /// the other work on the machine.
     pub threads: u16,
+    /// Whether each path is shortcut within line of sight ([`crate::shortcut`]): the
+    /// field's route with its stair steps straightened. False (the default): the path
+    /// is gradient ascent's own, the model's.
+    pub shortcut: bool,
 }
 
 impl Default for OccupancyRules {
@@ -54,6 +59,7 @@ impl Default for OccupancyRules {
             allow_unknown: true,
             cut_corners: false,
             threads: 0,
+            shortcut: false,
         }
     }
 }
@@ -103,6 +109,10 @@ impl Described for OccupancyRules {
             (
                 "threads",
                 "Threads for a cold settle of a map's shunting field (0: one per core); the field is the same for any number.",
+            ),
+            (
+                "shortcut",
+                "Whether each map path is straightened within line of sight, keeping its route past the obstacles (false: gradient ascent's own path).",
             ),
         ])
         .collect()
@@ -182,6 +192,7 @@ pub struct MapFrame {
     origin: (f64, f64, f64),
     corners: Corners,
     threads: usize,
+    shortcut: bool,
 }
 
 fn yaw_of(q: &Quaternion) -> f64 {
@@ -236,6 +247,7 @@ impl MapFrame {
             origin: (p.x, p.y, yaw_of(&q)),
             corners: rules.corners(),
             threads: rules.settle_threads(),
+            shortcut: rules.shortcut,
         })
     }
 
@@ -415,9 +427,12 @@ impl MapFrame {
         if field.pull(from).is_none() {
             return Err(PlanError::NoPath(from, to));
         }
-        let plan = field.follow(from, to, self.grid.blocked.len());
+        let mut plan = field.follow(from, to, self.grid.blocked.len());
         if !plan.reached {
             return Err(PlanError::NoPath(from, to));
+        }
+        if self.shortcut {
+            plan = shortcut(&plan, &self.grid, self.corners);
         }
         let header = Header {
             stamp,
@@ -512,6 +527,7 @@ pub struct SettledGoal {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::route::Plan;
 
     /// A 6 x 4 map at 0.5 m with its origin at (10, 20): a wall at x = 2 except y = 3.
     fn map() -> OccupancyGrid {
@@ -788,6 +804,66 @@ mod tests {
         let mut m = map();
         m.info.origin.position.x = f64::INFINITY;
         assert_eq!(MapFrame::from_msg(&m, &rules), Err(MapError::Origin));
+    }
+
+    #[test]
+    fn with_grid_shortcut_each_path_is_the_field_path_straightened() {
+        use rand::SeedableRng;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let grid = GridMap::random(40, 40, 0.1, &mut rng);
+        let msg = OccupancyGrid {
+            header: map().header,
+            info: MapMetaData {
+                width: 40,
+                height: 40,
+                ..map().info
+            },
+            data: grid
+                .blocked
+                .iter()
+                .map(|&b| if b { 100 } else { 0 })
+                .collect(),
+        };
+        let rules = OccupancyRules::default();
+        let plain = MapFrame::from_msg(&msg, &rules).unwrap();
+        let straight = MapFrame::from_msg(
+            &msg,
+            &OccupancyRules {
+                shortcut: true,
+                ..rules
+            },
+        )
+        .unwrap();
+        let p = ShuntingParams::default();
+        let free: Vec<Cell> = (0..40)
+            .flat_map(|y| (0..40).map(move |x| Cell::new(x, y)))
+            .filter(|&c| !grid.is_blocked(c))
+            .collect();
+        let goal = plain.pose_of(free[free.len() - 1]);
+        let settled = plain
+            .settle(PlannerKind::Shunting, &p, &goal, Time::default())
+            .unwrap();
+        let mut shorter = 0;
+        for &c in free.iter().step_by(37) {
+            let start = plain.pose_of(c);
+            let (Ok(a), Ok(b)) = (
+                plain.follow(&settled, &start, &goal, Time::default()),
+                straight.follow(&settled, &start, &goal, Time::default()),
+            ) else {
+                continue;
+            };
+            let field_plan = Plan {
+                path: a.cells.clone(),
+                reached: true,
+                length: a.length / plain.resolution(),
+            };
+            let want = shortcut(&field_plan, &grid, Corners::Avoid);
+            assert_eq!(b.cells, want.path, "from {c}");
+            assert!((b.length - want.length * plain.resolution()).abs() < 1e-9);
+            assert_eq!(b.path.poses.len(), b.cells.len());
+            shorter += usize::from(b.length < a.length - 1e-9);
+        }
+        assert!(shorter > 0, "no path was shortened");
     }
 
     #[test]

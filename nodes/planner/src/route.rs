@@ -21,7 +21,7 @@ pub struct Plan {
     pub length: f64,
 }
 
-fn step_length(a: Cell, b: Cell) -> f64 {
+pub(crate) fn step_length(a: Cell, b: Cell) -> f64 {
     if a.x != b.x && a.y != b.y {
         std::f64::consts::SQRT_2
     } else if a == b {

@@ -19,6 +19,10 @@ use rc_planner::ShuntingParams;
 use rc_planner::movingai::{GridMap, generate_scenarios, parse_scenarios, scenarios_text};
 use rc_planner::occupancy::OccupancyRules;
 use rc_planner::route::GoalField;
+use rc_planner::shortcut::{route_optimum, shortcut};
+
+/// How far from a planned path `planner bench` looks for the best path its route allows.
+const ROUTE_RADIUS: u16 = 2;
 use rc_planner::{Corners, PlannerKind};
 use rc_world::{Class, Instance, MapConfig, MapKind};
 use serde::Serialize;
@@ -111,6 +115,11 @@ struct Row {
     optimal: f64,
     reached: bool,
     length: f64,
+    /// The path shortcut within line of sight (`rc_planner::shortcut`).
+    shortcut_length: f64,
+    /// The shortest path within two cells of the planned one (`route_optimum`): what
+    /// its route allows.
+    route_length: Option<f64>,
     /// The cold plan: settle and climb.
     seconds: f64,
     /// Plans from other starts to the same goal on the kept field: how many reached
@@ -140,6 +149,14 @@ struct Summary {
     reached: usize,
     mean_ratio: Option<f64>,
     worst_ratio: Option<f64>,
+    /// The same after shortcutting each path within line of sight: what is left of
+    /// the excess is the route (which side of the obstacles), the rest its shape.
+    shortcut_mean_ratio: Option<f64>,
+    shortcut_worst_ratio: Option<f64>,
+    /// The shortest paths within two cells of the planned ones over the optimum: the
+    /// route's part of the excess.
+    route_mean_ratio: Option<f64>,
+    route_worst_ratio: Option<f64>,
     mean_seconds: f64,
     /// Over every plan on a kept field.
     kept_mean_seconds: Option<f64>,
@@ -351,6 +368,11 @@ fn main() -> Result<()> {
                     optimal: s.optimal,
                     reached: p.reached,
                     length: p.length,
+                    shortcut_length: shortcut(&p, &grid, corners).length,
+                    route_length: p
+                        .reached
+                        .then(|| route_optimum(&grid, &p.path, ROUTE_RADIUS, corners))
+                        .flatten(),
                     seconds,
                     kept_plans: kept.len(),
                     kept_reached: kept.iter().filter(|k| k.0).count(),
@@ -358,11 +380,18 @@ fn main() -> Result<()> {
                     changed,
                 });
             }
-            let ratios: Vec<f64> = rows
-                .iter()
-                .filter(|r| r.reached && r.optimal > 0.0)
-                .map(|r| r.length / r.optimal)
-                .collect();
+            let ratios_of = |length: fn(&Row) -> f64| -> Vec<f64> {
+                rows.iter()
+                    .filter(|r| r.reached && r.optimal > 0.0)
+                    .map(|r| length(r) / r.optimal)
+                    .collect()
+            };
+            let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
+            let (ratios, shortcut_ratios, route_ratios) = (
+                ratios_of(|r| r.length),
+                ratios_of(|r| r.shortcut_length),
+                ratios_of(|r| r.route_length.unwrap_or(f64::NAN)),
+            );
             let summary = Summary {
                 planner: kind,
                 map: map.display().to_string(),
@@ -370,9 +399,12 @@ fn main() -> Result<()> {
                 height: grid.height,
                 scenarios: rows.len(),
                 reached: rows.iter().filter(|r| r.reached).count(),
-                mean_ratio: (!ratios.is_empty())
-                    .then(|| ratios.iter().sum::<f64>() / ratios.len() as f64),
+                mean_ratio: mean(&ratios),
                 worst_ratio: ratios.iter().copied().reduce(f64::max),
+                shortcut_mean_ratio: mean(&shortcut_ratios),
+                shortcut_worst_ratio: shortcut_ratios.iter().copied().reduce(f64::max),
+                route_mean_ratio: mean(&route_ratios),
+                route_worst_ratio: route_ratios.iter().copied().reduce(f64::max),
                 mean_seconds: rows.iter().map(|r| r.seconds).sum::<f64>()
                     / rows.len().max(1) as f64,
                 kept_mean_seconds: (!all_kept.is_empty())
@@ -388,7 +420,7 @@ fn main() -> Result<()> {
                 },
             };
             println!(
-                "{:?} on {} ({}x{}): reached {} of {}; length / optimal mean {} worst {}; {:.4} s per cold plan; {} per plan on a kept field (worst {}){}",
+                "{:?} on {} ({}x{}): reached {} of {}; length / optimal mean {} worst {} (shortcut within line of sight: mean {} worst {}; best within {ROUTE_RADIUS} cells of the path: mean {} worst {}); {:.4} s per cold plan; {} per plan on a kept field (worst {}){}",
                 kind,
                 summary.map,
                 summary.width,
@@ -398,6 +430,18 @@ fn main() -> Result<()> {
                 summary.mean_ratio.map_or("-".into(), |v| format!("{v:.4}")),
                 summary
                     .worst_ratio
+                    .map_or("-".into(), |v| format!("{v:.4}")),
+                summary
+                    .shortcut_mean_ratio
+                    .map_or("-".into(), |v| format!("{v:.4}")),
+                summary
+                    .shortcut_worst_ratio
+                    .map_or("-".into(), |v| format!("{v:.4}")),
+                summary
+                    .route_mean_ratio
+                    .map_or("-".into(), |v| format!("{v:.4}")),
+                summary
+                    .route_worst_ratio
                     .map_or("-".into(), |v| format!("{v:.4}")),
                 summary.mean_seconds,
                 summary
