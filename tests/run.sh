@@ -24,11 +24,13 @@ if ! cmp -s tests/requirements.txt "$stamp" 2>/dev/null; then
 fi
 export RC_PYTHON="$PWD/$py/bin/python"
 
-# rc_msgs (and nav2's ComputePathToPose) for rclpy, built by ROS 2's own rosidl toolchain
-# from the venv's wheels, again whenever the definitions, the wheels or the script change.
+# rc_msgs (and nav2's ComputePathToPose, map_msgs' OccupancyGridUpdate) for rclpy, built by
+# ROS 2's own rosidl toolchain from the venv's wheels, again whenever the definitions, the
+# wheels or the script change.
 ros=target/ros
 want=$(cat msgs/rc_msgs/package.xml msgs/rc_msgs/CMakeLists.txt msgs/rc_msgs/msg/*.msg \
-    msgs/std/nav2_msgs/action/*.action tests/requirements.txt tests/interop/build_ros_msgs.sh |
+    msgs/std/nav2_msgs/action/*.action msgs/std/map_msgs/msg/*.msg tests/requirements.txt \
+    tests/interop/build_ros_msgs.sh |
     sha256sum)
 if [ "$(cat "$ros/.stamp" 2>/dev/null)" != "$want" ]; then
     echo "== building rc_msgs and nav2_msgs with rosidl into $ros/install"

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds msgs/rc_msgs with ROS 2's own rosidl toolchain, from the PyPI wheels in a venv, the
 # way a colcon workspace builds it (CMake: configure, build, install), so that rclpy can use
-# the suite's own types; and a minimal nav2_msgs (only ComputePathToPose, from
-# msgs/std/nav2_msgs), for rclpy's ActionClient. tests/run.sh calls it; the rclpy tests read
-# the result.
+# the suite's own types; a minimal nav2_msgs (only ComputePathToPose, from
+# msgs/std/nav2_msgs), for rclpy's ActionClient; and a minimal map_msgs (only
+# OccupancyGridUpdate). tests/run.sh calls it; the rclpy tests read the result.
 #
 #   tests/interop/build_ros_msgs.sh VENV BUILD_DIR INSTALL_DIR
 set -euo pipefail
@@ -85,3 +85,39 @@ rosidl_generate_interfaces(${PROJECT_NAME}
 ament_package()
 CMAKE
 package nav2_msgs "$nav2"
+
+# map_msgs with OccupancyGridUpdate alone (nav2's costmaps publish it on map_updates): the
+# suite's copy of the definition, for the rclpy map-update benchmark.
+map="$build/map_msgs_src"
+rm -rf "$map"
+mkdir -p "$map/msg"
+cp "$root/msgs/std/map_msgs/msg/OccupancyGridUpdate.msg" "$map/msg/"
+cat >"$map/package.xml" <<'XML'
+<?xml version="1.0"?>
+<package format="3">
+  <name>map_msgs</name>
+  <version>2.4.1</version>
+  <description>map_msgs' OccupancyGridUpdate alone, for the suite's rclpy clients.</description>
+  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>ament_cmake</buildtool_depend>
+  <buildtool_depend>rosidl_default_generators</buildtool_depend>
+  <depend>std_msgs</depend>
+  <exec_depend>rosidl_default_runtime</exec_depend>
+  <member_of_group>rosidl_interface_packages</member_of_group>
+  <export><build_type>ament_cmake</build_type></export>
+</package>
+XML
+cat >"$map/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.8)
+project(map_msgs)
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(std_msgs REQUIRED)
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/OccupancyGridUpdate.msg"
+  DEPENDENCIES std_msgs
+)
+ament_package()
+CMAKE
+package map_msgs "$map"

@@ -43,7 +43,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         signs[0] = Sign::Positive;
         signs[n - 1] = Sign::Zero;
         let p = ShuntingParams::default();
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let threads = if n >= rc_planner::logfield::MIN_PARALLEL_CELLS {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        } else {
+            1 // what `settle_on` uses on a grid this small, whatever it is given
+        };
         if once {
             let t = std::time::Instant::now();
             let (field, s) = LogField::settle_on(&p, size, size, &signs, Corners::Avoid, threads)?;

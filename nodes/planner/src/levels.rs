@@ -100,37 +100,14 @@ impl Levels {
         refresh: &impl Fn(u32),
     ) -> Settle {
         let mut pending = Vec::new();
-        let mut step = |c: u32| {
+        let step = |c: u32| {
             let change = update(c, &mut pending);
             if !pending.is_empty() {
                 pending.drain(..).for_each(refresh);
             }
             change
         };
-        for sweep in 1..=max {
-            // Most active first carries each cell's upstream activity in one pass; the
-            // reverse pass carries back what its less active neighbours add.
-            for &c in &self.cells {
-                step(c);
-            }
-            let mut settled = true;
-            for &c in self.cells.iter().rev() {
-                // A flag, not a running maximum: the loop then carries no floating-point
-                // chain from one update to the next, and a NaN (false here) never counts
-                // as settled.
-                settled &= step(c) <= tolerance;
-            }
-            if settled {
-                return Settle {
-                    sweeps: sweep,
-                    converged: true,
-                };
-            }
-        }
-        Settle {
-            sweeps: max,
-            converged: false,
-        }
+        sweep_pairs(&self.cells, max, tolerance, step)
     }
 
     /// Thread `t`'s part of [`Self::sweep_pairs`]: its share of each split level, and
@@ -204,6 +181,40 @@ impl Levels {
             sweeps: max,
             converged: false,
         }
+    }
+}
+
+/// Forward-and-backward Gauss-Seidel pairs over `order`, at most `max`, until a backward
+/// pass changes no cell by more than `tolerance` (`update` returns a cell's change).
+pub(crate) fn sweep_pairs<T: Copy>(
+    order: &[T],
+    max: u32,
+    tolerance: f64,
+    mut update: impl FnMut(T) -> f64,
+) -> Settle {
+    for sweep in 1..=max {
+        // Most active first carries each cell's upstream activity in one pass; the
+        // reverse pass carries back what its less active neighbours add.
+        for &i in order {
+            update(i);
+        }
+        let mut settled = true;
+        for &i in order.iter().rev() {
+            // A flag, not a running maximum: the loop then carries no floating-point
+            // chain from one update to the next, and a NaN (false here) never counts
+            // as settled.
+            settled &= update(i) <= tolerance;
+        }
+        if settled {
+            return Settle {
+                sweeps: sweep,
+                converged: true,
+            };
+        }
+    }
+    Settle {
+        sweeps: max,
+        converged: false,
     }
 }
 

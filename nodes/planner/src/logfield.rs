@@ -66,7 +66,8 @@ use std::collections::BinaryHeap;
 use rc_world::{Cell, NEIGHBOURS};
 
 use crate::corners::{self, Corners};
-use crate::field::{Settle, Sign};
+use crate::field::Sign;
+use crate::levels::sweep_pairs;
 use crate::params::{MoveTies, ParamError, ShuntingParams};
 use crate::scaled::{Linear, Scaled, scaled_sweeps};
 use crate::worklist::{self, Dirty};
@@ -75,7 +76,7 @@ use crate::worklist::{self, Dirty};
 /// x 256 (65,536 cells) two threads gained nothing measurable (`examples/large_settle`),
 /// and on a busy machine each meeting of the threads can wait for one the scheduler has
 /// put aside.
-const MIN_PARALLEL: usize = 1 << 17;
+pub const MIN_PARALLEL_CELLS: usize = 1 << 17;
 
 /// Eq. 1's steady state on a grid, as log-activities.
 #[derive(Clone, Debug, PartialEq)]
@@ -178,7 +179,11 @@ impl LogField {
         threads: usize,
     ) -> Result<(LogField, LogSettle), ParamError> {
         let cells = width as usize * height as usize;
-        let threads = if cells >= MIN_PARALLEL { threads } else { 1 };
+        let threads = if cells >= MIN_PARALLEL_CELLS {
+            threads
+        } else {
+            1
+        };
         Self::settle_with(params, width, height, signs, corners, true, threads)
     }
 
@@ -715,40 +720,6 @@ fn single_path_bound(
     (order, reached)
 }
 
-/// Forward-and-backward Gauss-Seidel pairs over `order`, at most `max`, until a backward
-/// pass changes no cell by more than `tolerance` (`update` returns a cell's change).
-fn sweep_pairs<T: Copy>(
-    order: &[T],
-    max: u32,
-    tolerance: f64,
-    mut update: impl FnMut(T) -> f64,
-) -> Settle {
-    for sweep in 1..=max {
-        // Most active first carries each cell's upstream activity in one pass; the
-        // reverse pass carries back what its less active neighbours add.
-        for &i in order {
-            update(i);
-        }
-        let mut settled = true;
-        for &i in order.iter().rev() {
-            // A flag, not a running maximum: the loop then carries no floating-point
-            // chain from one update to the next, and a NaN (false here) never counts
-            // as settled.
-            settled &= update(i) <= tolerance;
-        }
-        if settled {
-            return Settle {
-                sweeps: sweep,
-                converged: true,
-            };
-        }
-    }
-    Settle {
-        sweeps: max,
-        converged: false,
-    }
-}
-
 /// `ln(e^a + e^b)` without overflow or underflow.
 fn log_add(a: f64, b: f64) -> f64 {
     let (hi, lo) = if a >= b { (a, b) } else { (b, a) };
@@ -987,7 +958,7 @@ mod tests {
                 .map(|&b| if b { Sign::Negative } else { Sign::Zero })
                 .collect();
             signs[n + 1] = Sign::Positive;
-            // Below `MIN_PARALLEL` cells: `settle_with` takes the threads it is given.
+            // Below `MIN_PARALLEL_CELLS`: `settle_with` takes the threads it is given.
             let settle = |threads| {
                 LogField::settle_with(&p, map.width, map.height, &signs, corners, true, threads)
                     .unwrap()
