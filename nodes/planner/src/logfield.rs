@@ -55,7 +55,9 @@
 //! The sweeps needed grow with the grid (44 to 363 sweep pairs from 64 to 1024 cells a
 //! side on random maps with 10% obstacles, `examples/large_settle.rs`): that count is
 //! Gauss-Seidel's own, and this module controls the cost of a sweep (about 5 ns an
-//! update at 1024, where the settle takes 3.8 to 4.4 s). The earlier forms of step 2,
+//! update at 1024 on a quiet machine, where the settle took 3.8 to 4.4 s; step 2 is in
+//! `crate::scaled`, and runs on several threads by depth level, `crate::levels`, with
+//! the same result to the bit). The earlier forms of step 2,
 //! and the methods tried to need fewer sweeps (over-relaxation, fast sweeping, Newton
 //! with multigrid, two-level corrections), with their measurements, are in decision
 //! record `docs/decisions/0006-large-map-settle.md`.
