@@ -25,11 +25,12 @@ use crate::planner::PlannerKind;
 use crate::route::GoalField;
 use crate::shortcut::shortcut;
 
-/// The largest map accepted, in cells (4096 x 4096; the log-space field takes about
-/// 40 bytes a cell).
+/// The largest map accepted, in cells (4096 x 4096; a cold settle of the log-space field
+/// there peaked at 767 MB, about 46 bytes a cell, `examples/large_settle`).
 pub const MAX_CELLS: u64 = 1 << 24;
 
-/// How occupancy values become obstacles (the planner node's `grid.*` parameters).
+/// The planner node's `grid.*` parameters: how occupancy values become obstacles, and how
+/// a map is planned on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct OccupancyRules {
@@ -559,6 +560,23 @@ mod tests {
         }
     }
 
+    /// `grid` as a map message on `map()`'s geometry, blocked cells 100 and free ones 0.
+    fn map_of(grid: &GridMap) -> OccupancyGrid {
+        OccupancyGrid {
+            header: map().header,
+            info: MapMetaData {
+                width: grid.width as u32,
+                height: grid.height as u32,
+                ..map().info
+            },
+            data: grid
+                .blocked
+                .iter()
+                .map(|&b| if b { 100 } else { 0 })
+                .collect(),
+        }
+    }
+
     fn at(x: f64, y: f64) -> Pose {
         Pose {
             position: Point { x, y, z: 0.0 },
@@ -604,19 +622,7 @@ mod tests {
         use rand::SeedableRng;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let grid = GridMap::random(48, 40, 0.15, &mut rng);
-        let msg = OccupancyGrid {
-            header: map().header,
-            info: MapMetaData {
-                width: 48,
-                height: 40,
-                ..map().info
-            },
-            data: grid
-                .blocked
-                .iter()
-                .map(|&b| if b { 100 } else { 0 })
-                .collect(),
-        };
+        let msg = map_of(&grid);
         let m = MapFrame::from_msg(&msg, &OccupancyRules::default()).unwrap();
         let p = ShuntingParams::default();
         let free: Vec<Cell> = (0..40)
@@ -811,19 +817,7 @@ mod tests {
         use rand::SeedableRng;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         let grid = GridMap::random(40, 40, 0.1, &mut rng);
-        let msg = OccupancyGrid {
-            header: map().header,
-            info: MapMetaData {
-                width: 40,
-                height: 40,
-                ..map().info
-            },
-            data: grid
-                .blocked
-                .iter()
-                .map(|&b| if b { 100 } else { 0 })
-                .collect(),
-        };
+        let msg = map_of(&grid);
         let rules = OccupancyRules::default();
         let plain = MapFrame::from_msg(&msg, &rules).unwrap();
         let straight = MapFrame::from_msg(

@@ -20,12 +20,12 @@ use rc_planner::movingai::{GridMap, generate_scenarios, parse_scenarios, scenari
 use rc_planner::occupancy::OccupancyRules;
 use rc_planner::route::GoalField;
 use rc_planner::shortcut::{route_optimum, shortcut};
-
-/// How far from a planned path `planner bench` looks for the best path its route allows.
-const ROUTE_RADIUS: u16 = 2;
 use rc_planner::{Corners, PlannerKind};
 use rc_world::{Class, Instance, MapConfig, MapKind};
 use serde::Serialize;
+
+/// How far from a planned path `planner bench` looks for the best path its route allows.
+const ROUTE_RADIUS: u16 = 2;
 
 #[derive(Parser)]
 #[command(name = "planner", version)]
