@@ -5,6 +5,7 @@ import os
 import time
 
 import rclpy
+from geometry_msgs.msg import PoseStamped
 
 
 def spin_until(node, done, seconds):
@@ -22,3 +23,12 @@ def write_report(path, report):
     with open(path + ".tmp", "w") as f:
         json.dump(report, f)
     os.rename(path + ".tmp", path)
+
+
+def pose(xy, frame="map"):
+    """A PoseStamped at (x, y) in `frame`, unrotated."""
+    p = PoseStamped()
+    p.header.frame_id = frame
+    p.pose.position.x, p.pose.position.y = float(xy[0]), float(xy[1])
+    p.pose.orientation.w = 1.0
+    return p

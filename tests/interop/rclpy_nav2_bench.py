@@ -18,24 +18,15 @@ import sys
 import time
 
 import rclpy
-from rclpy_common import spin_until, write_report
+from rclpy_common import pose, spin_until, write_report
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from geometry_msgs.msg import PoseStamped
 from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid
 from nav2_msgs.action import ComputePathToPose
 
 LIMIT = 300.0
-
-
-def pose(xy):
-    p = PoseStamped()
-    p.header.frame_id = "map"
-    p.pose.position.x, p.pose.position.y = float(xy[0]), float(xy[1])
-    p.pose.orientation.w = 1.0
-    return p
 
 
 def main():

@@ -16,7 +16,7 @@ import json
 import sys
 
 import rclpy
-from rclpy_common import spin_until, write_report
+from rclpy_common import pose, spin_until, write_report
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -25,14 +25,6 @@ from nav_msgs.msg import OccupancyGrid, Path
 from nav2_msgs.action import ComputePathToPose
 
 LIMIT = 60.0
-
-
-def pose(xy, frame="map"):
-    p = PoseStamped()
-    p.header.frame_id = frame
-    p.pose.position.x, p.pose.position.y = float(xy[0]), float(xy[1])
-    p.pose.orientation.w = 1.0
-    return p
 
 
 def poses(path):

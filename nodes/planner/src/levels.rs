@@ -156,13 +156,11 @@ impl Levels {
                 }
             }
             if barrier.wait(!pending.is_empty()) {
-                for q in pending.drain(..) {
-                    refresh(q);
-                }
+                pending.drain(..).for_each(refresh);
                 barrier.wait(false);
             }
         };
-        for sweep in 1..=max {
+        pairs(max, || {
             let mut settled = true;
             for p in &self.phases {
                 phase(p, true, &mut settled);
@@ -170,17 +168,8 @@ impl Levels {
             for p in self.phases.iter().rev() {
                 phase(p, false, &mut settled);
             }
-            if !barrier.wait(!settled) {
-                return Settle {
-                    sweeps: sweep,
-                    converged: true,
-                };
-            }
-        }
-        Settle {
-            sweeps: max,
-            converged: false,
-        }
+            !barrier.wait(!settled)
+        })
     }
 }
 
@@ -192,7 +181,7 @@ pub(crate) fn sweep_pairs<T: Copy>(
     tolerance: f64,
     mut update: impl FnMut(T) -> f64,
 ) -> Settle {
-    for sweep in 1..=max {
+    pairs(max, || {
         // Most active first carries each cell's upstream activity in one pass; the
         // reverse pass carries back what its less active neighbours add.
         for &i in order {
@@ -205,16 +194,22 @@ pub(crate) fn sweep_pairs<T: Copy>(
             // as settled.
             settled &= update(i) <= tolerance;
         }
-        if settled {
-            return Settle {
-                sweeps: sweep,
-                converged: true,
-            };
-        }
-    }
-    Settle {
-        sweeps: max,
-        converged: false,
+        settled
+    })
+}
+
+/// Runs `pair` (one forward-and-backward pair, returning whether it settled) at most
+/// `max` times, until it settles.
+fn pairs(max: u32, mut pair: impl FnMut() -> bool) -> Settle {
+    match (1..=max).find(|_| pair()) {
+        Some(sweeps) => Settle {
+            sweeps,
+            converged: true,
+        },
+        None => Settle {
+            sweeps: max,
+            converged: false,
+        },
     }
 }
 
