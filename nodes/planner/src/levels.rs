@@ -61,13 +61,14 @@ impl Levels {
     }
 
     /// Forward-and-backward pairs, at most `max`, until a backward pass changes no cell
-    /// by more than `tolerance` (`update` returns a cell's change), on `threads` threads.
+    /// by more than `tolerance` (`update(cell, forward, pending)` returns a cell's
+    /// change), on `threads` threads.
     pub(crate) fn sweep_pairs(
         &self,
         threads: usize,
         max: u32,
         tolerance: f64,
-        update: impl Fn(u32, &mut Vec<u32>) -> f64 + Sync,
+        update: impl Fn(u32, bool, &mut Vec<u32>) -> f64 + Sync,
         refresh: impl Fn(u32) + Sync,
     ) -> Settle {
         let threads = if self.phases.iter().any(|p| p.split) {
@@ -96,12 +97,12 @@ impl Levels {
         &self,
         max: u32,
         tolerance: f64,
-        update: &impl Fn(u32, &mut Vec<u32>) -> f64,
+        update: &impl Fn(u32, bool, &mut Vec<u32>) -> f64,
         refresh: &impl Fn(u32),
     ) -> Settle {
         let mut pending = Vec::new();
-        let step = |c: u32| {
-            let change = update(c, &mut pending);
+        let step = |c: u32, forward: bool| {
+            let change = update(c, forward, &mut pending);
             if !pending.is_empty() {
                 pending.drain(..).for_each(refresh);
             }
@@ -121,7 +122,7 @@ impl Levels {
         barrier: &Barrier,
         max: u32,
         tolerance: f64,
-        update: &impl Fn(u32, &mut Vec<u32>) -> f64,
+        update: &impl Fn(u32, bool, &mut Vec<u32>) -> f64,
         refresh: &impl Fn(u32),
     ) -> Settle {
         let mut pending = Vec::new();
@@ -140,7 +141,7 @@ impl Levels {
         let mut phase = |phase: &Phase, forward: bool, settled: &mut bool| {
             let cells = &self.cells[share(phase)];
             let mut step = |c: u32| {
-                let change = update(c, &mut pending);
+                let change = update(c, forward, &mut pending);
                 if !phase.split && !pending.is_empty() {
                     pending.drain(..).for_each(refresh);
                 }
@@ -174,25 +175,26 @@ impl Levels {
 }
 
 /// Forward-and-backward Gauss-Seidel pairs over `order`, at most `max`, until a backward
-/// pass changes no cell by more than `tolerance` (`update` returns a cell's change).
+/// pass changes no cell by more than `tolerance` (`update(cell, forward)` returns a
+/// cell's change).
 pub(crate) fn sweep_pairs<T: Copy>(
     order: &[T],
     max: u32,
     tolerance: f64,
-    mut update: impl FnMut(T) -> f64,
+    mut update: impl FnMut(T, bool) -> f64,
 ) -> Settle {
     pairs(max, || {
         // Most active first carries each cell's upstream activity in one pass; the
         // reverse pass carries back what its less active neighbours add.
         for &i in order {
-            update(i);
+            update(i, true);
         }
         let mut settled = true;
         for &i in order.iter().rev() {
             // A flag, not a running maximum: the loop then carries no floating-point
             // chain from one update to the next, and a NaN (false here) never counts
             // as settled.
-            settled &= update(i) <= tolerance;
+            settled &= update(i, false) <= tolerance;
         }
         settled
     })

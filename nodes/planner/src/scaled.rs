@@ -3,7 +3,7 @@
 
 use std::cell::UnsafeCell;
 use std::sync::atomic::Ordering::Relaxed;
-use std::sync::atomic::{AtomicI32, AtomicU8};
+use std::sync::atomic::{AtomicI32, AtomicU16};
 
 use crate::field::Sign;
 use crate::levels::Levels;
@@ -35,8 +35,8 @@ const fn pow2(n: i32) -> f64 {
 
 /// A cell that takes the general update: a target, or one with a neighbour in
 /// another scale.
-const GENERAL: u8 = 1;
-const TARGET: u8 = 2;
+const GENERAL: u16 = 1;
+const TARGET: u16 = 2;
 /// Bits 4 to 7 of a cell's flags: its diagonal steps NE, SE, SW and NW that
 /// [`crate::Corners::Avoid`] removed (neighbours `NEIGHBOURS[1]`, `[3]`, `[5]`, `[7]`).
 const REMOVED_SHIFT: u32 = 4;
@@ -59,8 +59,41 @@ const KEEP: [[f64; 4]; 16] = {
     t
 };
 
+/// A forward pass predicts that a neighbour it has not reached yet will move as the ones
+/// it has (see [`Scaled::update_forward`]), by a factor kept within `1 / PREDICTION` ..
+/// `PREDICTION`: where a region has just opened, a cell's first update can multiply it
+/// by many orders, and such a prediction overshoots and oscillates.
+const PREDICTION: f64 = 4.0;
+
+/// For each mask of later neighbours ([`rc_world::NEIGHBOURS`] order, bit `n` for
+/// neighbour `n`), each neighbour's factor: 1 for a later one, else 0.
+const LATER: [[f64; 8]; 256] = {
+    let mut t = [[0.0; 8]; 256];
+    let mut i = 0;
+    while i < 256 {
+        let mut b = 0;
+        while b < 8 {
+            if i >> b & 1 == 1 {
+                t[i][b] = 1.0;
+            }
+            b += 1;
+        }
+        i += 1;
+    }
+    t
+};
+
+/// Bits 8 to 15: the neighbours after the cell in the sweep order (bit `8 + n` for
+/// neighbour `n`).
+const LATER_SHIFT: u32 = 8;
+
+/// The removed diagonals in a cell's flags, as bits 0 to 3.
+fn removed_of(flags: u16) -> u8 {
+    (flags >> REMOVED_SHIFT & 0xf) as u8
+}
+
 /// Whether neighbour `k` (in [`rc_world::NEIGHBOURS`] order) is connected, given the removed
-/// diagonals `removed` (a flags byte shifted down by [`REMOVED_SHIFT`]).
+/// diagonals `removed` ([`removed_of`] a cell's flags).
 fn connected(removed: u8, k: usize) -> bool {
     k.is_multiple_of(2) || removed >> (k / 2) & 1 == 0
 }
@@ -77,15 +110,22 @@ fn connected(removed: u8, k: usize) -> bool {
 /// stored row; the rest take every term relative to the largest scale around them.
 /// Nothing overflows or underflows whatever the range of activities.
 ///
+/// Each cell also keeps which of its neighbours come after it in the sweep order, and
+/// by how much its last forward update moved it: the forward passes' prediction
+/// ([`Self::update_forward`]).
+///
 /// Threads sweeping one depth level ([`crate::levels`]) share the grid through
 /// [`Shared`]. The scales and flags are atomics (relaxed: plain moves; the levels'
 /// barriers order them), and the activities plain cells: as atomics they made a sweep
 /// about 1.4x slower on one thread (measured at 256, `examples/large_settle`).
 pub(crate) struct Scaled {
     pub(crate) stride: usize,
-    m: Vec<Slot>,
+    /// Each cell's `m`, and the factor of its last forward update less 1 (its rise,
+    /// which a forward update reads beside each earlier neighbour's `m`: kept apart they
+    /// cost the update twice the cache lines).
+    values: Vec<Slot<[f64; 2]>>,
     k: Vec<AtomicI32>,
-    flags: Vec<AtomicU8>,
+    flags: Vec<AtomicU16>,
     /// Orthogonal and diagonal `w / A`.
     wo: f64,
     wd: f64,
@@ -99,9 +139,9 @@ impl Scaled {
         let (wo, wd) = params.weights();
         Scaled {
             stride: w + 2,
-            m: (0..size).map(|_| Slot(UnsafeCell::new(0.0))).collect(),
+            values: (0..size).map(|_| Slot(UnsafeCell::new([0.0; 2]))).collect(),
             k: (0..size).map(|_| AtomicI32::new(0)).collect(),
-            flags: (0..size).map(|_| AtomicU8::new(0)).collect(),
+            flags: (0..size).map(|_| AtomicU16::new(0)).collect(),
             wo: wo / params.a,
             wd: wd / params.a,
             e_over_a: params.e / params.a,
@@ -110,7 +150,7 @@ impl Scaled {
 
     /// Bordered cells.
     pub(crate) fn len(&self) -> usize {
-        self.m.len()
+        self.values.len()
     }
 
     /// The mantissa-like factor of bordered cell `p` (0: not a cell of the system).
@@ -118,13 +158,50 @@ impl Scaled {
     pub(crate) fn m(&self, p: usize) -> f64 {
         // SAFETY: `Scaled` is not `Sync`; only `Shared` gives other threads a view,
         // under its rule that no cell is written while another thread reads it.
-        unsafe { *self.m[p].0.get() }
+        unsafe { (*self.values[p].0.get())[0] }
     }
 
     #[inline(always)]
     fn set_m(&self, p: usize, v: f64) {
         // SAFETY: as in `m`.
-        unsafe { *self.m[p].0.get() = v }
+        unsafe { (*self.values[p].0.get())[0] = v }
+    }
+
+    /// Records that `p`'s forward update multiplied it by `factor` (a NaN or an infinite
+    /// factor is kept as a bound, so that a term times the rise is never a NaN: a later
+    /// neighbour's term is multiplied by 0).
+    #[inline(always)]
+    fn set_rise(&self, p: usize, factor: f64) {
+        let rise = if factor.is_nan() {
+            -1.0
+        } else {
+            (factor - 1.0).clamp(-1.0, 1e30)
+        };
+        // SAFETY: as in `m` (a cell's rise is written by its own update only).
+        unsafe { (*self.values[p].0.get())[1] = rise }
+    }
+
+    /// Sets every cell's later neighbours from its place in the sweep order (`place`
+    /// indexed by bordered cell, for the cells of the system).
+    pub(crate) fn set_order<T: PartialOrd>(&mut self, cells: &[u32], place: impl Fn(usize) -> T) {
+        for &p in cells {
+            let p = p as usize;
+            let here = place(p);
+            let mut mask = 0u16;
+            for (n, q) in self.neighbours(p).into_iter().enumerate() {
+                if self.m(q) != 0.0 && place(q) > here {
+                    mask |= 1 << n;
+                }
+            }
+            let flags = self.flags[p].get_mut();
+            *flags = (*flags & !(0xff << LATER_SHIFT)) | mask << LATER_SHIFT;
+        }
+    }
+
+    /// Forgets the factor of `p`'s last forward update: a pass over some cells only must
+    /// see the others as unmoved.
+    pub(crate) fn forget_rise(&self, p: usize) {
+        self.set_rise(p, 1.0);
     }
 
     /// The scale of bordered cell `p`.
@@ -134,7 +211,7 @@ impl Scaled {
     }
 
     #[inline(always)]
-    fn flags(&self, p: usize) -> u8 {
+    fn flags(&self, p: usize) -> u16 {
         self.flags[p].load(Relaxed)
     }
 
@@ -168,9 +245,9 @@ impl Scaled {
     pub(crate) fn place(&mut self, p: usize, y: f64, target: bool, removed_mask: u8) {
         let k = (y / STEP).round();
         *self.k[p].get_mut() = k as i32;
-        *self.m[p].0.get_mut() = (y - k * STEP).exp();
+        self.values[p].0.get_mut()[0] = (y - k * STEP).exp();
         // Bits 1, 3, 5, 7 of the mask to bits 4 to 7 of the flags.
-        let m = removed_mask;
+        let m = u16::from(removed_mask);
         let diagonals = (m >> 1 & 1) | (m >> 3 & 1) << 1 | (m >> 5 & 1) << 2 | (m >> 7 & 1) << 3;
         *self.flags[p].get_mut() = if target { TARGET } else { 0 } | diagonals << REMOVED_SHIFT;
     }
@@ -189,7 +266,7 @@ impl Scaled {
         }
         let k = self.k(p);
         let flags = self.flags(p);
-        let removed = flags >> REMOVED_SHIFT;
+        let removed = removed_of(flags);
         let mixed = self
             .neighbours(p)
             .iter()
@@ -218,19 +295,19 @@ impl Scaled {
     pub(crate) fn update<const MASKED: bool>(&self, p: usize, rescaled: &mut Vec<u32>) -> f64 {
         let flags = self.flags(p);
         if flags & (GENERAL | TARGET) != 0 {
-            return self.update_general(p, rescaled);
+            return self.update_general(p, false, rescaled);
         }
         let s = self.stride;
         // Three rows of three, each bounds-checked once.
         let row = |q: usize| -> [f64; 3] {
-            let r: &[Slot; 3] = self.m[q - 1..q + 2].try_into().unwrap();
+            let r: &[Slot<[f64; 2]>; 3] = self.values[q - 1..q + 2].try_into().unwrap();
             // SAFETY: as in `m`.
-            r.each_ref().map(|v| unsafe { *v.0.get() })
+            r.each_ref().map(|v| unsafe { (*v.0.get())[0] })
         };
         let ([nw, n, ne], [w, here, e], [sw, so, se]) = (row(p - s), row(p), row(p + s));
         let orth = self.wo * ((n + so) + (w + e));
         let sum = if MASKED {
-            let [kne, kse, ksw, knw] = KEEP[(flags >> REMOVED_SHIFT) as usize];
+            let [kne, kse, ksw, knw] = KEEP[removed_of(flags) as usize];
             orth + self.wd * ((nw * knw + ne * kne) + (sw * ksw + se * kse))
         } else {
             orth + self.wd * ((nw + ne) + (sw + se))
@@ -243,11 +320,89 @@ impl Scaled {
         change
     }
 
+    /// [`Self::update`] in a forward pass, predicting the neighbours the pass has not
+    /// reached yet. In Dijkstra's order a cell takes most of its input from the earlier
+    /// neighbours, which this pass has just updated, and the rest from later ones, which
+    /// still hold the last pass's values. In log space an update is invariant to moving
+    /// every neighbour by one factor, so an error that is smooth over a region decays only
+    /// as fast as the correction is carried outward, a few cells a pass, by those stale
+    /// inputs. Taking each later neighbour as moved by the mean factor the earlier ones just
+    /// moved by (weighted by their terms) carries it on in the same pass. At the fixed
+    /// point every factor is 1, so the fixed point is unchanged, and the backward passes,
+    /// which decide when the sweeps stop, stay plain Gauss-Seidel.
+    #[inline(always)]
+    pub(crate) fn update_forward<const MASKED: bool>(
+        &self,
+        p: usize,
+        rescaled: &mut Vec<u32>,
+    ) -> f64 {
+        let flags = self.flags(p);
+        if flags & (GENERAL | TARGET) != 0 {
+            return self.update_general(p, true, rescaled);
+        }
+        let s = self.stride;
+        let row = |q: usize| -> [f64; 3] {
+            let r: &[Slot<[f64; 2]>; 3] = self.values[q - 1..q + 2].try_into().unwrap();
+            // SAFETY: as in `m`.
+            r.each_ref().map(|v| unsafe { (*v.0.get())[0] })
+        };
+        let rises = |q: usize| -> [f64; 3] {
+            let r: &[Slot<[f64; 2]>; 3] = self.values[q - 1..q + 2].try_into().unwrap();
+            // SAFETY: as in `m`.
+            r.each_ref().map(|v| unsafe { (*v.0.get())[1] })
+        };
+        let ([nw, n, ne], [w, here, e], [sw, so, se]) = (row(p - s), row(p), row(p + s));
+        let ([rnw, rn, rne], [rw, _, re], [rsw, rso, rse]) = (rises(p - s), rises(p), rises(p + s));
+        let (wo, wd) = (self.wo, self.wd);
+        let terms = if MASKED {
+            let [kne, kse, ksw, knw] = KEEP[removed_of(flags) as usize];
+            [
+                wo * n,
+                wd * ne * kne,
+                wo * e,
+                wd * se * kse,
+                wo * so,
+                wd * sw * ksw,
+                wo * w,
+                wd * nw * knw,
+            ]
+        } else {
+            [
+                wo * n,
+                wd * ne,
+                wo * e,
+                wd * se,
+                wo * so,
+                wd * sw,
+                wo * w,
+                wd * nw,
+            ]
+        };
+        let moved = [rn, rne, re, rse, rso, rsw, rw, rnw];
+        let later = &LATER[(flags >> LATER_SHIFT) as usize];
+        // Sums as trees: a chain of eight additions each would bound the update by
+        // their latency.
+        let tree = |v: [f64; 8]| ((v[0] + v[4]) + (v[6] + v[2])) + ((v[7] + v[1]) + (v[5] + v[3]));
+        let late = tree(std::array::from_fn(|i| terms[i] * later[i]));
+        let early = tree(std::array::from_fn(|i| terms[i] - terms[i] * later[i]));
+        let early_rise = tree(std::array::from_fn(|i| {
+            (terms[i] - terms[i] * later[i]) * moved[i]
+        }));
+        let sum = early + predicted(early, early_rise) * late;
+        let change = (sum - here).abs() / sum;
+        self.set_m(p, sum);
+        self.set_rise(p, sum / here);
+        if sum >= HIGH {
+            self.lift(p, rescaled);
+        }
+        change
+    }
+
     #[inline(never)]
-    fn update_general(&self, p: usize, rescaled: &mut Vec<u32>) -> f64 {
+    fn update_general(&self, p: usize, forward: bool, rescaled: &mut Vec<u32>) -> f64 {
         let nb = self.neighbours(p);
         let flags = self.flags(p);
-        let removed = flags >> REMOVED_SHIFT;
+        let removed = removed_of(flags);
         // The largest scale among the connected neighbours (a removed one's must not
         // set it: the others would underflow against it).
         let top = (0..8)
@@ -265,10 +420,28 @@ impl Scaled {
         let orth = (term(0) + term(4)) + (term(6) + term(2));
         let diag = (term(7) + term(1)) + (term(5) + term(3));
         let mut sum = self.wo * orth + self.wd * diag;
+        if forward {
+            // As in `update_forward`.
+            let (mut early, mut early_rise, mut late) = (0.0, 0.0, 0.0);
+            for (n, &q) in nb.iter().enumerate() {
+                let t = term(n) * if n % 2 == 0 { self.wo } else { self.wd };
+                if flags >> (LATER_SHIFT + n as u32) & 1 == 1 {
+                    late += t;
+                } else {
+                    early += t;
+                    // SAFETY: as in `m`.
+                    early_rise += t * unsafe { (*self.values[q].0.get())[1] };
+                }
+            }
+            sum = early + predicted(early, early_rise) * late;
+        }
         if flags & TARGET != 0 {
             sum += self.e_over_a * pow2(SPAN.saturating_mul(-top));
         }
         let change = (sum - rel(p)).abs() / sum;
+        if forward {
+            self.set_rise(p, sum / rel(p));
+        }
         let before = self.k(p);
         self.set_m(p, sum);
         self.k[p].store(top, Relaxed);
@@ -300,8 +473,20 @@ impl Scaled {
     }
 }
 
-/// A cell's activity factor, read and written in place by the threads of one level.
-struct Slot(UnsafeCell<f64>);
+/// The factor by which a forward update takes the later neighbours to have moved: the
+/// earlier ones' mean (`1 + early_rise / early`), within `1 / PREDICTION ..
+/// PREDICTION`; 1 without earlier neighbours.
+#[inline(always)]
+fn predicted(early: f64, early_rise: f64) -> f64 {
+    if early > 0.0 {
+        (1.0 + early_rise / early).clamp(1.0 / PREDICTION, PREDICTION)
+    } else {
+        1.0
+    }
+}
+
+/// A cell's activity (or rise), read and written in place by the threads of one level.
+struct Slot<T>(UnsafeCell<T>);
 
 /// A [`Scaled`] grid shared by the threads of [`Levels::sweep_pairs`], which updates the
 /// cells of one depth level at once and no others: an update writes its own cell and
@@ -331,9 +516,9 @@ pub(crate) struct Linear {
 
 /// Gauss-Seidel sweeps of [`Scaled`], forward and back over Dijkstra's `order`, until a
 /// backward pass changes no activity by more than `tolerance`; then `log` is raised to
-/// the result. The iterates start at `log`, a sub-solution, from which they rise
-/// monotonically: `log` stays a sub-solution, and the log-space sweeps after this only
-/// polish it.
+/// the result. The iterates start at `log`, a sub-solution; the forward passes predict
+/// ([`Scaled::update_forward`]), so they may pass the limit on the way, which the
+/// backward passes and the log-space sweeps after this correct.
 ///
 /// The cells are visited not in `order` itself but by their depth in it
 /// ([`crate::levels`]): the same sweeps to the bit, with the cells of one depth in
@@ -373,16 +558,32 @@ pub(crate) fn scaled_sweeps(
     for &p in &cells {
         grid.refresh_flag(p as usize);
     }
+    // Two neighbours never share a depth, and the earlier one has the smaller.
+    grid.set_order(&cells, |p| depth[p]);
     let levels = Levels::new(cells, |p| depth[p as usize]);
     drop(depth);
     let (max, tolerance) = (params.max_sweeps, params.tolerance);
     let shared = Shared(&grid);
     let refresh = |p: u32| shared.grid().refresh_around(p as usize);
     let sweeps = if removed.is_some() {
-        let update = |p: u32, r: &mut Vec<u32>| shared.grid().update::<true>(p as usize, r);
+        let update = |p: u32, forward: bool, r: &mut Vec<u32>| {
+            let grid = shared.grid();
+            if forward {
+                grid.update_forward::<true>(p as usize, r)
+            } else {
+                grid.update::<true>(p as usize, r)
+            }
+        };
         levels.sweep_pairs(threads, max, tolerance, update, refresh)
     } else {
-        let update = |p: u32, r: &mut Vec<u32>| shared.grid().update::<false>(p as usize, r);
+        let update = |p: u32, forward: bool, r: &mut Vec<u32>| {
+            let grid = shared.grid();
+            if forward {
+                grid.update_forward::<false>(p as usize, r)
+            } else {
+                grid.update::<false>(p as usize, r)
+            }
+        };
         levels.sweep_pairs(threads, max, tolerance, update, refresh)
     }
     .sweeps;

@@ -84,12 +84,13 @@ pub struct Swept {
 /// Pairs of passes over the `dirty` positions, at most `max`, until a backward pass moves
 /// no cell by more than `tolerance`. `update(q)` updates the cell at position `q` and
 /// returns how far it has drifted since it last spread (and counts a return above the
-/// tolerance as a spread); `spread(q, dirty)` marks its neighbours.
+/// tolerance as a spread; `forward` tells the passes apart); `spread(q, dirty)` marks its
+/// neighbours.
 pub fn dirty_pairs(
     dirty: &mut Dirty,
     max: u32,
     tolerance: f64,
-    mut update: impl FnMut(usize) -> f64,
+    mut update: impl FnMut(usize, bool) -> f64,
     mut spread: impl FnMut(usize, &mut Dirty),
 ) -> Swept {
     let mut updates = 0;
@@ -97,7 +98,7 @@ pub fn dirty_pairs(
         let mut from = 0;
         while let Some(q) = dirty.take_from(from) {
             updates += 1;
-            if beyond(update(q), tolerance) {
+            if beyond(update(q, true), tolerance) {
                 spread(q, dirty);
             }
             from = q + 1;
@@ -105,7 +106,7 @@ pub fn dirty_pairs(
         let (mut before, mut settled) = (usize::MAX, true);
         while let Some(q) = dirty.take_before(before.min(dirty.words.len() * 64)) {
             updates += 1;
-            if beyond(update(q), tolerance) {
+            if beyond(update(q, false), tolerance) {
                 settled = false;
                 spread(q, dirty);
             }
@@ -157,7 +158,7 @@ mod tests {
                 dirty,
                 100_000,
                 1e-12,
-                |q| {
+                |q, _| {
                     let mut x = x.borrow_mut();
                     if q == 0 || q == n - 1 {
                         return 0.0;

@@ -73,11 +73,7 @@ fn gradient_ascent_crosses_a_1024_map_within_5_percent_of_the_shortest_path() {
     assert!(settle.converged, "{settle:?}");
     // Gauss-Seidel's own count on this map (the README's table): a change of order or
     // of arithmetic in the sweeps shows here first.
-    assert_eq!(
-        (settle.linear_sweeps, settle.sweeps),
-        (363, 1),
-        "{settle:?}"
-    );
+    assert_eq!((settle.linear_sweeps, settle.sweeps), (92, 1), "{settle:?}");
     // The far corner's activity is e^(log), far below f64's smallest number.
     let rc_planner::Activity::Positive { log } = field.get(start) else {
         panic!("no activity reached the start");
