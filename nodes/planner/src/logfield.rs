@@ -72,7 +72,7 @@ use rc_world::{Cell, NEIGHBOURS};
 
 use crate::corners::{self, Corners};
 use crate::field::Sign;
-use crate::levels::sweep_pairs;
+use crate::levels::{Levels, sweep_pairs};
 use crate::params::{MoveTies, ParamError, ShuntingParams};
 use crate::scaled::{Linear, Scaled, scaled_sweeps};
 use crate::worklist::{self, Dirty};
@@ -82,6 +82,15 @@ use crate::worklist::{self, Dirty};
 /// and on a busy machine each meeting of the threads can wait for one the scheduler has
 /// put aside.
 pub const MIN_PARALLEL_CELLS: usize = 1 << 17;
+
+/// A warm re-settle's first pairs of passes over the dirty cells, which find the region
+/// the change reaches.
+const FINDING_PAIRS: u32 = 2;
+/// At most this many pairs of full sweeps over that region then (measured at 1024 x
+/// 1024 after a block appeared, `examples/warm_settle`: 0, 8, 16, 24 and 40 pairs took the
+/// re-settle 693, 566, 474, 435 and 457 ms; at 256 x 256, 24 pairs took 27-29 ms against
+/// 34-37). On one thread: the region's depth levels are short, and two gained nothing.
+const REGION_PAIRS: u32 = 24;
 
 /// Eq. 1's steady state on a grid, as log-activities.
 #[derive(Clone, Debug, PartialEq)]
@@ -328,8 +337,6 @@ impl LogField {
             }
         };
         grid.set_order(&bordered, |p| position_of[p]);
-        let mut touched = vec![false; grid.len()];
-        let mut rescaled = Vec::new();
         let mut dirty = Dirty::new(n);
         seed(&mut dirty);
         // A tenth of the tolerance: a cell skipped because no neighbour drifted is not
@@ -337,52 +344,72 @@ impl LogField {
         // point came out about ten times less accurate than a cold settle's (1.2e-6 in log
         // against 9e-8 on a 63 x 63 maze; a tenth: 1.3e-7).
         let (max, tolerance) = (params.max_sweeps, params.tolerance * 0.1);
-        // Each cell's value when it last dirtied its neighbours: a cell spreads when it
-        // has drifted from it by more than the tolerance, however small its steps, so
-        // no neighbour's input is ever staler than the tolerance.
-        let mut spread_at: Vec<(f64, i32)> =
-            (0..grid.len()).map(|p| (grid.m(p), grid.k(p))).collect();
-        // The cells the current forward pass moved: the next one must see as unmoved those
-        // it does not reach (`Scaled::update_forward`).
-        let mut moved: Vec<u32> = Vec::new();
-        let mut forward_pass = false;
-        let linear = {
-            let mut update = |q: usize, forward: bool| {
+        let mut passes = WarmPasses::new(&grid, tolerance);
+        let masked = removed.is_some();
+        let worklist = |dirty: &mut Dirty, passes: &mut WarmPasses, max: u32| {
+            let update = |q: usize, forward: bool| {
                 let p = bordered[q] as usize;
-                if grid.m(p) == 0.0 {
-                    return 0.0;
-                }
-                touched[p] = true;
-                if forward && !forward_pass {
-                    moved.drain(..).for_each(|c| grid.forget_rise(c as usize));
-                }
-                forward_pass = forward;
-                match (forward, removed.is_some()) {
-                    (true, true) => grid.update_forward::<true>(p, &mut rescaled),
-                    (true, false) => grid.update_forward::<false>(p, &mut rescaled),
-                    (false, true) => grid.update::<true>(p, &mut rescaled),
-                    (false, false) => grid.update::<false>(p, &mut rescaled),
-                };
-                if forward {
-                    moved.push(p as u32);
-                }
-                for r in rescaled.drain(..) {
-                    grid.refresh_around(r as usize);
-                }
-                let (m, k) = spread_at[p];
-                let drift = if k == grid.k(p) {
-                    (grid.m(p) - m).abs() / grid.m(p)
+                if masked {
+                    passes.update::<true>(&grid, p, forward)
                 } else {
-                    1.0
-                };
-                if worklist::beyond(drift, tolerance) {
-                    spread_at[p] = (grid.m(p), grid.k(p));
+                    passes.update::<false>(&grid, p, forward)
                 }
-                drift
             };
-            worklist::dirty_pairs(&mut dirty, max, tolerance, &mut update, spread_bordered)
+            worklist::dirty_pairs(dirty, max, tolerance, update, spread_bordered)
         };
-        drop(spread_at);
+        // The first passes find the region the change reaches (with the forward passes'
+        // prediction, nearly all of it in the first pair); full sweeps over that region
+        // by depth level then cost an update about a third of what the worklist's does,
+        // which needs a few dozen pairs in which nearly every cell of the region moves;
+        // the worklist takes the tail, where few do, and stops only as it does.
+        let linear = {
+            let first = worklist(&mut dirty, &mut passes, FINDING_PAIRS.min(max));
+            if first.converged {
+                first
+            } else {
+                let region: Vec<u32> = bordered
+                    .iter()
+                    .copied()
+                    .filter(|&p| passes.touched[p as usize])
+                    .collect();
+                let mut depth = vec![0u32; grid.len()];
+                for &p in &region {
+                    let p = p as usize;
+                    depth[p] = grid
+                        .neighbours(p)
+                        .iter()
+                        .filter(|&&r| passes.touched[r] && position_of[r] < position_of[p])
+                        .map(|&r| depth[r] + 1)
+                        .max()
+                        .unwrap_or(0);
+                }
+                let levels = Levels::new(region.clone(), |p| depth[p as usize]);
+                let region_max = REGION_PAIRS.min(max.saturating_sub(first.pairs));
+                let swept = grid.sweep_levels(&levels, 1, region_max, tolerance, masked);
+                // Every cell of the region and each neighbour is dirty again, so nothing
+                // the sweeps moved goes unchecked; and the worklist's forward passes see
+                // the region as unmoved until they move it.
+                for &p in &region {
+                    grid.forget_rise(p as usize);
+                    let q = position_of[p as usize] as usize;
+                    dirty.insert(q);
+                    spread_bordered(q, &mut dirty);
+                }
+                let rest = worklist(
+                    &mut dirty,
+                    &mut passes,
+                    max.saturating_sub(first.pairs + swept.sweeps),
+                );
+                worklist::Swept {
+                    pairs: first.pairs + swept.sweeps + rest.pairs,
+                    updates: first.updates
+                        + 2 * swept.sweeps as u64 * region.len() as u64
+                        + rest.updates,
+                    converged: rest.converged,
+                }
+            }
+        };
+        let touched = passes.touched;
         let (mut low, mut high) = (i32::MAX, i32::MIN);
         let touched: Vec<usize> = (0..n).filter(|&i| touched[grid.at(i, w)]).collect();
         for &i in &touched {
@@ -686,6 +713,68 @@ impl LogRule {
         } else {
             (new - old).abs()
         }
+    }
+}
+
+/// The state of a warm re-settle's linear passes over the dirty cells.
+struct WarmPasses {
+    tolerance: f64,
+    /// The cells updated so far.
+    touched: Vec<bool>,
+    /// The cells the current forward pass moved: the next one must see as unmoved those
+    /// it does not reach (`Scaled::update_forward`).
+    moved: Vec<u32>,
+    forward_pass: bool,
+    /// Each cell's value when it last dirtied its neighbours: a cell spreads when it
+    /// has drifted from it by more than the tolerance, however small its steps, so
+    /// no neighbour's input is ever staler than the tolerance.
+    spread_at: Vec<(f64, i32)>,
+    rescaled: Vec<u32>,
+}
+
+impl WarmPasses {
+    fn new(grid: &Scaled, tolerance: f64) -> WarmPasses {
+        WarmPasses {
+            tolerance,
+            touched: vec![false; grid.len()],
+            moved: Vec::new(),
+            forward_pass: false,
+            spread_at: (0..grid.len()).map(|p| (grid.m(p), grid.k(p))).collect(),
+            rescaled: Vec::new(),
+        }
+    }
+
+    /// Updates bordered cell `p`; returns how far it has drifted since it last spread.
+    fn update<const MASKED: bool>(&mut self, grid: &Scaled, p: usize, forward: bool) -> f64 {
+        if grid.m(p) == 0.0 {
+            return 0.0;
+        }
+        self.touched[p] = true;
+        if forward && !self.forward_pass {
+            self.moved
+                .drain(..)
+                .for_each(|c| grid.forget_rise(c as usize));
+        }
+        self.forward_pass = forward;
+        if forward {
+            grid.update_forward::<MASKED>(p, &mut self.rescaled);
+            self.moved.push(p as u32);
+        } else {
+            grid.update::<MASKED>(p, &mut self.rescaled);
+        }
+        for r in self.rescaled.drain(..) {
+            grid.refresh_around(r as usize);
+        }
+        let (m, k) = self.spread_at[p];
+        let drift = if k == grid.k(p) {
+            (grid.m(p) - m).abs() / grid.m(p)
+        } else {
+            1.0
+        };
+        if worklist::beyond(drift, self.tolerance) {
+            self.spread_at[p] = (grid.m(p), grid.k(p));
+        }
+        drift
     }
 }
 

@@ -5,6 +5,7 @@ use std::cell::UnsafeCell;
 use std::sync::atomic::Ordering::Relaxed;
 use std::sync::atomic::{AtomicI32, AtomicU16};
 
+use crate::field::Settle;
 use crate::field::Sign;
 use crate::levels::Levels;
 use crate::params::ShuntingParams;
@@ -485,6 +486,37 @@ fn predicted(early: f64, early_rise: f64) -> f64 {
     }
 }
 
+impl Scaled {
+    /// Sweep pairs over `levels` (cells of this grid) on `threads` threads, forward passes
+    /// predicting ([`Self::update_forward`]), until a backward pass changes no cell by
+    /// more than `tolerance`; `masked`: some cells have removed diagonals.
+    pub(crate) fn sweep_levels(
+        &self,
+        levels: &Levels,
+        threads: usize,
+        max: u32,
+        tolerance: f64,
+        masked: bool,
+    ) -> Settle {
+        let shared = Shared(self);
+        let refresh = |p: u32| shared.grid().refresh_around(p as usize);
+        fn step<const MASKED: bool>(grid: &Scaled, p: u32, forward: bool, r: &mut Vec<u32>) -> f64 {
+            if forward {
+                grid.update_forward::<MASKED>(p as usize, r)
+            } else {
+                grid.update::<MASKED>(p as usize, r)
+            }
+        }
+        if masked {
+            let update = |p, forward, r: &mut Vec<u32>| step::<true>(shared.grid(), p, forward, r);
+            levels.sweep_pairs(threads, max, tolerance, update, refresh)
+        } else {
+            let update = |p, forward, r: &mut Vec<u32>| step::<false>(shared.grid(), p, forward, r);
+            levels.sweep_pairs(threads, max, tolerance, update, refresh)
+        }
+    }
+}
+
 /// A cell's activity (or rise), read and written in place by the threads of one level.
 struct Slot<T>(UnsafeCell<T>);
 
@@ -495,7 +527,8 @@ struct Slot<T>(UnsafeCell<T>);
 /// another thread reads it.
 struct Shared<'a>(&'a Scaled);
 
-// SAFETY: the sharing rule above; `scaled_sweeps` hands it only to `Levels::sweep_pairs`.
+// SAFETY: the sharing rule above; `Scaled::sweep_levels` hands it only to
+// `Levels::sweep_pairs`.
 unsafe impl Sync for Shared<'_> {}
 
 impl Shared<'_> {
@@ -563,30 +596,9 @@ pub(crate) fn scaled_sweeps(
     let levels = Levels::new(cells, |p| depth[p as usize]);
     drop(depth);
     let (max, tolerance) = (params.max_sweeps, params.tolerance);
-    let shared = Shared(&grid);
-    let refresh = |p: u32| shared.grid().refresh_around(p as usize);
-    let sweeps = if removed.is_some() {
-        let update = |p: u32, forward: bool, r: &mut Vec<u32>| {
-            let grid = shared.grid();
-            if forward {
-                grid.update_forward::<true>(p as usize, r)
-            } else {
-                grid.update::<true>(p as usize, r)
-            }
-        };
-        levels.sweep_pairs(threads, max, tolerance, update, refresh)
-    } else {
-        let update = |p: u32, forward: bool, r: &mut Vec<u32>| {
-            let grid = shared.grid();
-            if forward {
-                grid.update_forward::<false>(p as usize, r)
-            } else {
-                grid.update::<false>(p as usize, r)
-            }
-        };
-        levels.sweep_pairs(threads, max, tolerance, update, refresh)
-    }
-    .sweeps;
+    let sweeps = grid
+        .sweep_levels(&levels, threads, max, tolerance, removed.is_some())
+        .sweeps;
     let (mut low, mut high) = (i32::MAX, i32::MIN);
     for &p in levels.cells() {
         let p = p as usize;
