@@ -227,8 +227,9 @@ impl LogField {
     /// ([`crate::worklist`]), in the new map's Dijkstra order (the old order would carry
     /// the correction against the flow: in a maze whose corridor a block cuts, twenty
     /// times the sweeps): the changed cells and their neighbours first, then whatever
-    /// moves by more than the tolerance spreads to its neighbours. `None` when the
-    /// targets changed.
+    /// moves by more than the tolerance spreads to its neighbours; after the first
+    /// passes, full sweeps by depth level over the region they reached (cheaper an
+    /// update), then the worklist again for the tail. `None` when the targets changed.
     fn resettle_locally(
         &self,
         params: &ShuntingParams,
