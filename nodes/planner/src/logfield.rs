@@ -368,29 +368,14 @@ impl LogField {
             if first.converged {
                 first
             } else {
-                let region: Vec<u32> = bordered
-                    .iter()
-                    .copied()
-                    .filter(|&p| passes.touched[p as usize])
-                    .collect();
-                let mut depth = vec![0u32; grid.len()];
-                for &p in &region {
-                    let p = p as usize;
-                    depth[p] = grid
-                        .neighbours(p)
-                        .iter()
-                        .filter(|&&r| passes.touched[r] && position_of[r] < position_of[p])
-                        .map(|&r| depth[r] + 1)
-                        .max()
-                        .unwrap_or(0);
-                }
-                let levels = Levels::new(region.clone(), |p| depth[p as usize]);
+                let levels = region_levels(&grid, &bordered, &position_of, &passes.touched);
+                let region = levels.cells();
                 let region_max = REGION_PAIRS.min(max.saturating_sub(first.pairs));
                 let swept = grid.sweep_levels(&levels, 1, region_max, tolerance, masked);
                 // Every cell of the region and each neighbour is dirty again, so nothing
                 // the sweeps moved goes unchecked; and the worklist's forward passes see
                 // the region as unmoved until they move it.
-                for &p in &region {
+                for &p in region {
                     grid.forget_rise(p as usize);
                     let q = position_of[p as usize] as usize;
                     dirty.insert(q);
@@ -715,6 +700,29 @@ impl LogRule {
             (new - old).abs()
         }
     }
+}
+
+/// The `touched` cells of `grid` by depth level, their depths taken among themselves in
+/// the sweep order (`bordered` by position, `position_of` by bordered cell): a sweep of
+/// them alone in that order.
+fn region_levels(grid: &Scaled, bordered: &[u32], position_of: &[u32], touched: &[bool]) -> Levels {
+    let region: Vec<u32> = bordered
+        .iter()
+        .copied()
+        .filter(|&p| touched[p as usize])
+        .collect();
+    let mut depth = vec![0u32; grid.len()];
+    for &p in &region {
+        let p = p as usize;
+        depth[p] = grid
+            .neighbours(p)
+            .iter()
+            .filter(|&&r| touched[r] && position_of[r] < position_of[p])
+            .map(|&r| depth[r] + 1)
+            .max()
+            .unwrap_or(0);
+    }
+    Levels::new(region, |p| depth[p as usize])
 }
 
 /// The state of a warm re-settle's linear passes over the dirty cells.

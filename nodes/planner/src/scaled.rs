@@ -42,23 +42,27 @@ const TARGET: u16 = 2;
 /// [`crate::Corners::Avoid`] removed (neighbours `NEIGHBOURS[1]`, `[3]`, `[5]`, `[7]`).
 const REMOVED_SHIFT: u32 = 4;
 
-/// The factors of the diagonal terms NE, SE, SW, NW for each set of removed diagonals:
-/// 0 for a removed one, else 1 (exact: a term times 1 is the term).
-const KEEP: [[f64; 4]; 16] = {
-    let mut t = [[1.0; 4]; 16];
+/// For each mask of `B` bits (`N` = 2^B of them), a factor per bit: `set` where the bit
+/// is set, `clear` where not.
+const fn bit_factors<const B: usize, const N: usize>(set: f64, clear: f64) -> [[f64; B]; N] {
+    let mut t = [[clear; B]; N];
     let mut i = 0;
-    while i < 16 {
+    while i < N {
         let mut b = 0;
-        while b < 4 {
+        while b < B {
             if i >> b & 1 == 1 {
-                t[i][b] = 0.0;
+                t[i][b] = set;
             }
             b += 1;
         }
         i += 1;
     }
     t
-};
+}
+
+/// The factors of the diagonal terms NE, SE, SW, NW for each set of removed diagonals:
+/// 0 for a removed one, else 1 (exact: a term times 1 is the term).
+const KEEP: [[f64; 4]; 16] = bit_factors(0.0, 1.0);
 
 /// A forward pass predicts that a neighbour it has not reached yet will move as the ones
 /// it has (see [`Scaled::update_forward`]), by a factor kept within `1 / PREDICTION` ..
@@ -68,21 +72,7 @@ const PREDICTION: f64 = 4.0;
 
 /// For each mask of later neighbours ([`rc_world::NEIGHBOURS`] order, bit `n` for
 /// neighbour `n`), each neighbour's factor: 1 for a later one, else 0.
-const LATER: [[f64; 8]; 256] = {
-    let mut t = [[0.0; 8]; 256];
-    let mut i = 0;
-    while i < 256 {
-        let mut b = 0;
-        while b < 8 {
-            if i >> b & 1 == 1 {
-                t[i][b] = 1.0;
-            }
-            b += 1;
-        }
-        i += 1;
-    }
-    t
-};
+const LATER: [[f64; 8]; 256] = bit_factors(1.0, 0.0);
 
 /// Bits 8 to 15: the neighbours after the cell in the sweep order (bit `8 + n` for
 /// neighbour `n`).
@@ -634,6 +624,14 @@ mod tests {
             let q = p as isize + dy as isize * 12 + dx as isize;
             assert_eq!(grid.neighbours(p)[slot], q as usize, "slot {slot}");
         }
+    }
+
+    #[test]
+    fn the_factor_tables_follow_the_bits() {
+        assert_eq!(KEEP[0b0101], [0.0, 1.0, 0.0, 1.0]);
+        assert_eq!(KEEP[0], [1.0; 4]);
+        assert_eq!(LATER[0b1000_0001], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(LATER[0xff], [1.0; 8]);
     }
 
     #[test]
