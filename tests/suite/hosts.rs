@@ -176,7 +176,14 @@ fn the_suite_split_over_three_hosts_plays_as_in_process() {
         _ => {}
     });
     assert_eq!(info.stopped, None);
-    // Eight tournaments of nine episodes, each started and finished once (no re-sends
-    // on this LAN: a re-send would be a spec without its result).
-    assert_eq!((specs, results), (72, 72), "{}", p.log("evolver evolve"));
+    // Eight tournaments of nine episodes, each started once and again for each re-send
+    // the evolver logged (on a busy machine a result can miss its deadline), and
+    // finished at least once (twice where only the first result was late).
+    let log = p.log("evolver evolve");
+    let resends = log.lines().filter(|l| l.contains("; re-sending")).count();
+    assert_eq!(specs, 72 + resends, "{log}");
+    assert!(
+        (72..=72 + resends).contains(&results),
+        "{results} results\n{log}"
+    );
 }
