@@ -765,11 +765,9 @@ impl WarmPasses {
                 .for_each(|c| grid.forget_rise(c as usize));
         }
         self.forward_pass = forward;
+        grid.update_in_pass::<MASKED>(p, forward, &mut self.rescaled);
         if forward {
-            grid.update_forward::<MASKED>(p, &mut self.rescaled);
             self.moved.push(p as u32);
-        } else {
-            grid.update::<MASKED>(p, &mut self.rescaled);
         }
         for r in self.rescaled.drain(..) {
             grid.refresh_around(r as usize);

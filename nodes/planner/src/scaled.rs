@@ -5,8 +5,7 @@ use std::cell::UnsafeCell;
 use std::sync::atomic::Ordering::Relaxed;
 use std::sync::atomic::{AtomicI32, AtomicU16};
 
-use crate::field::Settle;
-use crate::field::Sign;
+use crate::field::{Settle, Sign};
 use crate::levels::Levels;
 use crate::params::ShuntingParams;
 
@@ -277,6 +276,30 @@ impl Scaled {
         }
     }
 
+    /// Part `part` (0: `m`, 1: the rise) of cells `q - 1 ..= q + 1`: a row of a cell's
+    /// neighbourhood, bounds-checked once.
+    #[inline(always)]
+    fn row(&self, q: usize, part: usize) -> [f64; 3] {
+        let r: &[Slot<[f64; 2]>; 3] = self.values[q - 1..q + 2].try_into().unwrap();
+        // SAFETY: as in `m`.
+        r.each_ref().map(|v| unsafe { (*v.0.get())[part] })
+    }
+
+    /// [`Self::update_forward`] in a forward pass, else [`Self::update`].
+    #[inline(always)]
+    pub(crate) fn update_in_pass<const MASKED: bool>(
+        &self,
+        p: usize,
+        forward: bool,
+        rescaled: &mut Vec<u32>,
+    ) -> f64 {
+        if forward {
+            self.update_forward::<MASKED>(p, rescaled)
+        } else {
+            self.update::<MASKED>(p, rescaled)
+        }
+    }
+
     /// One Gauss-Seidel update of cell p; returns the relative change of its activity,
     /// and names p in `rescaled` if its scale changed (then the flags around it need
     /// [`Self::refresh_around`] before a neighbour's update). `MASKED`: some cells have
@@ -289,12 +312,7 @@ impl Scaled {
             return self.update_general(p, false, rescaled);
         }
         let s = self.stride;
-        // Three rows of three, each bounds-checked once.
-        let row = |q: usize| -> [f64; 3] {
-            let r: &[Slot<[f64; 2]>; 3] = self.values[q - 1..q + 2].try_into().unwrap();
-            // SAFETY: as in `m`.
-            r.each_ref().map(|v| unsafe { (*v.0.get())[0] })
-        };
+        let row = |q| self.row(q, 0);
         let ([nw, n, ne], [w, here, e], [sw, so, se]) = (row(p - s), row(p), row(p + s));
         let orth = self.wo * ((n + so) + (w + e));
         let sum = if MASKED {
@@ -332,16 +350,7 @@ impl Scaled {
             return self.update_general(p, true, rescaled);
         }
         let s = self.stride;
-        let row = |q: usize| -> [f64; 3] {
-            let r: &[Slot<[f64; 2]>; 3] = self.values[q - 1..q + 2].try_into().unwrap();
-            // SAFETY: as in `m`.
-            r.each_ref().map(|v| unsafe { (*v.0.get())[0] })
-        };
-        let rises = |q: usize| -> [f64; 3] {
-            let r: &[Slot<[f64; 2]>; 3] = self.values[q - 1..q + 2].try_into().unwrap();
-            // SAFETY: as in `m`.
-            r.each_ref().map(|v| unsafe { (*v.0.get())[1] })
-        };
+        let (row, rises) = (|q| self.row(q, 0), |q| self.row(q, 1));
         let ([nw, n, ne], [w, here, e], [sw, so, se]) = (row(p - s), row(p), row(p + s));
         let ([rnw, rn, rne], [rw, _, re], [rsw, rso, rse]) = (rises(p - s), rises(p), rises(p + s));
         let (wo, wd) = (self.wo, self.wd);
@@ -490,18 +499,17 @@ impl Scaled {
     ) -> Settle {
         let shared = Shared(self);
         let refresh = |p: u32| shared.grid().refresh_around(p as usize);
-        fn step<const MASKED: bool>(grid: &Scaled, p: u32, forward: bool, r: &mut Vec<u32>) -> f64 {
-            if forward {
-                grid.update_forward::<MASKED>(p as usize, r)
-            } else {
-                grid.update::<MASKED>(p as usize, r)
-            }
-        }
         if masked {
-            let update = |p, forward, r: &mut Vec<u32>| step::<true>(shared.grid(), p, forward, r);
+            let update = |p: u32, forward, r: &mut Vec<u32>| {
+                shared.grid().update_in_pass::<true>(p as usize, forward, r)
+            };
             levels.sweep_pairs(threads, max, tolerance, update, refresh)
         } else {
-            let update = |p, forward, r: &mut Vec<u32>| step::<false>(shared.grid(), p, forward, r);
+            let update = |p: u32, forward, r: &mut Vec<u32>| {
+                shared
+                    .grid()
+                    .update_in_pass::<false>(p as usize, forward, r)
+            };
             levels.sweep_pairs(threads, max, tolerance, update, refresh)
         }
     }
