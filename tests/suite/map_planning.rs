@@ -87,6 +87,11 @@ fn session(label: &str, domain: u16, ns: &str, planner_args: &[&str]) -> Session
         .args(["--ros-args", "-r", &format!("__ns:={ns}")])
         .args(planner_args);
     p.spawn("planner", planner);
+    test_node(p, ns)
+}
+
+/// The test's own node in namespace `ns` on `p`'s domain, beside `p`'s processes.
+fn test_node(p: Procs, ns: &str) -> Session {
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
@@ -375,6 +380,67 @@ fn a_1024_map_goes_over_the_wire_and_is_planned() {
     assert_eq!(want.poses.len(), 1169);
     let got = plan_over_topics(88, &big, start, goal, "wavefront");
     assert_eq!(unstamped(got), want);
+}
+
+/// The RC task's answers never wait for map planning: while the planner settles the
+/// shunting field of a 1024 x 1024 map (it says so as it starts, and says again when it
+/// has a plan), the world, the decision node and the same planner play a demo's
+/// episodes over topics, step for step as in process, and the demo ends with the plan
+/// still to come.
+#[test]
+fn the_rc_task_is_answered_while_a_large_map_settles() {
+    let mut p = Procs::new("map-planning-busy", 94);
+    p.suite();
+    let s = test_node(p, "/");
+    let (mut p, runtime, mut node) = (s.p, s.runtime, s.node);
+    let free: Vec<(usize, usize)> = (0..3)
+        .flat_map(|x| (0..3).map(move |y| (x, y)))
+        .flat_map(|(x, y)| [(x, y), (1023 - x, 1023 - y)])
+        .collect();
+    let big = random_map(1024, 1024, &free);
+    let frame = MapFrame::from_msg(&big, &OccupancyRules::default()).unwrap();
+    let (start, goal) = (
+        frame.pose_of(rc_world::Cell::new(0, 0)),
+        frame.pose_of(rc_world::Cell::new(1023, 1023)),
+    );
+    let settling = "INFO rc_ros::node: settling: the shunting field on the 1024 x 1024 map";
+    let planned = "INFO rc_ros::node: plan: ";
+    runtime.block_on(async {
+        let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
+        let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
+        let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
+        let n = node.node();
+        timeout("planner subscribing to goal_pose", async {
+            while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        })
+        .await;
+        maps.publish(big).unwrap();
+        starts.publish(stamped(start)).unwrap();
+        map_taken(&p).await;
+        tokio::time::sleep(Duration::from_millis(300)).await;
+        goals.publish(stamped(goal)).unwrap();
+        timeout("the planner's settling line", async {
+            while !p.log("planner").contains(settling) {
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        })
+        .await;
+    });
+    let out = p.dir.join("demo.jsonl");
+    let mut cmd = p.command("evolver_node");
+    cmd.args(["demo", "--seed", "1", "--json"]).arg(&out);
+    p.run_ok("evolver demo", cmd, 2 * Duration::from_secs(60));
+    let log = p.log("planner");
+    assert!(
+        !log.contains(planned),
+        "the settle ended before the demo, which proves nothing: make the map larger\n{log}"
+    );
+    assert_eq!(
+        rc_suite_tests::json_lines(&out),
+        rc_suite_tests::demo_lines(&rc_decision::Genome::bridge_builder(), 1)
+    );
 }
 
 /// How the planner had the field of each of its first `n` plans on `goal_pose`, from

@@ -69,6 +69,14 @@ const KEEP: [[f64; 4]; 16] = bit_factors(0.0, 1.0);
 /// by many orders, and such a prediction overshoots and oscillates.
 const PREDICTION: f64 = 4.0;
 
+/// The share of the earlier neighbours' mean rise that a forward update predicts for the
+/// later ones. At 1 a rise is carried downstream undamped (a cell that takes its
+/// earlier neighbours' mean passes it on whole), so a disturbance anywhere reaches the
+/// map's far side every forward pass, fanning out, and the backward pass must undo it:
+/// at 4096 x 4096 wedges of about 640,000 cells stayed unsettled for over a thousand
+/// pairs. At 0.9 a disturbance fades within a few dozen cells (decision record 0008).
+const DAMPING: f64 = 0.9;
+
 /// For each mask of later neighbours ([`rc_world::NEIGHBOURS`] order, bit `n` for
 /// neighbour `n`), each neighbour's factor: 1 for a later one, else 0.
 const LATER: [[f64; 8]; 256] = bit_factors(1.0, 0.0);
@@ -474,12 +482,12 @@ impl Scaled {
 }
 
 /// The factor by which a forward update takes the later neighbours to have moved: the
-/// earlier ones' mean (`1 + early_rise / early`), within `1 / PREDICTION ..
-/// PREDICTION`; 1 without earlier neighbours.
+/// earlier ones' mean, damped (`1 + DAMPING * early_rise / early`), within
+/// `1 / PREDICTION .. PREDICTION`; 1 without earlier neighbours.
 #[inline(always)]
 fn predicted(early: f64, early_rise: f64) -> f64 {
     if early > 0.0 {
-        (1.0 + early_rise / early).clamp(1.0 / PREDICTION, PREDICTION)
+        (1.0 + DAMPING * early_rise / early).clamp(1.0 / PREDICTION, PREDICTION)
     } else {
         1.0
     }

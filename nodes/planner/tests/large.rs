@@ -2,8 +2,8 @@
 //! the start in the other. The linear field underflows to exactly 0 long before the far
 //! corner; the log-space field does not, and gradient ascent on it reaches the target
 //! along a path at most 1.05 times the shortest 8-connected path (measured: 1471.8
-//! against 1463.7, 1.0055x, after a settle of 363 + 1 sweep pairs, about 4 s in release
-//! and 5 s in the test profile on one core here).
+//! against 1463.7, 1.0055x, after a settle of 94 + 1 sweep pairs, about 5 s in the test
+//! profile on one core here).
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -73,7 +73,7 @@ fn gradient_ascent_crosses_a_1024_map_within_5_percent_of_the_shortest_path() {
     assert!(settle.converged, "{settle:?}");
     // Gauss-Seidel's own count on this map (the README's table): a change of order or
     // of arithmetic in the sweeps shows here first.
-    assert_eq!((settle.linear_sweeps, settle.sweeps), (92, 1), "{settle:?}");
+    assert_eq!((settle.linear_sweeps, settle.sweeps), (94, 1), "{settle:?}");
     // The far corner's activity is e^(log), far below f64's smallest number.
     let rc_planner::Activity::Positive { log } = field.get(start) else {
         panic!("no activity reached the start");

@@ -26,9 +26,9 @@ mod map_planning;
 #[command(name = "planner_node", version)]
 struct Cli {}
 
-/// The method's parameter value (`shunting`, `wavefront`).
-fn settings_method(settings: &PlannerSettings) -> String {
-    serde_json::to_value(settings.method)
+/// A method's parameter value (`shunting`, `wavefront`), from its serde name.
+fn method_name(kind: rc_planner::PlannerKind) -> String {
+    serde_json::to_value(kind)
         .ok()
         .and_then(|v| v.as_str().map(String::from))
         .unwrap_or_default()
@@ -59,7 +59,7 @@ async fn run() -> Result<()> {
     let mut decisions = pin!(decisions.async_stream());
     let mut states = pin!(states.async_stream());
     let mut stop = pin!(shutdown_signal());
-    node.info(&format!("planner ready ({})", settings_method(&settings)));
+    node.info(&format!("planner ready ({})", method_name(settings.method)));
     loop {
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }

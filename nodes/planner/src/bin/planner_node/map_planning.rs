@@ -257,6 +257,16 @@ impl State {
             }
             previous => {
                 let previous = previous.map(|(_, settled)| settled.clone());
+                // Said before it starts: a cold settle of a large map takes seconds to
+                // minutes, and the line after it says how it went.
+                self.info(format!(
+                    "settling: the {} field on the {} x {} map for the goal at ({:.2}, {:.2})",
+                    super::method_name(kind),
+                    map.grid.width,
+                    map.grid.height,
+                    goal.position.x,
+                    goal.position.y
+                ));
                 let params = self.settings.shunting;
                 let (m, t) = (map.clone(), Instant::now());
                 let (field, how) = tokio::task::spawn_blocking(move || {
