@@ -359,8 +359,9 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
 
 /// A real-size map (1024 x 1024, 1 MB of occupancy) through the wire: the wavefront's
 /// path from corner to corner on `plan` (1,169 poses, about 85 KB) is the one planned in
-/// process. (The shunting field settles such a map in about 45 s, too slow for CI:
-/// `nodes/planner/tests/large.rs` measures it.)
+/// process. (The shunting field of such a map takes seconds in a release build and far
+/// longer in the debug build these tests run: `nodes/planner/tests/large.rs` settles
+/// one, and `the_rc_task_is_answered_while_a_large_map_settles` makes use of the wait.)
 #[test]
 fn a_1024_map_goes_over_the_wire_and_is_planned() {
     // Three by three free at both corners: without corner cutting, a corner cell can be

@@ -42,9 +42,10 @@
 //!    scale steps take each term relative to the largest scale around them. So nothing
 //!    underflows or overflows, and on these cells this is the log-space iteration step
 //!    for step (the same equations, rescaled by powers of two). Each forward pass
-//!    takes the neighbours it has not reached yet as moved by the factor the ones it
-//!    has just moved by (`Scaled::update_forward`), which carries a correction across
-//!    the map in a few passes instead of a few cells a pass; the backward passes, which
+//!    takes the neighbours it has not reached yet as risen by nine tenths of what the
+//!    ones it has just updated rose by (`Scaled::update_forward`), which carries a
+//!    correction across the map in a few passes instead of a few cells a pass (undamped,
+//!    it carried disturbances across too); the backward passes, which
 //!    decide when to stop, are plain. Holding the obstacles at no activity keeps the
 //!    limit below Eq. 1's fixed point.
 //! 3. Gauss-Seidel sweeps of the log-space equations over all cells, in the same order
@@ -56,7 +57,7 @@
 //!
 //! # Cost
 //!
-//! The sweeps needed grow with the grid (`examples/large_settle.rs` prints them; 92
+//! The sweeps needed grow with the grid (`examples/large_settle.rs` prints them; 94
 //! sweep pairs at 1024 with corners cut, where plain Gauss-Seidel needed 363), and this
 //! module controls the cost of a sweep (step 2 is in `crate::scaled`, and runs on
 //! several threads by depth level, `crate::levels`, with the same result to the bit).
