@@ -343,10 +343,11 @@ impl Scaled {
     /// still hold the last pass's values. In log space an update is invariant to moving
     /// every neighbour by one factor, so an error that is smooth over a region decays only
     /// as fast as the correction is carried outward, a few cells a pass, by those stale
-    /// inputs. Taking each later neighbour as moved by the mean factor the earlier ones just
-    /// moved by (weighted by their terms; damped, [`DAMPING`]) carries it on in the same pass. At the fixed
-    /// point every factor is 1, so the fixed point is unchanged, and the backward passes,
-    /// which decide when the sweeps stop, stay plain Gauss-Seidel.
+    /// inputs. Taking each later neighbour as moved by the mean factor the earlier ones
+    /// just moved by (weighted by their terms, and damped: [`DAMPING`]) carries it on in
+    /// the same pass. At the fixed point every factor is 1, so the fixed point is
+    /// unchanged, and the backward passes, which decide when the sweeps stop, stay plain
+    /// Gauss-Seidel.
     #[inline(always)]
     pub(crate) fn update_forward<const MASKED: bool>(
         &self,
