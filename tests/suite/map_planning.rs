@@ -20,6 +20,7 @@ use rc_msgs::standard::std_msgs::Header;
 use rc_planner::PlannerKind;
 use rc_planner::occupancy::{MapFrame, OccupancyRules};
 use rc_ros::action::{Client, Wire};
+use rc_ros::ros2_client::Publisher;
 use rc_ros::{RosArgs, SuiteNode};
 use rc_suite_tests::Procs;
 use rc_suite_tests::maps::{cell_pose as at, map_json, map_plan, path_json, random_map, xy};
@@ -364,19 +365,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
 /// one, and `the_rc_task_is_answered_while_a_large_map_settles` makes use of the wait.)
 #[test]
 fn a_1024_map_goes_over_the_wire_and_is_planned() {
-    // Three by three free at both corners: without corner cutting, a corner cell can be
-    // boxed in by diagonal obstacles (this map's far corner is, with two free cells
-    // beside it).
-    let free: Vec<(usize, usize)> = (0..3)
-        .flat_map(|x| (0..3).map(move |y| (x, y)))
-        .flat_map(|(x, y)| [(x, y), (1023 - x, 1023 - y)])
-        .collect();
-    let big = random_map(1024, 1024, &free);
-    let frame = MapFrame::from_msg(&big, &OccupancyRules::default()).unwrap();
-    let (start, goal) = (
-        frame.pose_of(rc_world::Cell::new(0, 0)),
-        frame.pose_of(rc_world::Cell::new(1023, 1023)),
-    );
+    let (big, start, goal) = corner_to_corner_1024();
     let want = planned_on(&big, PlannerKind::Wavefront, &start, &goal).unwrap();
     assert_eq!(want.poses.len(), 1169);
     let got = plan_over_topics(88, &big, start, goal, "wavefront");
@@ -394,40 +383,18 @@ fn the_rc_task_is_answered_while_a_large_map_settles() {
     p.suite();
     let s = test_node(p, "/");
     let (mut p, runtime, mut node) = (s.p, s.runtime, s.node);
-    let free: Vec<(usize, usize)> = (0..3)
-        .flat_map(|x| (0..3).map(move |y| (x, y)))
-        .flat_map(|(x, y)| [(x, y), (1023 - x, 1023 - y)])
-        .collect();
-    let big = random_map(1024, 1024, &free);
-    let frame = MapFrame::from_msg(&big, &OccupancyRules::default()).unwrap();
-    let (start, goal) = (
-        frame.pose_of(rc_world::Cell::new(0, 0)),
-        frame.pose_of(rc_world::Cell::new(1023, 1023)),
-    );
+    let (big, start, goal) = corner_to_corner_1024();
     let settling = "INFO rc_ros::node: settling: the shunting field on the 1024 x 1024 map";
     let planned = "INFO rc_ros::node: plan: ";
-    runtime.block_on(async {
-        let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
-        let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
-        let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
-        let n = node.node();
-        timeout("planner subscribing to goal_pose", async {
-            while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
-                tokio::time::sleep(Duration::from_millis(50)).await;
-            }
-        })
-        .await;
-        maps.publish(big).unwrap();
-        starts.publish(stamped(start)).unwrap();
-        map_taken(&p).await;
-        tokio::time::sleep(Duration::from_millis(300)).await;
-        goals.publish(stamped(goal)).unwrap();
+    let _client = runtime.block_on(async {
+        let client = ask_for_a_plan(&mut node, &p, big, start, goal).await;
         timeout("the planner's settling line", async {
             while !p.log("planner").contains(settling) {
                 tokio::time::sleep(Duration::from_millis(50)).await;
             }
         })
         .await;
+        client
     });
     let out = p.dir.join("demo.jsonl");
     let mut cmd = p.command("evolver_node");
@@ -587,6 +554,63 @@ fn a_changed_map_resettles_from_the_kept_field() {
     });
 }
 
+/// A 1024 x 1024 map with 10% obstacles, and poses in its opposite corners.
+fn corner_to_corner_1024() -> (OccupancyGrid, Pose, Pose) {
+    // Three by three free at both corners: without corner cutting, a corner cell can be
+    // boxed in by diagonal obstacles (this map's far corner is, with two free cells
+    // beside it).
+    let free: Vec<(usize, usize)> = (0..3)
+        .flat_map(|x| (0..3).map(move |y| (x, y)))
+        .flat_map(|(x, y)| [(x, y), (1023 - x, 1023 - y)])
+        .collect();
+    let map = random_map(1024, 1024, &free);
+    let frame = MapFrame::from_msg(&map, &OccupancyRules::default()).unwrap();
+    let (start, goal) = (
+        frame.pose_of(rc_world::Cell::new(0, 0)),
+        frame.pose_of(rc_world::Cell::new(1023, 1023)),
+    );
+    (map, start, goal)
+}
+
+/// The publishers of [`ask_for_a_plan`], which must live while the planner works.
+struct MapClient {
+    _maps: Publisher<OccupancyGrid>,
+    _starts: Publisher<PoseStamped>,
+    _goals: Publisher<PoseStamped>,
+}
+
+/// Sends `map` and `start` from `node` once the planner subscribes, waits until the
+/// planner has taken the map, then sends `goal`.
+async fn ask_for_a_plan(
+    node: &mut SuiteNode,
+    p: &Procs,
+    map: OccupancyGrid,
+    start: Pose,
+    goal: Pose,
+) -> MapClient {
+    let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
+    let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
+    let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
+    let n = node.node();
+    timeout("planner subscribing to goal_pose", async {
+        while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    })
+    .await;
+    maps.publish(map).unwrap();
+    starts.publish(stamped(start)).unwrap();
+    // Both are latched: the planner has them once it says so in its log.
+    map_taken(p).await;
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    goals.publish(stamped(goal)).unwrap();
+    MapClient {
+        _maps: maps,
+        _starts: starts,
+        _goals: goals,
+    }
+}
+
 /// Starts a planner of `method` on `domain`, gives it `map`, a start and a goal over
 /// topics, and returns the path it publishes on `plan`.
 fn plan_over_topics(
@@ -604,23 +628,8 @@ fn plan_over_topics(
     );
     let (p, node) = (&s.p, &mut s.node);
     s.runtime.block_on(async {
-        let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
-        let starts = node.publisher::<PoseStamped>(Topic::Start).unwrap();
-        let goals = node.publisher::<PoseStamped>(Topic::Goal).unwrap();
         let plans = node.latched_subscription::<Path>(Topic::Plan).unwrap();
-        let n = node.node();
-        timeout("planner subscribing to goal_pose", async {
-            while goals.get_subscription_count(n) == 0 || maps.get_subscription_count(n) == 0 {
-                tokio::time::sleep(Duration::from_millis(50)).await;
-            }
-        })
-        .await;
-        maps.publish(map.clone()).unwrap();
-        starts.publish(stamped(start)).unwrap();
-        // Both are latched: the planner has them once it says so in its log.
-        map_taken(p).await;
-        tokio::time::sleep(Duration::from_millis(300)).await;
-        goals.publish(stamped(goal)).unwrap();
+        let _client = ask_for_a_plan(node, p, map.clone(), start, goal).await;
         let mut plans = pin!(plans.async_stream());
         timeout("plan", plans.next()).await.unwrap().unwrap().0
     })
