@@ -22,6 +22,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::{Config, ConfigError, Curriculum, Evaluation, TOURNAMENT, Ties};
 use crate::ga::{breed, pick_three, random_genome};
+use crate::plan::{Outcomes, Plan};
 use crate::runner::Runner;
 use crate::stats::Window;
 use crate::streams::{Purpose, stream, tie_seed};
@@ -338,19 +339,27 @@ impl Evolution {
     /// failure, are not run (and count as unsolved).
     pub fn evaluate(&self, t: &Tournament, runner: &mut Runner) -> [[bool; 3]; TOURNAMENT] {
         runner.forget();
-        let mut solved = [[false; 3]; TOURNAMENT];
-        for (c, &who) in t.contestants.iter().enumerate() {
-            for (m, instance) in t.instances.iter().take(self.maps_in_play()).enumerate() {
-                solved[c][m] = runner
-                    .run(instance, &self.tables[who], t.tie_seeds[c][m], None)
-                    .outcome
-                    .solved();
-                if !solved[c][m] && self.stops_at_failure() {
-                    break;
-                }
+        let plan = self.plan();
+        let mut known: Outcomes = [[None; 3]; TOURNAMENT];
+        for (c, m) in plan.episodes() {
+            if plan.counts(&known, c, m) {
+                let who = t.contestants[c];
+                let report =
+                    runner.run(&t.instances[m], &self.tables[who], t.tie_seeds[c][m], None);
+                known[c][m] = Some(report.outcome.solved());
             }
         }
-        solved
+        plan.solved(&known)
+            .expect("every episode that counts was played")
+    }
+
+    /// The episodes the next tournament plays and how they make its result
+    /// ([`Self::evaluate`] plays them in order; over topics they may run at once).
+    pub fn plan(&self) -> Plan {
+        Plan {
+            maps: self.maps_in_play(),
+            until_failure: self.stops_at_failure(),
+        }
     }
 
     /// Scores a tournament, replaces its worst animat by a child of the other two, and

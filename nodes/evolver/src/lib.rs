@@ -9,6 +9,8 @@
 //! - [`ga`]: the steady-state GA: initial population, 3-animat tournaments, breeding.
 //! - [`stats`]: 250-tournament windows, the 80% criterion, and the Table-1 summary.
 //! - [`evolution`]: one seeded run from start to stop.
+//! - [`plan`]: a tournament's episodes and how their outcomes, in any order, make its
+//!   result.
 //! - [`streams`]: the seeded random streams, one per purpose.
 //! - [`study`]: the configurations of the study of the open choices.
 //! - [`table1`]: the paper's Table 1 and ours beside it, as Markdown and CSV.
@@ -32,6 +34,7 @@ pub mod anatomy;
 pub mod config;
 pub mod evolution;
 pub mod ga;
+pub mod plan;
 pub mod remote;
 pub mod runner;
 pub mod stats;
@@ -45,5 +48,6 @@ pub use evolution::{
     Applied, Checkpoint, Evolution, Progress, ResumeError, RunError, RunResult, StopReason,
     Tournament, evolve,
 };
+pub use plan::{Outcomes, Plan};
 pub use runner::{EpisodeReport, Runner};
 pub use stats::{MapSummary, Summary, Window};

@@ -19,7 +19,7 @@ use rand_chacha::ChaCha8Rng;
 use rc_decision::Genome;
 use rc_evolver::config::TOURNAMENT;
 use rc_evolver::remote::{report_of, spec_for};
-use rc_evolver::{Checkpoint, Config, Evolution, RunResult, Runner, StopReason};
+use rc_evolver::{Checkpoint, Config, Evolution, Outcomes, RunResult, Runner, StopReason};
 use rc_msgs::contract::Topic;
 use rc_msgs::parameters::{Described, leaves, nested};
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec, WindowStats};
@@ -461,30 +461,26 @@ async fn evolve(
         let solved = match settings.eval {
             Eval::Local => evolution.evaluate(&t, &mut runner),
             Eval::Topics => {
-                let mut solved = [[false; 3]; TOURNAMENT];
-                for (c, &who) in t.contestants.iter().enumerate() {
-                    for (m, instance) in t
-                        .instances
-                        .iter()
-                        .take(evolution.maps_in_play())
-                        .enumerate()
-                    {
-                        let genome = &evolution.genomes()[who];
-                        let tie_seed = t.tie_seeds[c][m];
-                        let r = remote
-                            .run(spec_for(0, instance, genome, config.episode, tie_seed))
-                            .await?;
-                        solved[c][m] = report_of(&r)
-                            .map_err(anyhow::Error::msg)?
-                            .0
-                            .outcome
-                            .solved();
-                        if !solved[c][m] && evolution.stops_at_failure() {
-                            break;
-                        }
+                let plan = evolution.plan();
+                let mut known: Outcomes = [[None; 3]; TOURNAMENT];
+                for (c, m) in plan.episodes() {
+                    if !plan.counts(&known, c, m) {
+                        continue;
                     }
+                    let genome = &evolution.genomes()[t.contestants[c]];
+                    let spec = spec_for(
+                        0,
+                        &t.instances[m],
+                        genome,
+                        config.episode,
+                        t.tie_seeds[c][m],
+                    );
+                    let r = remote.run(spec).await?;
+                    let report = report_of(&r).map_err(anyhow::Error::msg)?.0;
+                    known[c][m] = Some(report.outcome.solved());
                 }
-                solved
+                plan.solved(&known)
+                    .context("a tournament's episode that counts has no result")?
             }
         };
         let applied = evolution.apply(&t, &solved);
