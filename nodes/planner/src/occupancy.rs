@@ -26,8 +26,8 @@ use crate::route::GoalField;
 use crate::shortcut::shortcut;
 
 /// The largest map accepted, in cells (4096 x 4096; a cold settle of the log-space field
-/// there peaked at 767 MB, about 46 bytes a cell, `examples/large_settle`, before the
-/// predicted sweeps added 9 bytes a cell).
+/// there peaks at 914 MB, about 54 bytes a cell, and takes minutes:
+/// `examples/large_settle -- --once 4096`).
 pub const MAX_CELLS: u64 = 1 << 24;
 
 /// The planner node's `grid.*` parameters: how occupancy values become obstacles, and how
