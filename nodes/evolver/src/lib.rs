@@ -17,6 +17,9 @@
 //! - [`strategy`]: which strategy a champion plays (footnote 1's "correct" or "brute
 //!   force").
 //! - [`remote`]: episodes as messages, for the evolver node that plays them over topics.
+//! - [`farm`]: episodes farmed out to many worker groups: deadlines, re-sends, which
+//!   groups are alive.
+//! - [`rounds`]: a tournament's episodes as that work, and the next one's played ahead.
 //!
 //! ```
 //! use rc_evolver::{Config, evolve};
@@ -33,9 +36,11 @@
 pub mod anatomy;
 pub mod config;
 pub mod evolution;
+pub mod farm;
 pub mod ga;
 pub mod plan;
 pub mod remote;
+pub mod rounds;
 pub mod runner;
 pub mod stats;
 pub mod strategy;

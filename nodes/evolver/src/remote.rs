@@ -2,6 +2,9 @@
 //! report it reads back from the world's result. The waiting (deadlines, re-sends)
 //! is the node binary's; this is the pure part both it and the tests use.
 
+use std::hash::{Hash, Hasher};
+use std::sync::Arc;
+
 use rc_decision::Genome;
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec};
 use rc_world::wire::{event, outcome, spec_of_instance};
@@ -61,4 +64,52 @@ pub fn report_of(result: &EpisodeResult) -> Result<(EpisodeReport, Vec<Cell>), S
         },
         path,
     ))
+}
+
+/// An episode known by its spec's content: the spec's CDR bytes with episode id 0 and
+/// an empty header. Two episodes with the same key have the same outcome, wherever and
+/// whenever they run, so a result found for one serves the other.
+#[derive(Clone, Debug)]
+pub struct Episode {
+    bytes: Arc<[u8]>,
+    spec: Arc<EpisodeSpec>,
+}
+
+impl Episode {
+    pub fn new(spec: EpisodeSpec) -> Episode {
+        let spec = EpisodeSpec {
+            episode_id: 0,
+            header: Default::default(),
+            ..spec
+        };
+        let bytes = rc_msgs::to_cdr(&spec)
+            .expect("an EpisodeSpec always encodes")
+            .into();
+        Episode {
+            bytes,
+            spec: Arc::new(spec),
+        }
+    }
+
+    /// The spec to publish as episode `id`.
+    pub fn spec(&self, id: u64) -> EpisodeSpec {
+        EpisodeSpec {
+            episode_id: id,
+            ..(*self.spec).clone()
+        }
+    }
+}
+
+impl PartialEq for Episode {
+    fn eq(&self, other: &Self) -> bool {
+        self.bytes == other.bytes
+    }
+}
+
+impl Eq for Episode {}
+
+impl Hash for Episode {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        self.bytes.hash(state);
+    }
 }
