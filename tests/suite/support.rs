@@ -87,6 +87,27 @@ impl Procs {
         self.spawn("planner", planner);
     }
 
+    /// Starts a worker group (world, decision and planner nodes) in namespace `ns`, the
+    /// planner with these ROS parameters (`["answer_delay_ms:=20"]`); their labels are
+    /// `world<ns>`, `decision<ns>` and `planner<ns>` with every `/` a `-`
+    /// (`planner-g1`).
+    pub fn group(&mut self, ns: &str, planner_params: &[&str]) {
+        for (label, binary) in [
+            ("world", "world_node"),
+            ("decision", "decision_node"),
+            ("planner", "planner_node"),
+        ] {
+            let mut cmd = self.command(binary);
+            cmd.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
+            if label == "planner" {
+                for p in planner_params {
+                    cmd.args(["-p", p]);
+                }
+            }
+            self.spawn(&format!("{label}{}", ns.replace('/', "-")), cmd);
+        }
+    }
+
     /// The process id of a background process.
     pub fn pid(&self, label: &str) -> Option<u32> {
         self.children

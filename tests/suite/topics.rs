@@ -220,7 +220,7 @@ fn a_killed_node_does_not_lose_the_run(label: &str, binary: &str, domain: u16) {
     let log = p.log("evolver");
     // Noticed within the deadline: the first re-send comes one timeout after the kill.
     assert!(
-        log.contains("no result within 1s (attempt 1); re-sending"),
+        log.contains("without a result within 1s; re-sending"),
         "the evolver never noticed the dead {label}:\n{log}"
     );
     let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();

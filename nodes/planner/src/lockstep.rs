@@ -34,6 +34,9 @@ pub struct PlannerSettings {
     /// Publish each landscape also as a standard grid ([`landscape_grid`]), for viewers;
     /// off, an evolution over topics sends a message less per move.
     pub viewer_topics: bool,
+    /// The node waits this long before each answer: a stand-in for a slower planner
+    /// (how many worker groups pay off is measured with it).
+    pub answer_delay_ms: u64,
 }
 
 impl Default for PlannerSettings {
@@ -43,6 +46,7 @@ impl Default for PlannerSettings {
             shunting: ShuntingParams::default(),
             grid: crate::occupancy::OccupancyRules::default(),
             viewer_topics: true,
+            answer_delay_ms: 0,
         }
     }
 }
@@ -55,10 +59,16 @@ impl Described for PlannerSettings {
         )])
         .chain(nested::<ShuntingParams>("shunting"))
         .chain(nested::<crate::occupancy::OccupancyRules>("grid"))
-        .chain(leaves(&[(
-            "viewer_topics",
-            "Publish each landscape also on planner/landscape_grid (a grid RViz and Foxglove draw).",
-        )]))
+        .chain(leaves(&[
+            (
+                "viewer_topics",
+                "Publish each landscape also on planner/landscape_grid (a grid RViz and Foxglove draw).",
+            ),
+            (
+                "answer_delay_ms",
+                "Wait this long before each answer: a stand-in for a slower planner (benchmarks).",
+            ),
+        ]))
         .collect()
     }
 }

@@ -125,7 +125,7 @@ impl SuiteNode {
         &mut self.node
     }
 
-    pub(crate) fn namespace(&self) -> &str {
+    pub fn namespace(&self) -> &str {
         &self.namespace
     }
 
@@ -139,10 +139,21 @@ impl SuiteNode {
 
     /// The fully qualified name a contract topic has for this node.
     pub fn topic_name(&self, topic: Topic) -> String {
-        resolve(&self.namespace, &topic.spec().name, &self.remaps)
+        self.topic_name_in(&self.namespace, topic)
     }
 
-    fn topic<M: Message>(&mut self, topic: Topic) -> Result<(DdsTopic, QosProfile)> {
+    /// The fully qualified name a contract topic has in `namespace`: for a node that
+    /// serves several groups of nodes, each in its own namespace (the node's remaps
+    /// apply there too).
+    pub fn topic_name_in(&self, namespace: &str, topic: Topic) -> String {
+        resolve(namespace, &topic.spec().name, &self.remaps)
+    }
+
+    fn topic<M: Message>(
+        &mut self,
+        namespace: &str,
+        topic: Topic,
+    ) -> Result<(DdsTopic, QosProfile, String)> {
         let spec = topic.spec();
         if spec.type_name != M::TYPE.to_string() {
             return Err(Error::WrongType {
@@ -151,7 +162,7 @@ impl SuiteNode {
                 asked: M::TYPE.to_string(),
             });
         }
-        let full = self.topic_name(topic);
+        let full = self.topic_name_in(namespace, topic);
         let name = Name::parse(&full).map_err(|source| Error::Name {
             what: "topic",
             name: full.clone(),
@@ -169,15 +180,25 @@ impl SuiteNode {
                 what: format!("topic {full}"),
                 source,
             })?;
-        Ok((t, qos))
+        Ok((t, qos, full))
     }
 
     pub fn publisher<M: Message>(&mut self, topic: Topic) -> Result<Publisher<M>> {
-        let (t, qos) = self.topic::<M>(topic)?;
+        let ns = self.namespace.clone();
+        self.publisher_in(&ns, topic)
+    }
+
+    /// A publisher of the contract topic in `namespace`.
+    pub fn publisher_in<M: Message>(
+        &mut self,
+        namespace: &str,
+        topic: Topic,
+    ) -> Result<Publisher<M>> {
+        let (t, qos, full) = self.topic::<M>(namespace, topic)?;
         self.node
             .create_publisher(&t, Some(qos))
             .map_err(|source| Error::Create {
-                what: format!("a publisher of {}", self.topic_name(topic)),
+                what: format!("a publisher of {full}"),
                 source,
             })
     }
@@ -192,16 +213,53 @@ impl SuiteNode {
         &mut self,
         topic: Topic,
     ) -> Result<Subscription<M>> {
-        let (t, qos) = self.topic::<M>(topic)?;
+        let ns = self.namespace.clone();
+        self.subscription_in(&ns, topic)
+    }
+
+    /// [`Self::subscription`] to the contract topic in `namespace`.
+    pub fn subscription_in<M: Message + DeserializeOwned>(
+        &mut self,
+        namespace: &str,
+        topic: Topic,
+    ) -> Result<Subscription<M>> {
+        let (t, qos, full) = self.topic::<M>(namespace, topic)?;
         let qos = qos
             .reliability_best_effort()
             .durability(rqos::Durability::Volatile);
         self.node
             .create_subscription(&t, Some(qos))
             .map_err(|source| Error::Create {
-                what: format!("a subscription to {}", self.topic_name(topic)),
+                what: format!("a subscription to {full}"),
                 source,
             })
+    }
+
+    /// The namespaces directly under `prefix` (`/` or `/a/b`) in which DDS discovery has
+    /// seen the contract topic `topic` with its type, sorted: how a node finds the
+    /// groups it may serve from the graph.
+    pub fn namespaces_with(&self, prefix: &str, topic: Topic) -> Vec<String> {
+        let spec = topic.spec();
+        let dds_type = spec
+            .type_name
+            .split_once("/msg/")
+            .map(|(p, n)| MessageTypeName::new(p, n).dds_msg_type());
+        let prefix = prefix.trim_end_matches('/');
+        let tail = format!("/{}", spec.name);
+        let mut found: Vec<String> = self
+            .context
+            .discovered_topics()
+            .into_iter()
+            .filter(|t| Some(&t.type_name) == dds_type.as_ref())
+            .filter_map(|t| {
+                let name = t.name.strip_prefix("rt")?.strip_suffix(&tail)?;
+                let rest = name.strip_prefix(prefix)?.strip_prefix('/')?;
+                (!rest.is_empty() && !rest.contains('/')).then(|| name.to_string())
+            })
+            .collect();
+        found.sort();
+        found.dedup();
+        found
     }
 
     /// A subscription with the contract's QoS as it is (reliable, transient local for a
@@ -213,11 +271,12 @@ impl SuiteNode {
         &mut self,
         topic: Topic,
     ) -> Result<Subscription<M>> {
-        let (t, qos) = self.topic::<M>(topic)?;
+        let ns = self.namespace.clone();
+        let (t, qos, full) = self.topic::<M>(&ns, topic)?;
         self.node
             .create_subscription(&t, Some(qos))
             .map_err(|source| Error::Create {
-                what: format!("a subscription to {}", self.topic_name(topic)),
+                what: format!("a subscription to {full}"),
                 source,
             })
     }

@@ -11,27 +11,31 @@
 use std::pin::pin;
 use std::time::Duration;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
-use futures::StreamExt;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rc_decision::Genome;
 use rc_evolver::config::TOURNAMENT;
+use rc_evolver::remote::Episode;
 use rc_evolver::remote::{report_of, spec_for};
-use rc_evolver::{Checkpoint, Config, Evolution, Outcomes, RunResult, Runner, StopReason};
+use rc_evolver::rounds::{LOOK_AHEAD, Round};
+use rc_evolver::{Checkpoint, Config, Evolution, RunResult, Runner, StopReason};
 use rc_msgs::contract::Topic;
 use rc_msgs::parameters::{Described, leaves, nested};
-use rc_msgs::rc::{EpisodeResult, EpisodeSpec, WindowStats};
+use rc_msgs::rc::WindowStats;
 use rc_msgs::standard::std_msgs::Header;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
-use rc_ros::received;
-use rc_ros::ros2_client::{Publisher, Subscription};
+use rc_ros::ros2_client::Publisher;
 use rc_world::{Instance, MapKind};
 use serde::{Deserialize, Serialize};
 
 #[path = "evolver/files.rs"]
 mod files;
+#[path = "evolver/groups.rs"]
+mod groups;
+
+use groups::{Remote, Wanted};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ValueEnum)]
 #[serde(rename_all = "snake_case")]
@@ -62,6 +66,15 @@ struct Settings {
     /// The first episode id; 0: microseconds since the Unix epoch, so that a restarted
     /// evolver's ids are above any earlier run's (nodes never go back to a lower id).
     first_episode_id: u64,
+    /// The worker groups' namespaces (relative ones under the evolver's); `NS/*`: every
+    /// namespace directly under NS in which the graph shows a world; none: the
+    /// evolver's own namespace.
+    groups: Vec<String>,
+    /// Over topics, tournaments whose episodes are played ahead on free groups (guessed;
+    /// a wrong guess costs episodes, never the result).
+    look_ahead: u32,
+    /// How often the episodes/s of each group are logged.
+    progress_every_ms: u64,
     config: Config,
     /// `--max-tournaments` as given on the command line (it overrides a resumed run's).
     #[serde(skip)]
@@ -80,6 +93,9 @@ impl Default for Settings {
             discovery_timeout_ms: 30_000,
             expect_nodes: 3,
             first_episode_id: 0,
+            groups: Vec::new(),
+            look_ahead: LOOK_AHEAD as u32,
+            progress_every_ms: 10_000,
             config: Config::default(),
             max_override: None,
         }
@@ -96,8 +112,11 @@ impl Described for Settings {
             ("episode_timeout_ms", "An episode over topics without a result within this many milliseconds is re-sent."),
             ("retries", "Re-sends of one episode before the run gives up."),
             ("discovery_timeout_ms", "How long to wait at start for the world, decision and planner nodes."),
-            ("expect_nodes", "Nodes that must subscribe to episode/spec before the first is sent."),
+            ("expect_nodes", "Nodes of a group that must subscribe to its episode/spec before it is sent one."),
             ("first_episode_id", "The first episode id; 0: microseconds since the Unix epoch."),
+            ("groups", "Worker group namespaces (NS/*: every one under NS that the graph shows); []: the evolver's own."),
+            ("look_ahead", "Over topics, tournaments played ahead on free groups (guessed; never changes the result)."),
+            ("progress_every_ms", "How often each group's episodes/s are logged."),
         ])
         .chain(nested::<Config>("config"))
         .collect()
@@ -151,95 +170,8 @@ enum Command {
     },
 }
 
-type Received = rc_ros::ros2_client::ReadResult<(EpisodeResult, rc_ros::ros2_client::MessageInfo)>;
-
-/// Episodes over topics: spec out, result in, with a deadline and re-sends.
-struct Remote<'a> {
-    node: &'a SuiteNode,
-    specs: &'a Publisher<EpisodeSpec>,
-    results: std::pin::Pin<&'a mut (dyn futures::Stream<Item = Received> + 'a)>,
-    next_id: u64,
-    timeout: Duration,
-    retries: u32,
-    resent: u64,
-    ignored: u64,
-    episodes: u64,
-    steps: u64,
-}
-
-impl Remote<'_> {
-    async fn run(&mut self, spec: EpisodeSpec) -> Result<EpisodeResult> {
-        for attempt in 0..=self.retries {
-            let id = self.next_id;
-            self.next_id += 1;
-            let spec = EpisodeSpec {
-                episode_id: id,
-                ..spec.clone()
-            };
-            if let Err(e) = self.specs.publish(spec) {
-                self.node.warn(&format!("cannot publish spec {id}: {e:?}"));
-            }
-            let deadline = tokio::time::sleep(self.timeout);
-            let mut deadline = pin!(deadline);
-            loop {
-                tokio::select! {
-                    _ = &mut deadline => break,
-                    m = self.results.next() => match m.map(received) {
-                        Some(Ok(r)) if r.episode_id == id => {
-                            self.episodes += 1;
-                            self.steps += u64::from(r.steps);
-                            return Ok(r);
-                        }
-                        Some(Ok(_)) => self.ignored += 1,
-                        Some(Err(e)) => self.node.warn(&e.to_string()),
-                        None => bail!("the result stream ended"),
-                    },
-                }
-            }
-            self.resent += 1;
-            self.node.warn(&format!(
-                "episode {id}: no result within {:?} (attempt {}); re-sending",
-                self.timeout,
-                attempt + 1
-            ));
-        }
-        bail!(
-            "no result after {} attempts: is the suite (world, decision, planner) running?",
-            self.retries + 1
-        )
-    }
-}
-
 fn main() -> std::process::ExitCode {
     run_main("evolver_node", run)
-}
-
-async fn wait_for_nodes(
-    node: &SuiteNode,
-    specs: &Publisher<EpisodeSpec>,
-    results: &Subscription<EpisodeResult>,
-    expected: usize,
-    timeout: Duration,
-) -> Result<()> {
-    let n = node.node();
-    let waited = tokio::time::timeout(timeout, async {
-        while specs.get_subscription_count(n) < expected || results.get_publisher_count(n) < 1 {
-            tokio::time::sleep(Duration::from_millis(50)).await;
-        }
-    })
-    .await;
-    if waited.is_err() {
-        bail!(
-            "after {timeout:?}: {} of {expected} nodes (world, decision, planner) subscribe to {}, {} world publishes {}; start them first (launch_scripts/suite.sh)",
-            specs.get_subscription_count(n),
-            node.topic_name(Topic::Spec),
-            results.get_publisher_count(n),
-            node.topic_name(Topic::Result),
-        );
-    }
-    // Let the nodes finish matching each other too.
-    tokio::time::sleep(Duration::from_millis(300)).await;
-    Ok(())
 }
 
 async fn run() -> Result<()> {
@@ -270,9 +202,8 @@ async fn run() -> Result<()> {
         _ => None,
     };
     let mut node = SuiteNode::new("evolver", &ros, &settings)?;
-    let specs = node.publisher::<EpisodeSpec>(Topic::Spec)?;
     let windows = node.publisher::<WindowStats>(Topic::Window)?;
-    let results = node.subscription::<EpisodeResult>(Topic::Result)?;
+    let wanted = Wanted::parse(node.namespace(), &settings.groups)?;
     let first_id = match settings.first_episode_id {
         0 => std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
@@ -283,31 +214,22 @@ async fn run() -> Result<()> {
     let needs_nodes = !matches!(cli.command, Command::Evolve { .. })
         || settings.eval == Eval::Topics
         || settings.champion_every > 0;
+    let mut remote = Remote::new(
+        node,
+        wanted,
+        first_id,
+        Duration::from_millis(settings.episode_timeout_ms),
+        settings.retries,
+        settings.expect_nodes as usize,
+        Duration::from_millis(settings.progress_every_ms),
+    )?;
     if needs_nodes {
-        wait_for_nodes(
-            &node,
-            &specs,
-            &results,
-            settings.expect_nodes as usize,
-            Duration::from_millis(settings.discovery_timeout_ms),
-        )
-        .await?;
+        remote
+            .wait_for_groups(Duration::from_millis(settings.discovery_timeout_ms))
+            .await?;
     }
-    let stream = results.async_stream();
-    let stream = pin!(stream);
-    let mut remote = Remote {
-        node: &node,
-        specs: &specs,
-        results: stream,
-        next_id: first_id,
-        timeout: Duration::from_millis(settings.episode_timeout_ms),
-        retries: settings.retries,
-        resent: 0,
-        ignored: 0,
-        episodes: 0,
-        steps: 0,
-    };
     let stop = pin!(shutdown_signal());
+    let started = std::time::Instant::now();
     let work = async {
         match &cli.command {
             Command::Demo { seed, json, .. } => {
@@ -336,13 +258,17 @@ async fn run() -> Result<()> {
                 .await?
             }
         }
-        anyhow::Ok((remote.episodes, remote.steps))
+        anyhow::Ok(())
     };
-    let started = std::time::Instant::now();
-    let (episodes, steps) = tokio::select! {
-        r = stop => { r?; node.info("interrupted"); (0, 0) }
-        r = work => r?,
+    let interrupted = tokio::select! {
+        r = stop => { r?; true }
+        r = work => { r?; false }
     };
+    let node = &remote.node;
+    if interrupted {
+        node.info("interrupted");
+    }
+    let (episodes, steps) = (remote.episodes, remote.steps);
     let secs = started.elapsed().as_secs_f64();
     let local = matches!(cli.command, Command::Evolve { .. }) && settings.eval == Eval::Local;
     if local {
@@ -356,6 +282,12 @@ async fn run() -> Result<()> {
             episodes as f64 / secs.max(1e-9),
             secs * 1e6 / (steps.max(1) as f64)
         ));
+    }
+    let groups = remote.per_group();
+    if groups.len() > 1 {
+        for g in groups {
+            node.info(&g);
+        }
     }
     Ok(())
 }
@@ -372,7 +304,7 @@ fn load_genome(path: Option<&std::path::Path>) -> Result<Genome> {
 }
 
 async fn demo(
-    remote: &mut Remote<'_>,
+    remote: &mut Remote,
     settings: &Settings,
     genome: &Genome,
     seed: u64,
@@ -417,7 +349,7 @@ struct Saving {
 }
 
 async fn evolve(
-    remote: &mut Remote<'_>,
+    remote: &mut Remote,
     windows: &Publisher<WindowStats>,
     settings: &Settings,
     start: Option<Checkpoint>,
@@ -461,26 +393,17 @@ async fn evolve(
         let solved = match settings.eval {
             Eval::Local => evolution.evaluate(&t, &mut runner),
             Eval::Topics => {
-                let plan = evolution.plan();
-                let mut known: Outcomes = [[None; 3]; TOURNAMENT];
-                for (c, m) in plan.episodes() {
-                    if !plan.counts(&known, c, m) {
-                        continue;
-                    }
-                    let genome = &evolution.genomes()[t.contestants[c]];
-                    let spec = spec_for(
-                        0,
-                        &t.instances[m],
-                        genome,
-                        config.episode,
-                        t.tie_seeds[c][m],
-                    );
-                    let r = remote.run(spec).await?;
-                    let report = report_of(&r).map_err(anyhow::Error::msg)?.0;
-                    known[c][m] = Some(report.outcome.solved());
-                }
-                plan.solved(&known)
-                    .context("a tournament's episode that counts has no result")?
+                let mut round = Round::new(&evolution, &t, settings.look_ahead as usize);
+                let mut solved = None;
+                remote
+                    .play(true, &mut |farm| {
+                        let outcome = |e: &Episode| farm.result(e).map(|p| p.solved);
+                        let wanted = round.wanted(&evolution, &t, &outcome, max_tournaments);
+                        solved = round.solved(&outcome);
+                        solved.is_none().then_some(wanted)
+                    })
+                    .await?;
+                solved.context("a tournament's episode that counts has no result")?
             }
         };
         let applied = evolution.apply(&t, &solved);
@@ -532,7 +455,7 @@ async fn evolve(
     let result: RunResult = evolution.result(stopped, counts);
     remote.node.info(&format!(
         "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} episodes re-sent, {} late results dropped",
-        result.stopped, result.tournaments, result.reached_80, remote.resent, remote.ignored
+        result.stopped, result.tournaments, result.reached_80, remote.resent(), remote.ignored
     ));
     if let Some(p) = json {
         let text = serde_json::to_string_pretty(&result)?;
@@ -555,7 +478,7 @@ fn counts(settings: &Settings, runner: &Runner) -> (u64, u64) {
 /// Its instances come from their own seed (seed, window), so that showing champions
 /// changes nothing in the evolution.
 async fn show_champion(
-    remote: &mut Remote<'_>,
+    remote: &mut Remote,
     evolution: &Evolution,
     config: &Config,
     seed: u64,

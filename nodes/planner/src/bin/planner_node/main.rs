@@ -72,6 +72,10 @@ async fn run() -> Result<()> {
         };
         if let Some(answers) = node.handled(handled, &mut undecodable) {
             for (landscape, next) in answers {
+                if settings.answer_delay_ms > 0 {
+                    tokio::time::sleep(std::time::Duration::from_millis(settings.answer_delay_ms))
+                        .await;
+                }
                 // The answer first (the world waits for it), then the landscape, then
                 // (for viewers) the landscape as a grid.
                 let grid = settings.viewer_topics.then(|| landscape_grid(&landscape));

@@ -1,0 +1,431 @@
+//! The evolver node's worker groups over DDS: one spec publisher and one result
+//! subscription per group namespace, the groups found from a parameter and from the
+//! ROS graph, and the farm ([`rc_evolver::farm`]) deciding who plays what.
+
+use std::pin::Pin;
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result, bail};
+use futures::stream::{SelectAll, Stream, StreamExt};
+use rc_evolver::farm::{Farm, Health, Received};
+use rc_evolver::remote::{Episode, report_of};
+use rc_msgs::contract::Topic;
+use rc_msgs::rc::{EpisodeResult, EpisodeSpec};
+use rc_ros::node::SuiteNode;
+use rc_ros::ros2_client::{Publisher, Subscription};
+use rc_ros::{names::qualify, received};
+
+/// A result as the farm keeps it: the message, and whether the episode was solved.
+pub struct Played {
+    pub result: EpisodeResult,
+    pub solved: bool,
+}
+
+/// What the `groups` parameter names: a namespace, or every namespace directly under a
+/// prefix that has the contract's result topic (`/farm/*`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Wanted {
+    Exactly(String),
+    Under(String),
+}
+
+impl Wanted {
+    /// The entries of `groups`, relative ones against the evolver's `namespace`; none:
+    /// the evolver's own namespace (one group, beside it).
+    pub fn parse(namespace: &str, groups: &[String]) -> Result<Vec<Wanted>> {
+        let own = if namespace.is_empty() { "/" } else { namespace };
+        if groups.is_empty() {
+            return Ok(vec![Wanted::Exactly(own.to_string())]);
+        }
+        groups
+            .iter()
+            .map(|g| {
+                let g = g.trim();
+                let (base, under) = match g.strip_suffix('*') {
+                    Some(base) => (base.trim_end_matches('/'), true),
+                    None => (g.trim_end_matches('/'), false),
+                };
+                if base.contains('*') || g.is_empty() {
+                    bail!(
+                        "groups: {g:?} is neither a namespace nor one followed by /* (every namespace under it)"
+                    );
+                }
+                let ns = match base {
+                    "" if g.starts_with('/') => "/".to_string(),
+                    "" => own.to_string(),
+                    b => qualify(own, b),
+                };
+                Ok(if under {
+                    Wanted::Under(ns)
+                } else {
+                    Wanted::Exactly(ns)
+                })
+            })
+            .collect()
+    }
+}
+
+type Item = (
+    usize,
+    rc_ros::ros2_client::ReadResult<(EpisodeResult, rc_ros::ros2_client::MessageInfo)>,
+);
+
+struct Endpoint {
+    specs: Publisher<EpisodeSpec>,
+    results: &'static Subscription<EpisodeResult>,
+    steps: u64,
+    /// `played` at the last progress line.
+    shown: u64,
+    /// Since when the graph has shown all its nodes.
+    seen_since: Option<Instant>,
+}
+
+/// How long a group's nodes must have been in the graph before it is sent an episode:
+/// the evolver sees them before they have all matched each other.
+const SETTLE: Duration = Duration::from_millis(300);
+
+/// The farm as the evolver node keeps it.
+pub type Results = Farm<Episode, Played>;
+
+/// Episodes over topics on every worker group.
+pub struct Remote {
+    pub node: SuiteNode,
+    farm: Results,
+    endpoints: Vec<Endpoint>,
+    wanted: Vec<Wanted>,
+    results: SelectAll<Pin<Box<dyn Stream<Item = Item>>>>,
+    expect: usize,
+    timeout: Duration,
+    started: Instant,
+    shown_at: Instant,
+    progress_every: Duration,
+    pub ignored: u64,
+    pub episodes: u64,
+    pub steps: u64,
+}
+
+/// How often deadlines, the graph and progress are looked at.
+const TICK: Duration = Duration::from_millis(100);
+
+impl Remote {
+    pub fn new(
+        node: SuiteNode,
+        wanted: Vec<Wanted>,
+        first_id: u64,
+        timeout: Duration,
+        retries: u32,
+        expect: usize,
+        progress_every: Duration,
+    ) -> Result<Remote> {
+        let mut remote = Remote {
+            node,
+            farm: Farm::new(first_id, timeout.as_millis() as u64, retries),
+            endpoints: Vec::new(),
+            wanted,
+            results: SelectAll::new(),
+            expect,
+            timeout,
+            started: Instant::now(),
+            shown_at: Instant::now(),
+            progress_every,
+            ignored: 0,
+            episodes: 0,
+            steps: 0,
+        };
+        for w in remote.wanted.clone() {
+            if let Wanted::Exactly(ns) = w {
+                remote.add_group(&ns)?;
+            }
+        }
+        Ok(remote)
+    }
+
+    fn add_group(&mut self, ns: &str) -> Result<()> {
+        if self.farm.groups().iter().any(|g| g.name == ns) {
+            return Ok(());
+        }
+        let specs = self.node.publisher_in::<EpisodeSpec>(ns, Topic::Spec)?;
+        // Leaked: a result stream borrows its subscription for as long as the node
+        // runs, and groups are only ever added (a handful per run).
+        let results: &'static Subscription<EpisodeResult> = Box::leak(Box::new(
+            self.node
+                .subscription_in::<EpisodeResult>(ns, Topic::Result)?,
+        ));
+        let g = self.farm.add_group(ns);
+        self.results
+            .push(Box::pin(results.async_stream().map(move |r| (g, r))));
+        self.endpoints.push(Endpoint {
+            specs,
+            results,
+            steps: 0,
+            shown: 0,
+            seen_since: None,
+        });
+        Ok(())
+    }
+
+    fn now_ms(&self) -> u64 {
+        self.started.elapsed().as_millis() as u64
+    }
+
+    /// Adds the groups the graph shows under the wanted prefixes, and tells the farm
+    /// which groups have all their nodes.
+    fn look_at_graph(&mut self) -> Result<()> {
+        for w in self.wanted.clone() {
+            if let Wanted::Under(prefix) = w {
+                for ns in self.node.namespaces_with(&prefix, Topic::Result) {
+                    if !self.farm.groups().iter().any(|g| g.name == ns) {
+                        self.add_group(&ns)?;
+                        self.node
+                            .info(&format!("worker group {ns} found in the graph"));
+                    }
+                }
+            }
+        }
+        let n = self.node.node();
+        let now = Instant::now();
+        let present: Vec<bool> = self
+            .endpoints
+            .iter_mut()
+            .map(|e| {
+                let all = e.specs.get_subscription_count(n) >= self.expect
+                    && e.results.get_publisher_count(n) >= 1;
+                e.seen_since = if all {
+                    e.seen_since.or(Some(now))
+                } else {
+                    None
+                };
+                e.seen_since.is_some_and(|t| now - t >= SETTLE)
+            })
+            .collect();
+        for (g, p) in present.into_iter().enumerate() {
+            let was = self.farm.groups()[g].health;
+            self.farm.seen(g, p);
+            let now = self.farm.groups()[g].health;
+            if was != now && (was == Health::Waiting || now == Health::Waiting) {
+                let name = &self.farm.groups()[g].name;
+                match now {
+                    Health::Waiting => self.node.warn(&format!(
+                        "worker group {name} left the graph; its episode goes to another"
+                    )),
+                    _ => self.node.info(&format!("worker group {name} is ready")),
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Waits until at least one group has all its nodes.
+    pub async fn wait_for_groups(&mut self, timeout: Duration) -> Result<()> {
+        let deadline = Instant::now() + timeout;
+        loop {
+            self.look_at_graph()?;
+            if self.farm.groups().iter().any(|g| g.health == Health::Ready) {
+                break;
+            }
+            if Instant::now() >= deadline {
+                let n = self.node.node();
+                let seen: Vec<String> = self
+                    .endpoints
+                    .iter()
+                    .zip(self.farm.groups())
+                    .map(|(e, g)| {
+                        format!(
+                            "{}: {} of {} nodes subscribe to {}, {} publish {}",
+                            g.name,
+                            e.specs.get_subscription_count(n),
+                            self.expect,
+                            self.node.topic_name_in(&g.name, Topic::Spec),
+                            e.results.get_publisher_count(n),
+                            self.node.topic_name_in(&g.name, Topic::Result),
+                        )
+                    })
+                    .collect();
+                bail!(
+                    "after {timeout:?} no worker group (world, decision, planner) is there ({}); start them first (launch_scripts/suite.sh)",
+                    if seen.is_empty() {
+                        format!("none found under {:?}", self.wanted)
+                    } else {
+                        seen.join("; ")
+                    }
+                );
+            }
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+        Ok(())
+    }
+
+    /// Plays episodes until `wanted` says there is nothing left (`None`); it is asked
+    /// again after every result, and gives the episodes wanted, most urgent first.
+    /// `fresh`: results not wanted at the first ask are forgotten (a new tournament).
+    pub async fn play(
+        &mut self,
+        fresh: bool,
+        wanted: &mut dyn FnMut(&Results) -> Option<Vec<Episode>>,
+    ) -> Result<()> {
+        let mut first = true;
+        let mut tick = tokio::time::interval(TICK);
+        tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        loop {
+            let Some(list) = wanted(&self.farm) else {
+                return Ok(());
+            };
+            self.farm.want(list);
+            if first && fresh {
+                self.farm.forget_unwanted();
+            }
+            first = false;
+            for s in self.farm.assign(self.now_ms()) {
+                if let Err(e) = self.endpoints[s.group].specs.publish(s.key.spec(s.id)) {
+                    self.node
+                        .warn(&format!("cannot publish spec {}: {e:?}", s.id));
+                }
+            }
+            loop {
+                tokio::select! {
+                    m = self.results.next(), if !self.results.is_empty() => match m {
+                        Some((g, r)) => {
+                            if self.receive(g, r) {
+                                break;
+                            }
+                        }
+                        None => bail!("the result streams ended"),
+                    },
+                    _ = tick.tick() => {
+                        let now = self.now_ms();
+                        let before = self.farm.resent();
+                        self.farm.expire(now).context("over topics")?;
+                        if self.farm.resent() > before {
+                            self.node.warn(&format!(
+                                "{} episode(s) without a result within {:?}; re-sending ({})",
+                                self.farm.resent() - before,
+                                self.timeout,
+                                self.farm.summary()
+                            ));
+                        }
+                        self.look_at_graph()?;
+                        self.show_progress(false);
+                        break;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Takes in one result; whether it changed anything.
+    fn receive(
+        &mut self,
+        g: usize,
+        r: rc_ros::ros2_client::ReadResult<(EpisodeResult, rc_ros::ros2_client::MessageInfo)>,
+    ) -> bool {
+        let result = match received(r) {
+            Ok(r) => r,
+            Err(e) => {
+                self.node.warn(&e.to_string());
+                return false;
+            }
+        };
+        let solved = match report_of(&result) {
+            Ok((report, _)) => report.outcome.solved(),
+            Err(e) => {
+                self.node.warn(&format!(
+                    "result {} from {}: {e}; dropped",
+                    result.episode_id,
+                    self.farm.groups()[g].name
+                ));
+                return false;
+            }
+        };
+        let (id, steps) = (result.episode_id, u64::from(result.steps));
+        match self
+            .farm
+            .receive(id, Played { result, solved }, self.now_ms())
+        {
+            Received::Result { group, .. } => {
+                self.episodes += 1;
+                self.steps += steps;
+                self.endpoints[group].steps += steps;
+                true
+            }
+            Received::Ignored => {
+                self.ignored += 1;
+                false
+            }
+        }
+    }
+
+    /// Every `progress_every` (or at `force`): episodes/s per group and in all, and
+    /// which groups are alive.
+    pub fn show_progress(&mut self, force: bool) {
+        let secs = self.shown_at.elapsed().as_secs_f64();
+        if !force && secs < self.progress_every.as_secs_f64() {
+            return;
+        }
+        let groups = self.farm.groups();
+        let total: u64 = groups.iter().map(|g| g.played).sum();
+        let before: u64 = self.endpoints.iter().map(|e| e.shown).sum();
+        if total == before && !force {
+            self.shown_at = Instant::now();
+            return;
+        }
+        let each: Vec<String> = groups
+            .iter()
+            .zip(&self.endpoints)
+            .map(|(g, e)| {
+                let health = match g.health {
+                    Health::Waiting => "waiting",
+                    Health::Ready => "ready",
+                    Health::Suspect { .. } => "suspect",
+                };
+                format!(
+                    "{} {health} {:.1}/s ({} played, {} missed)",
+                    g.name,
+                    (g.played - e.shown) as f64 / secs.max(1e-9),
+                    g.played,
+                    g.missed
+                )
+            })
+            .collect();
+        self.node.info(&format!(
+            "episodes: {:.1}/s in all; {}",
+            (total - before) as f64 / secs.max(1e-9),
+            each.join(", ")
+        ));
+        for (e, g) in self.endpoints.iter_mut().zip(groups) {
+            e.shown = g.played;
+        }
+        self.shown_at = Instant::now();
+    }
+
+    pub fn resent(&self) -> u64 {
+        self.farm.resent()
+    }
+
+    /// One line per group for the run's end: episodes and steps played, deadlines missed.
+    pub fn per_group(&self) -> Vec<String> {
+        self.farm
+            .groups()
+            .iter()
+            .zip(&self.endpoints)
+            .map(|(g, e)| {
+                format!(
+                    "{}: {} episodes, {} steps, {} deadlines missed",
+                    g.name, g.played, e.steps, g.missed
+                )
+            })
+            .collect()
+    }
+
+    /// Plays one episode and gives its result.
+    pub async fn run(&mut self, spec: EpisodeSpec) -> Result<EpisodeResult> {
+        let key = Episode::new(spec);
+        self.play(false, &mut |farm| {
+            farm.result(&key).is_none().then(|| vec![key.clone()])
+        })
+        .await?;
+        self.farm
+            .result(&key)
+            .map(|p| p.result.clone())
+            .context("the episode's result")
+    }
+}
