@@ -16,6 +16,11 @@
 # OPTIONS
 #   --domain N      ROS_DOMAIN_ID (default: $ROS_DOMAIN_ID, else 0)
 #   --ns /NAME      run every node in this namespace (topics become /NAME/world/...)
+#   --groups N      start N worker groups (world, decision, planner) in NS/groups/g1 ...
+#                   NS/groups/gN, all serving the one evolver (default 1: one group, in
+#                   NS itself); the evolver also takes any group another host starts
+#                   under NS/groups (see the README); evolve with `-- --eval topics` to
+#                   play every episode on them
 #   --planner P     the planner: shunting (default) or wavefront, both served by
 #                   planner_node (-p method:=P) and also used by the evolver's own
 #                   in-process episodes (-p config.planner:=P); or any other command
@@ -38,6 +43,7 @@ case "${1:-}" in
 esac
 domain="${ROS_DOMAIN_ID:-0}"
 ns=""
+groups=1
 planner=""
 record=default
 profile=release
@@ -46,6 +52,7 @@ while [ $# -gt 0 ]; do
     case "$1" in
         --domain) domain="${2:?--domain needs a value}"; shift 2 ;;
         --ns) ns="${2:?--ns needs a value}"; shift 2 ;;
+        --groups) groups="${2:?--groups needs a number}"; shift 2 ;;
         --planner) planner="${2:?--planner needs a command}"; shift 2 ;;
         --record) record="${2:?--record needs a directory}"; shift 2 ;;
         --no-record) record=""; shift ;;
@@ -57,6 +64,9 @@ while [ $# -gt 0 ]; do
 done
 case "$domain" in
     '' | *[!0-9]*) echo "suite.sh: --domain $domain is not a number" >&2; exit 2 ;;
+esac
+case "$groups" in
+    '' | *[!0-9]* | 0) echo "suite.sh: --groups $groups is not a number of groups (1 or more)" >&2; exit 2 ;;
 esac
 if [ -n "$ns" ] && [ "${ns#/}" = "$ns" ]; then
     echo "suite.sh: --ns $ns must start with /" >&2
@@ -86,16 +96,27 @@ logs="$root/target/suite-logs/$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$logs"
 
 pids=()
+recorder_pid=""
+# Stops processes by id: TERM, then KILL after $1 tenths of a second.
+stop_pids() {
+    local tenths=$1; shift
+    kill -TERM "$@" 2>/dev/null || true
+    for pid in "$@"; do
+        for _ in $(seq "$tenths"); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+        kill -KILL "$pid" 2>/dev/null || true
+        wait "$pid" 2>/dev/null || true
+    done
+}
 stop() {
     trap - INT TERM EXIT
     if [ ${#pids[@]} -gt 0 ]; then
         echo "== stopping ${pids[*]}"
-        kill -TERM "${pids[@]}" 2>/dev/null || true
-        for pid in "${pids[@]}"; do
-            for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-            kill -KILL "$pid" 2>/dev/null || true
-            wait "$pid" 2>/dev/null || true
-        done
+        # The recorder first, while the nodes can still repair what it lacks (it
+        # records until its readers are quiet, up to 5 s), then the rest.
+        rest=()
+        for pid in "${pids[@]}"; do [ "$pid" = "$recorder_pid" ] || rest+=("$pid"); done
+        if [ -n "$recorder_pid" ]; then stop_pids 100 "$recorder_pid"; fi
+        if [ ${#rest[@]} -gt 0 ]; then stop_pids 50 "${rest[@]}"; fi
     fi
 }
 trap 'stop; exit 130' INT
@@ -116,14 +137,28 @@ evolver_ros=(--ros-args)
 echo "== starting the suite on domain $domain${ns:+ in namespace $ns}, planner ${method:-$planner}"
 if [ -n "$record" ]; then
     start recorder "$bin/recorder_node" --ros-args -p "out:=$record" ${ns:+-r "__ns:=$ns"}
+    recorder_pid=${pids[-1]}
     # The evolver waits for the recorder too (it subscribes to the episode specs).
     evolver_ros+=(-p expect_nodes:=4)
 fi
-start world "$bin/world_node" "${ros_args[@]}"
-start decision "$bin/decision_node" "${ros_args[@]}"
-# shellcheck disable=SC2086 # the planner command may carry its own arguments
-start planner $planner "${ros_args[@]}"
-p="${ns:-}"
+if [ "$groups" = 1 ]; then
+    start world "$bin/world_node" "${ros_args[@]}"
+    start decision "$bin/decision_node" "${ros_args[@]}"
+    # shellcheck disable=SC2086 # the planner command may carry its own arguments
+    start planner $planner "${ros_args[@]}"
+    p="${ns:-}"
+else
+    for k in $(seq "$groups"); do
+        g="${ns:-}/groups/g$k"
+        start "world-g$k" "$bin/world_node" --ros-args -r "__ns:=$g"
+        start "decision-g$k" "$bin/decision_node" --ros-args -r "__ns:=$g"
+        # shellcheck disable=SC2086 # the planner command may carry its own arguments
+        start "planner-g$k" $planner --ros-args -r "__ns:=$g"
+    done
+    evolver_ros+=(-p "groups:=[\"${ns:-}/groups/*\"]")
+    echo "   $groups worker groups in ${ns:-}/groups/g1 ... ${ns:-}/groups/g$groups; the evolver serves every group under ${ns:-}/groups"
+    p="${ns:-}/groups/g1"
+fi
 cat <<EOF
 == where to look
    occupancy grid   $p/world/occupancy   (nav_msgs/msg/OccupancyGrid, frame map: Foxglove, RViz)

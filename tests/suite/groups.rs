@@ -5,7 +5,7 @@
 use std::time::Duration;
 
 use rc_evolver::RunResult;
-use rc_suite_tests::{Procs, in_process_evolution};
+use rc_suite_tests::{Hosts, Procs, in_process_evolution};
 
 const MINUTE: Duration = Duration::from_secs(60);
 
@@ -139,4 +139,107 @@ fn a_group_killed_mid_run_costs_re_sends_not_the_result() {
     // /g1 came back and played on, /g2 missed its deadline and played less.
     assert!(closing(&log, "/g2").1 >= 1, "{log}");
     assert!(played(&log, "/g1") > played(&log, "/g2"), "{log}");
+}
+
+/// A worker group on host `k`, in namespace `ns`, with `env` set on its nodes.
+fn group_on(p: &mut Procs, hosts: &Hosts, k: usize, ns: &str, env: &[(&str, &str)]) {
+    for (label, binary) in [
+        ("world", "world_node"),
+        ("decision", "decision_node"),
+        ("planner", "planner_node"),
+    ] {
+        let mut cmd = p.command(binary);
+        cmd.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
+        for (k, v) in env {
+            cmd.env(k, v);
+        }
+        p.spawn(
+            &format!("{label}{}", ns.replace('/', "-")),
+            hosts.on(k, &cmd),
+        );
+    }
+}
+
+const SUBNET: (&str, &str) = ("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET");
+
+#[test]
+fn groups_on_two_other_hosts_give_the_in_process_result_through_a_link_cut() {
+    // The evolver on host 0, one group on each of hosts 1 and 2, all on the subnet;
+    // host 2's link goes down for 4 s mid-run and comes back.
+    let hosts = Hosts::new(3, 3);
+    let mut p = Procs::new("groups-hosts", 104);
+    group_on(&mut p, &hosts, 1, "/g1", &[SUBNET]);
+    group_on(&mut p, &hosts, 2, "/g2", &[SUBNET]);
+    let (mut cmd, out) = evolve(&p, 5, 40, r#"["/g1","/g2"]"#, &["episode_timeout_ms:=1000"]);
+    cmd.env(SUBNET.0, SUBNET.1);
+    p.spawn("evolver", hosts.on(0, &cmd));
+    p.wait_for_log(
+        "evolver",
+        |l| l.contains("8 tournaments: solved"),
+        2 * MINUTE,
+    );
+    hosts.sh(2, "ip link set eth0 down");
+    std::thread::sleep(Duration::from_secs(4));
+    hosts.sh(2, "ip link set eth0 up");
+    p.wait_for_file(&out, "evolver", 4 * MINUTE);
+    assert_eq!(result(&out), in_process_evolution(5, 40));
+    let log = p.log("evolver");
+    assert!(
+        log.contains("re-sending"),
+        "the cut cost no re-send:\n{log}"
+    );
+    // /g2 came back: it played after the cut (its progress grew after the re-send).
+    let after_cut = &log[log.find("re-sending").unwrap()..];
+    let g2: Vec<u64> = after_cut
+        .lines()
+        .filter_map(|l| {
+            let rest = &l[l.find("/g2 ")?..];
+            rest.split(['(', ' ']).find_map(|w| w.parse().ok())
+        })
+        .collect();
+    assert!(
+        g2.first() < g2.last(),
+        "/g2 played nothing after the cut: {g2:?}\n{log}"
+    );
+}
+
+#[test]
+fn static_peers_find_groups_where_multicast_does_not_reach() {
+    // Multicast off on every host's link: without ROS_STATIC_PEERS the evolver finds no
+    // group; with it (the evolver naming the groups' hosts, each group naming the
+    // evolver's, as ROS 2 asks of both sides; one side would do), the run is the
+    // in-process one.
+    let lan = 4;
+    let hosts = Hosts::new(lan, 3);
+    for k in 0..3 {
+        hosts.sh(k, "ip link set eth0 multicast off");
+    }
+    let mut p = Procs::new("groups-static-peers", 106);
+    let evolver_host = Hosts::address(lan, 0);
+    let peers = format!("{};{}", Hosts::address(lan, 1), Hosts::address(lan, 2));
+
+    // Neither side names the other: nothing is found.
+    group_on(&mut p, &hosts, 1, "/g1", &[SUBNET]);
+    let (mut cmd, _) = evolve(&p, 3, 4, r#"["/g1"]"#, &["discovery_timeout_ms:=4000"]);
+    cmd.env(SUBNET.0, SUBNET.1);
+    let lost = p.run("evolver without peers", hosts.on(0, &cmd), MINUTE);
+    let text = String::from_utf8_lossy(&lost.stderr);
+    assert!(
+        !lost.status.success(),
+        "found a group without multicast:\n{text}"
+    );
+    assert!(text.contains("no worker group"), "{text}");
+    for node in ["world-g1", "decision-g1", "planner-g1"] {
+        p.kill(node);
+    }
+
+    let own = [("ROS_STATIC_PEERS", evolver_host.as_str())];
+    group_on(&mut p, &hosts, 1, "/g1", &own);
+    group_on(&mut p, &hosts, 2, "/g2", &own);
+    let (mut cmd, out) = evolve(&p, 3, 16, r#"["/g1","/g2"]"#, &[]);
+    cmd.env("ROS_STATIC_PEERS", &peers);
+    let run = p.run_ok("evolver", hosts.on(0, &cmd), 3 * MINUTE);
+    assert_eq!(result(&out), in_process_evolution(3, 16));
+    let log = String::from_utf8_lossy(&run.stderr);
+    assert!(played(&log, "/g1") > 0 && played(&log, "/g2") > 0, "{log}");
 }

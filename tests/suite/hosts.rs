@@ -158,7 +158,7 @@ fn the_suite_split_over_three_hosts_plays_as_in_process() {
         .arg(&run)
         .args(["--ros-args", "-p", "expect_nodes:=4"])
         .args(rc_suite_tests::SMALL_CONFIG_PARAMETERS);
-    p.run_ok("evolver evolve", hosts.on(2, &cmd), 2 * MINUTE);
+    let evolved = p.run_ok("evolver evolve", hosts.on(2, &cmd), 2 * MINUTE);
     let got: rc_evolver::RunResult =
         serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
     assert_eq!(got, rc_suite_tests::in_process_evolution(5, 8));
@@ -177,13 +177,17 @@ fn the_suite_split_over_three_hosts_plays_as_in_process() {
     });
     assert_eq!(info.stopped, None);
     // Eight tournaments of nine episodes, each started once and again for each re-send
-    // the evolver logged (on a busy machine a result can miss its deadline), and
-    // finished at least once (twice where only the first result was late).
-    let log = p.log("evolver evolve");
-    let resends = log.lines().filter(|l| l.contains("; re-sending")).count();
-    assert_eq!(specs, 72 + resends, "{log}");
-    assert!(
-        (72..=72 + resends).contains(&results),
-        "{results} results\n{log}"
-    );
+    // (on a busy machine a result can miss its deadline): every spec the evolver says
+    // it sent, and every episode finished at least once.
+    let log = String::from_utf8_lossy(&evolved.stderr);
+    let sent: usize = log
+        .lines()
+        .find_map(|l| {
+            let end = l.find(" specs sent")?;
+            l[..end].rsplit(' ').next()?.parse().ok()
+        })
+        .unwrap_or_else(|| panic!("no specs-sent count in:\n{log}"));
+    assert!(sent >= 72, "{log}");
+    assert_eq!(specs, sent, "{log}");
+    assert!((72..=sent).contains(&results), "{results} results\n{log}");
 }

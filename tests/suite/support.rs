@@ -588,12 +588,37 @@ impl Hosts {
                 host.id(),
                 &format!(
                     "ip link set lo up; ip link set lo multicast on; \
-                     ip addr add 10.77.{lan}.{}/24 dev eth0; ip link set eth0 up",
-                    k + 1
+                     ip addr add {}/24 dev eth0; ip link set eth0 up",
+                    Hosts::address(lan, k)
                 ),
             );
         }
         Hosts { switch, hosts }
+    }
+
+    /// The private test address of host `k` on LAN `lan`.
+    pub fn address(lan: u8, k: usize) -> String {
+        format!("10.77.{lan}.{}", k + 1)
+    }
+
+    /// Runs a shell script in host `k`'s network namespace (`ip link set eth0 down`).
+    pub fn sh(&self, k: usize, script: &str) {
+        let out = Command::new("nsenter")
+            .args([
+                "-t",
+                &self.hosts[k].id().to_string(),
+                "-n",
+                "sh",
+                "-ec",
+                script,
+            ])
+            .output()
+            .expect("nsenter runs (util-linux)");
+        assert!(
+            out.status.success(),
+            "{script}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
 
     /// `cmd` (its program, arguments, environment and folder) run on host `k`.

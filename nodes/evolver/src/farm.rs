@@ -108,6 +108,7 @@ pub struct Farm<K, R> {
     done: HashMap<K, R>,
     attempts: HashMap<K, u32>,
     next_id: u64,
+    first_id: u64,
     timeout_ms: u64,
     retries: u32,
     resent: u64,
@@ -125,6 +126,7 @@ impl<K: Clone + Eq + Hash, R> Farm<K, R> {
             done: HashMap::new(),
             attempts: HashMap::new(),
             next_id: first_id,
+            first_id,
             timeout_ms: timeout_ms.max(1),
             retries,
             resent: 0,
@@ -139,6 +141,15 @@ impl<K: Clone + Eq + Hash, R> Farm<K, R> {
 
     pub fn groups(&self) -> &[Group] {
         &self.groups
+    }
+
+    pub fn first_id(&self) -> u64 {
+        self.first_id
+    }
+
+    /// Specs sent (each under its own episode id).
+    pub fn sent(&self) -> u64 {
+        self.next_id - self.first_id
     }
 
     /// Episodes re-sent after a missed deadline or a group that left.

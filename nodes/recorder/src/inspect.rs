@@ -48,6 +48,47 @@ pub struct BagInfo {
     pub last: Option<(String, u64)>,
 }
 
+/// The episodes of one namespace's `episode/result` (one worker group's).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GroupEpisodes {
+    /// The namespace (`/` for the root).
+    pub namespace: String,
+    pub episodes: usize,
+    pub successes: usize,
+}
+
+impl BagInfo {
+    /// The episodes each namespace played (each worker group, when one evolver served
+    /// several), in namespace order.
+    pub fn episodes_by_namespace(&self) -> Vec<GroupEpisodes> {
+        let mut out: Vec<GroupEpisodes> = Vec::new();
+        for e in &self.episodes {
+            let ns = e
+                .topic
+                .strip_suffix("/episode/result")
+                .filter(|n| !n.is_empty())
+                .unwrap_or("/");
+            let i = match out.binary_search_by(|g| g.namespace.as_str().cmp(ns)) {
+                Ok(i) => i,
+                Err(i) => {
+                    out.insert(
+                        i,
+                        GroupEpisodes {
+                            namespace: ns.to_string(),
+                            episodes: 0,
+                            successes: 0,
+                        },
+                    );
+                    i
+                }
+            };
+            out[i].episodes += 1;
+            out[i].successes += usize::from(e.outcome == "success");
+        }
+        out
+    }
+}
+
 fn outcome_name(code: u8) -> &'static str {
     match code {
         EpisodeResult::SUCCESS => "success",
@@ -250,4 +291,42 @@ pub fn salvage<W: Write + Seek>(
     }
     let (meta, _) = bag.finish()?;
     Ok((meta, info.stopped))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn episodes_are_counted_per_namespace() {
+        let e = |topic: &str, outcome| EpisodeInfo {
+            topic: topic.to_string(),
+            episode_id: 1,
+            outcome,
+            steps: 1,
+            bridges: 0,
+        };
+        let info = BagInfo {
+            episodes: vec![
+                e("/groups/g2/episode/result", "success"),
+                e("/episode/result", "drowned"),
+                e("/groups/g1/episode/result", "trapped"),
+                e("/groups/g2/episode/result", "drowned"),
+            ],
+            ..BagInfo::default()
+        };
+        let got: Vec<(String, usize, usize)> = info
+            .episodes_by_namespace()
+            .into_iter()
+            .map(|g| (g.namespace, g.episodes, g.successes))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                ("/".to_string(), 1, 0),
+                ("/groups/g1".to_string(), 1, 0),
+                ("/groups/g2".to_string(), 2, 1)
+            ]
+        );
+    }
 }

@@ -24,6 +24,8 @@ pub enum NetworkError {
     Range(String),
     #[error("ROS_AUTOMATIC_DISCOVERY_RANGE=OFF: discovery is off, the suite cannot run")]
     Off,
+    #[error("ROS_STATIC_PEERS: {0:?} is neither an IP address nor a host name that resolves")]
+    StaticPeer(String),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -68,6 +70,37 @@ pub fn only_networks(range: Range) -> Option<Vec<IpAddr>> {
     }
 }
 
+/// The hosts of `ROS_STATIC_PEERS` (ROS 2 Jazzy's unicast discovery peers: addresses
+/// or host names, separated by `;`), each resolved to its first address. Discovery
+/// announcements also go to them by unicast, for networks multicast does not cross.
+/// A peer must reach this host's unicast addresses, so with static peers a node uses
+/// the machine's networks (as with `SUBNET`), whatever the range says.
+pub fn static_peers(var: Option<&str>) -> Result<Vec<IpAddr>, NetworkError> {
+    use std::net::ToSocketAddrs;
+    var.unwrap_or("")
+        .split(';')
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .map(|p| {
+            p.parse::<IpAddr>()
+                .ok()
+                .or_else(|| {
+                    (p, 0)
+                        .to_socket_addrs()
+                        .ok()
+                        .and_then(|mut a| a.next())
+                        .map(|a| a.ip())
+                })
+                .ok_or_else(|| NetworkError::StaticPeer(p.into()))
+        })
+        .collect()
+}
+
+/// The static peers from this process's environment.
+pub fn static_peers_from_env() -> Result<Vec<IpAddr>, NetworkError> {
+    static_peers(std::env::var("ROS_STATIC_PEERS").ok().as_deref())
+}
+
 /// The domain and range from this process's environment.
 pub fn from_env() -> Result<(u16, Range), NetworkError> {
     let domain = domain_id(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
@@ -99,6 +132,23 @@ mod tests {
         assert_eq!(
             domain_id(Some("x")),
             Err(NetworkError::DomainId("x".into()))
+        );
+    }
+
+    #[test]
+    fn static_peers_are_addresses_or_names() {
+        assert_eq!(static_peers(None), Ok(vec![]));
+        assert_eq!(static_peers(Some(" ; ")), Ok(vec![]));
+        assert_eq!(
+            static_peers(Some("10.77.1.2; 10.77.1.3;")),
+            Ok(vec![
+                "10.77.1.2".parse().unwrap(),
+                "10.77.1.3".parse().unwrap()
+            ])
+        );
+        assert_eq!(
+            static_peers(Some("10.77.1.2;no host.invalid")),
+            Err(NetworkError::StaticPeer("no host.invalid".into()))
         );
     }
 

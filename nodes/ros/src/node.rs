@@ -362,9 +362,19 @@ pub fn context_on(domain: Option<u16>) -> Result<(Context, u16, Range)> {
         Some(d) => (d, network::range_from_env()?),
         None => network::from_env()?,
     };
+    let peers = network::static_peers_from_env()?;
+    let range = if peers.is_empty() {
+        range
+    } else {
+        Range::Subnet
+    };
     let mut builder = DomainParticipantBuilder::new(domain);
     if let Some(nets) = network::only_networks(range) {
         builder = builder.with_only_networks(nets);
+    }
+    if !peers.is_empty() {
+        tracing::info!("ROS_STATIC_PEERS: discovery also by unicast to {peers:?}");
+        builder = builder.with_static_peers(peers);
     }
     let participant = builder
         .build()

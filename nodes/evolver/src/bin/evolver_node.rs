@@ -385,8 +385,9 @@ async fn evolve(
     };
     let mut closed = evolution.windows().len() as u32;
     remote.node.info(&format!(
-        "evolving seed {seed} with episodes {:?}",
-        settings.eval
+        "evolving seed {seed} with episodes {:?}; the first episode id {}",
+        settings.eval,
+        remote.first_id()
     ));
     while !evolution.done() && evolution.tournaments() < max_tournaments {
         let t = evolution.draw();
@@ -454,8 +455,13 @@ async fn evolve(
     let counts = counts(settings, &runner);
     let result: RunResult = evolution.result(stopped, counts);
     remote.node.info(&format!(
-        "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} episodes re-sent, {} late results dropped",
-        result.stopped, result.tournaments, result.reached_80, remote.resent(), remote.ignored
+        "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} specs sent, {} episodes re-sent, {} late results dropped",
+        result.stopped,
+        result.tournaments,
+        result.reached_80,
+        remote.sent(),
+        remote.resent(),
+        remote.ignored
     ));
     if let Some(p) = json {
         let text = serde_json::to_string_pretty(&result)?;

@@ -131,6 +131,13 @@ fn main() -> Result<()> {
                         e.episode_id, e.outcome, e.steps, e.bridges, e.topic
                     );
                 }
+                println!("episodes by namespace:");
+                for g in info.episodes_by_namespace() {
+                    println!(
+                        "  {:width$}  {:>7} episodes  {} successes",
+                        g.namespace, g.episodes, g.successes
+                    );
+                }
             }
             if let Some(note) = metadata_note(&bag, info.messages) {
                 println!("note:     {note}");

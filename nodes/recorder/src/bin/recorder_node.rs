@@ -246,10 +246,21 @@ async fn run() -> Result<()> {
             }
         }
     }
-    // Whatever arrived before the signal goes in too.
-    while let Ok(m) = rx.try_recv() {
-        bag.write(m.topic, m.log_ns, m.publish_ns, &m.payload.0)?;
-        received += 1;
+    // Whatever was sent before the signal goes in too: the readers go on until none
+    // has had a message for QUIET (at most DRAIN). A recorder that lags (two worker
+    // groups at full speed here) would otherwise lose its last second, as the suite's
+    // nodes are stopped at the same time.
+    const QUIET: Duration = Duration::from_millis(300);
+    const DRAIN: Duration = Duration::from_secs(5);
+    let draining = tokio::time::Instant::now();
+    while draining.elapsed() < DRAIN {
+        match tokio::time::timeout(QUIET, rx.recv()).await {
+            Ok(Some(m)) => {
+                bag.write(m.topic, m.log_ns, m.publish_ns, &m.payload.0)?;
+                received += 1;
+            }
+            Ok(None) | Err(_) => break,
+        }
     }
     let (meta, mut out) = bag.finish()?;
     out.flush().context("cannot flush the bag")?;

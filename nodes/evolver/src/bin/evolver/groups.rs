@@ -78,11 +78,18 @@ struct Endpoint {
     shown: u64,
     /// Since when the graph has shown all its nodes.
     seen_since: Option<Instant>,
+    created: Instant,
 }
 
 /// How long a group's nodes must have been in the graph before it is sent an episode:
 /// the evolver sees them before they have all matched each other.
 const SETTLE: Duration = Duration::from_millis(300);
+
+/// How long after the evolver made a group's publisher and subscription it is sent an
+/// episode: until every reader of the group (a recorder's too) has learnt of the new
+/// writer, it drops what the writer sends. Measured: with 300 ms, a recorder started
+/// with two groups missed their first 20 or so episodes.
+const NEW_ENDPOINTS: Duration = Duration::from_millis(1_000);
 
 /// The farm as the evolver node keeps it.
 pub type Results = Farm<Episode, Played>;
@@ -160,6 +167,7 @@ impl Remote {
             steps: 0,
             shown: 0,
             seen_since: None,
+            created: Instant::now(),
         });
         Ok(())
     }
@@ -195,7 +203,7 @@ impl Remote {
                 } else {
                     None
                 };
-                e.seen_since.is_some_and(|t| now - t >= SETTLE)
+                e.seen_since.is_some_and(|t| now - t >= SETTLE) && now - e.created >= NEW_ENDPOINTS
             })
             .collect();
         for (g, p) in present.into_iter().enumerate() {
@@ -399,6 +407,14 @@ impl Remote {
 
     pub fn resent(&self) -> u64 {
         self.farm.resent()
+    }
+
+    pub fn sent(&self) -> u64 {
+        self.farm.sent()
+    }
+
+    pub fn first_id(&self) -> u64 {
+        self.farm.first_id()
     }
 
     /// One line per group for the run's end: episodes and steps played, deadlines missed.
