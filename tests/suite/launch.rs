@@ -76,9 +76,9 @@ fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
     Some(&tag[start..start + len])
 }
 
-#[test]
-fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
-    let xml = std::fs::read_to_string(format!("{ROOT}/launch_scripts/suite.launch.xml")).unwrap();
+/// A launch file's executables, `$(var ...)` replaced by the arguments' defaults.
+fn executables(file: &str) -> Vec<String> {
+    let xml = std::fs::read_to_string(format!("{ROOT}/launch_scripts/{file}")).unwrap();
     let tags: Vec<&str> = xml
         .split('<')
         .skip(1)
@@ -94,24 +94,38 @@ fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
             )
         })
         .collect();
-    let cmds: Vec<String> = tags
-        .iter()
+    tags.iter()
         .filter(|t| t.starts_with("executable "))
         .map(|t| substitute(attr(t, "cmd").unwrap(), &args))
-        .collect();
-    assert_eq!(cmds.len(), 4);
-    let mut binaries = Vec::new();
-    for cmd in &cmds {
-        let words: Vec<String> = cmd.split_whitespace().map(String::from).collect();
-        let name = words[0].rsplit('/').next().unwrap().to_string();
-        bin(&name); // built by this workspace
-        let (own, ros) = rc_ros::RosArgs::split(words.clone()).unwrap();
-        assert_eq!(ros.namespace.as_deref(), Some("/"), "{cmd}");
-        assert_eq!(own[0], words[0]);
-        binaries.push(name);
-    }
+        .collect()
+}
+
+/// The binaries of `cmds`, each checked to be built by this workspace and to run in
+/// namespace `ns`.
+fn binaries(cmds: &[String], ns: &str) -> Vec<String> {
+    cmds.iter()
+        .map(|cmd| {
+            let words: Vec<String> = cmd.split_whitespace().map(String::from).collect();
+            let name = words[0].rsplit('/').next().unwrap().to_string();
+            bin(&name); // built by this workspace
+            let (own, ros) = rc_ros::RosArgs::split(words.clone()).unwrap();
+            assert_eq!(ros.namespace.as_deref(), Some(ns), "{cmd}");
+            assert_eq!(own[0], words[0]);
+            name
+        })
+        .collect()
+}
+
+fn params(cmd: &str) -> Vec<(String, String)> {
+    let words = cmd.split_whitespace().map(String::from);
+    rc_ros::RosArgs::split(words).unwrap().1.params
+}
+
+#[test]
+fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
+    let cmds = executables("suite.launch.xml");
     assert_eq!(
-        binaries,
+        binaries(&cmds, "/"),
         [
             "world_node",
             "decision_node",
@@ -121,13 +135,39 @@ fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
     );
     assert!(cmds[3].contains("demo --genome launch_scripts/champion.json"));
     // One argument chooses the planner for the planner node and the evolver alike.
-    let params = |cmd: &str| {
-        let words = cmd.split_whitespace().map(String::from);
-        rc_ros::RosArgs::split(words).unwrap().1.params
-    };
     let method = ("method".to_string(), "shunting".to_string());
     assert_eq!(params(&cmds[2]), [method]);
     let planner = ("config.planner".to_string(), "shunting".to_string());
-    assert_eq!(params(&cmds[3]), [planner]);
+    let groups = ("groups".to_string(), "[]".to_string());
+    assert_eq!(params(&cmds[3]), [planner, groups]);
+    // The evolver takes the defaults as given.
+    let words: Vec<&str> = cmds[3].split_whitespace().collect();
+    let ros = &words[words.iter().position(|w| *w == "--ros-args").unwrap()..];
+    let out = std::process::Command::new(bin("evolver_node"))
+        .arg("--print-parameters")
+        .args(ros)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("\ngroups: []\n"));
     assert!(std::path::Path::new(&format!("{ROOT}/launch_scripts/champion.json")).exists());
+}
+
+#[test]
+fn the_group_launch_file_starts_one_worker_group_in_its_namespace() {
+    let cmds = executables("group.launch.xml");
+    assert_eq!(
+        binaries(&cmds, "/groups/g1"),
+        ["world_node", "decision_node", "planner_node"]
+    );
+    let method = ("method".to_string(), "shunting".to_string());
+    assert_eq!(params(&cmds[2]), [method]);
+    // A group's list as a launch file hands it over (its double quotes split off).
+    let out = std::process::Command::new(bin("evolver_node"))
+        .args(["--print-parameters", "--ros-args", "-p", "groups:=[/groups/*, /g9]"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let printed = String::from_utf8_lossy(&out.stdout);
+    assert!(printed.contains("\ngroups: [\"/groups/*\",\"/g9\"]\n"), "{printed}");
 }

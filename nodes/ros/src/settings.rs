@@ -138,10 +138,33 @@ fn coerce(name: &str, raw: &str, current: &Value) -> Result<Value, SettingsError
                 Value::String(s.into())
             }
         }
-        Value::Array(_) | Value::Object(_) => {
-            serde_json::from_str(raw).map_err(|_| bad("a JSON array"))?
-        }
+        Value::Array(_) => serde_json::from_str(raw)
+            .ok()
+            .filter(Value::is_array)
+            .or_else(|| flow_list(raw))
+            .ok_or_else(|| bad("a list ([a, b] or a JSON array)"))?,
+        Value::Object(_) => serde_json::from_str(raw).map_err(|_| bad("a JSON object"))?,
     })
+}
+
+/// A YAML flow list as ROS 2 command lines write it (`[/a, '/b', 3]`), which a launch
+/// file's shell-like splitting leaves without its double quotes: each item as JSON
+/// where it is (numbers, booleans, quoted strings), else as a string.
+fn flow_list(raw: &str) -> Option<Value> {
+    let inner = raw.trim().strip_prefix('[')?.strip_suffix(']')?.trim();
+    if inner.is_empty() {
+        return Some(Value::Array(Vec::new()));
+    }
+    let items = inner
+        .split(',')
+        .map(str::trim)
+        .map(|item| {
+            serde_json::from_str(item).unwrap_or_else(|_| {
+                Value::String(item.trim_matches(|c| c == '"' || c == '\'').to_string())
+            })
+        })
+        .collect();
+    Some(Value::Array(items))
 }
 
 /// The defaults with every `-p` applied; each assignment must name a leaf.
@@ -207,6 +230,32 @@ mod tests {
         v.iter()
             .map(|(a, b)| (a.to_string(), b.to_string()))
             .collect()
+    }
+
+    #[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
+    struct Lists {
+        names: Vec<String>,
+    }
+
+    #[test]
+    fn lists_are_json_arrays_or_yaml_flow_lists() {
+        for (raw, want) in [
+            (r#"["/a","/b/*"]"#, vec!["/a", "/b/*"]),
+            ("[/a, '/b/*']", vec!["/a", "/b/*"]),
+            ("[]", vec![]),
+            ("[ /only ]", vec!["/only"]),
+        ] {
+            let s: Lists = apply(&p(&[("names", raw)])).unwrap();
+            assert_eq!(s.names, want, "{raw}");
+        }
+        assert_eq!(
+            apply::<Lists>(&p(&[("names", "/a")])),
+            Err(SettingsError::Type {
+                name: "names".into(),
+                value: "/a".into(),
+                expected: "a list ([a, b] or a JSON array)"
+            })
+        );
     }
 
     #[test]

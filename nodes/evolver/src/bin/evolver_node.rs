@@ -278,9 +278,12 @@ async fn run() -> Result<()> {
     } else {
         // Every second of the run went to episodes over topics: a throughput figure.
         node.info(&format!(
-            "over topics: {episodes} episodes, {steps} steps in {secs:.3} s ({:.0} episodes/s, {:.1} us per step)",
+            "over topics: {episodes} episodes, {steps} steps in {secs:.3} s ({:.0} episodes/s, {:.1} us per step){}",
             episodes as f64 / secs.max(1e-9),
-            secs * 1e6 / (steps.max(1) as f64)
+            secs * 1e6 / (steps.max(1) as f64),
+            cpu_seconds()
+                .map(|c| format!("; the evolver's CPU time {c:.2} s"))
+                .unwrap_or_default()
         ));
     }
     let groups = remote.per_group();
@@ -290,6 +293,16 @@ async fn run() -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// This process's CPU time so far (user and system), where Linux's `/proc` says it.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The fields after the command name's closing parenthesis; utime and stime are the
+    // 14th and 15th of the line, in clock ticks (100 a second on Linux).
+    let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
+    let ticks: u64 = fields.get(11)?.parse::<u64>().ok()? + fields.get(12)?.parse::<u64>().ok()?;
+    Some(ticks as f64 / 100.0)
 }
 
 fn load_genome(path: Option<&std::path::Path>) -> Result<Genome> {
@@ -384,10 +397,13 @@ async fn evolve(
         StopReason::Limit
     };
     let mut closed = evolution.windows().len() as u32;
+    let first = match settings.eval {
+        Eval::Topics => format!("; the first episode id {}", remote.first_id()),
+        Eval::Local => String::new(),
+    };
     remote.node.info(&format!(
-        "evolving seed {seed} with episodes {:?}; the first episode id {}",
-        settings.eval,
-        remote.first_id()
+        "evolving seed {seed} with episodes {:?}{first}",
+        settings.eval
     ));
     while !evolution.done() && evolution.tournaments() < max_tournaments {
         let t = evolution.draw();
