@@ -80,7 +80,11 @@ fn run(dir: &std::path::Path, groups: usize, delay_ms: u64, tournaments: u64) ->
         .args(["evolve", "--eval", "topics", "--seed", "3"])
         .args(["--max-tournaments", &tournaments.to_string(), "--json"])
         .arg(&out)
-        .args(["--ros-args", "-p", &format!("groups:=[{}]", names.join(","))])
+        .args([
+            "--ros-args",
+            "-p",
+            &format!("groups:=[{}]", names.join(",")),
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .output()?;

@@ -8,6 +8,7 @@ use rc_evolver::RunResult;
 use rc_suite_tests::{Hosts, Procs, in_process_evolution};
 
 const MINUTE: Duration = Duration::from_secs(60);
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
 /// `evolver_node evolve --eval topics` of `seed` for `tournaments` with the small
 /// windows, serving the groups `groups` (the `groups` parameter's JSON); the command and
@@ -242,4 +243,67 @@ fn static_peers_find_groups_where_multicast_does_not_reach() {
     assert_eq!(result(&out), in_process_evolution(3, 16));
     let log = String::from_utf8_lossy(&run.stderr);
     assert!(played(&log, "/g1") > 0 && played(&log, "/g2") > 0, "{log}");
+}
+
+#[test]
+fn suite_sh_starts_groups_and_the_bag_keeps_each_groups_episodes_apart() {
+    let mut p = Procs::new("groups-suite-sh", 107);
+    let bag = p.dir.join("bag");
+    let out = p.dir.join("run.json");
+    let mut cmd = std::process::Command::new(format!("{ROOT}/launch_scripts/suite.sh"));
+    cmd.args([
+        "evolve",
+        "--debug",
+        "--no-build",
+        "--groups",
+        "2",
+        "--domain",
+        "107",
+    ])
+    .arg("--record")
+    .arg(&bag)
+    .args([
+        "--",
+        "--eval",
+        "topics",
+        "--seed",
+        "3",
+        "--max-tournaments",
+        "8",
+    ])
+    .arg("--json")
+    .arg(&out);
+    let run = p.run_ok("suite.sh evolve --groups 2", cmd, 3 * MINUTE);
+    let text = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        text.contains("2 worker groups in /groups/g1 ... /groups/g2"),
+        "{text}"
+    );
+    let mut want = rc_evolver::Evolution::new(3, &rc_evolver::Config::default())
+        .unwrap()
+        .run(8, &mut |_| {})
+        .unwrap();
+    (want.settles, want.settle_sweeps) = (0, 0);
+    assert_eq!(result(&out), want);
+    // `bag info` gives each group's episodes as the evolver counted them.
+    let info = std::process::Command::new(rc_suite_tests::bin("bag"))
+        .arg("info")
+        .arg(&bag)
+        .output()
+        .unwrap();
+    let info = String::from_utf8_lossy(&info.stdout);
+    let by_ns: Vec<(String, u64)> = info
+        .lines()
+        .skip_while(|l| !l.starts_with("episodes by namespace:"))
+        .skip(1)
+        .filter_map(|l| {
+            let w: Vec<&str> = l.split_whitespace().collect();
+            Some((w.first()?.to_string(), w.get(1)?.parse().ok()?))
+        })
+        .collect();
+    let counted: Vec<(String, u64)> = ["/groups/g1", "/groups/g2"]
+        .iter()
+        .map(|g| (g.to_string(), played(&text, g)))
+        .collect();
+    assert_eq!(by_ns, counted, "{info}\n{text}");
 }

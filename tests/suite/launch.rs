@@ -148,7 +148,11 @@ fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
         .args(ros)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(String::from_utf8_lossy(&out.stdout).contains("\ngroups: []\n"));
     assert!(std::path::Path::new(&format!("{ROOT}/launch_scripts/champion.json")).exists());
 }
@@ -164,10 +168,22 @@ fn the_group_launch_file_starts_one_worker_group_in_its_namespace() {
     assert_eq!(params(&cmds[2]), [method]);
     // A group's list as a launch file hands it over (its double quotes split off).
     let out = std::process::Command::new(bin("evolver_node"))
-        .args(["--print-parameters", "--ros-args", "-p", "groups:=[/groups/*, /g9]"])
+        .args([
+            "--print-parameters",
+            "--ros-args",
+            "-p",
+            "groups:=[/groups/*, /g9]",
+        ])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let printed = String::from_utf8_lossy(&out.stdout);
-    assert!(printed.contains("\ngroups: [\"/groups/*\",\"/g9\"]\n"), "{printed}");
+    assert!(
+        printed.contains("\ngroups: [\"/groups/*\",\"/g9\"]\n"),
+        "{printed}"
+    );
 }
