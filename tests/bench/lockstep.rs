@@ -165,10 +165,23 @@ fn main() -> Result<()> {
         rtt.as_secs_f64() * 1e6
     );
 
-    let _suite = Kill(vec![
-        spawn(&dir.join("world_node"), &[])?,
-        spawn(&dir.join("decision_node"), &[])?,
-        spawn(&dir.join("planner_node"), &[])?,
+    // The nodes log their busy time when stopped with SIGTERM.
+    let logs = std::env::temp_dir().join(format!("lockstep-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&logs)?;
+    let logged = |name: &str| -> Result<Child> {
+        let log = std::fs::File::create(logs.join(format!("{name}.log")))?;
+        Command::new(dir.join(name))
+            .stdout(Stdio::null())
+            .stderr(log)
+            .spawn()
+            .with_context(|| {
+                format!("cannot start {name} (cargo build --release --workspace --bins)")
+            })
+    };
+    let mut suite = Kill(vec![
+        logged("world_node")?,
+        logged("decision_node")?,
+        logged("planner_node")?,
     ]);
     let tournaments = 200;
     let out = std::env::temp_dir().join(format!("lockstep-bench-{}.json", std::process::id()));
@@ -214,6 +227,58 @@ fn main() -> Result<()> {
     println!(
         "ratio: one lockstep step / one ping-pong round trip = {:.2}",
         step_us / (rtt.as_secs_f64() * 1e6)
+    );
+    // Where a step's time goes: the nodes' own work on their messages (from a message in
+    // hand to its answers published), the two round trips a step needs at the least,
+    // and the rest (waking, scheduling, the messages' way through DDS beyond a bare
+    // ping-pong).
+    for c in &suite.0 {
+        Command::new("kill")
+            .args(["-TERM", &c.id().to_string()])
+            .status()?;
+    }
+    for c in &mut suite.0 {
+        c.wait()?;
+    }
+    let steps: f64 = summary
+        .split(", ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .context("no step count in the evolver's report")?;
+    let mut parts = Vec::new();
+    let mut busy_us = 0.0;
+    for name in ["world_node", "decision_node", "planner_node"] {
+        let log = std::fs::read_to_string(logs.join(format!("{name}.log")))?;
+        let (mean, count) = log
+            .lines()
+            .find_map(|l| {
+                let rest = l.split_once("busy ")?.1;
+                let mut w = rest.split(' ');
+                let mean: f64 = w.next()?.parse().ok()?;
+                let count: f64 = rest
+                    .split_once(" over ")?
+                    .1
+                    .split(' ')
+                    .next()?
+                    .parse()
+                    .ok()?;
+                Some((mean, count))
+            })
+            .with_context(|| format!("{name} logged no busy time:\n{log}"))?;
+        let per_step = mean * count / steps;
+        busy_us += per_step;
+        parts.push(format!(
+            "{} {per_step:.1} us",
+            name.trim_end_matches("_node")
+        ));
+    }
+    std::fs::remove_dir_all(&logs).ok();
+    let trips = 2.0 * rtt.as_secs_f64() * 1e6;
+    println!(
+        "a step's {step_us:.1} us: the nodes' own work {busy_us:.1} us ({}), two ping-pong round trips {trips:.1} us, the rest {:.1} us",
+        parts.join(", "),
+        step_us - busy_us - trips
     );
     Ok(())
 }

@@ -350,6 +350,32 @@ impl SuiteNode {
     }
 }
 
+/// The time a node spends on its messages, from one in hand to its answers published:
+/// what a lockstep step costs in the nodes themselves, apart from the transport
+/// (`lockstep_bench` sets the two side by side).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Busy {
+    total: std::time::Duration,
+    count: u64,
+}
+
+impl Busy {
+    /// Counts one message handled since `since`.
+    pub fn add(&mut self, since: std::time::Instant) {
+        self.total += since.elapsed();
+        self.count += 1;
+    }
+
+    /// `busy N us a message over M messages`, as the nodes' closing lines say it.
+    pub fn line(&self) -> String {
+        format!(
+            "busy {:.1} us a message over {} messages",
+            self.total.as_secs_f64() * 1e6 / self.count.max(1) as f64,
+            self.count
+        )
+    }
+}
+
 /// A ROS context on the domain and networks the environment asks for (loopback only
 /// by default, see [`network`]).
 pub fn context() -> Result<(Context, u16, Range)> {

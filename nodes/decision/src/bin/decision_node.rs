@@ -81,11 +81,13 @@ async fn run() -> Result<()> {
             "genomes from the specs"
         }
     ));
+    let mut busy = rc_ros::node::Busy::default();
+    let mut since: std::time::Instant;
     loop {
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
-            Some(m) = specs.next() => Inbound::read(m, |s| decider.on_spec(&s)),
-            Some(m) = states.next() => Inbound::read(m, |s| decider.on_state(&s).map(|d| d.into_iter().collect())),
+            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| decider.on_spec(&s)) },
+            Some(m) = states.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| decider.on_state(&s).map(|d| d.into_iter().collect())) },
         };
         if let Some(decisions) = node.handled(handled, &mut undecodable) {
             for d in decisions {
@@ -93,12 +95,14 @@ async fn run() -> Result<()> {
                     node.warn(&format!("publish failed: {e:?}"));
                 }
             }
+            busy.add(since);
         }
     }
     node.info(&format!(
-        "decision stopping; dropped: {}, undecodable: {undecodable}, re-answered: {}",
+        "decision stopping; dropped: {}, undecodable: {undecodable}, re-answered: {}; {}",
         decider.drops(),
-        decider.reanswered()
+        decider.reanswered(),
+        busy.line()
     ));
     Ok(())
 }

@@ -108,6 +108,8 @@ async fn run() -> Result<()> {
     let mut resends = 0u64;
     let mut last_progress = tokio::time::Instant::now();
     let mut undecodable = 0u64;
+    let mut busy = rc_ros::node::Busy::default();
+    let mut since: std::time::Instant;
     let mut specs = pin!(specs.async_stream());
     let mut decisions = pin!(decisions.async_stream());
     let mut next_cells = pin!(next_cells.async_stream());
@@ -124,23 +126,26 @@ async fn run() -> Result<()> {
                 continue;
             }
             _ = tokio::time::sleep_until(last_progress + resend), if waiting => {
+                since = std::time::Instant::now();
                 resends += 1;
                 Inbound::Handled(world.resend())
             }
-            Some(m) = specs.next() => Inbound::read(m, |s| world.on_spec(&s)),
-            Some(m) = decisions.next() => Inbound::read(m, |d| world.on_decision(&d)),
-            Some(m) = next_cells.next() => Inbound::read(m, |n| world.on_next_cell(&n)),
+            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| world.on_spec(&s)) },
+            Some(m) = decisions.next() => { since = std::time::Instant::now(); Inbound::read(m, |d| world.on_decision(&d)) },
+            Some(m) = next_cells.next() => { since = std::time::Instant::now(); Inbound::read(m, |n| world.on_next_cell(&n)) },
         };
         if let Some(outs) = node.handled(handled, &mut undecodable) {
             last_progress = tokio::time::Instant::now();
             pubs.send(&node, outs);
+            busy.add(since);
         }
     }
     let (steps, requests) = world.totals();
     node.info(&format!("world ran {steps} steps, {requests} requests"));
     node.info(&format!(
-        "world stopping; dropped: {}, undecodable: {undecodable}, requests re-sent: {resends}",
-        world.drops()
+        "world stopping; dropped: {}, undecodable: {undecodable}, requests re-sent: {resends}; {}",
+        world.drops(),
+        busy.line()
     ));
     Ok(())
 }

@@ -87,8 +87,8 @@ const SETTLE: Duration = Duration::from_millis(300);
 
 /// How long after the evolver made a group's publisher and subscription it is sent an
 /// episode: until every reader of the group (a recorder's too) has learnt of the new
-/// writer, it drops what the writer sends. Measured: with 300 ms, a recorder started
-/// with two groups missed their first 20 or so episodes.
+/// writer, it drops what the writer sends. Seen with 300 ms: a recorder started with
+/// two groups (debug builds) missed the first six episodes.
 const NEW_ENDPOINTS: Duration = Duration::from_millis(1_000);
 
 /// The farm as the evolver node keeps it.
@@ -443,5 +443,48 @@ impl Remote {
             .result(&key)
             .map(|p| p.result.clone())
             .context("the episode's result")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(ns: &str, groups: &[&str]) -> Result<Vec<Wanted>> {
+        Wanted::parse(
+            ns,
+            &groups.iter().map(|g| g.to_string()).collect::<Vec<_>>(),
+        )
+    }
+
+    #[test]
+    fn groups_are_namespaces_or_prefixes_relative_to_the_evolver() {
+        use Wanted::{Exactly, Under};
+        let s = |x: &str| x.to_string();
+        assert_eq!(parse("/", &[]).unwrap(), [Exactly(s("/"))]);
+        assert_eq!(parse("/farm", &[]).unwrap(), [Exactly(s("/farm"))]);
+        assert_eq!(
+            parse("/", &["/g1", "g2/", "/groups/*", "*"]).unwrap(),
+            [
+                Exactly(s("/g1")),
+                Exactly(s("/g2")),
+                Under(s("/groups")),
+                Under(s("/"))
+            ]
+        );
+        assert_eq!(
+            parse("/farm", &["g1", "/abs", "sub/*", "*", "/*"]).unwrap(),
+            [
+                Exactly(s("/farm/g1")),
+                Exactly(s("/abs")),
+                Under(s("/farm/sub")),
+                Under(s("/farm")),
+                Under(s("/"))
+            ]
+        );
+        for bad in ["", "/a*/b", "/a/*/*"] {
+            let e = parse("/", &[bad]).unwrap_err().to_string();
+            assert!(e.contains("is neither a namespace"), "{bad}: {e}");
+        }
     }
 }

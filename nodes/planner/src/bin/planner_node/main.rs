@@ -60,15 +60,17 @@ async fn run() -> Result<()> {
     let mut states = pin!(states.async_stream());
     let mut stop = pin!(shutdown_signal());
     node.info(&format!("planner ready ({})", method_name(settings.method)));
+    let mut busy = rc_ros::node::Busy::default();
+    let mut since: std::time::Instant;
     loop {
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
             // The map task's lines: the node is this task's to log through.
             Some((level, line)) = map_log.recv() => { node.log(level, &line); continue; }
-            Some(m) = specs.next() => Inbound::read(m, |s| planner.on_spec(&s)),
-            Some(m) = grids.next() => Inbound::read(m, |g| planner.on_grid(&g).map(|a| a.into_iter().collect())),
-            Some(m) = decisions.next() => Inbound::read(m, |d| planner.on_decision(&d).map(|a| a.into_iter().collect())),
-            Some(m) = states.next() => Inbound::read(m, |s| planner.on_state(&s).map(|a| a.into_iter().collect())),
+            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| planner.on_spec(&s)) },
+            Some(m) = grids.next() => { since = std::time::Instant::now(); Inbound::read(m, |g| planner.on_grid(&g).map(|a| a.into_iter().collect())) },
+            Some(m) = decisions.next() => { since = std::time::Instant::now(); Inbound::read(m, |d| planner.on_decision(&d).map(|a| a.into_iter().collect())) },
+            Some(m) = states.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| planner.on_state(&s).map(|a| a.into_iter().collect())) },
         };
         if let Some(answers) = node.handled(handled, &mut undecodable) {
             for (landscape, next) in answers {
@@ -91,13 +93,15 @@ async fn run() -> Result<()> {
                     node.warn(&format!("publish failed: {e}"));
                 }
             }
+            busy.add(since);
         }
     }
     map_task.abort();
     node.info(&format!(
-        "planner stopping; dropped: {}, undecodable: {undecodable}, re-answered: {}",
+        "planner stopping; dropped: {}, undecodable: {undecodable}, re-answered: {}; {}",
         planner.drops(),
-        planner.reanswered()
+        planner.reanswered(),
+        busy.line()
     ));
     Ok(())
 }
