@@ -12,16 +12,9 @@ use std::process::{Child, Command, Stdio};
 
 use anyhow::{Context as _, Result, bail};
 
-struct Kill(Vec<Child>);
-
-impl Drop for Kill {
-    fn drop(&mut self) {
-        for c in &mut self.0 {
-            c.kill().ok();
-            c.wait().ok();
-        }
-    }
-}
+#[path = "kill.rs"]
+mod kill;
+use kill::Kill;
 
 /// The CPU time of this process's waited-for children, from `/proc/self/stat`
 /// (cutime and cstime, in clock ticks of 100 a second).

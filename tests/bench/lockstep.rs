@@ -118,16 +118,9 @@ async fn ping_pong(pinger: bool) -> Result<Option<Duration>> {
     Ok(Some(rtt / (ROUND_TRIPS - 500)))
 }
 
-struct Kill(Vec<Child>);
-
-impl Drop for Kill {
-    fn drop(&mut self) {
-        for c in &mut self.0 {
-            c.kill().ok();
-            c.wait().ok();
-        }
-    }
-}
+#[path = "kill.rs"]
+mod kill;
+use kill::Kill;
 
 fn main() -> Result<()> {
     if std::env::var_os("ROS_DOMAIN_ID").is_none() {

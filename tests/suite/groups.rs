@@ -20,14 +20,9 @@ fn evolve(
     groups: &str,
     params: &[&str],
 ) -> (std::process::Command, std::path::PathBuf) {
-    let out = p.dir.join(format!("evolve-{seed}.json"));
-    let mut cmd = p.command("evolver_node");
-    cmd.args(["evolve", "--eval", "topics", "--seed", &seed.to_string()])
-        .args(["--max-tournaments", &tournaments.to_string(), "--json"])
-        .arg(&out)
-        .args(["--ros-args", "-p", &format!("groups:={groups}")])
-        .args(["-p", "progress_every_ms:=2000"])
-        .args(rc_suite_tests::SMALL_CONFIG_PARAMETERS);
+    let (mut cmd, out) = rc_suite_tests::evolve_over_topics(p, seed, tournaments, &[]);
+    cmd.args(["-p", &format!("groups:={groups}")])
+        .args(["-p", "progress_every_ms:=2000"]);
     for a in params {
         cmd.args(["-p", a]);
     }
@@ -60,7 +55,7 @@ fn three_groups_one_of_them_slow_give_the_in_process_result() {
     p.group("/g1", &[]);
     p.group("/g2", &[]);
     p.group("/g3", &["answer_delay_ms:=30"]);
-    let (cmd, out) = evolve(&p, 5, 16, r#"["/g1","/g2","/g3"]"#, &[]);
+    let (cmd, out) = evolve(&p, 5, 16, r#"["/g1","/g2","/g3"]"#, &["expect_groups:=3"]);
     let run = p.run_ok("evolver", cmd, 3 * MINUTE);
     assert_eq!(result(&out), in_process_evolution(5, 16));
     let log = String::from_utf8_lossy(&run.stderr);
@@ -114,7 +109,7 @@ fn a_group_killed_mid_run_costs_re_sends_not_the_result() {
         9,
         40,
         r#"["/g1","/g2","/g3"]"#,
-        &["episode_timeout_ms:=1500"],
+        &["episode_timeout_ms:=1500", "expect_groups:=3"],
     );
     p.spawn("evolver", cmd);
     p.wait_for_log(
@@ -144,20 +139,11 @@ fn a_group_killed_mid_run_costs_re_sends_not_the_result() {
 
 /// A worker group on host `k`, in namespace `ns`, with `env` set on its nodes.
 fn group_on(p: &mut Procs, hosts: &Hosts, k: usize, ns: &str, env: &[(&str, &str)]) {
-    for (label, binary) in [
-        ("world", "world_node"),
-        ("decision", "decision_node"),
-        ("planner", "planner_node"),
-    ] {
-        let mut cmd = p.command(binary);
-        cmd.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
-        for (k, v) in env {
-            cmd.env(k, v);
+    for (label, mut cmd) in p.group_commands(ns, &[]) {
+        for (key, value) in env {
+            cmd.env(key, value);
         }
-        p.spawn(
-            &format!("{label}{}", ns.replace('/', "-")),
-            hosts.on(k, &cmd),
-        );
+        p.spawn(&label, hosts.on(k, &cmd));
     }
 }
 
@@ -171,7 +157,13 @@ fn groups_on_two_other_hosts_give_the_in_process_result_through_a_link_cut() {
     let mut p = Procs::new("groups-hosts", 104);
     group_on(&mut p, &hosts, 1, "/g1", &[SUBNET]);
     group_on(&mut p, &hosts, 2, "/g2", &[SUBNET]);
-    let (mut cmd, out) = evolve(&p, 5, 40, r#"["/g1","/g2"]"#, &["episode_timeout_ms:=1000"]);
+    let (mut cmd, out) = evolve(
+        &p,
+        5,
+        40,
+        r#"["/g1","/g2"]"#,
+        &["episode_timeout_ms:=1000", "expect_groups:=2"],
+    );
     cmd.env(SUBNET.0, SUBNET.1);
     p.spawn("evolver", hosts.on(0, &cmd));
     p.wait_for_log(
@@ -229,7 +221,7 @@ fn static_peers_find_groups_where_multicast_does_not_reach() {
         !lost.status.success(),
         "found a group without multicast:\n{text}"
     );
-    assert!(text.contains("no worker group"), "{text}");
+    assert!(text.contains("fewer than 1 worker group(s)"), "{text}");
     for node in ["world-g1", "decision-g1", "planner-g1"] {
         p.kill(node);
     }
@@ -237,7 +229,7 @@ fn static_peers_find_groups_where_multicast_does_not_reach() {
     let own = [("ROS_STATIC_PEERS", evolver_host.as_str())];
     group_on(&mut p, &hosts, 1, "/g1", &own);
     group_on(&mut p, &hosts, 2, "/g2", &own);
-    let (mut cmd, out) = evolve(&p, 3, 16, r#"["/g1","/g2"]"#, &[]);
+    let (mut cmd, out) = evolve(&p, 3, 16, r#"["/g1","/g2"]"#, &["expect_groups:=2"]);
     cmd.env("ROS_STATIC_PEERS", &peers);
     let run = p.run_ok("evolver", hosts.on(0, &cmd), 3 * MINUTE);
     assert_eq!(result(&out), in_process_evolution(3, 16));
@@ -272,7 +264,8 @@ fn suite_sh_starts_groups_and_the_bag_keeps_each_groups_episodes_apart() {
         "8",
     ])
     .arg("--json")
-    .arg(&out);
+    .arg(&out)
+    .args(["--ros-args", "-p", "expect_groups:=2"]);
     let run = p.run_ok("suite.sh evolve --groups 2", cmd, 3 * MINUTE);
     let text = String::from_utf8_lossy(&run.stdout);
     assert!(
@@ -285,7 +278,7 @@ fn suite_sh_starts_groups_and_the_bag_keeps_each_groups_episodes_apart() {
         .unwrap();
     (want.settles, want.settle_sweeps) = (0, 0);
     assert_eq!(result(&out), want);
-    // `bag info` gives each group's episodes as the evolver counted them.
+    // `bag info` gives each group's episodes.
     let info = std::process::Command::new(rc_suite_tests::bin("bag"))
         .arg("info")
         .arg(&bag)
@@ -301,9 +294,32 @@ fn suite_sh_starts_groups_and_the_bag_keeps_each_groups_episodes_apart() {
             Some((w.first()?.to_string(), w.get(1)?.parse().ok()?))
         })
         .collect();
-    let counted: Vec<(String, u64)> = ["/groups/g1", "/groups/g2"]
-        .iter()
-        .map(|g| (g.to_string(), played(&text, g)))
-        .collect();
-    assert_eq!(by_ns, counted, "{info}\n{text}");
+    // The counts are the bag's own, as an independent reader (rosbags) finds them, and
+    // every result recorded is one of this run's episodes, played in its group.
+    let read = rc_suite_tests::read_bag(&bag);
+    let names: Vec<&str> = by_ns.iter().map(|(ns, _)| ns.as_str()).collect();
+    assert_eq!(names, ["/groups/g1", "/groups/g2"], "{info}");
+    for (ns, in_bag) in &by_ns {
+        let topic = format!("{ns}/episode/result");
+        assert_eq!(read["rosbags"][&topic].as_u64(), Some(*in_bag), "{topic}");
+        assert!(*in_bag > 0 && played(&text, ns) > 0, "{ns}\n{info}\n{text}");
+    }
+    let first: u64 = text
+        .lines()
+        .find_map(|l| l.split_once("the first episode id ")?.1.trim().parse().ok())
+        .expect("the evolver names its first episode id");
+    let sent: u64 = text
+        .lines()
+        .find_map(|l| {
+            let end = l.find(" specs sent")?;
+            l[..end].rsplit(' ').next()?.parse().ok()
+        })
+        .expect("the evolver says how many specs it sent");
+    for line in info.lines().filter(|l| l.contains("/episode/result)")) {
+        let id: u64 = line.split_whitespace().next().unwrap().parse().unwrap();
+        assert!(
+            (first..first + sent).contains(&id),
+            "{line}: not this run's"
+        );
+    }
 }

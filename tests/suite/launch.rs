@@ -143,17 +143,7 @@ fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
     // The evolver takes the defaults as given.
     let words: Vec<&str> = cmds[3].split_whitespace().collect();
     let ros = &words[words.iter().position(|w| *w == "--ros-args").unwrap()..];
-    let out = std::process::Command::new(bin("evolver_node"))
-        .arg("--print-parameters")
-        .args(ros)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(String::from_utf8_lossy(&out.stdout).contains("\ngroups: []\n"));
+    assert!(evolver_parameters(ros).contains("\ngroups: []\n"));
     assert!(std::path::Path::new(&format!("{ROOT}/launch_scripts/champion.json")).exists());
 }
 
@@ -167,13 +157,18 @@ fn the_group_launch_file_starts_one_worker_group_in_its_namespace() {
     let method = ("method".to_string(), "shunting".to_string());
     assert_eq!(params(&cmds[2]), [method]);
     // A group's list as a launch file hands it over (its double quotes split off).
+    let printed = evolver_parameters(&["--ros-args", "-p", "groups:=[/groups/*, /g9]"]);
+    assert!(
+        printed.contains("\ngroups: [\"/groups/*\",\"/g9\"]\n"),
+        "{printed}"
+    );
+}
+
+/// What `evolver_node --print-parameters ROS_ARGS` prints.
+fn evolver_parameters(ros: &[&str]) -> String {
     let out = std::process::Command::new(bin("evolver_node"))
-        .args([
-            "--print-parameters",
-            "--ros-args",
-            "-p",
-            "groups:=[/groups/*, /g9]",
-        ])
+        .arg("--print-parameters")
+        .args(ros)
         .output()
         .unwrap();
     assert!(
@@ -181,9 +176,5 @@ fn the_group_launch_file_starts_one_worker_group_in_its_namespace() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let printed = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        printed.contains("\ngroups: [\"/groups/*\",\"/g9\"]\n"),
-        "{printed}"
-    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
 }

@@ -92,11 +92,20 @@ impl Procs {
     /// `world<ns>`, `decision<ns>` and `planner<ns>` with every `/` a `-`
     /// (`planner-g1`).
     pub fn group(&mut self, ns: &str, planner_params: &[&str]) {
-        for (label, binary) in [
+        for (label, cmd) in self.group_commands(ns, planner_params) {
+            self.spawn(&label, cmd);
+        }
+    }
+
+    /// The labels and commands [`Self::group`] starts.
+    pub fn group_commands(&self, ns: &str, planner_params: &[&str]) -> Vec<(String, Command)> {
+        [
             ("world", "world_node"),
             ("decision", "decision_node"),
             ("planner", "planner_node"),
-        ] {
+        ]
+        .into_iter()
+        .map(|(label, binary)| {
             let mut cmd = self.command(binary);
             cmd.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
             if label == "planner" {
@@ -104,8 +113,9 @@ impl Procs {
                     cmd.args(["-p", p]);
                 }
             }
-            self.spawn(&format!("{label}{}", ns.replace('/', "-")), cmd);
-        }
+            (format!("{label}{}", ns.replace('/', "-")), cmd)
+        })
+        .collect()
     }
 
     /// The process id of a background process.
@@ -382,6 +392,26 @@ pub const SMALL_CONFIG_PARAMETERS: [&str; 4] = [
     "config.ga.solved_threshold:=10",
 ];
 
+/// `evolver_node evolve --eval topics` of `seed` for `tournaments` with the windows of
+/// [`small_config`], `extra` before its ROS arguments; the command (append `-p
+/// name:=value` to it) and the JSON file it will write.
+pub fn evolve_over_topics(
+    p: &Procs,
+    seed: u64,
+    tournaments: u64,
+    extra: &[&std::ffi::OsStr],
+) -> (Command, PathBuf) {
+    let out = p.dir.join(format!("evolve-{seed}.json"));
+    let mut cmd = p.command("evolver_node");
+    cmd.args(["evolve", "--eval", "topics", "--seed", &seed.to_string()])
+        .args(["--max-tournaments", &tournaments.to_string(), "--json"])
+        .arg(&out)
+        .args(extra)
+        .args(["--ros-args"])
+        .args(SMALL_CONFIG_PARAMETERS);
+    (cmd, out)
+}
+
 /// The in-process run of `seed` with [`small_config`] for `tournaments`, its settle
 /// counters zeroed (the nodes' settles are not the evolver's to count).
 pub fn in_process_evolution(seed: u64, tournaments: u64) -> rc_evolver::RunResult {
@@ -556,21 +586,24 @@ fn holder() -> Child {
     }
 }
 
+/// Runs a shell script in the network namespace of process `pid`.
+fn in_namespace(pid: u32, script: &str) {
+    let out = Command::new("nsenter")
+        .args(["-t", &pid.to_string(), "-n", "sh", "-ec", script])
+        .output()
+        .expect("nsenter runs (util-linux)");
+    assert!(
+        out.status.success(),
+        "{script}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 impl Hosts {
     pub fn new(lan: u8, count: usize) -> Hosts {
         let switch = holder();
         let hosts: Vec<Child> = (0..count).map(|_| holder()).collect();
-        let run = |pid: u32, script: &str| {
-            let out = Command::new("nsenter")
-                .args(["-t", &pid.to_string(), "-n", "sh", "-ec", script])
-                .output()
-                .expect("nsenter runs (util-linux)");
-            assert!(
-                out.status.success(),
-                "{script}: {}",
-                String::from_utf8_lossy(&out.stderr)
-            );
-        };
+        let run = in_namespace;
         run(
             switch.id(),
             "ip link set lo up; ip link add br0 type bridge; ip link set br0 up",
@@ -603,22 +636,7 @@ impl Hosts {
 
     /// Runs a shell script in host `k`'s network namespace (`ip link set eth0 down`).
     pub fn sh(&self, k: usize, script: &str) {
-        let out = Command::new("nsenter")
-            .args([
-                "-t",
-                &self.hosts[k].id().to_string(),
-                "-n",
-                "sh",
-                "-ec",
-                script,
-            ])
-            .output()
-            .expect("nsenter runs (util-linux)");
-        assert!(
-            out.status.success(),
-            "{script}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        in_namespace(self.hosts[k].id(), script);
     }
 
     /// `cmd` (its program, arguments, environment and folder) run on host `k`.

@@ -71,27 +71,8 @@ fn several_genomes_over_topics_play_exactly_as_in_process() {
     );
 }
 
-/// `evolver_node evolve --eval topics` with the small windows of [`small_config`];
-/// the command and the JSON file it will write.
-fn evolve_command(
-    p: &Procs,
-    seed: u64,
-    tournaments: u64,
-    extra: &[&std::ffi::OsStr],
-) -> (std::process::Command, std::path::PathBuf) {
-    let out = p.dir.join(format!("evolve-{seed}.json"));
-    let mut cmd = p.command("evolver_node");
-    cmd.args(["evolve", "--eval", "topics", "--seed", &seed.to_string()])
-        .args(["--max-tournaments", &tournaments.to_string(), "--json"])
-        .arg(&out)
-        .args(extra)
-        .args(["--ros-args"])
-        .args(rc_suite_tests::SMALL_CONFIG_PARAMETERS);
-    (cmd, out)
-}
-
-fn evolve_over_topics(p: &mut Procs, seed: u64, tournaments: u64) -> RunResult {
-    let (cmd, out) = evolve_command(p, seed, tournaments, &[]);
+fn run_over_topics(p: &mut Procs, seed: u64, tournaments: u64) -> RunResult {
+    let (cmd, out) = rc_suite_tests::evolve_over_topics(p, seed, tournaments, &[]);
     p.run_ok("evolver evolve", cmd, 3 * MINUTE);
     serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap()
 }
@@ -101,7 +82,7 @@ fn an_evolution_over_topics_equals_the_in_process_one() {
     let mut p = Procs::new("evolve", 62);
     p.suite();
     // 16 tournaments: 144 episodes of 40 different random genomes and their children.
-    let got = evolve_over_topics(&mut p, 5, 16);
+    let got = run_over_topics(&mut p, 5, 16);
     let want = in_process_evolution(5, 16);
     assert_eq!(got, want);
     assert_eq!(got.windows.len(), 4);
@@ -135,7 +116,7 @@ fn evolve_both_ways(
     p.suite_with(&node_args.iter().map(String::as_str).collect::<Vec<_>>());
     let evolver_args = ros_params(evolver);
     let evolver_args: Vec<&std::ffi::OsStr> = evolver_args.iter().map(|a| a.as_ref()).collect();
-    let (cmd, out) = evolve_command(&p, seed, 16, &evolver_args);
+    let (cmd, out) = rc_suite_tests::evolve_over_topics(&p, seed, 16, &evolver_args);
     p.run_ok("evolver evolve", cmd, 3 * MINUTE);
     let got: RunResult = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let mut config = small_config();
@@ -203,7 +184,7 @@ fn wait_for(p: &Procs, what: &str, done: &dyn Fn() -> bool, limit: Duration) {
 fn a_killed_node_does_not_lose_the_run(label: &str, binary: &str, domain: u16) {
     let mut p = Procs::new(&format!("kill-{label}"), domain);
     p.suite();
-    let (mut cmd, out) = evolve_command(&p, 7, 40, &[]);
+    let (mut cmd, out) = rc_suite_tests::evolve_over_topics(&p, 7, 40, &[]);
     cmd.args(["-p", "episode_timeout_ms:=1000"]);
     p.spawn("evolver", cmd);
     wait_for(
@@ -252,7 +233,7 @@ fn a_killed_evolver_resumes_from_its_checkpoint_with_the_same_result() {
     p.suite();
     let ck = p.dir.join("evolve.ck.json");
     // Checkpoint every 2 windows of 4 tournaments.
-    let (cmd, out) = evolve_command(
+    let (cmd, out) = rc_suite_tests::evolve_over_topics(
         &p,
         7,
         40,

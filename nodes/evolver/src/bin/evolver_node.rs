@@ -70,6 +70,8 @@ struct Settings {
     /// namespace directly under NS in which the graph shows a world; none: the
     /// evolver's own namespace.
     groups: Vec<String>,
+    /// How many groups must be ready before the first episode is sent.
+    expect_groups: u32,
     /// Over topics, tournaments whose episodes are played ahead on free groups (guessed;
     /// a wrong guess costs episodes, never the result).
     look_ahead: u32,
@@ -94,6 +96,7 @@ impl Default for Settings {
             expect_nodes: 3,
             first_episode_id: 0,
             groups: Vec::new(),
+            expect_groups: 1,
             look_ahead: LOOK_AHEAD as u32,
             progress_every_ms: 10_000,
             config: Config::default(),
@@ -115,6 +118,7 @@ impl Described for Settings {
             ("expect_nodes", "Nodes of a group that must subscribe to its episode/spec before it is sent one."),
             ("first_episode_id", "The first episode id; 0: microseconds since the Unix epoch."),
             ("groups", "Worker group namespaces (NS/*: every one under NS that the graph shows); []: the evolver's own."),
+            ("expect_groups", "Worker groups that must be ready before the first episode is sent."),
             ("look_ahead", "Over topics, tournaments played ahead on free groups (guessed; never changes the result)."),
             ("progress_every_ms", "How often each group's episodes/s are logged."),
         ])
@@ -225,7 +229,10 @@ async fn run() -> Result<()> {
     )?;
     if needs_nodes {
         remote
-            .wait_for_groups(Duration::from_millis(settings.discovery_timeout_ms))
+            .wait_for_groups(
+                settings.expect_groups.max(1) as usize,
+                Duration::from_millis(settings.discovery_timeout_ms),
+            )
             .await?;
     }
     let stop = pin!(shutdown_signal());

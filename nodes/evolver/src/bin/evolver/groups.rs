@@ -223,12 +223,17 @@ impl Remote {
         Ok(())
     }
 
-    /// Waits until at least one group has all its nodes.
-    pub async fn wait_for_groups(&mut self, timeout: Duration) -> Result<()> {
+    /// Waits until `count` groups have all their nodes.
+    pub async fn wait_for_groups(&mut self, count: usize, timeout: Duration) -> Result<()> {
         let deadline = Instant::now() + timeout;
         loop {
             self.look_at_graph()?;
-            if self.farm.groups().iter().any(|g| g.health == Health::Ready) {
+            let ready = self
+                .farm
+                .groups()
+                .iter()
+                .filter(|g| g.health == Health::Ready);
+            if ready.count() >= count {
                 break;
             }
             if Instant::now() >= deadline {
@@ -250,7 +255,7 @@ impl Remote {
                     })
                     .collect();
                 bail!(
-                    "after {timeout:?} no worker group (world, decision, planner) is there ({}); start them first (launch_scripts/suite.sh)",
+                    "after {timeout:?} fewer than {count} worker group(s) (world, decision, planner) are there ({}); start them first (launch_scripts/suite.sh)",
                     if seen.is_empty() {
                         format!("none found under {:?}", self.wanted)
                     } else {
