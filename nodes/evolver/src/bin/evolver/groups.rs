@@ -444,10 +444,15 @@ impl Remote {
             farm.result(&key).is_none().then(|| vec![key.clone()])
         })
         .await?;
-        self.farm
+        let result = self
+            .farm
             .result(&key)
             .map(|p| p.result.clone())
-            .context("the episode's result")
+            .context("the episode's result");
+        // Kept no longer than it is needed (champion episodes come for the whole run).
+        self.farm.want(Vec::new());
+        self.farm.forget_unwanted();
+        result
     }
 }
 
