@@ -230,8 +230,16 @@ fn main() -> Result<()> {
             .args(["-TERM", &c.id().to_string()])
             .status()?;
     }
+    // Bounded: a node that does not stop within 10 s fails the benchmark (Kill then
+    // stops it by id).
+    let deadline = Instant::now() + Duration::from_secs(10);
     for c in &mut suite.0 {
-        c.wait()?;
+        while c.try_wait()?.is_none() {
+            if Instant::now() > deadline {
+                bail!("a node did not stop within 10 s of SIGTERM");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
     }
     let steps: f64 = summary
         .split(", ")

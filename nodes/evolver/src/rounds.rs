@@ -11,8 +11,6 @@
 //! first, map by map (under until-failure a contestant's first map always counts), then
 //! those ahead in order, so with one group nothing is played ahead.
 
-use rc_world::EpisodeRules;
-
 use crate::config::TOURNAMENT;
 use crate::evolution::{Evolution, Tournament};
 use crate::plan::{Outcomes, Plan};
@@ -27,7 +25,6 @@ pub const LOOK_AHEAD: usize = 2;
 #[derive(Clone, Debug)]
 pub struct Round {
     plan: Plan,
-    rules: EpisodeRules,
     /// `[contestant][map]`, for the episodes in play.
     episodes: [[Option<Episode>; 3]; TOURNAMENT],
     /// The guessed result the episodes ahead were drawn for, and those episodes.
@@ -36,12 +33,9 @@ pub struct Round {
     ahead: Vec<Episode>,
 }
 
-/// The episodes of `t` (drawn from `evolution`) in play under `plan`, map-major.
-fn episodes_of(
-    evolution: &Evolution,
-    t: &Tournament,
-    rules: EpisodeRules,
-) -> [[Option<Episode>; 3]; TOURNAMENT] {
+/// The episodes of `t` (drawn from `evolution`) that its plan puts in play.
+fn episodes_of(evolution: &Evolution, t: &Tournament) -> [[Option<Episode>; 3]; TOURNAMENT] {
+    let rules = evolution.config().episode;
     let mut out: [[Option<Episode>; 3]; TOURNAMENT] = Default::default();
     for (c, m) in evolution.plan().episodes() {
         let genome = &evolution.genomes()[t.contestants[c]];
@@ -64,11 +58,9 @@ impl Round {
     /// The round of `t`, the tournament `evolution` drew last, guessing `depth`
     /// tournaments ahead.
     pub fn new(evolution: &Evolution, t: &Tournament, depth: usize) -> Round {
-        let rules = evolution.config().episode;
         Round {
             plan: evolution.plan(),
-            rules,
-            episodes: episodes_of(evolution, t, rules),
+            episodes: episodes_of(evolution, t),
             guess: None,
             depth,
             ahead: Vec::new(),
@@ -134,7 +126,7 @@ impl Round {
                 break;
             }
             t = e.draw();
-            let table = episodes_of(&e, &t, self.rules);
+            let table = episodes_of(&e, &t);
             ahead.extend(map_major(&table).filter_map(|(_, _, ep)| ep.clone()));
             guess = [[false; 3]; TOURNAMENT];
         }

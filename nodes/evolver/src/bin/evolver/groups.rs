@@ -147,9 +147,10 @@ impl Remote {
         Ok(remote)
     }
 
-    fn add_group(&mut self, ns: &str) -> Result<()> {
+    /// Opens group `ns`'s topics, unless it has them already; whether it was new.
+    fn add_group(&mut self, ns: &str) -> Result<bool> {
         if self.farm.groups().iter().any(|g| g.name == ns) {
-            return Ok(());
+            return Ok(false);
         }
         let specs = self.node.publisher_in::<EpisodeSpec>(ns, Topic::Spec)?;
         // Leaked: a result stream borrows its subscription for as long as the node
@@ -169,7 +170,7 @@ impl Remote {
             seen_since: None,
             created: Instant::now(),
         });
-        Ok(())
+        Ok(true)
     }
 
     fn now_ms(&self) -> u64 {
@@ -182,8 +183,7 @@ impl Remote {
         for w in self.wanted.clone() {
             if let Wanted::Under(prefix) = w {
                 for ns in self.node.namespaces_with(&prefix, Topic::Result) {
-                    if !self.farm.groups().iter().any(|g| g.name == ns) {
-                        self.add_group(&ns)?;
+                    if self.add_group(&ns)? {
                         self.node
                             .info(&format!("worker group {ns} found in the graph"));
                     }
