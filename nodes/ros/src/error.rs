@@ -1,6 +1,7 @@
 //! What can go wrong in the suite's ROS plumbing: ros2-client's and RustDDS's errors, each
 //! with the thing that was being made or read, so a node's message names the topic.
 
+use rc_msgs::contract::Topic;
 use rc_msgs::lockstep::Dropped;
 use ros2_client::NodeCreateError;
 use ros2_client::error::{CreateError, ReadError};
@@ -63,23 +64,24 @@ pub enum Inbound<T> {
     /// The handler's output (messages to send).
     Handled(T),
     /// Decoded, and refused by the handler with its reason.
-    Dropped(Dropped),
+    Dropped(Topic, Dropped),
     /// The bytes did not decode as the topic's type.
-    Undecodable(Error),
+    Undecodable(Topic, Error),
 }
 
 impl<T> Inbound<T> {
-    /// Decodes one read and hands the message to `handle`.
+    /// Decodes one read from `topic` and hands the message to `handle`.
     pub fn read<M>(
+        topic: Topic,
         r: ros2_client::ReadResult<(M, ros2_client::MessageInfo)>,
         handle: impl FnOnce(M) -> std::result::Result<T, Dropped>,
     ) -> Inbound<T> {
         match received(r) {
             Ok(m) => match handle(m) {
                 Ok(out) => Inbound::Handled(out),
-                Err(d) => Inbound::Dropped(d),
+                Err(d) => Inbound::Dropped(topic, d),
             },
-            Err(e) => Inbound::Undecodable(e),
+            Err(e) => Inbound::Undecodable(topic, e),
         }
     }
 }

@@ -9,8 +9,8 @@
 //! The pure parts (argument grammar [`args`], name resolution [`names`], settings as
 //! parameters [`settings`], the discovery range [`network`]) are plain functions with unit
 //! tests; [`node::SuiteNode`] puts them on a real node, [`action`] adds nav2-style actions,
-//! [`raw`] subscriptions that keep the bytes (for recording), and [`error`] says what
-//! went wrong.
+//! [`raw`] subscriptions that keep the bytes (for recording), [`throttle`] keeps a flood of
+//! refused messages from flooding the logs, and [`error`] says what went wrong.
 //!
 //! ```
 //! use rc_ros::RosArgs;
@@ -36,6 +36,7 @@ pub mod network;
 pub mod node;
 pub mod raw;
 pub mod settings;
+pub mod throttle;
 
 pub use args::{ArgsError, RosArgs};
 pub use error::{Error, Inbound, Result, received};

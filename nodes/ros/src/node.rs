@@ -19,12 +19,14 @@ use crate::error::{Error, Inbound, Result};
 use crate::names::resolve;
 use crate::network::{self, Range};
 use crate::settings::{apply, described};
+use crate::throttle::{Throttle, WARN_INTERVAL};
 
 /// One node: its DDS participant, the ROS node on it, and what it was started with.
 pub struct SuiteNode {
     node: Node,
     namespace: String,
     remaps: Vec<(String, String)>,
+    throttle: std::cell::RefCell<Throttle>,
     // Dropped after the node, so that the participant says goodbye on exit.
     context: Context,
 }
@@ -113,6 +115,7 @@ impl SuiteNode {
             node,
             namespace,
             remaps: ros.remaps.clone(),
+            throttle: std::cell::RefCell::new(Throttle::new(WARN_INTERVAL)),
             context,
         })
     }
@@ -320,16 +323,47 @@ impl SuiteNode {
         self.log(LogLevel::Warn, message);
     }
 
-    /// Logs a dropped message: malformed and foreign ones as warnings, the late and
-    /// duplicated ones that retries and restarts produce as a matter of course at
-    /// debug level.
-    pub fn log_drop(&self, d: &rc_msgs::lockstep::Dropped) {
+    /// Logs a warning about something received from outside (a refused message, a bad
+    /// request), throttled by `key` (say the reason and the topic): the first at once,
+    /// then at most one line per [`WARN_INTERVAL`] with how many were held back, so that
+    /// a flood cannot flood the logs or `/rosout`. Intervals that ran out are closed
+    /// here; [`Self::flush_warnings`] closes the rest (at exit).
+    pub fn warn_throttled(&self, key: &str, detail: &str) {
+        let now = std::time::Instant::now();
+        let mut throttle = self.throttle.borrow_mut();
+        let mut lines = throttle.due(Some(now));
+        lines.extend(throttle.admit(key, detail, now));
+        drop(throttle);
+        for line in lines {
+            self.warn(&line);
+        }
+    }
+
+    /// Says what the throttled warnings still hold back: the node calls it before its
+    /// closing lines.
+    pub fn flush_warnings(&self) {
+        let lines = self.throttle.borrow_mut().due(None);
+        for line in lines {
+            self.warn(&line);
+        }
+    }
+
+    /// Logs a dropped message: malformed and foreign ones as throttled warnings, the
+    /// late and duplicated ones that retries and restarts produce as a matter of course
+    /// at debug level.
+    pub fn log_drop(&self, topic: Topic, d: &rc_msgs::lockstep::Dropped) {
         use rc_msgs::lockstep::DropReason::*;
-        let level = match d.reason {
-            Late | Duplicate => LogLevel::Debug,
-            Foreign | Unexpected | Invalid => LogLevel::Warn,
-        };
-        self.log(level, &d.to_string());
+        match d.reason {
+            Late | Duplicate => self.debug(&format!("{d} (on {})", self.topic_name(topic))),
+            Foreign | Unexpected | Invalid => self.warn_throttled(
+                &format!(
+                    "dropped ({}) on {}",
+                    d.reason.name(),
+                    self.topic_name(topic)
+                ),
+                &d.why,
+            ),
+        }
     }
 
     /// The output of one inbound message; a dropped message is logged with its reason, an
@@ -337,13 +371,16 @@ impl SuiteNode {
     pub fn handled<T>(&self, inbound: Inbound<T>, undecodable: &mut u64) -> Option<T> {
         match inbound {
             Inbound::Handled(out) => Some(out),
-            Inbound::Dropped(d) => {
-                self.log_drop(&d);
+            Inbound::Dropped(topic, d) => {
+                self.log_drop(topic, &d);
                 None
             }
-            Inbound::Undecodable(e) => {
+            Inbound::Undecodable(topic, e) => {
                 *undecodable += 1;
-                self.warn(&e.to_string());
+                self.warn_throttled(
+                    &format!("undecodable on {}", self.topic_name(topic)),
+                    &e.to_string(),
+                );
                 None
             }
         }

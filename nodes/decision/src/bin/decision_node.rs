@@ -86,8 +86,8 @@ async fn run() -> Result<()> {
     loop {
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
-            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| decider.on_spec(&s)) },
-            Some(m) = states.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| decider.on_state(&s).map(|d| d.into_iter().collect())) },
+            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Spec, m, |s| decider.on_spec(&s)) },
+            Some(m) = states.next() => { since = std::time::Instant::now(); Inbound::read(Topic::State, m, |s| decider.on_state(&s).map(|d| d.into_iter().collect())) },
         };
         if let Some(decisions) = node.handled(handled, &mut undecodable) {
             for d in decisions {
@@ -98,6 +98,7 @@ async fn run() -> Result<()> {
             busy.add(since);
         }
     }
+    node.flush_warnings();
     node.info(&format!(
         "decision stopping; dropped: {}, undecodable: {undecodable}, re-answered: {}; {}",
         decider.drops(),

@@ -274,6 +274,7 @@ async fn run() -> Result<()> {
     if interrupted {
         node.info("interrupted");
     }
+    node.flush_warnings();
     let (episodes, steps) = (remote.episodes, remote.steps);
     let secs = started.elapsed().as_secs_f64();
     let local = matches!(cli.command, Command::Evolve { .. }) && settings.eval == Eval::Local;
@@ -477,13 +478,15 @@ async fn evolve(
     let counts = counts(settings, &runner);
     let result: RunResult = evolution.result(stopped, counts);
     remote.node.info(&format!(
-        "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} specs sent, {} episodes re-sent, {} late results dropped",
+        "stopped ({:?}) after {} tournaments; reached 80%: {:?}; {} specs sent, {} episodes re-sent, {} late or foreign results dropped, {} invalid, {} undecodable",
         result.stopped,
         result.tournaments,
         result.reached_80,
         remote.sent(),
         remote.resent(),
-        remote.ignored
+        remote.ignored,
+        remote.invalid,
+        remote.undecodable
     ));
     if let Some(p) = json {
         let text = serde_json::to_string_pretty(&result)?;

@@ -130,9 +130,9 @@ async fn run() -> Result<()> {
                 resends += 1;
                 Inbound::Handled(world.resend())
             }
-            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| world.on_spec(&s)) },
-            Some(m) = decisions.next() => { since = std::time::Instant::now(); Inbound::read(m, |d| world.on_decision(&d)) },
-            Some(m) = next_cells.next() => { since = std::time::Instant::now(); Inbound::read(m, |n| world.on_next_cell(&n)) },
+            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Spec, m, |s| world.on_spec(&s)) },
+            Some(m) = decisions.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Decision, m, |d| world.on_decision(&d)) },
+            Some(m) = next_cells.next() => { since = std::time::Instant::now(); Inbound::read(Topic::NextCell, m, |n| world.on_next_cell(&n)) },
         };
         if let Some(outs) = node.handled(handled, &mut undecodable) {
             last_progress = tokio::time::Instant::now();
@@ -140,6 +140,7 @@ async fn run() -> Result<()> {
             busy.add(since);
         }
     }
+    node.flush_warnings();
     let (steps, requests) = world.totals();
     node.info(&format!("world ran {steps} steps, {requests} requests"));
     node.info(&format!(

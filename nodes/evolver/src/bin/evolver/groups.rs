@@ -106,7 +106,11 @@ pub struct Remote {
     started: Instant,
     shown_at: Instant,
     progress_every: Duration,
+    /// Results for no episode in flight (late, re-sent or foreign ids).
     pub ignored: u64,
+    /// Results refused: decoded but inconsistent, or not decodable at all.
+    pub invalid: u64,
+    pub undecodable: u64,
     pub episodes: u64,
     pub steps: u64,
 }
@@ -136,6 +140,8 @@ impl Remote {
             shown_at: Instant::now(),
             progress_every,
             ignored: 0,
+            invalid: 0,
+            undecodable: 0,
             episodes: 0,
             steps: 0,
         };
@@ -331,21 +337,26 @@ impl Remote {
         g: usize,
         r: rc_ros::ros2_client::ReadResult<(EpisodeResult, rc_ros::ros2_client::MessageInfo)>,
     ) -> bool {
+        let topic = self
+            .node
+            .topic_name_in(&self.farm.groups()[g].name, Topic::Result);
         let result = match received(r) {
             Ok(r) => r,
             Err(e) => {
-                self.node.warn(&e.to_string());
+                self.undecodable += 1;
+                self.node
+                    .warn_throttled(&format!("undecodable on {topic}"), &e.to_string());
                 return false;
             }
         };
         let solved = match report_of(&result) {
             Ok((report, _)) => report.outcome.solved(),
             Err(e) => {
-                self.node.warn(&format!(
-                    "result {} from {}: {e}; dropped",
-                    result.episode_id,
-                    self.farm.groups()[g].name
-                ));
+                self.invalid += 1;
+                self.node.warn_throttled(
+                    &format!("dropped (invalid) on {topic}"),
+                    &format!("result {}: {e}", result.episode_id),
+                );
                 return false;
             }
         };

@@ -17,6 +17,7 @@ use rc_msgs::standard::nav_msgs::OccupancyGrid;
 use rc_planner::lockstep::{PlannerNode, PlannerSettings, landscape_grid};
 use rc_ros::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
+use rc_ros::ros2_client::ros2::LogLevel;
 
 mod map_planning;
 
@@ -66,11 +67,19 @@ async fn run() -> Result<()> {
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
             // The map task's lines: the node is this task's to log through.
-            Some((level, line)) = map_log.recv() => { node.log(level, &line); continue; }
-            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| planner.on_spec(&s)) },
-            Some(m) = grids.next() => { since = std::time::Instant::now(); Inbound::read(m, |g| planner.on_grid(&g).map(|a| a.into_iter().collect())) },
-            Some(m) = decisions.next() => { since = std::time::Instant::now(); Inbound::read(m, |d| planner.on_decision(&d).map(|a| a.into_iter().collect())) },
-            Some(m) = states.next() => { since = std::time::Instant::now(); Inbound::read(m, |s| planner.on_state(&s).map(|a| a.into_iter().collect())) },
+            // Its warnings are about what came from outside (maps, goals): throttled by
+            // what precedes their first colon (the topic, or what was refused).
+            Some((level, line)) = map_log.recv() => {
+                match (level, line.split_once(": ")) {
+                    (LogLevel::Warn, Some((key, detail))) => node.warn_throttled(key, detail),
+                    _ => node.log(level, &line),
+                }
+                continue;
+            }
+            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Spec, m, |s| planner.on_spec(&s)) },
+            Some(m) = grids.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Objects, m, |g| planner.on_grid(&g).map(|a| a.into_iter().collect())) },
+            Some(m) = decisions.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Decision, m, |d| planner.on_decision(&d).map(|a| a.into_iter().collect())) },
+            Some(m) = states.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Move, m, |s| planner.on_state(&s).map(|a| a.into_iter().collect())) },
         };
         if let Some(answers) = node.handled(handled, &mut undecodable) {
             for (landscape, next) in answers {
@@ -96,6 +105,7 @@ async fn run() -> Result<()> {
             busy.add(since);
         }
     }
+    node.flush_warnings();
     map_task.abort();
     node.info(&format!(
         "planner stopping; dropped: {}, undecodable: {undecodable}, re-answered: {}; {}",
