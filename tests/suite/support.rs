@@ -2,6 +2,8 @@
 //! DDS domain (and `tests/run.sh` runs them all inside a private network namespace),
 //! every wait is bounded, and every process started is killed by its id on drop.
 
+#[path = "support/hostile.rs"]
+pub mod hostile;
 #[path = "support/maps.rs"]
 pub mod maps;
 
