@@ -34,7 +34,7 @@ mod files;
 #[path = "evolver/groups.rs"]
 mod groups;
 
-use groups::{Remote, Wanted};
+use groups::{Patience, Remote, Wanted};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ValueEnum)]
 #[serde(rename_all = "snake_case")]
@@ -56,7 +56,8 @@ struct Settings {
     episode_timeout_ms: u64,
     /// Re-sends of one episode before the run gives up.
     retries: u32,
-    /// How long to wait at start for the world, decision and planner to appear.
+    /// How long to wait at start for the world, decision and planner to appear, and
+    /// mid-run for a group once none is left in the graph.
     discovery_timeout_ms: u64,
     /// How many nodes must subscribe to the episode specs before the first is sent
     /// (world, decision, planner; 2 when the decision node is a peer that reads no
@@ -113,7 +114,7 @@ impl Described for Settings {
             ("champion_every", "Local mode: a champion episode through the nodes every this many windows."),
             ("episode_timeout_ms", "An episode over topics without a result within this many milliseconds is re-sent."),
             ("retries", "Re-sends of one episode before the run gives up."),
-            ("discovery_timeout_ms", "How long to wait at start for the world, decision and planner nodes."),
+            ("discovery_timeout_ms", "How long to wait for the world, decision and planner nodes: at start, and mid-run once no group is left."),
             ("expect_nodes", "Nodes of a group that must subscribe to its episode/spec before it is sent one."),
             ("first_episode_id", "The first episode id; 0: microseconds since the Unix epoch."),
             ("groups", "Worker group namespaces (NS/*: every one under NS that the graph shows); []: the evolver's own."),
@@ -221,8 +222,11 @@ async fn run() -> Result<()> {
         node,
         wanted,
         first_id,
-        Duration::from_millis(settings.episode_timeout_ms),
-        settings.retries,
+        Patience {
+            timeout: Duration::from_millis(settings.episode_timeout_ms),
+            retries: settings.retries,
+            alone_limit: Duration::from_millis(settings.discovery_timeout_ms),
+        },
         settings.expect_nodes as usize,
         Duration::from_millis(settings.progress_every_ms),
     )?;

@@ -103,6 +103,10 @@ pub struct Remote {
     results: SelectAll<Pin<Box<dyn Stream<Item = Item>>>>,
     expect: usize,
     timeout: Duration,
+    /// How long a run waits with every group gone from the graph before it stops.
+    alone_limit: Duration,
+    /// Since when no group has been in the graph (while episodes are wanted).
+    alone_since: Option<Instant>,
     started: Instant,
     shown_at: Instant,
     progress_every: Duration,
@@ -115,6 +119,16 @@ pub struct Remote {
     pub steps: u64,
 }
 
+/// How long the evolver waits for the groups before it re-sends and before it gives up.
+pub struct Patience {
+    /// An episode without a result for this long is re-sent.
+    pub timeout: Duration,
+    /// Re-sends of one episode before the run gives up.
+    pub retries: u32,
+    /// How long a run waits with every group gone from the graph before it stops.
+    pub alone_limit: Duration,
+}
+
 /// How often deadlines, the graph and progress are looked at.
 const TICK: Duration = Duration::from_millis(100);
 
@@ -123,11 +137,15 @@ impl Remote {
         node: SuiteNode,
         wanted: Vec<Wanted>,
         first_id: u64,
-        timeout: Duration,
-        retries: u32,
+        patience: Patience,
         expect: usize,
         progress_every: Duration,
     ) -> Result<Remote> {
+        let Patience {
+            timeout,
+            retries,
+            alone_limit,
+        } = patience;
         let mut remote = Remote {
             node,
             farm: Farm::new(first_id, timeout.as_millis() as u64, retries),
@@ -136,6 +154,8 @@ impl Remote {
             results: SelectAll::new(),
             expect,
             timeout,
+            alone_limit,
+            alone_since: None,
             started: Instant::now(),
             shown_at: Instant::now(),
             progress_every,
@@ -323,12 +343,38 @@ impl Remote {
                             ));
                         }
                         self.look_at_graph()?;
+                        self.check_alone()?;
                         self.show_progress(false);
                         break;
                     }
                 }
             }
         }
+    }
+
+    /// Stops the run once no group has been in the graph for `alone_limit` (a host gone
+    /// for good, the last group stopped): without one nothing would ever be played.
+    fn check_alone(&mut self) -> Result<()> {
+        let groups = self.farm.groups();
+        if groups.iter().any(|g| g.health != Health::Waiting) {
+            self.alone_since = None;
+            return Ok(());
+        }
+        let since = *self.alone_since.get_or_insert_with(|| {
+            self.node.warn(&format!(
+                "no worker group is in the graph; waiting up to {:?} (discovery_timeout_ms) for one",
+                self.alone_limit
+            ));
+            Instant::now()
+        });
+        if since.elapsed() >= self.alone_limit {
+            bail!(
+                "no worker group (world, decision, planner) has been in the graph for {:?} ({}); the run stops: start a group and resume from the last checkpoint (--resume), or wait longer with discovery_timeout_ms",
+                self.alone_limit,
+                self.farm.summary()
+            );
+        }
+        Ok(())
     }
 
     /// Takes in one result; whether it changed anything.
