@@ -27,6 +27,11 @@
 #                   that honours msgs/topics.json (ROS arguments are appended to it)
 #   --record DIR    record every topic into the rosbag2 bag DIR (default: bags/<UTC date-time>)
 #   --no-record     record nothing
+#   --secure        DDS Security (SROS2): every node joins with its own enclave's
+#                   credentials (/rc/world, /rc/decision, /rc/planner, /rc/evolver,
+#                   /rc/recorder), and a participant without credentials can neither
+#                   read nor write; the keystore is $ROS_SECURITY_KEYSTORE, else
+#                   target/keystore, made by launch_scripts/keystore.sh when missing
 #   --debug         use debug builds (default: release)
 #   --no-build      do not run cargo build first
 #   -h, --help      this text (as the first argument)
@@ -48,6 +53,7 @@ planner=""
 record=default
 profile=release
 build=1
+secure=0
 while [ $# -gt 0 ]; do
     case "$1" in
         --domain) domain="${2:?--domain needs a value}"; shift 2 ;;
@@ -56,6 +62,7 @@ while [ $# -gt 0 ]; do
         --planner) planner="${2:?--planner needs a command}"; shift 2 ;;
         --record) record="${2:?--record needs a directory}"; shift 2 ;;
         --no-record) record=""; shift ;;
+        --secure) secure=1; shift ;;
         --debug) profile=debug; shift ;;
         --no-build) build=0; shift ;;
         --) shift; break ;;
@@ -74,6 +81,7 @@ if [ -n "$ns" ] && [ "${ns#/}" = "$ns" ]; then
 fi
 
 if [ "$build" = 1 ]; then
+    . "$root/launch_scripts/need_openssl.sh"
     flag=""
     [ "$profile" = release ] && flag="--release"
     echo "== building the node binaries ($profile)"
@@ -89,6 +97,15 @@ case "${planner:-shunting}" in
 esac
 
 export ROS_DOMAIN_ID="$domain"
+# enclave KIND: the ROS arguments that give a node its credentials (none without --secure).
+enclave() { :; }
+if [ "$secure" = 1 ]; then
+    export ROS_SECURITY_KEYSTORE="${ROS_SECURITY_KEYSTORE:-$root/target/keystore}"
+    export ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce
+    bash "$root/launch_scripts/keystore.sh" "$ROS_SECURITY_KEYSTORE" \
+        /rc/world /rc/decision /rc/planner /rc/evolver /rc/recorder | grep -v '^keystore.sh: .* holds' || true
+    enclave() { echo "--ros-args --enclave /rc/$1"; }
+fi
 ros_args=()
 [ -n "$ns" ] && ros_args=(--ros-args -r "__ns:=$ns")
 # The process id keeps two suites started in the same second apart.
@@ -134,26 +151,32 @@ start() {
 evolver_ros=(--ros-args)
 [ -n "$ns" ] && evolver_ros+=(-r "__ns:=$ns")
 [ -n "$method" ] && evolver_ros+=(-p "config.planner:=$method")
+[ "$secure" = 1 ] && evolver_ros+=(--enclave /rc/evolver)
 echo "== starting the suite on domain $domain${ns:+ in namespace $ns}, planner ${method:-$planner}"
 if [ -n "$record" ]; then
-    start recorder "$bin/recorder_node" --ros-args -p "out:=$record" ${ns:+-r "__ns:=$ns"}
+    # shellcheck disable=SC2046 # enclave's words are separate arguments
+    start recorder "$bin/recorder_node" --ros-args -p "out:=$record" ${ns:+-r "__ns:=$ns"} $(enclave recorder)
     recorder_pid=${pids[-1]}
     # The evolver waits for the recorder too (it subscribes to the episode specs).
     evolver_ros+=(-p expect_nodes:=4)
 fi
 if [ "$groups" = 1 ]; then
-    start world "$bin/world_node" "${ros_args[@]}"
-    start decision "$bin/decision_node" "${ros_args[@]}"
-    # shellcheck disable=SC2086 # the planner command may carry its own arguments
-    start planner $planner "${ros_args[@]}"
+    # shellcheck disable=SC2046 # enclave's words are separate arguments
+    start world "$bin/world_node" "${ros_args[@]}" $(enclave world)
+    # shellcheck disable=SC2046
+    start decision "$bin/decision_node" "${ros_args[@]}" $(enclave decision)
+    # shellcheck disable=SC2086,SC2046 # the planner command may carry its own arguments
+    start planner $planner "${ros_args[@]}" $(enclave planner)
     p="${ns:-}"
 else
     for k in $(seq "$groups"); do
         g="${ns:-}/groups/g$k"
-        start "world-g$k" "$bin/world_node" --ros-args -r "__ns:=$g"
-        start "decision-g$k" "$bin/decision_node" --ros-args -r "__ns:=$g"
-        # shellcheck disable=SC2086 # the planner command may carry its own arguments
-        start "planner-g$k" $planner --ros-args -r "__ns:=$g"
+        # shellcheck disable=SC2046 # enclave's words are separate arguments
+        start "world-g$k" "$bin/world_node" --ros-args -r "__ns:=$g" $(enclave world)
+        # shellcheck disable=SC2046
+        start "decision-g$k" "$bin/decision_node" --ros-args -r "__ns:=$g" $(enclave decision)
+        # shellcheck disable=SC2086,SC2046 # the planner command may carry its own arguments
+        start "planner-g$k" $planner --ros-args -r "__ns:=$g" $(enclave planner)
     done
     evolver_ros+=(-p "groups:=[\"${ns:-}/groups/*\"]")
     echo "   $groups worker groups in ${ns:-}/groups/g1 ... ${ns:-}/groups/g$groups; the evolver serves every group under ${ns:-}/groups"

@@ -12,6 +12,9 @@ if [ ! -f "$font" ]; then
     apt-get update -qq && apt-get install -y -qq fonts-dejavu-core
 fi
 
+# OpenSSL for DDS Security, as the main command needs it too.
+. launch_scripts/need_openssl.sh
+
 # Independent clients (rosbags, mcap, Cyclone DDS's Python binding, ROS 2 Jazzy's rclpy on
 # Fast DDS) in a private venv.
 py=target/py

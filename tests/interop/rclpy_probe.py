@@ -90,6 +90,8 @@ def main():
         "by_node": {},
     }
     for name in expected:
+        if name not in seen():
+            continue
         graph["by_node"][name] = {
             "publishes": {t: ty for t, ty in node.get_publisher_names_and_types_by_node(name, "/")},
             "subscribes": {t: ty for t, ty in node.get_subscriber_names_and_types_by_node(name, "/")},

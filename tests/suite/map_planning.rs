@@ -136,7 +136,7 @@ async fn nav2_client(node: &mut SuiteNode) -> Client<Goal, Outcome, Feedback> {
 /// plain ros2-client node of the test's own on `domain`.
 async fn rosout(domain: u16, name: &str, start: &str) -> rc_ros::ros2_client::log::Log {
     use rc_ros::ros2_client::{NodeName, NodeOptions};
-    let (context, _, _) = rc_ros::node::context_on(Some(domain)).unwrap();
+    let (context, _, _) = rc_ros::node::context_on(Some(domain), None).unwrap();
     let reader = context
         .new_node(
             NodeName::new("/", "rosout_reader").unwrap(),

@@ -2,7 +2,8 @@
 //!
 //! `--ros-args` opens a block that runs to `--` or the end; there may be several.
 //! Inside: `-r`/`--remap FROM:=TO` (with the special `__ns` and `__node`),
-//! `-p`/`--param NAME:=VALUE`, `--log-level LEVEL`, and the flags `--enable-rosout-logs`,
+//! `-p`/`--param NAME:=VALUE`, `--log-level LEVEL`, `-e`/`--enclave ENCLAVE` (SROS2's
+//! credentials, [`crate::security`]), and the flags `--enable-rosout-logs`,
 //! `--disable-rosout-logs`, `--enable-stdout-logs`, `--disable-stdout-logs` (accepted;
 //! the suite always logs to both). Anything else inside a block is an error, so a
 //! typo never passes silently. Arguments outside the blocks are the node's own.
@@ -18,6 +19,8 @@ pub struct RosArgs {
     /// `-p` assignments, in order (a later one overrides an earlier one).
     pub params: Vec<(String, String)>,
     pub log_level: Option<String>,
+    /// The SROS2 enclave whose credentials the node joins with.
+    pub enclave: Option<String>,
 }
 
 #[derive(Debug, Error, PartialEq, Eq)]
@@ -27,7 +30,7 @@ pub enum ArgsError {
     #[error("--ros-args: {flag} {value:?} is not of the form NAME:=VALUE")]
     NotAssignment { flag: String, value: String },
     #[error(
-        "--ros-args: unsupported argument {0:?} (supported: -r/--remap, -p/--param, --log-level)"
+        "--ros-args: unsupported argument {0:?} (supported: -r/--remap, -p/--param, --log-level, -e/--enclave)"
     )]
     Unsupported(String),
     #[error("--ros-args: namespace {0:?} must be absolute (start with '/')")]
@@ -95,6 +98,7 @@ impl RosArgs {
                     }
                     ros.log_level = Some(level);
                 }
+                "-e" | "--enclave" => ros.enclave = Some(value(&a)?),
                 f if FLAGS.contains(&f) => {}
                 _ => return Err(ArgsError::Unsupported(a)),
             }
@@ -143,6 +147,21 @@ mod tests {
             ]
         );
         assert_eq!(ros.log_level.as_deref(), Some("warn"));
+        assert_eq!(ros.enclave, None);
+    }
+
+    #[test]
+    fn takes_the_enclave_in_either_spelling() {
+        let (_, ros) = split("n --ros-args -e /rc/world").unwrap();
+        assert_eq!(ros.enclave.as_deref(), Some("/rc/world"));
+        let (_, ros) = split("n --ros-args -r __ns:=/a --ros-args --enclave /rc/planner").unwrap();
+        assert_eq!(ros.enclave.as_deref(), Some("/rc/planner"));
+        assert_eq!(
+            split("n --ros-args --enclave").unwrap_err(),
+            ArgsError::Missing {
+                flag: "--enclave".into()
+            }
+        );
     }
 
     #[test]

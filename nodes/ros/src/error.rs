@@ -10,6 +10,7 @@ use thiserror::Error;
 
 use crate::args::ArgsError;
 use crate::network::NetworkError;
+use crate::security::SecurityError;
 use crate::settings::SettingsError;
 
 #[derive(Debug, Error)]
@@ -20,6 +21,8 @@ pub enum Error {
     Network(#[from] NetworkError),
     #[error(transparent)]
     Settings(#[from] SettingsError),
+    #[error(transparent)]
+    Security(#[from] SecurityError),
     #[error("the settings as parameters: {0}")]
     SettingsValue(#[from] serde_json::Error),
     #[error("bad {what} name {name:?}: {source}")]

@@ -9,7 +9,8 @@
 //! The pure parts (argument grammar [`args`], name resolution [`names`], settings as
 //! parameters [`settings`], the discovery range [`network`]) are plain functions with unit
 //! tests; [`node::SuiteNode`] puts them on a real node, [`action`] adds nav2-style actions,
-//! [`raw`] subscriptions that keep the bytes (for recording), [`throttle`] keeps a flood of
+//! [`raw`] subscriptions that keep the bytes (for recording), [`security`] finds SROS2
+//! credentials, [`throttle`] keeps a flood of
 //! refused messages from flooding the logs, and [`error`] says what went wrong.
 //!
 //! ```
@@ -35,6 +36,7 @@ pub mod names;
 pub mod network;
 pub mod node;
 pub mod raw;
+pub mod security;
 pub mod settings;
 pub mod throttle;
 

@@ -18,6 +18,7 @@ use crate::args::RosArgs;
 use crate::error::{Error, Inbound, Result};
 use crate::names::resolve;
 use crate::network::{self, Range};
+use crate::security::{self, Credentials};
 use crate::settings::{apply, described};
 use crate::throttle::{Throttle, WARN_INTERVAL};
 
@@ -50,7 +51,7 @@ impl SuiteNode {
         settings: &T,
         domain: Option<u16>,
     ) -> Result<SuiteNode> {
-        let (context, domain, range) = context_on(domain)?;
+        let (context, domain, range) = context_on(domain, ros.enclave.as_deref())?;
         let namespace = ros.namespace.clone().unwrap_or_else(|| "/".into());
         let name = ros.node_name.as_deref().unwrap_or(default_name);
         let node_name = NodeName::new(&namespace, name).map_err(|source| Error::Name {
@@ -414,13 +415,15 @@ impl Busy {
 }
 
 /// A ROS context on the domain and networks the environment asks for (loopback only
-/// by default, see [`network`]).
+/// by default, see [`network`]), with the credentials it names ([`security`]; the
+/// enclave from `ROS_SECURITY_ENCLAVE_OVERRIDE`, else `/`).
 pub fn context() -> Result<(Context, u16, Range)> {
-    context_on(None)
+    context_on(None, None)
 }
 
-/// [`context`] on `domain` instead of `ROS_DOMAIN_ID`'s (`None`: that one).
-pub fn context_on(domain: Option<u16>) -> Result<(Context, u16, Range)> {
+/// [`context`] on `domain` instead of `ROS_DOMAIN_ID`'s (`None`: that one), with the
+/// credentials of `enclave` (`--ros-args --enclave`) when security is on.
+pub fn context_on(domain: Option<u16>, enclave: Option<&str>) -> Result<(Context, u16, Range)> {
     let (domain, range) = match domain {
         Some(d) => (d, network::range_from_env()?),
         None => network::from_env()?,
@@ -439,6 +442,16 @@ pub fn context_on(domain: Option<u16>) -> Result<(Context, u16, Range)> {
         tracing::info!("ROS_STATIC_PEERS: discovery also by unicast to {peers:?}");
         builder = builder.with_static_peers(peers);
     }
+    match security::credentials_from_env(enclave)? {
+        Credentials::None => {}
+        Credentials::Lacking { enclave, file } => tracing::warn!(
+            "ROS_SECURITY_ENABLE=true, but enclave {enclave} has no {file}: joining without security (ROS_SECURITY_STRATEGY=Enforce refuses)"
+        ),
+        Credentials::Enclave { enclave, dir } => {
+            builder = secure(builder, &dir)?;
+            tracing::info!("DDS Security on, enclave {enclave} ({})", dir.display());
+        }
+    }
     let participant = builder
         .build()
         .map_err(|source| Error::Domain { domain, source })?;
@@ -448,6 +461,23 @@ pub fn context_on(domain: Option<u16>) -> Result<(Context, u16, Range)> {
             source,
         })?;
     Ok((context, domain, range))
+}
+
+/// `builder` with the credentials in `dir` (SROS2 keys are not encrypted: no password).
+#[cfg(feature = "security")]
+fn secure(
+    builder: DomainParticipantBuilder,
+    dir: &std::path::Path,
+) -> Result<DomainParticipantBuilder> {
+    use ros2_client::dds::rustdds::DomainParticipantSecurityConfigFiles;
+    Ok(builder.builtin_security(
+        DomainParticipantSecurityConfigFiles::with_ros_default_names(dir, String::new()),
+    ))
+}
+
+#[cfg(not(feature = "security"))]
+fn secure(_: DomainParticipantBuilder, _: &std::path::Path) -> Result<DomainParticipantBuilder> {
+    Err(security::SecurityError::NotBuilt.into())
 }
 
 /// The contract's QoS for a topic, as ros2-client takes it.
