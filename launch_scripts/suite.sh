@@ -103,7 +103,7 @@ if [ "$secure" = 1 ]; then
     export ROS_SECURITY_KEYSTORE="${ROS_SECURITY_KEYSTORE:-$root/target/keystore}"
     export ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce
     bash "$root/launch_scripts/keystore.sh" "$ROS_SECURITY_KEYSTORE" \
-        /rc/world /rc/decision /rc/planner /rc/evolver /rc/recorder | grep -v '^keystore.sh: .* holds' || true
+        /rc/world /rc/decision /rc/planner /rc/evolver /rc/recorder
     enclave() { echo "--ros-args --enclave /rc/$1"; }
 fi
 ros_args=()

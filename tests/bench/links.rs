@@ -51,37 +51,6 @@ enum Fault {
 
 const SUBNET: (&str, &str) = ("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET");
 
-/// Seconds since midnight of a log line's RFC 3339 time.
-fn seconds(line: &str) -> Option<f64> {
-    let time = line.split_whitespace().next()?.split_once('T')?.1;
-    let mut parts = time.trim_end_matches('Z').split(':');
-    let h: f64 = parts.next()?.parse().ok()?;
-    let m: f64 = parts.next()?.parse().ok()?;
-    let s: f64 = parts.next()?.parse().ok()?;
-    Some(h * 3600.0 + m * 60.0 + s)
-}
-
-/// The longest time between the evolver's progress lines (each one says episodes
-/// finished since the one before).
-fn longest_gap(log: &str) -> f64 {
-    let times: Vec<f64> = log
-        .lines()
-        .filter(|l| l.contains("episodes: ") && l.contains("/s in all"))
-        .filter_map(seconds)
-        .collect();
-    times.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max)
-}
-
-/// The number before `what` in the evolver's closing line.
-fn count_before(log: &str, what: &str) -> String {
-    log.lines()
-        .find_map(|l| {
-            let end = l.find(what)?;
-            Some(l[..end].rsplit(' ').next()?.to_string())
-        })
-        .unwrap_or_else(|| "?".into())
-}
-
 struct Outcome {
     secs: f64,
     gap: f64,
@@ -185,8 +154,8 @@ fn run(args: &Args, domain: u16, lan: u8, fault: Fault) -> Result<Outcome> {
     };
     Ok(Outcome {
         secs,
-        gap: longest_gap(&log),
-        resent: count_before(&log, " episodes re-sent"),
+        gap: rc_suite_tests::longest_progress_gap(&log),
+        resent: rc_suite_tests::count_before(&log, " episodes re-sent"),
         result,
         passed,
     })

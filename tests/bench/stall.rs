@@ -53,28 +53,6 @@ enum Fault {
     Stop,
 }
 
-/// Seconds since midnight of a log line's RFC 3339 time (`2026-12-22T05:56:46.872564Z`).
-fn seconds(line: &str) -> Option<f64> {
-    let time = line.split_whitespace().next()?.split_once('T')?.1;
-    let time = time.trim_end_matches('Z');
-    let mut parts = time.split(':');
-    let h: f64 = parts.next()?.parse().ok()?;
-    let m: f64 = parts.next()?.parse().ok()?;
-    let s: f64 = parts.next()?.parse().ok()?;
-    Some(h * 3600.0 + m * 60.0 + s)
-}
-
-/// The longest time between the evolver's consecutive progress lines (each says that
-/// episodes finished since the one before), from its first to its last.
-fn longest_gap(log: &str) -> f64 {
-    let times: Vec<f64> = log
-        .lines()
-        .filter(|l| l.contains("episodes: ") && l.contains("/s in all"))
-        .filter_map(seconds)
-        .collect();
-    times.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max)
-}
-
 struct Outcome {
     secs: f64,
     gap: f64,
@@ -150,13 +128,7 @@ fn run(args: &Args, domain: u16, reader: Reader, fault: Fault) -> Result<Outcome
     }
     let got: rc_evolver::RunResult = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
     let identical = got == rc_suite_tests::in_process_evolution(args.seed, args.tournaments);
-    let resent = log
-        .lines()
-        .find_map(|l| {
-            let end = l.find(" episodes re-sent")?;
-            Some(l[..end].rsplit(' ').next()?.to_string())
-        })
-        .unwrap_or_else(|| "?".into());
+    let resent = rc_suite_tests::count_before(&log, " episodes re-sent");
     // A frozen reader, thawed, is still a working process.
     if fault == Fault::Stop && reader == Reader::Recorder {
         let status = p.terminate("reader", Duration::from_secs(20));
@@ -169,7 +141,7 @@ fn run(args: &Args, domain: u16, reader: Reader, fault: Fault) -> Result<Outcome
     }
     Ok(Outcome {
         secs,
-        gap: longest_gap(&log),
+        gap: rc_suite_tests::longest_progress_gap(&log),
         identical,
         resent,
     })

@@ -551,6 +551,39 @@ pub fn rclpy(script: &str, domain: u16) -> Command {
     cmd
 }
 
+/// Seconds since midnight of a log line's RFC 3339 time (`2026-12-22T05:56:46.872564Z`).
+fn log_seconds(line: &str) -> Option<f64> {
+    let time = line.split_whitespace().next()?.split_once('T')?.1;
+    let mut parts = time.trim_end_matches('Z').split(':');
+    let h: f64 = parts.next()?.parse().ok()?;
+    let m: f64 = parts.next()?.parse().ok()?;
+    let s: f64 = parts.next()?.parse().ok()?;
+    Some(h * 3600.0 + m * 60.0 + s)
+}
+
+/// The longest time, in seconds, between an evolver's consecutive progress lines in
+/// `log`: each says that episodes finished since the one before (run it with a short
+/// `progress_every_ms`), so this is its longest time without an episode.
+pub fn longest_progress_gap(log: &str) -> f64 {
+    let times: Vec<f64> = log
+        .lines()
+        .filter(|l| l.contains("episodes: ") && l.contains("/s in all"))
+        .filter_map(log_seconds)
+        .collect();
+    times.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max)
+}
+
+/// The word before `what` on the first line of `log` that has it ("?" when none): a
+/// count of an evolver's closing line, `count_before(log, " episodes re-sent")`.
+pub fn count_before(log: &str, what: &str) -> String {
+    log.lines()
+        .find_map(|l| {
+            let end = l.find(what)?;
+            Some(l[..end].rsplit(' ').next()?.to_string())
+        })
+        .unwrap_or_else(|| "?".into())
+}
+
 /// Hosts on a private LAN of their own, for one test: network namespaces, each held by a
 /// sleeping process, joined by veth pairs to a bridge in a namespace of its own, with
 /// private test addresses `10.77.<lan>.<k + 1>/24`. Nothing touches the test's own
@@ -670,5 +703,21 @@ impl Drop for Hosts {
             child.kill().ok();
             child.wait().ok();
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn progress_gaps_and_counts_come_from_the_evolver_log() {
+        let log = "2026-12-22T05:56:46.500000Z  INFO rc_ros::node: episodes: 9.0/s in all; / ready\n\
+                   2026-12-22T05:56:47.000000Z  INFO rc_ros::node: 1 episode(s) without a result\n\
+                   2026-12-22T05:56:49.250000Z  INFO rc_ros::node: episodes: 2.0/s in all; / ready\n\
+                   2026-12-22T05:56:49.500000Z  INFO rc_ros::node: episodes: 8.0/s in all; / ready\n\
+                   2026-12-22T05:56:50.000000Z  INFO rc_ros::node: stopped; 180 specs sent, 3 episodes re-sent\n";
+        assert!((super::longest_progress_gap(log) - 2.75).abs() < 1e-9);
+        assert_eq!(super::count_before(log, " episodes re-sent"), "3");
+        assert_eq!(super::count_before(log, " nothing"), "?");
+        assert_eq!(super::longest_progress_gap(""), 0.0);
     }
 }
