@@ -43,6 +43,9 @@ if [ "$(cat "$ros/.stamp" 2>/dev/null)" != "$want" ]; then
 fi
 export RC_ROS_MSGS="$PWD/$ros/install"
 
+# The vendored crates' registry releases, for tests/suite/vendor.rs (run offline below).
+bash vendor/vendor.sh fetch
+
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy"
