@@ -431,8 +431,9 @@ impl Shunting {
     ///
     /// Method: symmetric Gauss-Seidel, over-relaxed by `relaxation` (a forward then a
     /// backward row-major sweep of `x_i <- (I_i + sum_j w_ij [x_j]^+) / A`), until a
-    /// backward sweep changes no activity by more than `tolerance * E / A`. Without any
-    /// positive input the steady state is exactly `I / A` and is written directly.
+    /// backward sweep changes no cell by more than `tolerance` times its own activity.
+    /// Without any positive input the steady state is exactly `I / A` and is written
+    /// directly.
     /// Row-major sweeps carry activity across the whole grid in one pass, which is what
     /// makes the far field (activity many orders of magnitude below the peak) right
     /// relative to itself: polynomial methods such as Jacobi or Chebyshev reach a cell
@@ -574,6 +575,40 @@ mod tests {
             // Activity falls off monotonically with distance along a row from the target.
             let row: Vec<f64> = (3..20).map(|x| land.get(Cell::new(x, 4))).collect();
             assert!(row.windows(2).all(|p| p[0] > p[1] && p[1] > 0.0), "{row:?}");
+        }
+    }
+
+    /// What `shunting.tolerance` promises: each cell's activity right relative to itself,
+    /// even far below the peak (a stop relative to the peak, `tolerance * E / A`, leaves
+    /// the far corner of this map wrong by orders of magnitude more).
+    #[test]
+    fn tolerance_is_relative_to_each_cells_own_activity() {
+        let (w, h) = (60, 60);
+        let inputs = point_target(w, h, Cell::new(0, 0));
+        let settled = |tolerance: f64| {
+            let params = ShuntingParams {
+                tolerance,
+                ..ShuntingParams::default()
+            };
+            let net = Shunting::new(w, h, params).unwrap();
+            let mut land = net.landscape();
+            assert!(net.settle(&inputs, &mut land).converged);
+            land
+        };
+        let (loose, exact) = (settled(1e-7), settled(1e-15));
+        let far = Cell::new(w - 1, h - 1);
+        let peak = exact.get(Cell::new(0, 0));
+        assert!(
+            exact.get(far) < 1e-12 * peak,
+            "{} of {peak}",
+            exact.get(far)
+        );
+        for y in 0..h {
+            for x in 0..w {
+                let c = Cell::new(x, y);
+                let error = (loose.get(c) - exact.get(c)).abs() / exact.get(c);
+                assert!(error < 1e-5, "{c:?}: relative error {error:e}");
+            }
         }
     }
 

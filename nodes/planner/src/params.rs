@@ -69,8 +69,9 @@ pub struct ShuntingParams {
     pub mu: f64,
     pub weights: WeightRule,
     /// Settling stops after the first forward-and-backward sweep pair whose backward
-    /// sweep changed no activity by more than `tolerance * E / A` (E / A is the least
-    /// activity of a target cell, so this is relative to the landscape's peak).
+    /// sweep changed no cell's activity by more than `tolerance` times that cell's own
+    /// activity (in log space: no log-activity by more than `tolerance`), so that the far
+    /// field, many orders of magnitude below the peak, is as right as the near field.
     pub tolerance: f64,
     /// Over-relaxation factor of the Gauss-Seidel sweeps (1 = plain Gauss-Seidel); it
     /// changes how fast the steady state is reached, not the steady state.
@@ -111,7 +112,7 @@ impl Described for ShuntingParams {
             ("e", "External input E: +E on targets, -E on obstacles."),
             ("mu", "Weight scale mu."),
             ("weights", "inverse_distance: w = mu / d (Yang & Meng); distance: w = mu * d (the paper's text)."),
-            ("tolerance", "Settling stops when a sweep pair changes no activity by more than tolerance * E / A."),
+            ("tolerance", "Settling stops when a sweep pair changes no cell's activity by more than tolerance times its own."),
             ("relaxation", "Over-relaxation of the sweeps (1: plain Gauss-Seidel); changes the speed, not the steady state."),
             ("max_sweeps", "Settling gives up (not converged) after this many sweeps."),
             ("plateau", "With no neighbour more active: move (to the most active), stay, or stay_at_peak."),
