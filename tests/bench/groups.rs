@@ -117,17 +117,25 @@ fn run(dir: &std::path::Path, groups: usize, delay_ms: u64, tournaments: u64) ->
     })
 }
 
+/// Episodes a second of one evolver over 1, 2 and 4 worker groups, ours and a slow
+/// planner's.
+#[derive(clap::Parser)]
+struct Cli {
+    /// Tournaments of each run with our planner.
+    #[arg(default_value_t = 200)]
+    tournaments: u64,
+    /// Tournaments of each run with the slow planner.
+    #[arg(default_value_t = 30)]
+    slow_tournaments: u64,
+}
+
 fn main() -> Result<()> {
+    let cli = <Cli as clap::Parser>::parse();
     if std::env::var_os("ROS_DOMAIN_ID").is_none() {
         // SAFETY: single-threaded at this point, before any runtime or DDS thread.
         unsafe { std::env::set_var("ROS_DOMAIN_ID", "93") };
     }
-    let args: Vec<u64> = std::env::args()
-        .skip(1)
-        .map(|a| a.parse().context("tournament counts are numbers"))
-        .collect::<Result<_>>()?;
-    let fast = args.first().copied().unwrap_or(200);
-    let slow = args.get(1).copied().unwrap_or(30);
+    let (fast, slow) = (cli.tournaments, cli.slow_tournaments);
     // What crosses the network between the evolver and a group on another host, per
     // episode: one spec and one result (the group's own traffic stays on its host).
     let config = rc_evolver::Config::default();

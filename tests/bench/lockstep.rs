@@ -122,16 +122,24 @@ async fn ping_pong(pinger: bool) -> Result<Option<Duration>> {
 mod kill;
 use kill::Kill;
 
+/// A lockstep step split into the nodes' own work, two round trips and the rest.
+#[derive(clap::Parser)]
+struct Cli {
+    /// Be the other end of the ping-pong (the benchmark starts itself so).
+    #[arg(long, hide = true)]
+    pong: bool,
+}
+
 fn main() -> Result<()> {
     if std::env::var_os("ROS_DOMAIN_ID").is_none() {
         // SAFETY: single-threaded at this point, before any runtime or DDS thread.
         unsafe { std::env::set_var("ROS_DOMAIN_ID", "90") };
     }
-    let args: Vec<String> = std::env::args().collect();
+    let cli = <Cli as clap::Parser>::parse();
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
-    if args.get(1).map(String::as_str) == Some("--pong") {
+    if cli.pong {
         rt.block_on(ping_pong(false))?;
         return Ok(());
     }

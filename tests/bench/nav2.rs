@@ -24,11 +24,16 @@ use rc_world::{Cell, Class, Grid};
 const NS: &str = "/nav2_bench";
 const RESOLUTION: f64 = 0.05;
 
+/// nav2's ComputePathToPose from rclpy: cold, kept-field and warm plans, timed.
+#[derive(clap::Parser)]
+struct Cli {
+    /// Width and height of the random map, in cells (at least 64).
+    #[arg(default_value_t = 1024)]
+    size: u16,
+}
+
 fn main() -> Result<()> {
-    let size: u16 = match std::env::args().nth(1) {
-        Some(a) => a.parse().with_context(|| format!("size {a:?}"))?,
-        None => 1024,
-    };
+    let size = <Cli as clap::Parser>::parse().size;
     if size < 64 {
         bail!("the size must be at least 64");
     }

@@ -16,19 +16,27 @@ use rc_ros::node::context;
 use rc_ros::ros2_client::qos::{History, WhenFull};
 use rc_ros::ros2_client::{MessageTypeName, Name, NodeName, NodeOptions, QosProfile};
 
+/// Records small messages published as fast as a rate allows and counts what the bag got.
+#[derive(clap::Parser)]
+struct Cli {
+    /// Messages to publish.
+    #[arg(default_value_t = 200_000)]
+    messages: u32,
+    /// Messages a second, paced in 1 ms batches.
+    #[arg(long, default_value_t = 50_000)]
+    rate: u32,
+    /// Best-effort recorder readers (the recorder's default is reliable).
+    #[arg(long)]
+    best_effort: bool,
+}
+
 fn main() -> Result<()> {
+    let cli = <Cli as clap::Parser>::parse();
     if std::env::var_os("ROS_DOMAIN_ID").is_none() {
         // SAFETY: single-threaded here, before any runtime or DDS thread starts.
         unsafe { std::env::set_var("ROS_DOMAIN_ID", "92") };
     }
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let n: u32 = args.iter().find_map(|a| a.parse().ok()).unwrap_or(200_000);
-    // Messages per second, paced in 1 ms batches.
-    let rate: u32 = args
-        .iter()
-        .find_map(|a| a.strip_prefix("--rate=").and_then(|r| r.parse().ok()))
-        .unwrap_or(50_000);
-    let reliable = !args.iter().any(|a| a == "--best-effort");
+    let (n, rate, reliable) = (cli.messages, cli.rate, !cli.best_effort);
     let dir = std::env::current_exe()?
         .parent()
         .context("binary directory")?

@@ -308,3 +308,320 @@ fn every_file_the_docs_name_exists() {
         ]
     );
 }
+
+/// The numbers in `text` (`1,146`, `0.35`, `4096`), as written; link targets are skipped
+/// by the caller.
+fn numbers(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let chars: Vec<char> = text.chars().collect();
+    for (i, &c) in chars.iter().enumerate() {
+        let joins = matches!(c, '.' | ',')
+            && !cur.is_empty()
+            && chars.get(i + 1).is_some_and(|n| n.is_ascii_digit());
+        if c.is_ascii_digit() || joins {
+            cur.push(c);
+        } else if !cur.is_empty() {
+            out.push(std::mem::take(&mut cur));
+        }
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out
+}
+
+/// The status page summarises: each figure in a row is one that a page the row links to
+/// states (its own command is there), so a figure re-measured there and not here fails.
+#[test]
+fn every_figure_on_the_status_page_is_on_a_page_its_row_links_to() {
+    let status = std::fs::read_to_string(format!("{ROOT}/docs/status.md")).unwrap();
+    let mut stale = Vec::new();
+    let mut rows = 0;
+    for row in status
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| part"))
+    {
+        rows += 1;
+        let mut pages = String::new();
+        for link in links(row) {
+            let file = link.split('#').next().unwrap_or("");
+            if let Ok(text) = std::fs::read_to_string(format!("{ROOT}/docs/{file}")) {
+                pages.push_str(&text);
+            }
+        }
+        // The row without its link targets, whose numbers are file names.
+        let mut plain = row.to_string();
+        for link in links(row) {
+            plain = plain.replace(&format!("]({link})"), "]");
+        }
+        let stated = numbers(&pages);
+        for n in numbers(&plain) {
+            if !stated.contains(&n) {
+                stale.push(format!("{n} in: {}", &row[..row.len().min(60)]));
+            }
+        }
+    }
+    assert!(rows >= 6, "only {rows} rows");
+    assert!(
+        stale.is_empty(),
+        "figures no linked page states:\n{}",
+        stale.join("\n")
+    );
+}
+
+#[test]
+fn numbers_are_read_as_written() {
+    assert_eq!(
+        numbers("1,146 messages, 0.35 s, 4096 x 4096, 2.8-3.6x, end."),
+        ["1,146", "0.35", "4096", "4096", "2.8", "3.6"]
+    );
+}
+
+/// Topics outside the contract that the docs may name: ROS 2's own.
+const ROS_TOPICS: &[&str] = &[
+    "/rosout",
+    "/parameter_events",
+    "/clock",
+    "/tf",
+    "/tf_static",
+];
+
+/// The backticked words of `line` outside code blocks (the caller skips those).
+fn spans(line: &str) -> Vec<&str> {
+    line.split('`').skip(1).step_by(2).collect()
+}
+
+/// Every topic the docs quote is one of the contract's (`msgs/topics.json`) or ROS 2's
+/// own: a path under a contract node's prefix (`planner/start`, `/g1/world/move`), and
+/// each name in a parenthesised list after the word "topics" (`topics (map, goal_pose)`).
+#[test]
+fn every_topic_the_docs_name_is_in_the_contract() {
+    let contract = rc_msgs::contract::Contract::get();
+    let names: Vec<&str> = contract.topics.iter().map(|t| t.name.as_str()).collect();
+    let prefixes: Vec<&str> = names
+        .iter()
+        .filter_map(|n| n.split_once('/'))
+        .map(|p| p.0)
+        .collect();
+    let known = |tok: &str| {
+        ROS_TOPICS.contains(&tok)
+            || names.iter().any(|n| {
+                let t = tok.trim_start_matches('/');
+                t == *n || t.ends_with(&format!("/{n}"))
+            })
+    };
+    let topic_like = |tok: &str| {
+        !tok.is_empty()
+            && tok.trim_start_matches('/').split('/').all(|s| {
+                !s.is_empty()
+                    && s.chars()
+                        .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+            })
+    };
+    let mut unknown = Vec::new();
+    let mut quoted = 0;
+    for doc in documents() {
+        let text = std::fs::read_to_string(Path::new(ROOT).join(&doc)).unwrap();
+        let mut fenced = false;
+        for (i, line) in text.lines().enumerate() {
+            if line.trim_start().starts_with("```") {
+                fenced = !fenced;
+            }
+            if fenced {
+                continue;
+            }
+            let mut candidates: Vec<&str> = spans(line)
+                .into_iter()
+                .filter(|t| topic_like(t))
+                .filter(|t| {
+                    let segs: Vec<&str> = t.trim_start_matches('/').split('/').collect();
+                    segs.len() >= 2 && segs[..segs.len() - 1].iter().any(|s| prefixes.contains(s))
+                })
+                .collect();
+            for (k, _) in line.match_indices("topics (") {
+                if line[..k].ends_with("over ") {
+                    continue; // "over topics (`bench`)": a way of running, not a list
+                }
+                let list = &line[k + "topics (".len()..];
+                let list = &list[..list.find(')').unwrap_or(list.len())];
+                candidates.extend(spans(list).into_iter().filter(|t| topic_like(t)));
+            }
+            for tok in candidates {
+                quoted += 1;
+                if !known(tok) {
+                    unknown.push(format!("{}:{}: `{tok}`", doc.display(), i + 1));
+                }
+            }
+        }
+    }
+    assert!(quoted > 30, "only {quoted} topic names quoted");
+    assert!(
+        unknown.is_empty(),
+        "topics the docs name that msgs/topics.json does not:\n{}",
+        unknown.join("\n")
+    );
+}
+
+/// The long options (`--name`) in `text`.
+fn long_options(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let b = text.as_bytes();
+    for (i, _) in text.match_indices("--") {
+        let before = i.checked_sub(1).map(|j| b[j]);
+        if before.is_some_and(|c| c.is_ascii_alphanumeric() || c == b'-') {
+            continue;
+        }
+        let name: String = text[i + 2..]
+            .chars()
+            .take_while(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || *c == '-')
+            .collect();
+        if name.starts_with(|c: char| c.is_ascii_lowercase()) {
+            out.push(format!("--{name}"));
+        }
+    }
+    out
+}
+
+/// `--help` of `cmd` (and of each of its subcommands), stdout and stderr.
+fn help_of(program: &Path, args: &[&str]) -> String {
+    let out = std::process::Command::new(program)
+        .args(args)
+        .arg("--help")
+        .output()
+        .unwrap_or_else(|e| panic!("{}: {e}", program.display()));
+    let mut text = String::from_utf8_lossy(&out.stdout).into_owned();
+    text.push_str(&String::from_utf8_lossy(&out.stderr));
+    if args.is_empty()
+        && let Some(rest) = text.split("Commands:\n").nth(1)
+    {
+        let subs: Vec<String> = rest
+            .lines()
+            .take_while(|l| !l.trim().is_empty())
+            .filter_map(|l| l.split_whitespace().next())
+            .filter(|s| *s != "help")
+            .map(String::from)
+            .collect();
+        for sub in subs {
+            text.push_str(&help_of(program, &[&sub]));
+        }
+    }
+    text
+}
+
+/// Every workspace binary's name (`cargo metadata`).
+fn binaries() -> Vec<String> {
+    let out = std::process::Command::new(env!("CARGO"))
+        .args([
+            "metadata",
+            "--no-deps",
+            "--offline",
+            "--format-version",
+            "1",
+        ])
+        .current_dir(ROOT)
+        .output()
+        .expect("cargo metadata runs");
+    let meta: serde_json::Value = serde_json::from_slice(&out.stdout).expect("metadata JSON");
+    let mut bins = Vec::new();
+    for package in meta["packages"].as_array().expect("packages") {
+        for target in package["targets"].as_array().expect("targets") {
+            if target["kind"]
+                .as_array()
+                .is_some_and(|k| k.iter().any(|k| k == "bin"))
+            {
+                bins.push(target["name"].as_str().expect("a name").to_string());
+            }
+        }
+    }
+    bins
+}
+
+/// Options of tools that are not ours, which the docs' commands use.
+const OTHER_TOOLS: &[(&str, &[&str])] = &[
+    (
+        "cargo",
+        &[
+            "--release",
+            "--workspace",
+            "--bins",
+            "--bin",
+            "--example",
+            "--test",
+            "--bench",
+            "--doc",
+        ],
+    ),
+    (
+        "git format-patch",
+        &["--zero-commit", "--no-signature", "--no-numbered"],
+    ),
+    ("valgrind", &["--tool"]),
+    // The planner crate's timing example `large_settle`, not a binary.
+    ("large_settle", &["--once"]),
+];
+
+/// Every option the docs quote is one that some binary or script of ours prints in its
+/// `--help`, or one of another tool's that the docs' commands use.
+#[test]
+fn every_option_the_docs_quote_is_in_a_help_text() {
+    let mut helps = String::new();
+    for bin in binaries() {
+        helps.push_str(&help_of(&rc_suite_tests::bin(&bin), &[]));
+    }
+    for script in ["launch_scripts/suite.sh", "launch_scripts/keystore.sh"] {
+        helps.push_str(&help_of(Path::new("bash"), &[&format!("{ROOT}/{script}")]));
+    }
+    let mut known = long_options(&helps);
+    known.extend(
+        OTHER_TOOLS
+            .iter()
+            .flat_map(|(_, o)| o.iter().map(|o| o.to_string())),
+    );
+    let mut unknown = Vec::new();
+    for doc in documents() {
+        let text = std::fs::read_to_string(Path::new(ROOT).join(&doc)).unwrap();
+        for (i, line) in text.lines().enumerate() {
+            for option in long_options(line) {
+                if !known.contains(&option) {
+                    unknown.push(format!("{}:{}: {option}", doc.display(), i + 1));
+                }
+            }
+        }
+    }
+    assert!(
+        unknown.is_empty(),
+        "options no --help prints:\n{}",
+        unknown.join("\n")
+    );
+}
+
+/// The pages that list a command's options list all of them.
+#[test]
+fn the_option_lists_are_whole() {
+    for (page, program, args) in [
+        ("docs/evolver.md", rc_suite_tests::bin("evolver"), vec![]),
+        (
+            "launch_scripts/README.md",
+            "bash".into(),
+            vec![format!("{ROOT}/launch_scripts/suite.sh")],
+        ),
+    ] {
+        let text = std::fs::read_to_string(format!("{ROOT}/{page}")).unwrap();
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let listed = long_options(&text);
+        let missing: Vec<String> = long_options(&help_of(&program, &args))
+            .into_iter()
+            .filter(|o| o != "--help" && o != "--version" && !listed.contains(o))
+            .collect();
+        assert!(missing.is_empty(), "{page} lacks {missing:?}");
+    }
+}
+
+#[test]
+fn long_options_are_read_as_written() {
+    assert_eq!(
+        long_options("a --seed S, `--max-tournaments`, x--y, ---z, --Big, -- --eval"),
+        ["--seed", "--max-tournaments", "--eval"]
+    );
+}

@@ -507,6 +507,13 @@ fn parameter_value(v: &Value) -> ParameterValue {
     }
 }
 
+/// What every node's `--help` adds to its own options: the arguments [`start`] reads.
+pub const NODE_ARGS_HELP: &str = "\
+Node arguments (every node of the suite):
+      --print-parameters  Print every parameter with its value and what it means (YAML), then exit
+      --ros-args ...      ROS 2's arguments: -p NAME:=VALUE, -r FROM:=TO, -r __ns:=/NS,
+                          -r __node:=NAME, --log-level LEVEL, --enclave /NAME (docs/nodes.md)";
+
 /// Reads the command line: the node's own arguments and its settings (defaults with
 /// every `-p` applied). Also starts terminal logging at `--log-level` (default info,
 /// or `RUST_LOG`). With `--print-parameters` among its own arguments the node prints

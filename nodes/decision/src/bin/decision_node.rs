@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 /// The decision network as a ROS 2 node. Settings are ROS parameters:
 /// `--ros-args -p genome:=FILE`.
 #[derive(Parser)]
-#[command(name = "decision_node", version)]
+#[command(name = "decision_node", version, after_help = rc_ros::node::NODE_ARGS_HELP)]
 struct Cli {}
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]

@@ -129,7 +129,7 @@ impl Described for Settings {
 
 /// The GA as a ROS 2 node (settings also as `--ros-args -p name:=value`).
 #[derive(Parser)]
-#[command(name = "evolver_node", version)]
+#[command(name = "evolver_node", version, after_help = rc_ros::node::NODE_ARGS_HELP)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -6,10 +6,10 @@
 //!
 //! Reliable by default, unlike the suite's other readers: best effort loses about 0.5%
 //! of the messages at 50,000 messages/s here (`recorder_bench -- --best-effort`), and a
-//! recorder must not. The price: a recorder killed with SIGKILL stays matched for its
-//! 50 s lease, and RustDDS holds a writer once 8,192 of its messages wait for the dead
-//! reader's acknowledgement, which stalls the suite until the lease ends. Stop it with
-//! SIGINT or SIGTERM (it then says goodbye), or record with `reliable:=false`.
+//! recorder must not. The price: a recorder killed or frozen while it lags behind holds
+//! the suite's writers until the vendored RustDDS stops counting it, 2 s after it fell
+//! silent (vendor/README.md, patch 0006; docs/reliability.md has the figures). Stop it
+//! with SIGINT or SIGTERM (it then says goodbye), or record with `reliable:=false`.
 
 use std::collections::HashSet;
 use std::fs::File;
@@ -33,7 +33,7 @@ use serde::{Deserialize, Serialize};
 /// Records the suite's topics to a rosbag2 bag. Settings are ROS parameters:
 /// `--ros-args -p out:=DIR -p topics:=/world/state,/clock`.
 #[derive(Parser)]
-#[command(name = "recorder_node", version)]
+#[command(name = "recorder_node", version, after_help = rc_ros::node::NODE_ARGS_HELP)]
 struct Cli {}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -76,7 +76,7 @@ impl Described for Settings {
             ),
             (
                 "reliable",
-                "Reliable readers (no loss; a SIGKILLed recorder can hold writers for its lease).",
+                "Reliable readers (no loss; a dead or frozen recorder holds writers for up to 2 s).",
             ),
         ])
         .collect()

@@ -21,7 +21,7 @@ use rc_world::lockstep::{Out, World, WorldSettings};
 /// The river-crossing world as a ROS 2 node. Settings are ROS parameters: pass them as
 /// `--ros-args -p name:=value` (see `docs/nodes.md`).
 #[derive(Parser)]
-#[command(name = "world_node", version)]
+#[command(name = "world_node", version, after_help = rc_ros::node::NODE_ARGS_HELP)]
 struct Cli {}
 
 struct Pubs {

@@ -24,7 +24,7 @@ mod map_planning;
 /// Yang & Meng's shunting planner as a ROS 2 node. Settings are ROS parameters:
 /// `--ros-args -p shunting.a:=12`.
 #[derive(Parser)]
-#[command(name = "planner_node", version)]
+#[command(name = "planner_node", version, after_help = rc_ros::node::NODE_ARGS_HELP)]
 struct Cli {}
 
 /// A method's parameter value (`shunting`, `wavefront`), from its serde name.
