@@ -625,3 +625,62 @@ fn long_options_are_read_as_written() {
         ["--seed", "--max-tournaments", "--eval"]
     );
 }
+
+/// Nothing a build or an interpreter makes is tracked (`git ls-files`).
+#[test]
+fn no_generated_file_is_tracked() {
+    let out = std::process::Command::new("git")
+        .args(["ls-files"])
+        .current_dir(ROOT)
+        .output()
+        .expect("git runs");
+    let files = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        files.lines().count() > 100,
+        "git ls-files listed too little"
+    );
+    let generated: Vec<&str> = files
+        .lines()
+        .filter(|f| {
+            f.contains("__pycache__/")
+                || f.ends_with(".pyc")
+                || f.starts_with("target/")
+                || f.ends_with(".tmp")
+        })
+        .collect();
+    assert!(
+        generated.is_empty(),
+        "generated files tracked: {generated:?}"
+    );
+}
+
+/// The docs and the code's comments speak to readers of this repository: they point to
+/// pages, records and tests, never to the issues, the brief or the design notes that
+/// only the project's developers see.
+#[test]
+fn nothing_points_at_what_readers_cannot_see() {
+    let mut files = documents();
+    for dir in ["msgs", "nodes", "tests"] {
+        files.extend(files_under(&[dir], "rs"));
+    }
+    let mut bad = Vec::new();
+    // This file names what it looks for.
+    files.retain(|f| !f.ends_with("tests/suite/docs.rs"));
+    for file in &files {
+        let text = std::fs::read_to_string(Path::new(ROOT).join(file)).unwrap();
+        for (i, line) in text.lines().enumerate() {
+            let lower = line.to_lowercase();
+            let issue = lower
+                .match_indices("issue ")
+                .any(|(k, _)| lower[k + 6..].starts_with(|c: char| c.is_ascii_digit()));
+            if issue || line.contains("DESIGN") || lower.contains("the brief") {
+                bad.push(format!("{}:{}: {}", file.display(), i + 1, line.trim()));
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "pointers readers cannot follow:\n{}",
+        bad.join("\n")
+    );
+}

@@ -6,7 +6,7 @@
 //! origin), the results and what the ROS graph shows, and publishes the specs it
 //! assigns. Episodes are known by a key that is their spec's content, so a result is
 //! used for any wanted episode with the same spec, wherever and whenever it ran: an
-//! episode's outcome is a function of its spec (DESIGN: deterministic from a seed),
+//! episode's outcome is a function of its spec (the model is deterministic from a seed),
 //! which is what keeps the run exact whatever the groups, their speeds and the order
 //! results come back in.
 //!

@@ -3,7 +3,7 @@
 //! - [`anatomy`]: the population of one run over time, and single-entry changes of a
 //!   table (what keeps a run locked).
 //! - [`config`]: every model and GA setting in one serialisable tree (the `params` of a
-//!   run's JSON), with the defaults of DESIGN §2.
+//!   run's JSON), with the defaults `docs/model.md` gives.
 //! - [`runner`]: runs one animat through one instance: world rules, decision table,
 //!   shunting landscape (cached by world content and iota), gradient ascent.
 //! - [`ga`]: the steady-state GA: initial population, 3-animat tournaments, breeding.
