@@ -1,13 +1,39 @@
 #!/usr/bin/env bash
-# Runs every test of the project: formatting, lints, and every crate's tests (unit,
-# integration and command-line). This is the README's test command and what CI runs.
-# Suite-level tests start several node processes talking over DDS on loopback.
+# Runs the project's tests, in tiers (.config/nextest.toml picks each tier's tests;
+# CONTRIBUTING.md has what each needs and how long it takes):
+#
+#   bash tests/run.sh          the full run: every tier, and what CI runs (the README's
+#                              test command)
+#   bash tests/run.sh quick    formatting, lints, docs, unit and in-process tests: no root,
+#                              no Python, no network
+#   bash tests/run.sh dds      node processes over DDS, judged by rclpy, Cyclone DDS,
+#                              rosbags and mcap (installs them into a venv); the vendor check
+#   bash tests/run.sh net      the tests that make network namespaces (root)
+#
+# The DDS and network tiers run inside a private network namespace when root may make
+# one: DDS discovery multicasts, and in there it reaches nothing but the run's own
+# loopback, whatever runs beside it. Without root they run on the host's loopback, each
+# test on its own domain, and the namespace tests say that they are skipped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+tier=${1:-full}
+case $tier in
+quick | dds | net | full) ;;
+*)
+    echo "usage: bash tests/run.sh [quick|dds|net|full]" >&2
+    exit 2
+    ;;
+esac
+start=$SECONDS
 
 # The figure tests draw labels with DejaVu Sans (Debian's fonts-dejavu-core).
 font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
 if [ ! -f "$font" ]; then
+    if [ "$(id -u)" != 0 ]; then
+        echo "the figure tests need $font (Debian: sudo apt-get install fonts-dejavu-core)" >&2
+        exit 1
+    fi
     echo "== installing fonts-dejavu-core (for $font)"
     apt-get update -qq && apt-get install -y -qq fonts-dejavu-core
 fi
@@ -15,53 +41,91 @@ fi
 # OpenSSL for DDS Security, as the main command needs it too.
 . launch_scripts/need_openssl.sh
 
-# Independent clients (rosbags, mcap, Cyclone DDS's Python binding, ROS 2 Jazzy's rclpy on
-# Fast DDS) in a private venv.
-py=target/py
-stamp="$py/.requirements"
-if ! cmp -s tests/requirements.txt "$stamp" 2>/dev/null; then
-    echo "== installing tests/requirements.txt into $py"
-    python3 -m venv "$py"
-    "$py/bin/pip" install --quiet --disable-pip-version-check -r tests/requirements.txt
-    cp tests/requirements.txt "$stamp"
-fi
-export RC_PYTHON="$PWD/$py/bin/python"
-
-# rc_msgs (and nav2's ComputePathToPose, map_msgs' OccupancyGridUpdate) for rclpy, built by
-# ROS 2's own rosidl toolchain from the venv's wheels, again whenever the definitions, the
-# wheels or the script change.
-ros=target/ros
-want=$(cat msgs/rc_msgs/package.xml msgs/rc_msgs/CMakeLists.txt msgs/rc_msgs/msg/*.msg \
-    msgs/std/nav2_msgs/action/*.action msgs/std/map_msgs/msg/*.msg tests/requirements.txt \
-    tests/interop/build_ros_msgs.sh |
-    sha256sum)
-if [ "$(cat "$ros/.stamp" 2>/dev/null)" != "$want" ]; then
-    echo "== building rc_msgs and nav2_msgs with rosidl into $ros/install"
-    rm -rf "$ros/install"
-    bash tests/interop/build_ros_msgs.sh "$py" "$ros/build" "$ros/install"
-    echo "$want" > "$ros/.stamp"
-fi
-export RC_ROS_MSGS="$PWD/$ros/install"
-
-# The vendored crates' registry releases, for tests/suite/vendor.rs (run offline below).
-bash vendor/vendor.sh fetch
-
-echo "== cargo fmt --check"
-cargo fmt --all -- --check
-echo "== cargo clippy"
-cargo clippy --workspace --all-targets --locked -- -D warnings
-echo "== cargo doc"
-RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
-echo "== cargo test"
-# Build first, then run inside a private network namespace: DDS discovery multicasts,
-# and in there it reaches nothing but this run's own loopback (with multicast on, so
-# that participants find each other), whatever runs beside it.
-cargo build --workspace --bins --locked --quiet
-cargo test --workspace --locked --no-run --quiet
-if unshare -n true 2>/dev/null; then
-    unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec cargo test --workspace --locked --offline'
-else
-    echo "== (no private network namespace without root: the DDS tests run on the host's loopback, each on its own domain)"
-    cargo test --workspace --locked --offline
+if ! cargo nextest --version > /dev/null 2>&1; then
+    echo "== installing cargo-nextest"
+    cargo install --locked cargo-nextest
 fi
 
+# Independent clients (rosbags, mcap, Cyclone DDS's Python binding, ROS 2 Jazzy's rclpy
+# on Fast DDS) in a private venv, and rc_msgs (with nav2's ComputePathToPose and
+# map_msgs' OccupancyGridUpdate) built for rclpy by ROS 2's own rosidl toolchain from the
+# venv's wheels, again whenever the definitions, the wheels or the script change.
+python_clients() {
+    local py=target/py stamp=target/py/.requirements ros=target/ros want
+    if ! cmp -s tests/requirements.txt "$stamp" 2> /dev/null; then
+        echo "== installing tests/requirements.txt into $py"
+        python3 -m venv "$py"
+        "$py/bin/pip" install --quiet --disable-pip-version-check -r tests/requirements.txt
+        cp tests/requirements.txt "$stamp"
+    fi
+    export RC_PYTHON="$PWD/$py/bin/python"
+    want=$(cat msgs/rc_msgs/package.xml msgs/rc_msgs/CMakeLists.txt msgs/rc_msgs/msg/*.msg \
+        msgs/std/nav2_msgs/action/*.action msgs/std/map_msgs/msg/*.msg tests/requirements.txt \
+        tests/interop/build_ros_msgs.sh |
+        sha256sum)
+    if [ "$(cat "$ros/.stamp" 2> /dev/null)" != "$want" ]; then
+        echo "== building rc_msgs and nav2_msgs with rosidl into $ros/install"
+        rm -rf "$ros/install"
+        bash tests/interop/build_ros_msgs.sh "$py" "$ros/build" "$ros/install"
+        echo "$want" > "$ros/.stamp"
+    fi
+    export RC_ROS_MSGS="$PWD/$ros/install"
+}
+
+lints() {
+    echo "== cargo fmt --check"
+    cargo fmt --all -- --check
+    echo "== cargo clippy"
+    cargo clippy --workspace --all-targets --locked -- -D warnings
+    echo "== cargo doc"
+    RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
+}
+
+# Runs nextest with profile $1 (the tests need the node binaries built), in a private
+# network namespace when one can be made.
+tests() {
+    local profile=$1
+    echo "== cargo nextest ($profile)"
+    cargo build --workspace --bins --locked --quiet
+    cargo nextest run --workspace --locked --no-run --cargo-quiet
+    local run=(cargo nextest run --workspace --locked --offline --cargo-quiet --profile "$profile")
+    if [ "$profile" = quick ]; then
+        "${run[@]}"
+    elif unshare -n true 2> /dev/null; then
+        unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec "$@"' sh "${run[@]}"
+    else
+        echo "== (no private network namespace without root: the DDS tests run on the host's loopback, each on its own domain)"
+        "${run[@]}"
+    fi
+}
+
+doctests() {
+    echo "== cargo test --doc"
+    cargo test --workspace --locked --doc --quiet
+}
+
+case $tier in
+quick)
+    lints
+    tests quick
+    doctests
+    ;;
+dds)
+    python_clients
+    # The vendored crates' registry releases, for tests/suite/vendor.rs (run offline).
+    bash vendor/vendor.sh fetch
+    tests dds
+    ;;
+net)
+    python_clients
+    tests net
+    ;;
+full)
+    python_clients
+    bash vendor/vendor.sh fetch
+    lints
+    tests default
+    doctests
+    ;;
+esac
+echo "== tests/run.sh $tier: passed in $((SECONDS - start)) s"

@@ -36,7 +36,7 @@ fn the_shunting_planner_passes_the_conformance_kit() {
     let planner = bin("planner_node");
     let (ok, text) = kit(
         "conformance-shunting",
-        81,
+        145,
         &[planner.to_str().unwrap()],
         &[],
     );
@@ -53,7 +53,7 @@ fn the_wavefront_planner_passes_the_conformance_kit() {
         "-p",
         "method:=wavefront",
     ];
-    let (ok, text) = kit("conformance-wavefront", 82, &command, &[]);
+    let (ok, text) = kit("conformance-wavefront", 146, &command, &[]);
     assert!(ok, "{text}");
     assert_eq!(text, ALL_PASS);
 }
@@ -62,7 +62,7 @@ fn the_wavefront_planner_passes_the_conformance_kit() {
 fn a_naive_planner_fails_exactly_where_it_is_naive() {
     let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
     let script = format!("{ROOT}/tests/interop/naive_planner.py");
-    let (ok, text) = kit("conformance-naive", 85, &[&python, &script], &[]);
+    let (ok, text) = kit("conformance-naive", 147, &[&python, &script], &[]);
     assert!(!ok, "{text}");
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "ok    answers", "{text}");
@@ -92,7 +92,7 @@ fn a_naive_planner_fails_exactly_where_it_is_naive() {
 fn a_process_that_is_no_planner_is_named_as_such() {
     let (ok, text) = kit(
         "conformance-none",
-        86,
+        148,
         &["sh", "-c", "exec sleep 60", "sh"],
         &["--discovery-s", "2"],
     );

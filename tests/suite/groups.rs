@@ -151,8 +151,15 @@ const SUBNET: (&str, &str) = ("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET");
 
 #[test]
 fn groups_on_two_other_hosts_give_the_in_process_result_through_a_link_cut() {
+    if !rc_suite_tests::namespaces_or_skip(
+        "groups_on_two_other_hosts_give_the_in_process_result_through_a_link_cut",
+    ) {
+        return;
+    }
     // The evolver on host 0, one group on each of hosts 1 and 2, all on the subnet;
-    // host 2's link goes down for 4 s mid-run and comes back.
+    // host 2's link goes down for 4 s mid-run while /g1 plays on, and as it comes back
+    // host 1's goes down for good: the rest of the run can only be played by /g2, so
+    // the run's end is what shows that /g2 came back (whatever the machine's speed).
     let hosts = Hosts::new(3, 3);
     let mut p = Procs::new("groups-hosts", 104);
     group_on(&mut p, &hosts, 1, "/g1", &[SUBNET]);
@@ -166,14 +173,28 @@ fn groups_on_two_other_hosts_give_the_in_process_result_through_a_link_cut() {
     );
     cmd.env(SUBNET.0, SUBNET.1);
     p.spawn("evolver", hosts.on(0, &cmd));
-    p.wait_for_log(
-        "evolver",
-        |l| l.contains("8 tournaments: solved"),
-        2 * MINUTE,
-    );
+    let solved = |log: &str| -> u64 {
+        log.lines()
+            .filter_map(|l| {
+                let head = &l[..l.find(" tournaments: solved")?];
+                head.rsplit(' ').next()?.parse().ok()
+            })
+            .max()
+            .unwrap_or(0)
+    };
+    p.wait_for_log("evolver", |l| solved(l) >= 8, 2 * MINUTE);
+    let before = solved(&p.log("evolver"));
     hosts.sh(2, "ip link set eth0 down");
-    std::thread::sleep(Duration::from_secs(4));
+    let cut = std::time::Instant::now();
+    // /g1 carries the run while /g2's link is down: a further window is solved.
+    p.wait_for_log("evolver", |l| solved(l) > before, 2 * MINUTE);
+    std::thread::sleep(Duration::from_secs(4).saturating_sub(cut.elapsed()));
+    assert!(
+        !out.exists(),
+        "the run ended during the cut, before /g2 could come back: give it more tournaments"
+    );
     hosts.sh(2, "ip link set eth0 up");
+    hosts.sh(1, "ip link set eth0 down");
     p.wait_for_file(&out, "evolver", 4 * MINUTE);
     assert_eq!(result(&out), in_process_evolution(5, 40));
     let log = p.log("evolver");
@@ -181,23 +202,15 @@ fn groups_on_two_other_hosts_give_the_in_process_result_through_a_link_cut() {
         log.contains("re-sending"),
         "the cut cost no re-send:\n{log}"
     );
-    // /g2 came back: it played after the cut (its progress grew after the re-send).
-    let after_cut = &log[log.find("re-sending").unwrap()..];
-    let g2: Vec<u64> = after_cut
-        .lines()
-        .filter_map(|l| {
-            let rest = &l[l.find("/g2 ")?..];
-            rest.split(['(', ' ']).find_map(|w| w.parse().ok())
-        })
-        .collect();
-    assert!(
-        g2.first() < g2.last(),
-        "/g2 played nothing after the cut: {g2:?}\n{log}"
-    );
 }
 
 #[test]
 fn static_peers_find_groups_where_multicast_does_not_reach() {
+    if !rc_suite_tests::namespaces_or_skip(
+        "static_peers_find_groups_where_multicast_does_not_reach",
+    ) {
+        return;
+    }
     // Multicast off on every host's link: without ROS_STATIC_PEERS the evolver finds no
     // group; with it (the evolver naming the groups' hosts, each group naming the
     // evolver's, as ROS 2 asks of both sides; one side would do), the run is the

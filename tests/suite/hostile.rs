@@ -208,6 +208,10 @@ fn probe(p: &mut Procs, hosts: &rc_suite_tests::Hosts, lan: u8, ports: &[u16]) -
 
 #[test]
 fn loopback_only_nodes_receive_nothing_from_another_host() {
+    if !rc_suite_tests::namespaces_or_skip("loopback_only_nodes_receive_nothing_from_another_host")
+    {
+        return;
+    }
     let lan = 9;
     let hosts = rc_suite_tests::Hosts::new(lan, 2);
     let (loopback, subnet) = (109u16, 110u16);

@@ -30,6 +30,11 @@ fn seen_from(hosts: &Hosts, k: usize, p: &mut Procs) -> Vec<String> {
 
 #[test]
 fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
+    if !rc_suite_tests::namespaces_or_skip(
+        "a_viewer_on_another_host_sees_the_suite_only_on_the_subnet",
+    ) {
+        return;
+    }
     let hosts = Hosts::new(1, 2);
     let mut p = Procs::new("hosts-viewer", 84);
 
@@ -126,6 +131,9 @@ fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
 /// every episode.
 #[test]
 fn the_suite_split_over_three_hosts_plays_as_in_process() {
+    if !rc_suite_tests::namespaces_or_skip("the_suite_split_over_three_hosts_plays_as_in_process") {
+        return;
+    }
     let hosts = Hosts::new(2, 3);
     let mut p = Procs::new("hosts-split", 85);
     for (label, binary, host) in [

@@ -111,6 +111,9 @@ fn check(bag: &Path, ns: &str, other_ns: Option<&str>, seed: u64) {
 #[test]
 fn suites_on_different_domains_or_namespaces_never_see_each_other() {
     let dir = scratch("isolation");
+    let _claims: Vec<_> = [73, 74, 75]
+        .map(|d| rc_suite_tests::claim_domain("isolation", d))
+        .into();
     // The same namespace on two domains.
     let (a, b) = (dir.join("domain-73"), dir.join("domain-74"));
     let (la, lb) = (dir.join("domain-73.log"), dir.join("domain-74.log"));

@@ -10,6 +10,11 @@ const MINUTE: Duration = Duration::from_secs(60);
 
 #[test]
 fn link_cuts_and_a_lost_host_give_the_result_or_say_what_was_lost() {
+    if !rc_suite_tests::namespaces_or_skip(
+        "link_cuts_and_a_lost_host_give_the_result_or_say_what_was_lost",
+    ) {
+        return;
+    }
     let mut p = Procs::new("links", 121);
     let mut cmd = std::process::Command::new(rc_suite_tests::bin("links"));
     // Domains 121 to 124, one per scenario; the only group's lost host costs five

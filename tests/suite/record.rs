@@ -14,7 +14,7 @@ const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
 #[test]
 fn the_demo_is_recorded_and_the_bag_opens_in_independent_readers() {
-    let mut p = Procs::new("record", 69);
+    let mut p = Procs::new("record", 141);
     let bag = p.dir.join("demo_bag");
     let mut cmd = Command::new(format!("{ROOT}/launch_scripts/suite.sh"));
     cmd.args([
@@ -22,7 +22,7 @@ fn the_demo_is_recorded_and_the_bag_opens_in_independent_readers() {
         "--debug",
         "--no-build",
         "--domain",
-        "69",
+        "141",
         "--ns",
         "/rec",
         "--record",
@@ -67,7 +67,7 @@ fn the_demo_is_recorded_and_the_bag_opens_in_independent_readers() {
 
 #[test]
 fn a_killed_recorder_loses_at_most_its_flush_interval_and_recover_salvages_the_bag() {
-    let mut p = Procs::new("kill-recorder", 70);
+    let mut p = Procs::new("kill-recorder", 142);
     p.suite();
     let bag = p.dir.join("killed");
     let mut rec = p.command("recorder_node");
@@ -274,7 +274,7 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
 
 #[test]
 fn bag_play_republishes_the_sample_and_a_recorder_gets_it_all_back() {
-    let mut p = Procs::new("play", 71);
+    let mut p = Procs::new("play", 143);
     let again = p.dir.join("again");
     let mut rec = p.command("recorder_node");
     rec.args(["--ros-args", "-p"])
@@ -307,7 +307,7 @@ fn bag_play_republishes_the_sample_and_a_recorder_gets_it_all_back() {
 
 #[test]
 fn bag_export_draws_every_step_of_an_episode() {
-    let p = Procs::new("export", 72);
+    let p = Procs::new("export", 144);
     let out = p.dir.join("frames");
     let run = Command::new(rc_suite_tests::bin("bag"))
         .args(["export", "--episode", "3", "--out"])

@@ -40,6 +40,40 @@ pub struct Procs {
     pub domain: u16,
     pub dir: PathBuf,
     children: Vec<(String, Child)>,
+    /// Held while the test runs: its domain is its own (see [`claim_domain`]).
+    _domain_claim: std::fs::File,
+}
+
+/// The environment variable that tells a process started by a test the test's domain.
+const PARENT_DOMAIN: &str = "RC_SUITE_PARENT_DOMAIN";
+
+/// Claims DDS domain `domain` in this network namespace for the calling process, until
+/// the file returned is dropped (or the process dies). The tests of all binaries run at
+/// once (nextest), isolated by domain: two that were given the same one would see each
+/// other's nodes, so the second panics here, naming the domain, instead.
+pub fn claim_domain(test: &str, domain: u16) -> std::fs::File {
+    // A benchmark binary that a test runs (`Procs::run`, `spawn`) works on the test's
+    // own domain, which the test holds.
+    if std::env::var(PARENT_DOMAIN).is_ok_and(|d| d == domain.to_string()) {
+        return std::fs::File::open("/dev/null").expect("/dev/null opens");
+    }
+    let ns = std::fs::read_link("/proc/self/ns/net")
+        .map(|l| {
+            l.to_string_lossy()
+                .replace(|c: char| !c.is_ascii_digit(), "")
+        })
+        .unwrap_or_default();
+    let path = std::env::temp_dir().join(format!("rc-suite-domain-{ns}-{domain}.lock"));
+    let file = std::fs::File::create(&path)
+        .unwrap_or_else(|e| panic!("{test}: cannot create {}: {e}", path.display()));
+    if file.try_lock().is_err() {
+        panic!(
+            "{test}: domain {domain} is taken by another test running now ({}): give each \
+             test a domain of its own",
+            path.display()
+        );
+    }
+    file
 }
 
 impl Procs {
@@ -48,6 +82,7 @@ impl Procs {
             domain,
             dir: scratch(test),
             children: Vec::new(),
+            _domain_claim: claim_domain(test, domain),
         }
     }
 
@@ -64,6 +99,7 @@ impl Procs {
     pub fn spawn(&mut self, label: &str, mut cmd: Command) {
         let log = std::fs::File::create(self.dir.join(format!("{label}.log"))).expect("log file");
         let child = cmd
+            .env(PARENT_DOMAIN, self.domain.to_string())
             .stdin(Stdio::null())
             .stdout(log.try_clone().expect("log"))
             .stderr(log)
@@ -237,6 +273,7 @@ impl Procs {
     /// every process logged. Also fails as soon as a background process dies.
     pub fn run(&mut self, label: &str, mut cmd: Command, timeout: Duration) -> Output {
         let mut child = cmd
+            .env(PARENT_DOMAIN, self.domain.to_string())
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
@@ -582,6 +619,20 @@ pub fn count_before(log: &str, what: &str) -> String {
             Some(l[..end].rsplit(' ').next()?.to_string())
         })
         .unwrap_or_else(|| "?".into())
+}
+
+/// Whether this process may make network namespaces (`unshare -n`, root): the tests that
+/// make hosts begin with it, and without them say in one line that they are skipped.
+pub fn namespaces_or_skip(test: &str) -> bool {
+    let ok = Command::new("unshare")
+        .args(["-n", "true"])
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !ok {
+        println!("skipped: {test} makes network namespaces, which needs root (unshare -n failed)");
+    }
+    ok
 }
 
 /// Hosts on a private LAN of their own, for one test: network namespaces, each held by a
