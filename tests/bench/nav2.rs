@@ -17,9 +17,9 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context as _, Result, bail};
 use rand::SeedableRng;
+use rc_core::{Cell, Class, Grid};
 use rc_planner::movingai::GridMap;
 use rc_suite_tests::Procs;
-use rc_world::{Cell, Class, Grid};
 
 const NS: &str = "/nav2_bench";
 const RESOLUTION: f64 = 0.05;

@@ -34,6 +34,7 @@ use std::time::Duration;
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use futures::StreamExt;
+use rc_core::{Cell, Class, Grid};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_ros::RosArgs;
@@ -41,7 +42,6 @@ use rc_ros::node::{SuiteNode, run_main};
 use rc_ros::received;
 use rc_ros::ros2_client::{Publisher, Subscription};
 use rc_world::wire::{cells_of, class_code, object_grid};
-use rc_world::{Cell, Class, Grid};
 
 #[derive(Parser)]
 #[command(name = "planner_conformance", version)]

@@ -684,3 +684,20 @@ fn nothing_points_at_what_readers_cannot_see() {
         bad.join("\n")
     );
 }
+
+/// The bag page links every message the suite defines, so a new one cannot go unexplained.
+#[test]
+fn the_bag_page_explains_every_message() {
+    let page = std::fs::read_to_string(format!("{ROOT}/docs/inspect-a-bag.md")).unwrap();
+    let mut missing = Vec::new();
+    for e in std::fs::read_dir(format!("{ROOT}/msgs/rc_msgs/msg")).unwrap() {
+        let name = e.unwrap().file_name().to_string_lossy().into_owned();
+        if !page.contains(&format!("(../msgs/rc_msgs/msg/{name})")) {
+            missing.push(name);
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "docs/inspect-a-bag.md does not link {missing:?}"
+    );
+}

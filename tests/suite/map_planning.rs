@@ -193,7 +193,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
 
         let frame = MapFrame::from_msg(&map(), &OccupancyRules::default()).unwrap();
         let free = |x, y| {
-            let c = rc_world::Cell::new(x, y);
+            let c = rc_core::Cell::new(x, y);
             assert!(!frame.grid.is_blocked(c), "{c} is blocked");
             frame.pose_of(c)
         };
@@ -237,7 +237,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
         // planner server publishes successful plans only): the next plan is the next
         // good one, and the failure is in the log.
         let blocked = (0..64u16)
-            .flat_map(|x| (0..48u16).map(move |y| rc_world::Cell::new(x, y)))
+            .flat_map(|x| (0..48u16).map(move |y| rc_core::Cell::new(x, y)))
             .find(|&c| frame.grid.is_blocked(c))
             .unwrap();
         goals.publish(stamped(frame.pose_of(blocked))).unwrap();
@@ -331,7 +331,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
             ..Default::default()
         };
         let blocked = (0..64u16)
-            .flat_map(|x| (0..48u16).map(move |y| rc_world::Cell::new(x, y)))
+            .flat_map(|x| (0..48u16).map(move |y| rc_core::Cell::new(x, y)))
             .find(|&c| frame.grid.is_blocked(c))
             .unwrap();
         let wall = frame.pose_of(blocked);
@@ -464,7 +464,7 @@ fn a_changed_map_resettles_from_the_kept_field() {
         .await;
         let before = map();
         let frame = MapFrame::from_msg(&before, &OccupancyRules::default()).unwrap();
-        let cell = |x, y| frame.pose_of(rc_world::Cell::new(x, y));
+        let cell = |x, y| frame.pose_of(rc_core::Cell::new(x, y));
         let (a, b, c) = (cell(1, 1), cell(60, 44), cell(30, 3));
         let block = |x: i32, y: i32| OccupancyGridUpdate {
             header: before.header.clone(),
@@ -566,8 +566,8 @@ fn corner_to_corner_1024() -> (OccupancyGrid, Pose, Pose) {
     let map = random_map(1024, 1024, &free);
     let frame = MapFrame::from_msg(&map, &OccupancyRules::default()).unwrap();
     let (start, goal) = (
-        frame.pose_of(rc_world::Cell::new(0, 0)),
-        frame.pose_of(rc_world::Cell::new(1023, 1023)),
+        frame.pose_of(rc_core::Cell::new(0, 0)),
+        frame.pose_of(rc_core::Cell::new(1023, 1023)),
     );
     (map, start, goal)
 }
@@ -644,8 +644,8 @@ fn an_action_result_above_64_kib_arrives() {
     let m = random_map(900, 900, &[(0, 0), (899, 899)]);
     let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();
     let (start, goal) = (
-        frame.pose_of(rc_world::Cell::new(0, 0)),
-        frame.pose_of(rc_world::Cell::new(899, 899)),
+        frame.pose_of(rc_core::Cell::new(0, 0)),
+        frame.pose_of(rc_core::Cell::new(899, 899)),
     );
     let mut s = session("map-planning-64k", 89, &format!("{NS}_64k"), &[]);
     let (p, node) = (&s.p, &mut s.node);
@@ -689,8 +689,8 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     let m = map();
     let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();
     let (start, goal) = (
-        frame.pose_of(rc_world::Cell::new(1, 1)),
-        frame.pose_of(rc_world::Cell::new(60, 44)),
+        frame.pose_of(rc_core::Cell::new(1, 1)),
+        frame.pose_of(rc_core::Cell::new(60, 44)),
     );
     let o = m.info.origin;
     let request = serde_json::json!({
@@ -711,7 +711,7 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
         planned(PlannerKind::Shunting, &start, &goal).unwrap(),
     );
     for _ in 0..20 {
-        let cells: Vec<rc_world::Cell> = path
+        let cells: Vec<rc_core::Cell> = path
             .poses
             .iter()
             .map(|q| frame.cell_of(&q.pose).unwrap())
@@ -729,7 +729,7 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
                 let mut data = Vec::new();
                 for yy in y..y + 3 {
                     for xx in x..x + 3 {
-                        let c = rc_world::Cell::new(xx as u16, yy as u16);
+                        let c = rc_core::Cell::new(xx as u16, yy as u16);
                         let v = if ends.contains(&c) { 0 } else { 100 };
                         next.data[yy as usize * 64 + xx as usize] = v;
                         data.push(v);

@@ -184,10 +184,11 @@ fn the_committed_sample_opens_in_independent_readers() {
 
 #[test]
 fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories() {
+    use rc_core::{Action, Cell};
     use rc_msgs::rc::{Decision, EpisodeResult, EpisodeSpec, NextCell};
     use rc_planner::{Shunting, next_cell};
     use rc_world::wire::instance_from_spec;
-    use rc_world::{Action, Cell, Episode, Request};
+    use rc_world::{Episode, Request};
     use std::collections::HashMap;
 
     let bytes = std::fs::read(format!("{ROOT}/bags/sample/sample_0.mcap")).unwrap();
@@ -237,11 +238,11 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
                 }
                 Request::Move => {
                     let d = last.as_ref().unwrap();
-                    let iota = rc_decision::ClassIota {
-                        resource: rc_decision::Iota::from_value(d.iota_resource).unwrap(),
-                        stone: rc_decision::Iota::from_value(d.iota_stone).unwrap(),
-                        water: rc_decision::Iota::from_value(d.iota_water).unwrap(),
-                        trap: rc_decision::Iota::from_value(d.iota_trap).unwrap(),
+                    let iota = rc_core::ClassIota {
+                        resource: rc_core::Iota::from_value(d.iota_resource).unwrap(),
+                        stone: rc_core::Iota::from_value(d.iota_stone).unwrap(),
+                        water: rc_core::Iota::from_value(d.iota_water).unwrap(),
+                        trap: rc_core::Iota::from_value(d.iota_trap).unwrap(),
                     };
                     let mut land = net.landscape();
                     net.settle(&net.inputs(ep.grid(), &iota), &mut land);

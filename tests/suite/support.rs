@@ -364,7 +364,7 @@ pub fn demo_in_process(
 ) -> Vec<(
     rc_world::MapKind,
     rc_evolver::EpisodeReport,
-    Vec<rc_world::Cell>,
+    Vec<rc_core::Cell>,
 )> {
     use rand::SeedableRng;
     use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
@@ -482,7 +482,7 @@ pub fn champion() -> rc_decision::Genome {
 }
 
 /// A path as the bag readers report it: `[[x, y], ...]`.
-pub fn path_json(path: &[rc_world::Cell]) -> serde_json::Value {
+pub fn path_json(path: &[rc_core::Cell]) -> serde_json::Value {
     serde_json::Value::Array(path.iter().map(|c| serde_json::json!([c.x, c.y])).collect())
 }
 
@@ -533,9 +533,9 @@ pub fn table_json(genome: &rc_decision::Genome) -> String {
     let mut rows = vec![serde_json::Value::Null; 10];
     for (state, d) in table.iter() {
         let action = match d.action {
-            rc_world::Action::None => 0,
-            rc_world::Action::PickUp => 1,
-            rc_world::Action::PutDown => -1,
+            rc_core::Action::None => 0,
+            rc_core::Action::PickUp => 1,
+            rc_core::Action::PutDown => -1,
         };
         rows[state.index()] = serde_json::json!([
             action,

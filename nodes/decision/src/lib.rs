@@ -2,14 +2,13 @@
 //! from the animat's state to the iota values of the four object classes and the
 //! pick-up/put-down action.
 //!
-//! - [`iota`]: the three-valued iota and the per-class setting the planner reads.
 //! - [`genome`]: the weights, laid out as one chromosome per neuron.
 //! - [`network`]: the forward pass and the 10-entry decision table it reduces to.
 //! - [`lockstep`]: the decision node's side of the lockstep protocol, without ROS.
 //!
 //! ```
-//! use rc_decision::{DecisionTable, Genome, Iota, NetworkShape};
-//! use rc_world::{Action, Class, Percept};
+//! use rc_core::{Action, Class, Iota, Percept};
+//! use rc_decision::{DecisionTable, Genome, NetworkShape};
 //!
 //! // The paper's network (4 hidden neurons) with every weight 0: every output is
 //! // tanh(0) = 0, inside the threshold, so every iota is 0 and the action is none.
@@ -23,10 +22,8 @@
 //! ```
 
 pub mod genome;
-pub mod iota;
 pub mod lockstep;
 pub mod network;
 
 pub use genome::{Genome, GenomeError, NetworkShape};
-pub use iota::{ClassIota, Iota};
 pub use network::{Choice, DecisionTable, INPUTS, OUTPUTS};

@@ -2,10 +2,10 @@
 //! decision request of the current episode exactly once, from the genome the episode's
 //! spec carries (or the node's own, when the spec carries none).
 
+use rc_core::{Action, Class, Percept};
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
 use rc_msgs::rc::{AnimatState, Decision, EpisodeSpec};
 use rc_msgs::standard::std_msgs::Header;
-use rc_world::{Action, Class, Percept};
 
 use crate::genome::{Genome, NetworkShape};
 use crate::network::DecisionTable;

@@ -8,11 +8,11 @@
 //! `tanh` comes from `libm` (a port of musl's), not the platform's C library, so that the
 //! table, and everything downstream, is bit-identical on every machine.
 
-use rc_world::{Action, Class, Percept};
+use rc_core::{Action, Class, Percept};
 use serde::{Deserialize, Serialize};
 
 use crate::genome::Genome;
-use crate::iota::{ClassIota, Iota};
+use rc_core::{ClassIota, Iota};
 
 /// Inputs: one-hot class underfoot (g, r, s, w, t) and carrying.
 pub const INPUTS: usize = 6;

@@ -4,7 +4,7 @@
 //!
 //! ```
 //! use plotters::prelude::*;
-//! use rc_world::{Cell, Class, Grid};
+//! use rc_core::{Cell, Class, Grid};
 //!
 //! let mut grid = Grid::new(3, 2, Class::Grass)?;
 //! grid.set(Cell::new(2, 0), Class::Resource);
@@ -24,8 +24,8 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use rc_core::{Cell, Class, Grid};
 use rc_planner::Landscape;
-use rc_world::{Cell, Class, Grid};
 
 /// Pixels per cell.
 pub const CELL: u32 = 22;

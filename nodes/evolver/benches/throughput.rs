@@ -9,7 +9,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{BatchSize, Criterion, criterion_group};
-use rc_decision::{ClassIota, DecisionTable, Genome, Iota};
+use rc_core::{ClassIota, Iota};
+use rc_decision::{DecisionTable, Genome};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, Evolution, Runner};
 use rc_planner::bfs;

@@ -3,12 +3,13 @@
 //! trajectory differs. `cargo run --release -p rc-evolver --example tolerance [episodes]`
 use std::time::Instant;
 
+use rc_core::Cell;
 use rc_decision::{DecisionTable, Genome};
 use rc_evolver::ga::random_genome;
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, Runner};
 use rc_planner::ShuntingParams;
-use rc_world::{Cell, Instance, MapKind};
+use rc_world::{Instance, MapKind};
 
 fn main() {
     let n: usize = std::env::args()

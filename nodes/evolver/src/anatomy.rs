@@ -8,8 +8,10 @@ use std::collections::HashMap;
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{Choice, ClassIota, DecisionTable, Iota};
-use rc_world::{Action, Class, Instance, MapConfig, MapKind, Percept};
+use rc_core::{Action, Class, Percept};
+use rc_core::{ClassIota, Iota};
+use rc_decision::{Choice, DecisionTable};
+use rc_world::{Instance, MapConfig, MapKind};
 use serde::Serialize;
 
 use crate::evolution::{Applied, Evolution, Tournament};

@@ -10,12 +10,14 @@
 
 use std::collections::HashMap;
 
-use rc_decision::{Choice, ClassIota, DecisionTable};
+use rc_core::ClassIota;
+use rc_core::{Cell, Grid};
+use rc_decision::{Choice, DecisionTable};
 use rc_planner::{
     Inputs, Landscape, ParamError, Planner, PlannerKind, ShuntingParams, Sign, class_signs,
     next_cell, tie_draw,
 };
-use rc_world::{Cell, Episode, EpisodeRules, Event, Grid, Instance, Outcome, Request};
+use rc_world::{Episode, EpisodeRules, Event, Instance, Outcome, Request};
 use serde::{Deserialize, Serialize};
 
 /// What happened in one episode.

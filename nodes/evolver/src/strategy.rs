@@ -22,8 +22,10 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{DecisionTable, Iota};
-use rc_world::{Action, Class, Instance, MapConfig, MapKind, Percept};
+use rc_core::Iota;
+use rc_core::{Action, Class, Percept};
+use rc_decision::DecisionTable;
+use rc_world::{Instance, MapConfig, MapKind};
 use serde::{Deserialize, Serialize};
 
 use crate::runner::Runner;

@@ -9,6 +9,7 @@ use std::collections::VecDeque;
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rc_core::Cell;
 use rc_decision::lockstep::DecisionNode;
 use rc_decision::{DecisionTable, Genome};
 use rc_evolver::ga::random_genome;
@@ -18,7 +19,7 @@ use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, O
 use rc_planner::lockstep::{PlannerNode, PlannerSettings};
 use rc_planner::{MoveTies, Plateau, ShuntingParams};
 use rc_world::lockstep::{Out, World, WorldSettings};
-use rc_world::{Cell, EpisodeRules, Instance, MapConfig, MapKind, Outcome};
+use rc_world::{EpisodeRules, Instance, MapConfig, MapKind, Outcome};
 
 #[derive(Clone, Debug)]
 enum Msg {

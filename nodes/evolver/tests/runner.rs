@@ -1,11 +1,12 @@
 //! The in-process episode runner: exact trajectories, the hand-written bridge builder on
 //! every map type, and a cache that changes no result.
 
+use rc_core::{Cell, Grid};
 use rc_decision::{DecisionTable, Genome, NetworkShape};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, Runner};
 use rc_planner::{MoveTies, Plateau, ShuntingParams};
-use rc_world::{Cell, EpisodeRules, Event, Grid, Instance, MapConfig, MapKind, Outcome};
+use rc_world::{EpisodeRules, Event, Instance, MapConfig, MapKind, Outcome};
 
 fn corridor(rows: &[&str], start: Cell) -> Instance {
     Instance::custom(Grid::parse(rows).unwrap(), start).unwrap()

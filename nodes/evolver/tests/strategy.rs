@@ -2,10 +2,12 @@
 //! paper's correct strategy; the same table attracted to the river while carrying is
 //! brute force; a table that never picks up stones is neither.
 
-use rc_decision::{Choice, ClassIota, DecisionTable, Genome, Iota};
+use rc_core::{Action, Class, Percept};
+use rc_core::{ClassIota, Iota};
+use rc_decision::{Choice, DecisionTable, Genome};
 use rc_evolver::Runner;
 use rc_evolver::strategy::{Strategy, classify};
-use rc_world::{Action, Class, EpisodeRules, MapConfig, Percept};
+use rc_world::{EpisodeRules, MapConfig};
 
 fn runner() -> Runner {
     Runner::new(20, 20, Default::default(), EpisodeRules::default()).unwrap()

@@ -10,9 +10,10 @@ use std::time::Instant;
 use criterion::{Criterion, criterion_group};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{ClassIota, Iota};
+use rc_core::Cell;
+use rc_core::{ClassIota, Iota};
 use rc_planner::{Inputs, Shunting, ShuntingParams, bfs};
-use rc_world::{Cell, Instance, MapConfig, MapKind};
+use rc_world::{Instance, MapConfig, MapKind};
 
 struct Case {
     instance: Instance,

@@ -9,8 +9,8 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rc_core::{Cell, Class, Grid};
 use rc_planner::{Corners, LogField, ShuntingParams, Sign, bfs};
-use rc_world::{Cell, Class, Grid};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut sizes = Vec::new();

@@ -9,10 +9,10 @@
 
 use std::time::{Duration, Instant};
 
+use rc_core::Cell;
 use rc_planner::movingai::GridMap;
 use rc_planner::route::GoalField;
 use rc_planner::{Corners, PlannerKind, ShuntingParams};
-use rc_world::Cell;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let arg = |k: usize, default: u64| -> Result<u64, Box<dyn std::error::Error>> {

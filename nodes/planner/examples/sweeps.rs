@@ -4,7 +4,7 @@ use std::time::Instant;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{ClassIota, Iota};
+use rc_core::{ClassIota, Iota};
 use rc_planner::{Inputs, Shunting, ShuntingParams};
 use rc_world::{Instance, MapConfig, MapKind};
 

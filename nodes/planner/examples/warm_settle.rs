@@ -8,8 +8,8 @@
 //! `cargo run --release -p rc-planner --example warm_settle -- [SIZE]` (256 by default).
 
 use rand::{Rng, SeedableRng};
+use rc_core::Cell;
 use rc_planner::{Activity, Corners, LogField, ShuntingParams, Sign};
-use rc_world::Cell;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let size: u16 = match std::env::args().nth(1) {

@@ -8,7 +8,7 @@
 //! taken: the first clockwise from north, or one drawn uniformly from the episode's tie
 //! stream ([`tie_draw`]). [`Plateau`] says when the animat stays instead.
 
-use rc_world::Cell;
+use rc_core::Cell;
 
 use crate::field::Landscape;
 use crate::params::{MoveTies, Plateau, ShuntingParams};
@@ -37,7 +37,7 @@ fn pick(draw: u64, n: usize) -> usize {
 }
 
 /// The rule over any kind of activity: `here` is the current cell's, `neighbours` the
-/// in-grid neighbours' in [`rc_world::NEIGHBOURS`] order, and `above(v, w, tie)` whether
+/// in-grid neighbours' in [`rc_core::NEIGHBOURS`] order, and `above(v, w, tie)` whether
 /// `v` exceeds `w` by more than the relative tolerance `tie` (0: at all). `None`: stay.
 pub(crate) fn ascend<T: Copy>(
     here: T,

@@ -1,7 +1,7 @@
 //! Breadth-first distance maps on the 8-connected grid: the reference the shunting field
 //! is compared with, in tests (path lengths) and benchmarks (speed).
 
-use rc_world::{Cell, Grid, NEIGHBOURS};
+use rc_core::{Cell, Grid, NEIGHBOURS};
 
 use crate::corners::{Corners, allowed, removed_steps};
 
@@ -120,7 +120,7 @@ mod tests {
     #[test]
     fn distances_round_a_wall() {
         let g = Grid::parse(&["r.t..", "..t..", "....."]).unwrap();
-        let d = distances(&g, [Cell::new(0, 0)], |c| g.get(c) != rc_world::Class::Trap);
+        let d = distances(&g, [Cell::new(0, 0)], |c| g.get(c) != rc_core::Class::Trap);
         #[rustfmt::skip]
         let expect = [
             0, 1, UNREACHABLE, 4, 4,

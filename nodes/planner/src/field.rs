@@ -4,8 +4,8 @@
 //! eight neighbours and the inner loop needs no bounds tests; the border stands for
 //! "outside the world", which never has activity.
 
-use rc_decision::{ClassIota, Iota};
-use rc_world::{Cell, Class, Grid, NEIGHBOURS};
+use rc_core::{Cell, Class, Grid, NEIGHBOURS};
+use rc_core::{ClassIota, Iota};
 use serde::{Deserialize, Serialize};
 
 use crate::params::{ParamError, ShuntingParams, ZeroIota};
@@ -618,7 +618,7 @@ mod tests {
         let rows = ["..w..", ".rw..", "..w.."];
         let grid = Grid::parse(&rows).unwrap();
         let iota = ClassIota {
-            water: rc_decision::Iota::Zero,
+            water: rc_core::Iota::Zero,
             ..ClassIota::FIG2_A
         };
         let conduct = ShuntingParams::default();
@@ -655,7 +655,7 @@ mod tests {
         }
         // Exactly the landscape of a negative river, with the river itself at 0.
         let negative = ClassIota {
-            water: rc_decision::Iota::Negative,
+            water: rc_core::Iota::Negative,
             ..iota
         };
         let net = Shunting::new(5, 3, conduct).unwrap();

@@ -22,9 +22,8 @@
 //! - [`worklist`]: sweeps over only the cells that may still change (warm re-settles).
 //!
 //! ```
-//! use rc_decision::{ClassIota, Iota};
+//! use rc_core::{Cell, Class, ClassIota, Grid, Iota};
 //! use rc_planner::{Inputs, Shunting, ShuntingParams, next_cell};
-//! use rc_world::{Cell, Class, Grid};
 //!
 //! // A corridor 5 cells long, the resource at its east end, the animat at the west.
 //! let mut grid = Grid::new(5, 1, Class::Grass)?;

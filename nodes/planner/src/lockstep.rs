@@ -7,13 +7,13 @@
 //! ascent, exactly as the in-process runner computes them (ties drawn, under
 //! `shunting.move_ties: random`, from the spec's tie seed and the request's step).
 
-use rc_decision::{ClassIota, Iota};
+use rc_core::{Cell, Grid};
+use rc_core::{ClassIota, Iota};
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
 use rc_msgs::parameters::{Described, leaves, nested};
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_msgs::standard::geometry_msgs::Pose;
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid};
-use rc_world::{Cell, Grid};
 use serde::{Deserialize, Serialize};
 
 use crate::ascent::{next_cell, tie_draw};
@@ -411,10 +411,10 @@ impl PlannerNode {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rc_decision::{ClassIota, Iota};
+    use rc_core::Class;
+    use rc_core::{ClassIota, Iota};
     use rc_msgs::standard::builtin_interfaces::Time;
     use rc_msgs::standard::std_msgs::Header;
-    use rc_world::Class;
 
     use crate::field::{Inputs, Shunting};
 

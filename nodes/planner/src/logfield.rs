@@ -69,7 +69,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use rc_world::{Cell, NEIGHBOURS};
+use rc_core::{Cell, NEIGHBOURS};
 
 use crate::corners::{self, Corners};
 use crate::field::Sign;

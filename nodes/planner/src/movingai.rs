@@ -13,7 +13,7 @@ use thiserror::Error;
 
 use crate::bfs::octile_distances_from;
 use crate::corners::Corners;
-use rc_world::Cell;
+use rc_core::Cell;
 
 /// A grid of passable and blocked cells.
 #[derive(Clone, Debug, PartialEq, Eq)]

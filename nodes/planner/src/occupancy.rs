@@ -7,6 +7,7 @@
 //! origin's yaw honoured). A pose is in the cell whose square holds it; poses are taken
 //! to be in the map's frame (the suite has no TF).
 
+use rc_core::Cell;
 use rc_msgs::parameters::{Described, leaves};
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
@@ -14,7 +15,6 @@ use rc_msgs::standard::map_msgs::OccupancyGridUpdate;
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
 use rc_msgs::standard::nav2_msgs::ComputePathToPoseResult as Codes;
 use rc_msgs::standard::std_msgs::Header;
-use rc_world::Cell;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 

@@ -35,7 +35,7 @@ pub enum Plateau {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MoveTies {
-    /// The first in [`rc_world::NEIGHBOURS`] order, clockwise from north.
+    /// The first in [`rc_core::NEIGHBOURS`] order, clockwise from north.
     First,
     /// Uniformly at random, from the episode's own tie stream
     /// ([`crate::ascent::tie_draw`]). Plans between poses on maps keep

@@ -1,7 +1,7 @@
 //! Planning on a general grid (a Moving AI map, an occupancy grid): from a start to a
 //! goal, by the shunting field or by a wavefront, as a path of cells.
 
-use rc_world::{Cell, NEIGHBOURS};
+use rc_core::{Cell, NEIGHBOURS};
 
 use crate::bfs::octile_distances_from;
 use crate::corners::{self, Corners};

@@ -15,7 +15,7 @@
 //! (the route optimum over the optimum) and its shape's (the path over the route
 //! optimum); `planner bench` reports both.
 
-use rc_world::Cell;
+use rc_core::Cell;
 
 use crate::bfs::octile_distances_from;
 use crate::corners::Corners;

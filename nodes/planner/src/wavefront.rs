@@ -16,7 +16,7 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use rc_world::NEIGHBOURS;
+use rc_core::NEIGHBOURS;
 
 use crate::field::{Inputs, Landscape, Settle, stride};
 use crate::params::{ParamError, ShuntingParams};
@@ -128,8 +128,8 @@ mod tests {
     use super::*;
     use crate::ascent::next_cell;
     use crate::params::{Plateau, ZeroIota};
-    use rc_decision::{ClassIota, Iota};
-    use rc_world::{Cell, Grid};
+    use rc_core::{Cell, Grid};
+    use rc_core::{ClassIota, Iota};
 
     fn iota(resource: i8, stone: i8, water: i8, trap: i8) -> ClassIota {
         let i = |v| Iota::from_value(v).unwrap();

@@ -7,9 +7,9 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rc_core::Cell;
 use rc_planner::bfs::octile_distances;
 use rc_planner::{LogField, ShuntingParams, Sign};
-use rc_world::Cell;
 
 /// A random map of `size` x `size` with `density` obstacles, the two corners free.
 fn random_map(size: u16, density: f64, seed: u64) -> Vec<bool> {

@@ -4,12 +4,13 @@
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{ClassIota, Iota};
+use rc_core::Cell;
+use rc_core::{ClassIota, Iota};
 use rc_planner::{
     Activity, LogField, MoveTies, Plateau, Shunting, ShuntingParams, ZeroIota, class_signs,
     next_cell,
 };
-use rc_world::{Cell, Instance, MapConfig, MapKind};
+use rc_world::{Instance, MapConfig, MapKind};
 
 fn all_iotas() -> Vec<ClassIota> {
     let v = [Iota::Negative, Iota::Zero, Iota::Positive];

@@ -3,11 +3,12 @@
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{ClassIota, Iota};
+use rc_core::{Cell, Class, Grid};
+use rc_core::{ClassIota, Iota};
 use rc_planner::{
     Landscape, MoveTies, Plateau, Shunting, ShuntingParams, WeightRule, bfs, next_cell, tie_draw,
 };
-use rc_world::{Cell, Class, Grid, Instance, MapConfig, MapKind};
+use rc_world::{Instance, MapConfig, MapKind};
 
 use Iota::Negative as N;
 

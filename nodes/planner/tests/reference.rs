@@ -5,9 +5,10 @@
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_decision::{ClassIota, Iota};
+use rc_core::{Cell, Grid};
+use rc_core::{ClassIota, Iota};
 use rc_planner::{Shunting, ShuntingParams, WeightRule};
-use rc_world::{Cell, Grid, Instance, MapConfig, MapKind};
+use rc_world::{Instance, MapConfig, MapKind};
 
 /// Over-relaxed symmetric Gauss-Seidel, one cell at a time, in the documented order of
 /// operations: `rest = I/A + wo (up + down + ahead) + wd (four diagonals)`, then

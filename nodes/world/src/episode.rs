@@ -27,39 +27,8 @@ use rc_msgs::parameters::{Described, leaves};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::grid::{Cell, Class, Grid};
 use crate::maps::{Instance, Wall, WallTrigger};
-
-/// The pick-up/put-down output P of the decision network.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Action {
-    /// P = 0.
-    None,
-    /// P = +1: pick up what the animat stands on.
-    PickUp,
-    /// P = -1: put down what the animat carries.
-    PutDown,
-}
-
-/// What the animat perceives, the decision network's input: the class underfoot and
-/// whether a stone is carried (the `rc_msgs` `AnimatState` message carries it on the wire,
-/// with the episode, step and position).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub struct Percept {
-    pub class: Class,
-    pub carrying: bool,
-}
-
-impl Percept {
-    /// The number of distinct states.
-    pub const COUNT: usize = 10;
-
-    /// A dense index in `0..COUNT`: `2 * class + carrying`.
-    pub fn index(self) -> usize {
-        self.class.index() * 2 + usize::from(self.carrying)
-    }
-}
+use rc_core::{Action, Cell, Class, Grid, Percept};
 
 /// How an episode ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -3,8 +3,9 @@
 //! Pure logic only: no ROS, no I/O, no clocks. Randomness comes in as an explicit
 //! RNG so that an instance is a function of its seed.
 //!
-//! - [`grid`]: object classes, cells and the 8-neighbourhood (with its fixed order,
-//!   which is also the planner's tie-break order).
+//! The vocabulary it shares with the decision network and the planner (classes, cells,
+//! grids, percepts, actions) is `rc_core`'s.
+//!
 //! - [`maps`]: the three training maps and the Fig. 5 map, and seeded instances of them.
 //! - [`episode`]: the episode rules as a state machine driven by decisions and moves,
 //!   so the in-process runner and the world node apply exactly the same rules.
@@ -14,7 +15,8 @@
 //!
 //! ```
 //! use rand::SeedableRng;
-//! use rc_world::{Action, Class, Episode, EpisodeRules, Instance, MapConfig, MapKind, Outcome, Request};
+//! use rc_core::{Action, Class};
+//! use rc_world::{Episode, EpisodeRules, Instance, MapConfig, MapKind, Outcome, Request};
 //!
 //! // Map 1 from seed 1, played by hand: decide nothing, then stay where the animat is.
 //! let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
@@ -33,13 +35,9 @@
 //! ```
 
 pub mod episode;
-pub mod grid;
 pub mod lockstep;
 pub mod maps;
 pub mod wire;
 
-pub use episode::{
-    Action, Episode, EpisodeError, EpisodeRules, Event, Outcome, Percept, Phase, Request, StepOrder,
-};
-pub use grid::{Cell, Class, Grid, GridError, NEIGHBOURS};
+pub use episode::{Episode, EpisodeError, EpisodeRules, Event, Outcome, Phase, Request, StepOrder};
 pub use maps::{Instance, MapConfig, MapError, MapKind, WallConfig, WallTrigger};

@@ -9,7 +9,7 @@ use rc_msgs::parameters::{Described, leaves};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::grid::{Cell, Class, Grid, GridError};
+use rc_core::{Cell, Class, Grid, GridError};
 
 /// The map types: the three training maps of Fig. 3 and the dynamic map of Fig. 5.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -8,8 +8,8 @@ use rc_msgs::rc::{EpisodeEvent, EpisodeResult, EpisodeSpec, ObjectGrid};
 use thiserror::Error;
 
 use crate::episode::{Event, Outcome};
-use crate::grid::{Cell, Class, Grid};
 use crate::maps::{Instance, MapConfig, MapError, MapKind, Wall, WallTrigger};
+use rc_core::{Cell, Class, Grid};
 
 #[derive(Debug, Error, PartialEq)]
 pub enum WireError {

@@ -4,10 +4,10 @@
 //! grid, carried, or in a bridge.
 
 use proptest::prelude::*;
+use rc_core::{Action, Cell, Class, Grid};
 use rc_world::wire::{check_spec, instance_from_spec, spec_of_instance};
 use rc_world::{
-    Action, Cell, Class, Episode, EpisodeError, EpisodeRules, Grid, Instance, MapConfig, MapKind,
-    Request, StepOrder,
+    Episode, EpisodeError, EpisodeRules, Instance, MapConfig, MapKind, Request, StepOrder,
 };
 
 fn class(i: u8) -> Class {

@@ -114,7 +114,7 @@ pub fn path_json(p: &Path) -> serde_json::Value {
 /// The pose of cell (`x`, `y`)'s centre on `map`, unturned: what the rclpy client sends.
 pub fn cell_pose(map: &OccupancyGrid, x: u16, y: u16) -> Pose {
     let frame = MapFrame::from_msg(map, &OccupancyRules::default()).unwrap();
-    let mut pose = frame.pose_of(rc_world::Cell::new(x, y));
+    let mut pose = frame.pose_of(rc_core::Cell::new(x, y));
     pose.orientation = Quaternion::default();
     pose
 }

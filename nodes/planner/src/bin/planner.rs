@@ -15,13 +15,14 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use rand::SeedableRng;
+use rc_core::Class;
 use rc_planner::ShuntingParams;
 use rc_planner::movingai::{GridMap, generate_scenarios, parse_scenarios, scenarios_text};
 use rc_planner::occupancy::OccupancyRules;
 use rc_planner::route::GoalField;
 use rc_planner::shortcut::{route_optimum, shortcut};
 use rc_planner::{Corners, PlannerKind};
-use rc_world::{Class, Instance, MapConfig, MapKind};
+use rc_world::{Instance, MapConfig, MapKind};
 use serde::Serialize;
 
 /// How far from a planned path `planner bench` looks for the best path its route allows.

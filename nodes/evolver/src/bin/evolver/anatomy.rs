@@ -5,10 +5,10 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
+use rc_core::{Class, Percept};
 use rc_evolver::anatomy::{Census, Tracker, describe, modal_table, single_changes};
 use rc_evolver::strategy::correct_entries;
 use rc_evolver::{Config, Evolution, Runner};
-use rc_world::{Class, Percept};
 
 use crate::cli::AnatomyArgs;
 

@@ -7,12 +7,14 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use plotters::prelude::*;
 use rand::Rng;
-use rc_decision::{ClassIota, DecisionTable};
+use rc_core::ClassIota;
+use rc_core::{Cell, Class, Grid};
+use rc_decision::DecisionTable;
 use rc_draw::{Area, CELL, centre, draw_grid, draw_landscape};
 use rc_evolver::streams::{Purpose, stream};
 use rc_evolver::{Config, RunResult, Runner};
 use rc_planner::Shunting;
-use rc_world::{Cell, Class, Event, Grid, Instance, MapKind};
+use rc_world::{Event, Instance, MapKind};
 
 use crate::cli::FiguresArgs;
 

@@ -1,6 +1,6 @@
 //! Iota: the sign of the external input a class of objects gets in the shunting network.
 
-use rc_world::Class;
+use crate::grid::Class;
 use serde::{Deserialize, Serialize};
 
 /// A decision-network output after thresholding: -1, 0 or +1.

@@ -29,9 +29,8 @@ use rc_ros::ros2_client::Publisher;
 use rc_world::{Instance, MapKind};
 use serde::{Deserialize, Serialize};
 
-#[path = "evolver/files.rs"]
+#[path = "../evolver/files.rs"]
 mod files;
-#[path = "evolver/groups.rs"]
 mod groups;
 
 use groups::{Patience, Remote, Wanted};

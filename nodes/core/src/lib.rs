@@ -1,0 +1,24 @@
+//! The river-crossing vocabulary that the world, the decision network and the planner
+//! share: object classes, cells and grids with their 8-neighbourhood, what the animat
+//! perceives and does, and iota, the sign of a class's input to the shunting field.
+//!
+//! Pure data and its rules, no ROS, no I/O; each of `rc-world`, `rc-decision` and
+//! `rc-planner` builds on it without importing another (docs/architecture.md).
+//!
+//! ```
+//! use rc_core::{Cell, Class, ClassIota, Grid, Iota};
+//!
+//! let grid = Grid::parse(&["r.", "ws"])?;
+//! assert_eq!(grid.get(Cell::new(0, 1)), Class::Water);
+//! // Fig. 2 a of the paper: the resource attracts, the traps repel, the rest is 0.
+//! assert_eq!(ClassIota::FIG2_A.get(Class::Resource), Iota::Positive);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+pub mod animat;
+pub mod grid;
+pub mod iota;
+
+pub use animat::{Action, Percept};
+pub use grid::{Cell, Class, Grid, GridError, NEIGHBOURS};
+pub use iota::{ClassIota, Iota};
