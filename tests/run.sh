@@ -26,6 +26,8 @@ quick | dds | net | full) ;;
     ;;
 esac
 start=$SECONDS
+# Each stage's heading, with the time the run has taken so far.
+stage() { echo "== [$((SECONDS - start)) s] $*"; }
 
 # The figure tests draw labels with DejaVu Sans (Debian's fonts-dejavu-core).
 font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
@@ -34,7 +36,7 @@ if [ ! -f "$font" ]; then
         echo "the figure tests need $font (Debian: sudo apt-get install fonts-dejavu-core)" >&2
         exit 1
     fi
-    echo "== installing fonts-dejavu-core (for $font)"
+    stage "installing fonts-dejavu-core (for $font)"
     apt-get update -qq && apt-get install -y -qq fonts-dejavu-core
 fi
 
@@ -42,7 +44,7 @@ fi
 . launch_scripts/need_openssl.sh
 
 if ! cargo nextest --version > /dev/null 2>&1; then
-    echo "== installing cargo-nextest"
+    stage "installing cargo-nextest"
     cargo install --locked cargo-nextest
 fi
 
@@ -53,7 +55,7 @@ fi
 python_clients() {
     local py=target/py stamp=target/py/.requirements ros=target/ros want
     if ! cmp -s tests/requirements.txt "$stamp" 2> /dev/null; then
-        echo "== installing tests/requirements.txt into $py"
+        stage "installing tests/requirements.txt into $py"
         python3 -m venv "$py"
         "$py/bin/pip" install --quiet --disable-pip-version-check -r tests/requirements.txt
         cp tests/requirements.txt "$stamp"
@@ -64,7 +66,7 @@ python_clients() {
         tests/interop/build_ros_msgs.sh |
         sha256sum)
     if [ "$(cat "$ros/.stamp" 2> /dev/null)" != "$want" ]; then
-        echo "== building rc_msgs and nav2_msgs with rosidl into $ros/install"
+        stage "building rc_msgs and nav2_msgs with rosidl into $ros/install"
         rm -rf "$ros/install"
         bash tests/interop/build_ros_msgs.sh "$py" "$ros/build" "$ros/install"
         echo "$want" > "$ros/.stamp"
@@ -73,11 +75,11 @@ python_clients() {
 }
 
 lints() {
-    echo "== cargo fmt --check"
+    stage "cargo fmt --check"
     cargo fmt --all -- --check
-    echo "== cargo clippy"
+    stage "cargo clippy"
     cargo clippy --workspace --all-targets --locked -- -D warnings
-    echo "== cargo doc"
+    stage "cargo doc"
     RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 }
 
@@ -85,7 +87,7 @@ lints() {
 # network namespace when one can be made.
 tests() {
     local profile=$1
-    echo "== cargo nextest ($profile)"
+    stage "cargo nextest ($profile)"
     cargo build --workspace --bins --locked --quiet
     cargo nextest run --workspace --locked --no-run --cargo-quiet
     local run=(cargo nextest run --workspace --locked --offline --cargo-quiet --profile "$profile")
@@ -94,13 +96,13 @@ tests() {
     elif unshare -n true 2> /dev/null; then
         unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec "$@"' sh "${run[@]}"
     else
-        echo "== (no private network namespace without root: the DDS tests run on the host's loopback, each on its own domain)"
+        stage "(no private network namespace without root: the DDS tests run on the host's loopback, each on its own domain)"
         "${run[@]}"
     fi
 }
 
 doctests() {
-    echo "== cargo test --doc"
+    stage "cargo test --doc"
     cargo test --workspace --locked --doc --quiet
 }
 
