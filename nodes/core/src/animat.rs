@@ -22,7 +22,9 @@ pub enum Action {
 /// with the episode, step and position).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct Percept {
+    /// The class of the cell underfoot.
     pub class: Class,
+    /// Whether the animat carries a stone.
     pub carrying: bool,
 }
 

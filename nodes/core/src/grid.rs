@@ -9,14 +9,20 @@ use thiserror::Error;
 #[serde(rename_all = "lowercase")]
 #[repr(u8)]
 pub enum Class {
+    /// Empty ground: where objects are put, and what a bridged water cell becomes.
     Grass = 0,
+    /// The reward: reaching it ends the episode with success.
     Resource = 1,
+    /// Can be picked up, carried and put down (on water: a bridge cell).
     Stone = 2,
+    /// The river: moving onto it without putting a stone down drowns the animat.
     Water = 3,
+    /// Lethal: moving onto it ends the episode.
     Trap = 4,
 }
 
 impl Class {
+    /// Every class, in code order.
     pub const ALL: [Class; 5] = [
         Class::Grass,
         Class::Resource,
@@ -25,6 +31,7 @@ impl Class {
         Class::Trap,
     ];
 
+    /// The class's code: its place in [`Class::ALL`], its one-hot input and its wire value.
     pub fn index(self) -> usize {
         self as usize
     }
@@ -43,7 +50,9 @@ impl Class {
 /// A grid cell: `x` is the column (0 = left), `y` the row (0 = top).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct Cell {
+    /// The column, from 0 at the left.
     pub x: u16,
+    /// The row, from 0 at the top.
     pub y: u16,
 }
 
@@ -55,6 +64,7 @@ impl std::fmt::Display for Cell {
 }
 
 impl Cell {
+    /// The cell in column `x`, row `y`.
     pub const fn new(x: u16, y: u16) -> Cell {
         Cell { x, y }
     }
@@ -64,6 +74,7 @@ impl Cell {
         self.x.abs_diff(other.x).max(self.y.abs_diff(other.y))
     }
 
+    /// Whether `other` is one of the 8 cells around this one.
     pub fn is_neighbour(self, other: Cell) -> bool {
         self.chebyshev(other) == 1
     }
@@ -85,15 +96,27 @@ pub const NEIGHBOURS: [(i8, i8); 8] = [
 /// The largest side accepted, so that `width * height` and every index fit comfortably.
 pub const MAX_SIDE: u16 = 4096;
 
+/// A grid that cannot be made.
 #[derive(Debug, Error, PartialEq, Eq)]
 pub enum GridError {
+    /// A side is 0 or above [`MAX_SIDE`].
     #[error("grid size {width}x{height} is invalid: each side must be between 1 and {MAX_SIDE}")]
-    BadSize { width: u32, height: u32 },
+    BadSize {
+        /// The width asked for.
+        width: u32,
+        /// The height asked for.
+        height: u32,
+    },
+    /// The cells given are not `width * height`.
     #[error("grid of {width}x{height} needs {expected} cells, got {got}")]
     WrongCellCount {
+        /// The grid's width.
         width: u16,
+        /// The grid's height.
         height: u16,
+        /// `width * height`.
         expected: usize,
+        /// The cells given.
         got: usize,
     },
 }
@@ -107,6 +130,7 @@ pub struct Grid {
 }
 
 impl Grid {
+    /// A `width` x `height` grid of `fill`.
     pub fn new(width: u16, height: u16, fill: Class) -> Result<Grid, GridError> {
         check_size(width as u32, height as u32)?;
         Ok(Grid {
@@ -116,6 +140,7 @@ impl Grid {
         })
     }
 
+    /// A grid of `cells`, row-major from the top-left cell.
     pub fn from_cells(width: u16, height: u16, cells: Vec<Class>) -> Result<Grid, GridError> {
         check_size(width as u32, height as u32)?;
         let expected = width as usize * height as usize;
@@ -163,22 +188,27 @@ impl Grid {
         Grid::from_cells(w, h, cells).map_err(|e| e.to_string())
     }
 
+    /// Cells across.
     pub fn width(&self) -> u16 {
         self.width
     }
 
+    /// Cells down.
     pub fn height(&self) -> u16 {
         self.height
     }
 
+    /// Cells in all (`width * height`).
     pub fn len(&self) -> usize {
         self.cells.len()
     }
 
+    /// Never true for a grid that was made: each side is at least 1.
     pub fn is_empty(&self) -> bool {
         self.cells.is_empty()
     }
 
+    /// Whether `cell` is inside the grid.
     pub fn contains(&self, cell: Cell) -> bool {
         cell.x < self.width && cell.y < self.height
     }
@@ -189,6 +219,7 @@ impl Grid {
         cell.y as usize * self.width as usize + cell.x as usize
     }
 
+    /// The cell at row-major `index`, the inverse of [`Grid::index`].
     pub fn cell(&self, index: usize) -> Cell {
         Cell::new(
             (index % self.width as usize) as u16,
@@ -196,15 +227,18 @@ impl Grid {
         )
     }
 
+    /// The class at `cell`, which must be inside the grid.
     pub fn get(&self, cell: Cell) -> Class {
         self.cells[self.index(cell)]
     }
 
+    /// Puts `class` at `cell`, which must be inside the grid.
     pub fn set(&mut self, cell: Cell, class: Class) {
         let i = self.index(cell);
         self.cells[i] = class;
     }
 
+    /// Every cell's class, row-major.
     pub fn cells(&self) -> &[Class] {
         &self.cells
     }
@@ -219,6 +253,7 @@ impl Grid {
         })
     }
 
+    /// How many cells hold `class`.
     pub fn count(&self, class: Class) -> usize {
         self.cells.iter().filter(|&&c| c == class).count()
     }

@@ -8,16 +8,21 @@ use serde::{Deserialize, Serialize};
 #[serde(into = "i8", try_from = "i8")]
 #[repr(i8)]
 pub enum Iota {
+    /// The class repels: its cells get input -E.
     Negative = -1,
+    /// The class gets no external input; its cells take their neighbours' activity.
     Zero = 0,
+    /// The class attracts: its cells get input +E.
     Positive = 1,
 }
 
 impl Iota {
+    /// -1, 0 or +1.
     pub fn value(self) -> i8 {
         self as i8
     }
 
+    /// The iota of value `v`, if `v` is -1, 0 or +1.
     pub fn from_value(v: i8) -> Option<Iota> {
         match v {
             -1 => Some(Iota::Negative),
@@ -44,9 +49,13 @@ impl TryFrom<i8> for Iota {
 /// The iota of each non-grass class. Grass never gets external input.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct ClassIota {
+    /// The resource's.
     pub resource: Iota,
+    /// The stones'.
     pub stone: Iota,
+    /// The water's.
     pub water: Iota,
+    /// The traps'.
     pub trap: Iota,
 }
 
@@ -72,6 +81,7 @@ impl ClassIota {
         trap: Iota::Negative,
     };
 
+    /// Every class 0: no external input anywhere.
     pub const ZERO: ClassIota = ClassIota {
         resource: Iota::Zero,
         stone: Iota::Zero,
@@ -79,6 +89,7 @@ impl ClassIota {
         trap: Iota::Zero,
     };
 
+    /// The iota of `class` (grass: always 0).
     pub fn get(&self, class: Class) -> Iota {
         match class {
             Class::Grass => Iota::Zero,

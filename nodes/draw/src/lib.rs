@@ -22,6 +22,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#![warn(missing_docs)]
+
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use rc_core::{Cell, Class, Grid};
@@ -30,6 +32,7 @@ use rc_planner::Landscape;
 /// Pixels per cell.
 pub const CELL: u32 = 22;
 
+/// A drawing area on a bitmap, what every function here draws on.
 pub type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
 
 /// A drawing error, as text (plotters' error types are generic over the backend).
@@ -37,6 +40,7 @@ pub type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
 #[error("drawing failed: {0}")]
 pub struct DrawError(pub String);
 
+/// What a drawing function returns.
 pub type DrawResult = Result<(), DrawError>;
 
 fn text<E: std::fmt::Display>(e: E) -> DrawError {
