@@ -117,9 +117,29 @@ fn with_credentials_the_suite_works_and_without_nothing_is_read_or_written() {
     // (suite.sh stops its nodes, the recorder first, and exits 143 on SIGTERM.)
     let status = p.terminate("suite", MINUTE);
     assert_eq!(status.code(), Some(143), "{}", p.log("suite"));
+    // Each episode the evolver re-sent (a spec sent before a node's secure handshake with
+    // the evolver had finished is lost, and sent again at the deadline) is one spec more.
+    let demo_log = String::from_utf8_lossy(&run.stderr);
+    let resent: u64 = demo_log
+        .lines()
+        .filter_map(|l| {
+            let head = &l[..l.find(" episode(s) without a result within ")?];
+            head.rsplit(' ').next()?.parse::<u64>().ok()
+        })
+        .sum();
     let b = read_bag(&bag);
-    assert_eq!(b["metadata"]["/episode/result"], 4, "{}", b["metadata"]);
-    assert_eq!(b["metadata"]["/episode/spec"], 4, "{}", b["metadata"]);
+    let (specs, results) = (
+        b["metadata"]["/episode/spec"].as_u64().unwrap_or_default(),
+        b["metadata"]["/episode/result"]
+            .as_u64()
+            .unwrap_or_default(),
+    );
+    assert_eq!(specs, 4 + resent, "{}\n{demo_log}", b["metadata"]);
+    assert!(
+        (4..=4 + resent).contains(&results),
+        "{results} results: {}\n{demo_log}",
+        b["metadata"]
+    );
 }
 
 #[test]
