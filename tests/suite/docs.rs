@@ -511,18 +511,7 @@ fn help_of(program: &Path, args: &[&str]) -> String {
 
 /// Every workspace binary's name (`cargo metadata`).
 fn binaries() -> Vec<String> {
-    let out = std::process::Command::new(env!("CARGO"))
-        .args([
-            "metadata",
-            "--no-deps",
-            "--offline",
-            "--format-version",
-            "1",
-        ])
-        .current_dir(ROOT)
-        .output()
-        .expect("cargo metadata runs");
-    let meta: serde_json::Value = serde_json::from_slice(&out.stdout).expect("metadata JSON");
+    let meta = rc_suite_tests::workspace_metadata();
     let mut bins = Vec::new();
     for package in meta["packages"].as_array().expect("packages") {
         for target in package["targets"].as_array().expect("targets") {

@@ -4,30 +4,12 @@
 
 use std::collections::BTreeMap;
 
-use rc_suite_tests::ROOT;
-
 /// A workspace crate's dependencies: name -> whether it is optional (behind a feature).
 type Deps = BTreeMap<String, bool>;
 
 /// Every workspace crate's normal (not dev or build) dependencies.
 fn workspace() -> BTreeMap<String, Deps> {
-    let out = std::process::Command::new(env!("CARGO"))
-        .args([
-            "metadata",
-            "--no-deps",
-            "--offline",
-            "--format-version",
-            "1",
-        ])
-        .current_dir(ROOT)
-        .output()
-        .expect("cargo metadata runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let meta: serde_json::Value = serde_json::from_slice(&out.stdout).expect("metadata JSON");
+    let meta = rc_suite_tests::workspace_metadata();
     let mut crates = BTreeMap::new();
     for package in meta["packages"].as_array().expect("packages") {
         let mut deps = Deps::new();

@@ -621,6 +621,27 @@ pub fn count_before(log: &str, what: &str) -> String {
         .unwrap_or_else(|| "?".into())
 }
 
+/// The workspace's own packages as `cargo metadata --no-deps` describes them.
+pub fn workspace_metadata() -> serde_json::Value {
+    let out = Command::new(env!("CARGO"))
+        .args([
+            "metadata",
+            "--no-deps",
+            "--offline",
+            "--format-version",
+            "1",
+        ])
+        .current_dir(ROOT)
+        .output()
+        .expect("cargo metadata runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("metadata JSON")
+}
+
 /// Whether this process may make network namespaces (`unshare -n`, root): the tests that
 /// make hosts begin with it, and without them say in one line that they are skipped.
 pub fn namespaces_or_skip(test: &str) -> bool {
