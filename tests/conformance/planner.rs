@@ -35,13 +35,13 @@ use anyhow::{Context, Result, bail};
 use clap::Parser;
 use futures::StreamExt;
 use rc_core::{Cell, Class, Grid};
+use rc_episode::wire::{cells_of, class_code, object_grid};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_ros::RosArgs;
 use rc_ros::node::{SuiteNode, run_main};
 use rc_ros::received;
 use rc_ros::ros2_client::{Publisher, Subscription};
-use rc_world::wire::{cells_of, class_code, object_grid};
 
 #[derive(Parser)]
 #[command(name = "planner_conformance", version)]

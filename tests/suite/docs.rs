@@ -160,13 +160,24 @@ fn the_link_reader_finds_links_and_slugs_headings() {
     );
 }
 
-/// The node crates' READMEs, their binaries and their names in the contract.
-const CRATES: &[(&str, &str, Option<&str>)] = &[
-    ("world", "world_node", Some("world")),
-    ("decision", "decision_node", Some("decision")),
-    ("planner", "planner_node", Some("planner")),
-    ("evolver", "evolver_node", Some("evolver")),
-    ("recorder", "recorder_node", None),
+/// Each node's README, the heading of its section there ("" for a README of one node),
+/// its binary and its name in the contract.
+const NODES: &[(&str, &str, &str, Option<&str>)] = &[
+    ("episode", "## `world_node`", "world_node", Some("world")),
+    (
+        "episode",
+        "## `decision_node`",
+        "decision_node",
+        Some("decision"),
+    ),
+    (
+        "episode",
+        "## `planner_node`",
+        "planner_node",
+        Some("planner"),
+    ),
+    ("evolver", "", "evolver_node", Some("evolver")),
+    ("recorder", "", "recorder_node", None),
 ];
 
 /// The lines of the first fenced block of `lang` after the heading `section`.
@@ -179,12 +190,31 @@ fn block<'a>(text: &'a str, section: &str, lang: &str) -> Vec<&'a str> {
         .collect()
 }
 
+/// The part of a README under `heading` (the whole README for ""), to the next heading
+/// of the same level.
+fn section(text: &str, heading: &str) -> String {
+    if heading.is_empty() {
+        return text.to_string();
+    }
+    let level = heading.split(' ').next().unwrap_or("");
+    let mut lines = text.lines().skip_while(|l| *l != heading);
+    let first = lines
+        .next()
+        .unwrap_or_else(|| panic!("no heading {heading}"));
+    std::iter::once(first)
+        .chain(lines.take_while(|l| l.split(' ').next() != Some(level)))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 #[test]
 fn each_node_crate_readme_has_its_parameters_and_topics() {
     let contract = rc_msgs::contract::Contract::get();
-    for &(dir, binary, node) in CRATES {
+    for &(dir, heading, binary, node) in NODES {
         let path = format!("{ROOT}/nodes/{dir}/README.md");
-        let readme = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let whole = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let readme = section(&whole, heading);
+        let sub = if heading.is_empty() { "##" } else { "###" };
         let out = std::process::Command::new(rc_suite_tests::bin(binary))
             .arg("--print-parameters")
             .output()
@@ -192,13 +222,13 @@ fn each_node_crate_readme_has_its_parameters_and_topics() {
         assert!(out.status.success(), "{binary} --print-parameters failed");
         let printed = String::from_utf8(out.stdout).unwrap();
         assert_eq!(
-            block(&readme, "## Parameters", "yaml"),
+            block(&readme, &format!("{sub} Parameters"), "yaml"),
             printed.lines().collect::<Vec<_>>(),
-            "{path}: the parameter block is not {binary}'s"
+            "{path} {heading}: the parameter block is not {binary}'s"
         );
         let rows: Vec<&str> = readme
             .lines()
-            .skip_while(|l| *l != "## Topics")
+            .skip_while(|l| *l != format!("{sub} Topics"))
             .filter(|l| l.starts_with("| `"))
             .collect();
         let want: Vec<String> = contract
@@ -229,8 +259,11 @@ fn each_node_crate_readme_has_its_parameters_and_topics() {
                 })
             })
             .collect();
-        assert_eq!(rows, want, "{path}: the topics are not the contract's");
-        assert_eq!(node.is_some(), !want.is_empty(), "{dir}");
+        assert_eq!(
+            rows, want,
+            "{path} {heading}: the topics are not the contract's"
+        );
+        assert_eq!(node.is_some(), !want.is_empty(), "{binary}");
     }
 }
 

@@ -26,18 +26,42 @@ fn workspace() -> BTreeMap<String, Deps> {
     crates
 }
 
-/// The imports that break the layers: (crate, crate it must not import).
-const FORBIDDEN: &[(&str, &str)] = &[
-    ("rc-world", "rc-decision"),
-    ("rc-world", "rc-planner"),
-    ("rc-planner", "rc-decision"),
-    ("rc-decision", "rc-planner"),
+/// Every crate of the workspace on its layer (docs/architecture.md): a crate imports
+/// only crates on layers below its own, never one beside it, so that world, decision and
+/// planner are siblings that meet only in rc-episode. A new crate fails the test until
+/// it is given a layer here and on that page.
+const LAYERS: &[(&str, u8)] = &[
+    ("rc-msgs", 0),
+    ("rc-core", 0),
+    ("rc-ros", 1),
+    ("rc-world", 1),
+    ("rc-decision", 1),
+    ("rc-planner", 1),
+    ("rc-episode", 2),
+    ("rc-draw", 2),
+    ("rc-evolver", 3),
+    ("rc-recorder", 3),
+    ("rc-suite-tests", 4),
 ];
 
-/// What world, decision and planner still import of one another, until the episode layer
-/// (the spec on the wire and the lockstep modules) is a crate above them: nothing else
-/// may join this list.
-const STILL_ALLOWED: &[(&str, &str)] = &[("rc-decision", "rc-world"), ("rc-planner", "rc-world")];
+/// The imports among `crates` that do not go down a layer (or whose crate has none).
+fn upward_or_sideways(crates: &BTreeMap<String, Deps>) -> Vec<String> {
+    let layer = |c: &str| LAYERS.iter().find(|(n, _)| *n == c).map(|(_, l)| *l);
+    let mut bad = Vec::new();
+    for (name, deps) in crates {
+        let Some(own) = layer(name) else {
+            bad.push(format!("{name} has no layer"));
+            continue;
+        };
+        for dep in deps.keys().filter(|d| crates.contains_key(*d)) {
+            match layer(dep) {
+                Some(l) if l < own => {}
+                _ => bad.push(format!("{name} -> {dep}")),
+            }
+        }
+    }
+    bad
+}
 
 /// The crates that may pull these in without a feature: the ones they are for.
 const HEAVY: &[(&str, &[&str])] = &[
@@ -49,37 +73,12 @@ const HEAVY: &[(&str, &[&str])] = &[
 ];
 
 #[test]
-fn the_vocabulary_and_the_interfaces_import_no_crate_of_ours() {
-    let crates = workspace();
-    for base in ["rc-core", "rc-msgs"] {
-        let ours: Vec<&String> = crates[base]
-            .keys()
-            .filter(|d| crates.contains_key(*d))
-            .collect();
-        assert!(ours.is_empty(), "{base} imports {ours:?}");
-    }
-}
-
-#[test]
-fn world_decision_and_planner_do_not_import_one_another() {
-    let crates = workspace();
-    let siblings = ["rc-world", "rc-decision", "rc-planner"];
-    for a in siblings {
-        for b in siblings {
-            let Some(_) = crates[a].get(b) else { continue };
-            assert!(
-                !FORBIDDEN.contains(&(a, b)) && STILL_ALLOWED.contains(&(a, b)),
-                "{a} imports {b} (docs/architecture.md)"
-            );
-        }
-    }
-    // The exceptions are still needed: one that is not is taken off the list.
-    for (a, b) in STILL_ALLOWED {
-        assert!(
-            crates[*a].contains_key(*b),
-            "{a} no longer imports {b}: drop it from STILL_ALLOWED"
-        );
-    }
+fn every_crate_imports_only_crates_on_the_layers_below_it() {
+    let bad = upward_or_sideways(&workspace());
+    assert!(
+        bad.is_empty(),
+        "against the layers (docs/architecture.md): {bad:?}"
+    );
 }
 
 #[test]
@@ -99,13 +98,23 @@ fn libraries_pull_in_ros_tokio_clap_and_plotters_only_behind_a_feature() {
     assert!(bad.is_empty(), "not behind a feature: {bad:?}");
 }
 
-/// The checks themselves fail on what they guard (a forbidden import, a heavy dependency
-/// outside a feature), on a made-up workspace.
+/// The checks themselves fail on what they guard (a sibling imported, a crate without a
+/// layer, a heavy dependency outside a feature), on a made-up workspace.
 #[test]
 fn the_rules_see_what_they_forbid() {
-    let forbidden = |a: &str, b: &str| FORBIDDEN.contains(&(a, b));
-    assert!(forbidden("rc-planner", "rc-decision"));
-    assert!(!STILL_ALLOWED.contains(&("rc-planner", "rc-decision")));
+    let mut crates = BTreeMap::new();
+    crates.insert("rc-core".to_string(), Deps::new());
+    crates.insert("rc-decision".to_string(), Deps::new());
+    let mut planner = Deps::new();
+    planner.insert("rc-core".into(), false);
+    crates.insert("rc-planner".to_string(), planner.clone());
+    assert!(upward_or_sideways(&crates).is_empty());
+    planner.insert("rc-decision".into(), true);
+    crates.insert("rc-planner".to_string(), planner);
+    assert_eq!(upward_or_sideways(&crates), ["rc-planner -> rc-decision"]);
+    crates.insert("rc-new".to_string(), Deps::new());
+    assert_eq!(upward_or_sideways(&crates)[0], "rc-new has no layer");
+
     let mut evolver = Deps::new();
     evolver.insert("clap".into(), false);
     let heavy_ok = |name: &str, deps: &Deps| {
@@ -116,4 +125,36 @@ fn the_rules_see_what_they_forbid() {
     assert!(!heavy_ok("rc-evolver", &evolver));
     evolver.insert("clap".into(), true);
     assert!(heavy_ok("rc-evolver", &evolver));
+}
+
+/// docs/architecture.md draws the same layers as [`LAYERS`]: each crate on the line of
+/// its layer in the page's picture.
+#[test]
+fn the_architecture_page_draws_these_layers() {
+    let page = std::fs::read_to_string(format!("{}/docs/architecture.md", rc_suite_tests::ROOT))
+        .expect("docs/architecture.md");
+    let mut drawn = Vec::new();
+    let mut layer = None;
+    for line in page
+        .lines()
+        .skip_while(|l| *l != "```text")
+        .skip(1)
+        .take_while(|l| *l != "```")
+    {
+        let mut words = line.split_whitespace().peekable();
+        if words.peek() == Some(&"layer") {
+            words.next();
+            layer = words.next().and_then(|n| n.parse::<u8>().ok());
+        }
+        if let (Some(name), Some(l)) = (words.next().filter(|w| w.starts_with("rc-")), layer) {
+            drawn.push((name.to_string(), l));
+        }
+    }
+    let mut want: Vec<(String, u8)> = LAYERS.iter().map(|(n, l)| (n.to_string(), *l)).collect();
+    want.sort_by_key(|(n, l)| (std::cmp::Reverse(*l), n.clone()));
+    drawn.sort_by_key(|(n, l)| (std::cmp::Reverse(*l), n.clone()));
+    assert_eq!(
+        drawn, want,
+        "docs/architecture.md's picture is not the test's layers"
+    );
 }

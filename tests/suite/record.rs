@@ -185,9 +185,9 @@ fn the_committed_sample_opens_in_independent_readers() {
 #[test]
 fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories() {
     use rc_core::{Action, Cell};
+    use rc_episode::wire::instance_from_spec;
     use rc_msgs::rc::{Decision, EpisodeResult, EpisodeSpec, NextCell};
     use rc_planner::{Shunting, next_cell};
-    use rc_world::wire::instance_from_spec;
     use rc_world::{Episode, Request};
     use std::collections::HashMap;
 

@@ -240,11 +240,10 @@ mod tests {
                     hidden: hidden as usize,
                     biases,
                 };
-                assert_eq!(
-                    rc_world::wire::genome_len(hidden, biases),
-                    shape.weights(),
-                    "{shape:?}"
-                );
+                // Six inputs (four class one-hots, carrying, a bias when on) to each
+                // hidden neuron, each hidden neuron (and a bias) to five outputs.
+                let (h, b) = (hidden as usize, usize::from(biases));
+                assert_eq!(shape.weights(), h * (6 + b) + 5 * (h + b), "{shape:?}");
             }
         }
     }

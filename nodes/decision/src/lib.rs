@@ -4,7 +4,8 @@
 //!
 //! - [`genome`]: the weights, laid out as one chromosome per neuron.
 //! - [`network`]: the forward pass and the 10-entry decision table it reduces to.
-//! - [`lockstep`]: the decision node's side of the lockstep protocol, without ROS.
+//!
+//! The decision node's side of the lockstep protocol is `rc_episode`'s.
 //!
 //! ```
 //! use rc_core::{Action, Class, Iota, Percept};
@@ -22,7 +23,6 @@
 //! ```
 
 pub mod genome;
-pub mod lockstep;
 pub mod network;
 
 pub use genome::{Genome, GenomeError, NetworkShape};

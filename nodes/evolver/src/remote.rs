@@ -7,8 +7,8 @@ use std::sync::Arc;
 
 use rc_core::Cell;
 use rc_decision::Genome;
+use rc_episode::wire::{event, outcome, spec_of_instance};
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec};
-use rc_world::wire::{event, outcome, spec_of_instance};
 use rc_world::{EpisodeRules, Instance};
 
 use crate::runner::EpisodeReport;

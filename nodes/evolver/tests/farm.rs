@@ -6,11 +6,11 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
 use rc_decision::{DecisionTable, Genome, NetworkShape};
+use rc_episode::wire::instance_from_spec;
 use rc_evolver::farm::{Farm, Received};
 use rc_evolver::remote::Episode;
 use rc_evolver::rounds::{LOOK_AHEAD, Round};
 use rc_evolver::{Config, Curriculum, Evaluation, Evolution, RunResult, Runner, StopReason};
-use rc_world::wire::instance_from_spec;
 
 /// One simulated worker group.
 #[derive(Clone, Copy, Default)]

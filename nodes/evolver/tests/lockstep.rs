@@ -10,15 +10,15 @@ use std::collections::VecDeque;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rc_core::Cell;
-use rc_decision::lockstep::DecisionNode;
 use rc_decision::{DecisionTable, Genome};
+use rc_episode::decision::DecisionNode;
+use rc_episode::planner::{PlannerNode, PlannerSettings};
+use rc_episode::world::{Out, World, WorldSettings};
 use rc_evolver::ga::random_genome;
 use rc_evolver::remote::{report_of, spec_for};
 use rc_evolver::{Config, EpisodeReport, Runner};
 use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid};
-use rc_planner::lockstep::{PlannerNode, PlannerSettings};
 use rc_planner::{MoveTies, Plateau, ShuntingParams};
-use rc_world::lockstep::{Out, World, WorldSettings};
 use rc_world::{EpisodeRules, Instance, MapConfig, MapKind, Outcome};
 
 #[derive(Clone, Debug)]

@@ -13,13 +13,14 @@
 //!   stream.
 //! - [`wavefront`]: a second planner (exact path lengths) with the same contract.
 //! - [`planner`]: one type for either planner.
-//! - [`lockstep`]: the planner node's side of the lockstep protocol, without ROS.
 //! - [`route`]: start-to-goal paths on a general grid, by the field or a wavefront.
 //! - [`movingai`]: the Moving AI `.map`/`.scen` formats and a map and scenario generator.
 //! - [`occupancy`]: planning on a ROS map between two poses (topics and nav2's action).
 //! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
 //! - [`corners`]: whether diagonal steps may cut corners (the animat's) or not (a robot's).
 //! - [`worklist`]: sweeps over only the cells that may still change (warm re-settles).
+//!
+//! The planner node's side of the lockstep protocol is `rc_episode`'s.
 //!
 //! ```
 //! use rc_core::{Cell, Class, ClassIota, Grid, Iota};
@@ -45,7 +46,6 @@ pub mod bfs;
 pub mod corners;
 pub mod field;
 mod levels;
-pub mod lockstep;
 pub mod logfield;
 pub mod movingai;
 pub mod occupancy;

@@ -9,9 +9,9 @@
 //! - [`maps`]: the three training maps and the Fig. 5 map, and seeded instances of them.
 //! - [`episode`]: the episode rules as a state machine driven by decisions and moves,
 //!   so the in-process runner and the world node apply exactly the same rules.
-//! - [`wire`]: the world's types as `rc_msgs` messages, checked on the way in.
-//! - [`lockstep`]: the world node's side of the lockstep protocol, as a pure state
-//!   machine from received messages to messages to send.
+//!
+//! The world's types on the wire and the world node's side of the lockstep protocol are
+//! `rc_episode`'s, where the world, the decision network and the planner meet.
 //!
 //! ```
 //! use rand::SeedableRng;
@@ -35,9 +35,7 @@
 //! ```
 
 pub mod episode;
-pub mod lockstep;
 pub mod maps;
-pub mod wire;
 
 pub use episode::{Episode, EpisodeError, EpisodeRules, Event, Outcome, Phase, Request, StepOrder};
 pub use maps::{Instance, MapConfig, MapError, MapKind, WallConfig, WallTrigger};

@@ -285,10 +285,10 @@ fn export(bytes: &[u8], which: u64, out: &Path) -> Result<()> {
     use plotters::prelude::*;
     use rc_core::Cell;
     use rc_draw::{CELL, draw_grid, draw_landscape, draw_path};
+    use rc_episode::wire::grid_from_cells;
     use rc_msgs::from_cdr;
     use rc_msgs::rc::{ActivityLandscape, AnimatState, EpisodeResult, ObjectGrid};
     use rc_planner::Landscape;
-    use rc_world::wire::grid_from_cells;
 
     let mut results: Vec<EpisodeResult> = Vec::new();
     let mut grids: HashMap<(u64, u64), ObjectGrid> = HashMap::new();

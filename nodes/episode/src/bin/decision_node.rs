@@ -11,7 +11,7 @@ use anyhow::{Context, Result};
 use clap::Parser;
 use futures::StreamExt;
 use rc_decision::Genome;
-use rc_decision::lockstep::DecisionNode;
+use rc_episode::decision::DecisionNode;
 use rc_msgs::contract::Topic;
 use rc_msgs::parameters::{Described, leaves};
 use rc_msgs::rc::{AnimatState, Decision, EpisodeSpec};

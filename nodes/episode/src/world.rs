@@ -16,13 +16,13 @@ use rc_msgs::standard::std_msgs::{ColorRGBA, Header};
 use rc_msgs::standard::visualization_msgs::{Marker, MarkerArray};
 use serde::{Deserialize, Serialize};
 
-use crate::episode::{Episode, EpisodeRules, Event, Phase, Request};
-use crate::maps::{Instance, MapConfig};
 use crate::wire::{
     check_genome, class_code, event_msg, instance_from_spec, object_grid, outcome_code,
 };
 use rc_core::Action;
 use rc_core::{Cell, Class, Grid};
+use rc_world::{Episode, EpisodeRules, Event, Phase, Request};
+use rc_world::{Instance, MapConfig};
 
 /// The world node's settings (its ROS parameters).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -7,8 +7,8 @@ use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrd
 use rc_msgs::rc::{AnimatState, Decision, EpisodeSpec};
 use rc_msgs::standard::std_msgs::Header;
 
-use crate::genome::{Genome, NetworkShape};
-use crate::network::DecisionTable;
+use rc_decision::DecisionTable;
+use rc_decision::{Genome, NetworkShape};
 
 /// Requests of a newer episode kept until its spec arrives.
 const WAITING: usize = 16;
@@ -53,7 +53,7 @@ impl DecisionNode {
         let mut gate = self.gate;
         gate.start(spec.episode_id)
             .map_err(|d| self.drops.count(d))?;
-        rc_world::wire::admit_spec(spec).map_err(|d| self.drops.count(d))?;
+        crate::wire::admit_spec(spec).map_err(|d| self.drops.count(d))?;
         let table = if spec.genome.is_empty() {
             match &self.own {
                 Some(t) => *t,

@@ -8,6 +8,7 @@ use std::pin::pin;
 use anyhow::Result;
 use clap::Parser;
 use futures::StreamExt;
+use rc_episode::world::{Out, World, WorldSettings};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid};
 use rc_msgs::standard::nav_msgs::OccupancyGrid;
@@ -16,7 +17,6 @@ use rc_msgs::standard::visualization_msgs::MarkerArray;
 use rc_ros::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use rc_ros::ros2_client::Publisher;
-use rc_world::lockstep::{Out, World, WorldSettings};
 
 /// The river-crossing world as a ROS 2 node. Settings are ROS parameters: pass them as
 /// `--ros-args -p name:=value` (see `docs/nodes.md`).

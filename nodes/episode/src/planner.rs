@@ -16,10 +16,10 @@ use rc_msgs::standard::geometry_msgs::Pose;
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid};
 use serde::{Deserialize, Serialize};
 
-use crate::ascent::{next_cell, tie_draw};
-use crate::field::{Inputs, Landscape};
-use crate::params::{ParamError, ShuntingParams};
-use crate::planner::{Planner, PlannerKind};
+use rc_planner::{Inputs, Landscape};
+use rc_planner::{ParamError, ShuntingParams};
+use rc_planner::{Planner, PlannerKind};
+use rc_planner::{next_cell, tie_draw};
 
 /// The planner node's settings (its ROS parameters).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -30,7 +30,7 @@ pub struct PlannerSettings {
     pub method: PlannerKind,
     pub shunting: ShuntingParams,
     /// How a `map`'s occupancy values become obstacles (`-p grid.occupied:=50`).
-    pub grid: crate::occupancy::OccupancyRules,
+    pub grid: rc_planner::occupancy::OccupancyRules,
     /// Publish each landscape also as a standard grid ([`landscape_grid`]), for viewers;
     /// off, an evolution over topics sends a message less per move.
     pub viewer_topics: bool,
@@ -44,7 +44,7 @@ impl Default for PlannerSettings {
         PlannerSettings {
             method: PlannerKind::default(),
             shunting: ShuntingParams::default(),
-            grid: crate::occupancy::OccupancyRules::default(),
+            grid: rc_planner::occupancy::OccupancyRules::default(),
             viewer_topics: true,
             answer_delay_ms: 0,
         }
@@ -58,7 +58,7 @@ impl Described for PlannerSettings {
             "The planner that answers: shunting (the paper's field) or wavefront (exact path lengths).",
         )])
         .chain(nested::<ShuntingParams>("shunting"))
-        .chain(nested::<crate::occupancy::OccupancyRules>("grid"))
+        .chain(nested::<rc_planner::occupancy::OccupancyRules>("grid"))
         .chain(leaves(&[
             (
                 "viewer_topics",
@@ -108,7 +108,7 @@ pub struct PlannerNode {
 const DECADES: f64 = 12.0;
 
 /// A landscape as a standard grid that RViz and Foxglove draw, aligned with the world's
-/// `world/occupancy` (`rc_world::lockstep::occupancy`: its header, 1 m cells, the origin at
+/// `world/occupancy` (`crate::world::occupancy`: its header, 1 m cells, the origin at
 /// the corner, rows from the bottom): 0 at the peak activity to 99 at `1e-12` of it or
 /// less, on a log scale, as the paper's Fig. 2 shades it; 100 where the activity is
 /// negative; -1 (unknown) where it is zero.
@@ -179,7 +179,7 @@ impl PlannerNode {
         let mut gate = self.gate;
         gate.start(spec.episode_id)
             .map_err(|d| self.drops.count(d))?;
-        rc_world::wire::admit_spec(spec).map_err(|d| self.drops.count(d))?;
+        crate::wire::admit_spec(spec).map_err(|d| self.drops.count(d))?;
         self.gate = gate;
         self.tie_seed = spec.tie_seed;
         self.grid = None;
@@ -236,19 +236,15 @@ impl PlannerNode {
             );
             return Err(self.drops.count(d));
         }
-        let grid = match rc_world::wire::grid_from_cells(
-            "ObjectGrid.cells",
-            g.width,
-            g.height,
-            &g.cells,
-        ) {
-            Ok(grid) => grid,
-            Err(e) => {
-                return Err(self
-                    .drops
-                    .count(Dropped::new(DropReason::Invalid, e.to_string())));
-            }
-        };
+        let grid =
+            match crate::wire::grid_from_cells("ObjectGrid.cells", g.width, g.height, &g.cells) {
+                Ok(grid) => grid,
+                Err(e) => {
+                    return Err(self
+                        .drops
+                        .count(Dropped::new(DropReason::Invalid, e.to_string())));
+                }
+            };
         if self
             .net
             .as_ref()
@@ -416,7 +412,7 @@ mod tests {
     use rc_msgs::standard::builtin_interfaces::Time;
     use rc_msgs::standard::std_msgs::Header;
 
-    use crate::field::{Inputs, Shunting};
+    use rc_planner::{Inputs, Shunting};
 
     fn header() -> Header {
         Header {
@@ -451,7 +447,7 @@ mod tests {
             ..ActivityLandscape::default()
         };
         let g = landscape_grid(&msg);
-        let o = rc_world::lockstep::occupancy(&grid, header());
+        let o = crate::world::occupancy(&grid, header());
         assert_eq!((&g.header, &g.info), (&o.header, &o.info));
         // The river is negative where the world draws it; the resource is the peak.
         for (i, (&a, &b)) in g.data.iter().zip(&o.data).enumerate() {

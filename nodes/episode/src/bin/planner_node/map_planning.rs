@@ -13,6 +13,7 @@ use std::time::{Duration, Instant, SystemTime};
 
 use anyhow::Result;
 use futures::StreamExt;
+use rc_episode::planner::PlannerSettings;
 use rc_msgs::contract::Topic;
 use rc_msgs::standard::builtin_interfaces::{Duration as RosDuration, Time};
 use rc_msgs::standard::geometry_msgs::{Pose, PoseStamped};
@@ -23,7 +24,6 @@ use rc_msgs::standard::nav2_msgs::{
     ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
 };
 use rc_planner::PlannerKind;
-use rc_planner::lockstep::PlannerSettings;
 use rc_planner::occupancy::{MapFrame, MapPlan, SettledGoal};
 use rc_ros::SuiteNode;
 use rc_ros::action::{Server, Wire};

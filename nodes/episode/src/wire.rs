@@ -7,9 +7,10 @@ use rand_chacha::ChaCha8Rng;
 use rc_msgs::rc::{EpisodeEvent, EpisodeResult, EpisodeSpec, ObjectGrid};
 use thiserror::Error;
 
-use crate::episode::{Event, Outcome};
-use crate::maps::{Instance, MapConfig, MapError, MapKind, Wall, WallTrigger};
 use rc_core::{Cell, Class, Grid};
+use rc_world::maps::Wall;
+use rc_world::{Event, Outcome};
+use rc_world::{Instance, MapConfig, MapError, MapKind, WallTrigger};
 
 #[derive(Debug, Error, PartialEq)]
 pub enum WireError {
@@ -49,16 +50,14 @@ pub enum WireError {
     NoHidden,
 }
 
-/// Inputs and outputs of the decision network (class one-hot and carrying; P, R, S, W,
-/// T): the layout of `EpisodeSpec.genome`, which `rc_decision::NetworkShape::weights`
-/// must agree with (tested there).
-pub const GENOME_INPUTS: usize = 6;
-pub const GENOME_OUTPUTS: usize = 5;
-
-/// The number of weights a spec's genome has for `hidden` neurons (and biases).
+/// The number of weights a spec's genome has for `hidden` neurons (and biases): the
+/// decision network's own layout.
 pub fn genome_len(hidden: u8, biases: bool) -> usize {
-    let (h, b) = (hidden as usize, usize::from(biases));
-    h * (GENOME_INPUTS + b) + GENOME_OUTPUTS * (h + b)
+    rc_decision::NetworkShape {
+        hidden: hidden as usize,
+        biases,
+    }
+    .weights()
 }
 
 /// Whether every node of the suite can take this spec: the same check in each, so that

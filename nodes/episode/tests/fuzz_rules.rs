@@ -5,7 +5,7 @@
 
 use proptest::prelude::*;
 use rc_core::{Action, Cell, Class, Grid};
-use rc_world::wire::{check_spec, instance_from_spec, spec_of_instance};
+use rc_episode::wire::{check_spec, instance_from_spec, spec_of_instance};
 use rc_world::{
     Episode, EpisodeError, EpisodeRules, Instance, MapConfig, MapKind, Request, StepOrder,
 };
