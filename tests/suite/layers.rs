@@ -158,3 +158,106 @@ fn the_architecture_page_draws_these_layers() {
         "docs/architecture.md's picture is not the test's layers"
     );
 }
+
+/// The longest a source file of a crate (`src/`, unit tests in their own `tests.rs`
+/// apart) may grow before it is split: each part small enough to read alone.
+const MAX_LINES: usize = 800;
+
+/// The `.rs` files under `dir`, recursively.
+fn sources(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("a readable folder").flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            sources(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn no_source_file_is_longer_than_a_reader_takes_in() {
+    let root = std::path::Path::new(rc_suite_tests::ROOT);
+    let mut files = Vec::new();
+    sources(&root.join("msgs/src"), &mut files);
+    for entry in std::fs::read_dir(root.join("nodes"))
+        .expect("nodes/")
+        .flatten()
+    {
+        if entry.path().join("src").is_dir() {
+            sources(&entry.path().join("src"), &mut files);
+        }
+    }
+    assert!(files.len() > 50, "found only {} files", files.len());
+    let long: Vec<String> = files
+        .iter()
+        .filter(|f| f.file_name().is_some_and(|n| n != "tests.rs"))
+        .filter_map(|f| {
+            let lines = std::fs::read_to_string(f)
+                .expect("a source file")
+                .lines()
+                .count();
+            (lines > MAX_LINES).then(|| format!("{} ({lines} lines)", f.display()))
+        })
+        .collect();
+    assert!(long.is_empty(), "over {MAX_LINES} lines: {long:?}");
+}
+
+/// Whether the binary whose main file is `main` declares `module` (beside it) its own.
+fn declares(main: &std::path::Path, module: &std::path::Path) -> bool {
+    let text = std::fs::read_to_string(main).expect("a main file");
+    let stem = module.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+    text.lines().any(|l| l.trim() == format!("mod {stem};"))
+}
+
+/// Every file under a crate's `src/bin/` is a binary's main file or one of its own
+/// modules: in the folder of a binary whose main file is `src/bin/<name>/main.rs`, and
+/// declared by it (a module only another binary uses belongs in that one's folder).
+#[test]
+fn binaries_keep_their_modules_beside_them() {
+    let meta = rc_suite_tests::workspace_metadata();
+    let mut mains = Vec::new();
+    let mut bin_dirs = Vec::new();
+    for package in meta["packages"].as_array().expect("packages") {
+        let dir = std::path::Path::new(package["manifest_path"].as_str().expect("a path"))
+            .parent()
+            .expect("a folder")
+            .to_path_buf();
+        if dir.join("src/bin").is_dir() {
+            bin_dirs.push(dir.join("src/bin"));
+        }
+        for target in package["targets"].as_array().expect("targets") {
+            if target["kind"]
+                .as_array()
+                .expect("kinds")
+                .iter()
+                .any(|k| k == "bin")
+            {
+                mains.push(std::path::PathBuf::from(
+                    target["src_path"].as_str().expect("a path"),
+                ));
+            }
+        }
+    }
+    let mut files = Vec::new();
+    for dir in &bin_dirs {
+        sources(dir, &mut files);
+    }
+    assert!(!files.is_empty(), "no binaries found");
+    let stray: Vec<String> = files
+        .iter()
+        .filter(|f| {
+            !mains.contains(f)
+                && !mains.iter().any(|m| {
+                    m.file_name().is_some_and(|n| n == "main.rs")
+                        && f.parent() == m.parent()
+                        && declares(m, f)
+                })
+        })
+        .map(|f| f.display().to_string())
+        .collect();
+    assert!(
+        stray.is_empty(),
+        "not a binary's main file nor a module its main file declares: {stray:?}"
+    );
+}
