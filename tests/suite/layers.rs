@@ -261,3 +261,51 @@ fn binaries_keep_their_modules_beside_them() {
         "not a binary's main file nor a module its main file declares: {stray:?}"
     );
 }
+
+/// One meaning per type name: no two public types (struct, enum, type alias, trait) of
+/// the workspace's crates share a name, so a name read anywhere means one thing.
+#[test]
+fn no_two_public_types_share_a_name() {
+    let root = std::path::Path::new(rc_suite_tests::ROOT);
+    let mut files = Vec::new();
+    sources(&root.join("msgs/src"), &mut files);
+    for entry in std::fs::read_dir(root.join("nodes"))
+        .expect("nodes/")
+        .flatten()
+    {
+        if entry.path().join("src").is_dir() {
+            sources(&entry.path().join("src"), &mut files);
+        }
+    }
+    let mut seen: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).expect("a source file");
+        for line in text.lines() {
+            let mut words = line.split_whitespace();
+            if words.next() != Some("pub") {
+                continue;
+            }
+            let (Some(kind), Some(name)) = (words.next(), words.next()) else {
+                continue;
+            };
+            if ["struct", "enum", "type", "trait"].contains(&kind) {
+                let name: String = name
+                    .chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect();
+                let at = f.strip_prefix(root).unwrap_or(f).display().to_string();
+                seen.entry(name).or_default().push(at);
+            }
+        }
+    }
+    assert!(seen.len() > 100, "found only {} public types", seen.len());
+    let shared: Vec<String> = seen
+        .iter()
+        .filter(|(_, at)| at.len() > 1)
+        .map(|(name, at)| format!("{name}: {at:?}"))
+        .collect();
+    assert!(
+        shared.is_empty(),
+        "public types that share a name: {shared:?}"
+    );
+}

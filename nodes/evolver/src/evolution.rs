@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::{Config, ConfigError, Curriculum, Evaluation, TOURNAMENT, Ties};
 use crate::ga::{breed, pick_three, random_genome};
-use crate::plan::{Outcomes, Plan};
+use crate::plan::{Outcomes, TournamentPlan};
 use crate::runner::Runner;
 use crate::stats::Window;
 use crate::streams::{Purpose, stream, tie_seed};
@@ -355,8 +355,8 @@ impl Evolution {
 
     /// The episodes the next tournament plays and how they make its result
     /// ([`Self::evaluate`] plays them in order; over topics they may run at once).
-    pub fn plan(&self) -> Plan {
-        Plan {
+    pub fn plan(&self) -> TournamentPlan {
+        TournamentPlan {
             maps: self.maps_in_play(),
             until_failure: self.stops_at_failure(),
         }

@@ -53,6 +53,6 @@ pub use evolution::{
     Applied, Checkpoint, Evolution, Progress, ResumeError, RunError, RunResult, StopReason,
     Tournament, evolve,
 };
-pub use plan::{Outcomes, Plan};
+pub use plan::{Outcomes, TournamentPlan};
 pub use runner::{EpisodeReport, Runner};
 pub use stats::{MapSummary, Summary, Window};

@@ -12,12 +12,12 @@ pub type Outcomes = [[Option<bool>; 3]; TOURNAMENT];
 /// The episodes of one tournament: the first `maps` maps of every contestant, and under
 /// `until_failure` none of a contestant's maps after one it failed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Plan {
+pub struct TournamentPlan {
     pub maps: usize,
     pub until_failure: bool,
 }
 
-impl Plan {
+impl TournamentPlan {
     /// Every episode that may count, `(contestant, map)`, in the order the in-process
     /// evaluation plays them.
     pub fn episodes(&self) -> impl Iterator<Item = (usize, usize)> + use<> {
@@ -54,17 +54,17 @@ mod tests {
     use rand::seq::SliceRandom;
     use rand::{Rng, SeedableRng};
 
-    const ALL: Plan = Plan {
+    const ALL: TournamentPlan = TournamentPlan {
         maps: 3,
         until_failure: false,
     };
-    const UNTIL_FAILURE: Plan = Plan {
+    const UNTIL_FAILURE: TournamentPlan = TournamentPlan {
         maps: 3,
         until_failure: true,
     };
 
     /// The in-process evaluation's loop, written out: one episode after another.
-    fn in_order(plan: Plan, outcome: &[[bool; 3]; TOURNAMENT]) -> [[bool; 3]; TOURNAMENT] {
+    fn in_order(plan: TournamentPlan, outcome: &[[bool; 3]; TOURNAMENT]) -> [[bool; 3]; TOURNAMENT] {
         let mut solved = [[false; 3]; TOURNAMENT];
         for (c, row) in outcome.iter().enumerate() {
             for m in 0..plan.maps {
@@ -98,7 +98,7 @@ mod tests {
         assert!(ALL.counts(&known, 0, 2));
         assert_eq!(ALL.solved(&known), None);
         // Only map 1 in play (the staged curriculum before map 1 is learnt).
-        let first = Plan {
+        let first = TournamentPlan {
             maps: 1,
             until_failure: false,
         };
@@ -125,7 +125,7 @@ mod tests {
     fn outcomes_in_any_order_give_the_in_order_result() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         for _ in 0..2_000 {
-            let plan = Plan {
+            let plan = TournamentPlan {
                 maps: rng.random_range(1..=3),
                 until_failure: rng.random_bool(0.5),
             };

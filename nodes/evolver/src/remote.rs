@@ -71,13 +71,13 @@ pub fn report_of(result: &EpisodeResult) -> Result<(EpisodeReport, Vec<Cell>), S
 /// an empty header. Two episodes with the same key have the same outcome, wherever and
 /// whenever they run, so a result found for one serves the other.
 #[derive(Clone, Debug)]
-pub struct Episode {
+pub struct EpisodeKey {
     bytes: Arc<[u8]>,
     spec: Arc<EpisodeSpec>,
 }
 
-impl Episode {
-    pub fn new(spec: EpisodeSpec) -> Episode {
+impl EpisodeKey {
+    pub fn new(spec: EpisodeSpec) -> EpisodeKey {
         let spec = EpisodeSpec {
             episode_id: 0,
             header: Default::default(),
@@ -86,7 +86,7 @@ impl Episode {
         let bytes = rc_msgs::to_cdr(&spec)
             .expect("an EpisodeSpec always encodes")
             .into();
-        Episode {
+        EpisodeKey {
             bytes,
             spec: Arc::new(spec),
         }
@@ -101,15 +101,15 @@ impl Episode {
     }
 }
 
-impl PartialEq for Episode {
+impl PartialEq for EpisodeKey {
     fn eq(&self, other: &Self) -> bool {
         self.bytes == other.bytes
     }
 }
 
-impl Eq for Episode {}
+impl Eq for EpisodeKey {}
 
-impl Hash for Episode {
+impl Hash for EpisodeKey {
     fn hash<H: Hasher>(&self, state: &mut H) {
         self.bytes.hash(state);
     }

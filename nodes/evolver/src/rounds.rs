@@ -6,15 +6,15 @@
 //! are guessed: a copy of the evolution applies this tournament with the outcomes known
 //! so far (the unknown ones taken as failures), draws the next, applies it as all
 //! failures, and so on for `depth` tournaments. A wrong guess costs the episodes played
-//! on it, never the result: an episode is known by its spec ([`Episode`]), and a result
+//! on it, never the result: an episode is known by its spec ([`EpisodeKey`]), and a result
 //! is used only for an episode with that very spec. This tournament's episodes come
 //! first, map by map (under until-failure a contestant's first map always counts), then
 //! those ahead in order, so with one group nothing is played ahead.
 
 use crate::config::TOURNAMENT;
 use crate::evolution::{Evolution, Tournament};
-use crate::plan::{Outcomes, Plan};
-use crate::remote::{Episode, spec_for};
+use crate::plan::{Outcomes, TournamentPlan};
+use crate::remote::{EpisodeKey, spec_for};
 
 /// How many tournaments ahead the evolver node plays by default: in a simulation of 4
 /// equal groups (`nodes/evolver/tests/farm.rs`) 1 gives 3.44x the speed of one group,
@@ -24,22 +24,22 @@ pub const LOOK_AHEAD: usize = 2;
 /// One tournament in play.
 #[derive(Clone, Debug)]
 pub struct Round {
-    plan: Plan,
+    plan: TournamentPlan,
     /// `[contestant][map]`, for the episodes in play.
-    episodes: [[Option<Episode>; 3]; TOURNAMENT],
+    episodes: [[Option<EpisodeKey>; 3]; TOURNAMENT],
     /// The guessed result the episodes ahead were drawn for, and those episodes.
     guess: Option<[[bool; 3]; TOURNAMENT]>,
     depth: usize,
-    ahead: Vec<Episode>,
+    ahead: Vec<EpisodeKey>,
 }
 
 /// The episodes of `t` (drawn from `evolution`) that its plan puts in play.
-fn episodes_of(evolution: &Evolution, t: &Tournament) -> [[Option<Episode>; 3]; TOURNAMENT] {
+fn episodes_of(evolution: &Evolution, t: &Tournament) -> [[Option<EpisodeKey>; 3]; TOURNAMENT] {
     let rules = evolution.config().episode;
-    let mut out: [[Option<Episode>; 3]; TOURNAMENT] = Default::default();
+    let mut out: [[Option<EpisodeKey>; 3]; TOURNAMENT] = Default::default();
     for (c, m) in evolution.plan().episodes() {
         let genome = &evolution.genomes()[t.contestants[c]];
-        out[c][m] = Some(Episode::new(spec_for(
+        out[c][m] = Some(EpisodeKey::new(spec_for(
             0,
             &t.instances[m],
             genome,
@@ -68,7 +68,7 @@ impl Round {
     }
 
     /// What is known of the tournament's outcomes, given each episode's (if known).
-    pub fn known(&self, outcome: &dyn Fn(&Episode) -> Option<bool>) -> Outcomes {
+    pub fn known(&self, outcome: &dyn Fn(&EpisodeKey) -> Option<bool>) -> Outcomes {
         let mut known: Outcomes = [[None; 3]; TOURNAMENT];
         for (c, m, e) in map_major(&self.episodes) {
             known[c][m] = e.as_ref().and_then(outcome);
@@ -79,7 +79,7 @@ impl Round {
     /// The tournament's result, once every episode that counts is known.
     pub fn solved(
         &self,
-        outcome: &dyn Fn(&Episode) -> Option<bool>,
+        outcome: &dyn Fn(&EpisodeKey) -> Option<bool>,
     ) -> Option<[[bool; 3]; TOURNAMENT]> {
         self.plan.solved(&self.known(outcome))
     }
@@ -91,11 +91,11 @@ impl Round {
         &mut self,
         evolution: &Evolution,
         t: &Tournament,
-        outcome: &dyn Fn(&Episode) -> Option<bool>,
+        outcome: &dyn Fn(&EpisodeKey) -> Option<bool>,
         limit: u64,
-    ) -> Vec<Episode> {
+    ) -> Vec<EpisodeKey> {
         let known = self.known(outcome);
-        let mut wanted: Vec<Episode> = map_major(&self.episodes)
+        let mut wanted: Vec<EpisodeKey> = map_major(&self.episodes)
             .filter(|&(c, m, _)| self.plan.counts(&known, c, m) && known[c][m].is_none())
             .filter_map(|(_, _, e)| e.clone())
             .collect();
@@ -116,7 +116,7 @@ impl Round {
         t: &Tournament,
         guess: [[bool; 3]; TOURNAMENT],
         limit: u64,
-    ) -> Vec<Episode> {
+    ) -> Vec<EpisodeKey> {
         let mut e = evolution.clone();
         let mut t = t.clone();
         let mut guess = guess;

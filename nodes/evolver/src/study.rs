@@ -3,7 +3,7 @@
 //! (its table is tested against this list).
 
 /// A row of the study of the open choices (the README's table).
-pub struct Choice {
+pub struct OpenChoice {
     /// Its folder under `<out>/choices/`.
     pub name: &'static str,
     /// The options that make it.
@@ -13,16 +13,16 @@ pub struct Choice {
     pub candidate: bool,
 }
 
-const fn row(name: &'static str, options: &'static [&'static str]) -> Choice {
-    Choice {
+const fn row(name: &'static str, options: &'static [&'static str]) -> OpenChoice {
+    OpenChoice {
         name,
         options,
         candidate: false,
     }
 }
 
-const fn candidate(name: &'static str, options: &'static [&'static str]) -> Choice {
-    Choice {
+const fn candidate(name: &'static str, options: &'static [&'static str]) -> OpenChoice {
+    OpenChoice {
         name,
         options,
         candidate: true,
@@ -40,7 +40,7 @@ pub const FRESH_SEED: u64 = 101;
 /// defaults are: the rows before `random-ties` vary one choice of the former defaults
 /// (first ties, 100 moves: the `first-ties-100` row), the later ones the tie rule and the
 /// step limit that became the defaults (decision record 0004).
-pub const CHOICES: &[Choice] = &[
+pub const CHOICES: &[OpenChoice] = &[
     candidate(
         "first-ties-100",
         &["--move-ties", "first", "--step-limit", "100"],

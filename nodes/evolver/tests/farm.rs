@@ -8,7 +8,7 @@ use std::collections::BinaryHeap;
 use rc_decision::{DecisionTable, Genome, NetworkShape};
 use rc_episode::wire::instance_from_spec;
 use rc_evolver::farm::{Farm, Received};
-use rc_evolver::remote::Episode;
+use rc_evolver::remote::EpisodeKey;
 use rc_evolver::rounds::{LOOK_AHEAD, Round};
 use rc_evolver::{Config, Curriculum, Evaluation, Evolution, RunResult, Runner, StopReason};
 
@@ -56,7 +56,7 @@ const TIMEOUT_MS: u64 = 2_000;
 fn farmed(seed: u64, config: &Config, tournaments: u64, sims: &[Sim]) -> Outcome {
     let mut evolution = Evolution::new(seed, config).unwrap();
     let mut runner = Runner::for_config(config, config.episode).unwrap();
-    let mut farm: Farm<Episode, bool> = Farm::new(1, TIMEOUT_MS, 30);
+    let mut farm: Farm<EpisodeKey, bool> = Farm::new(1, TIMEOUT_MS, 30);
     for i in 0..sims.len() {
         farm.add_group(format!("/g{i}"));
     }
@@ -72,7 +72,7 @@ fn farmed(seed: u64, config: &Config, tournaments: u64, sims: &[Sim]) -> Outcome
         let mut round = Round::new(&evolution, &t, LOOK_AHEAD);
         let mut first = true;
         let solved = loop {
-            let outcome = |e: &Episode| farm.result(e).copied();
+            let outcome = |e: &EpisodeKey| farm.result(e).copied();
             let wanted = round.wanted(&evolution, &t, &outcome, tournaments);
             if let Some(s) = round.solved(&outcome) {
                 break s;
@@ -129,7 +129,7 @@ fn farmed(seed: u64, config: &Config, tournaments: u64, sims: &[Sim]) -> Outcome
                     {
                         continue;
                     }
-                    let _: Received<Episode> = farm.receive(id, solved, now);
+                    let _: Received<EpisodeKey> = farm.receive(id, solved, now);
                 }
                 _ => {
                     now = tick;

@@ -123,7 +123,7 @@ impl Described for OccupancyRules {
 
 /// Why a map message was refused.
 #[derive(Debug, Error, PartialEq)]
-pub enum MapError {
+pub enum OccupancyError {
     #[error("the map is {width} x {height} cells: it must have at least one")]
     Empty { width: u32, height: u32 },
     #[error(
@@ -202,32 +202,35 @@ fn yaw_of(q: &Quaternion) -> f64 {
 }
 
 impl MapFrame {
-    pub fn from_msg(msg: &OccupancyGrid, rules: &OccupancyRules) -> Result<MapFrame, MapError> {
+    pub fn from_msg(
+        msg: &OccupancyGrid,
+        rules: &OccupancyRules,
+    ) -> Result<MapFrame, OccupancyError> {
         let info = msg.info;
         let (width, height) = (info.width, info.height);
         if width == 0 || height == 0 {
-            return Err(MapError::Empty { width, height });
+            return Err(OccupancyError::Empty { width, height });
         }
         if width > u16::MAX as u32
             || height > u16::MAX as u32
             || width as u64 * height as u64 > MAX_CELLS
         {
-            return Err(MapError::TooLarge { width, height });
+            return Err(OccupancyError::TooLarge { width, height });
         }
         if msg.data.len() != width as usize * height as usize {
-            return Err(MapError::Length {
+            return Err(OccupancyError::Length {
                 len: msg.data.len(),
                 width,
                 height,
             });
         }
         if !(info.resolution.is_finite() && info.resolution > 0.0) {
-            return Err(MapError::Resolution(info.resolution));
+            return Err(OccupancyError::Resolution(info.resolution));
         }
         let p = info.origin.position;
         let q = info.origin.orientation;
         if ![p.x, p.y, q.x, q.y, q.z, q.w].iter().all(|v| v.is_finite()) {
-            return Err(MapError::Origin);
+            return Err(OccupancyError::Origin);
         }
         if let Some((index, &value)) = msg
             .data
@@ -235,7 +238,7 @@ impl MapFrame {
             .enumerate()
             .find(|(_, v)| !(-1..=100).contains(*v))
         {
-            return Err(MapError::Value { index, value });
+            return Err(OccupancyError::Value { index, value });
         }
         let blocked = msg.data.iter().map(|&v| rules.blocks(v)).collect();
         Ok(MapFrame {
@@ -260,9 +263,9 @@ impl MapFrame {
         &self,
         update: &OccupancyGridUpdate,
         rules: &OccupancyRules,
-    ) -> Result<MapFrame, MapError> {
+    ) -> Result<MapFrame, OccupancyError> {
         let (mw, mh) = (self.grid.width, self.grid.height);
-        let outside = MapError::UpdateOutside {
+        let outside = OccupancyError::UpdateOutside {
             x: update.x,
             y: update.y,
             width: update.width,
@@ -276,7 +279,7 @@ impl MapFrame {
         }
         let (w, h) = (update.width as usize, update.height as usize);
         if update.data.len() != w * h {
-            return Err(MapError::UpdateLength {
+            return Err(OccupancyError::UpdateLength {
                 len: update.data.len(),
                 width: update.width,
                 height: update.height,
@@ -288,7 +291,7 @@ impl MapFrame {
             .enumerate()
             .find(|(_, v)| !(-1..=100).contains(*v))
         {
-            return Err(MapError::Value { index, value });
+            return Err(OccupancyError::Value { index, value });
         }
         let mut next = self.clone();
         let (x0, y0) = (update.x as usize, update.y as usize);

@@ -229,11 +229,11 @@ fn an_update_writes_its_rectangle_and_a_bad_one_is_refused() {
     );
     assert!(matches!(
         m.with_update(&update(-1, 0, 1, 1, vec![0]), &rules),
-        Err(MapError::UpdateOutside { .. })
+        Err(OccupancyError::UpdateOutside { .. })
     ));
     assert_eq!(
         m.with_update(&update(0, 0, 2, 2, vec![0, 0, 0]), &rules),
-        Err(MapError::UpdateLength {
+        Err(OccupancyError::UpdateLength {
             len: 3,
             width: 2,
             height: 2
@@ -241,7 +241,7 @@ fn an_update_writes_its_rectangle_and_a_bad_one_is_refused() {
     );
     assert_eq!(
         m.with_update(&update(0, 0, 1, 1, vec![-2]), &rules),
-        Err(MapError::Value {
+        Err(OccupancyError::Value {
             index: 0,
             value: -2
         })
@@ -261,7 +261,7 @@ fn bad_maps_are_refused_with_the_reason() {
     m.data[3] = 101;
     assert_eq!(
         MapFrame::from_msg(&m, &rules),
-        Err(MapError::Value {
+        Err(OccupancyError::Value {
             index: 3,
             value: 101
         })
@@ -270,17 +270,17 @@ fn bad_maps_are_refused_with_the_reason() {
     m.info.resolution = f32::NAN;
     assert!(matches!(
         MapFrame::from_msg(&m, &rules),
-        Err(MapError::Resolution(_))
+        Err(OccupancyError::Resolution(_))
     ));
     let mut m = map();
     m.info.width = 70_000;
     assert!(matches!(
         MapFrame::from_msg(&m, &rules),
-        Err(MapError::TooLarge { .. })
+        Err(OccupancyError::TooLarge { .. })
     ));
     let mut m = map();
     m.info.origin.position.x = f64::INFINITY;
-    assert_eq!(MapFrame::from_msg(&m, &rules), Err(MapError::Origin));
+    assert_eq!(MapFrame::from_msg(&m, &rules), Err(OccupancyError::Origin));
 }
 
 #[test]

@@ -18,7 +18,7 @@ pub fn command(args: AnatomyArgs, command: &str) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| format!("results/anatomy/seed-{}.md", args.seed).into());
-    let request = Request {
+    let request = Report {
         seed: args.seed,
         tournaments: args.max_tournaments,
         every: args.every,
@@ -30,8 +30,8 @@ pub fn command(args: AnatomyArgs, command: &str) -> Result<()> {
     Ok(())
 }
 
-/// What the report needs from the command line.
-pub struct Request<'a> {
+/// What the report is of, from the command line.
+pub struct Report<'a> {
     pub seed: u64,
     pub tournaments: u64,
     /// Windows between census rows.
@@ -82,7 +82,7 @@ fn census_row(c: &Census, population: usize) -> String {
 }
 
 /// Runs the seed to its stopping rule or `tournaments`, and writes the report to `out`.
-pub fn write(config: &Config, r: &Request, out: &Path) -> Result<()> {
+pub fn write(config: &Config, r: &Report, out: &Path) -> Result<()> {
     let mut evolution = Evolution::new(r.seed, config)?;
     let mut runner = Runner::for_config(config, config.episode)?;
     let mut tracker = Tracker::new(&evolution);

@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, Result, bail};
 use futures::stream::{SelectAll, Stream, StreamExt};
 use rc_evolver::farm::{Farm, Health, Received};
-use rc_evolver::remote::{Episode, report_of};
+use rc_evolver::remote::{EpisodeKey, report_of};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec};
 use rc_ros::node::SuiteNode;
@@ -92,7 +92,7 @@ const SETTLE: Duration = Duration::from_millis(300);
 const NEW_ENDPOINTS: Duration = Duration::from_millis(1_000);
 
 /// The farm as the evolver node keeps it.
-pub type Results = Farm<Episode, Played>;
+pub type Results = Farm<EpisodeKey, Played>;
 
 /// Episodes over topics on every worker group.
 pub struct Remote {
@@ -300,7 +300,7 @@ impl Remote {
     pub async fn play(
         &mut self,
         fresh: bool,
-        wanted: &mut dyn FnMut(&Results) -> Option<Vec<Episode>>,
+        wanted: &mut dyn FnMut(&Results) -> Option<Vec<EpisodeKey>>,
     ) -> Result<()> {
         let mut first = true;
         let mut tick = tokio::time::interval(TICK);
@@ -496,7 +496,7 @@ impl Remote {
 
     /// Plays one episode and gives its result.
     pub async fn run(&mut self, spec: EpisodeSpec) -> Result<EpisodeResult> {
-        let key = Episode::new(spec);
+        let key = EpisodeKey::new(spec);
         self.play(false, &mut |farm| {
             farm.result(&key).is_none().then(|| vec![key.clone()])
         })

@@ -17,7 +17,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rc_decision::Genome;
 use rc_evolver::config::TOURNAMENT;
-use rc_evolver::remote::{Episode, report_of, spec_for};
+use rc_evolver::remote::{EpisodeKey, report_of, spec_for};
 use rc_evolver::rounds::{LOOK_AHEAD, Round};
 use rc_evolver::{Checkpoint, Config, Evolution, RunResult, Runner, StopReason};
 use rc_msgs::contract::Topic;
@@ -424,7 +424,7 @@ async fn evolve(
                 let mut solved = None;
                 remote
                     .play(true, &mut |farm| {
-                        let outcome = |e: &Episode| farm.result(e).map(|p| p.solved);
+                        let outcome = |e: &EpisodeKey| farm.result(e).map(|p| p.solved);
                         let wanted = round.wanted(&evolution, &t, &outcome, max_tournaments);
                         solved = round.solved(&outcome);
                         solved.is_none().then_some(wanted)
