@@ -20,7 +20,7 @@
 //! ```
 //! use rc_msgs::contract::Topic;
 //! use rc_msgs::rc::NextCell;
-//! use rc_msgs::{from_cdr, to_cdr};
+//! use rc_msgs::cdr::{from_cdr, to_cdr};
 //!
 //! // The planner's answer: its topic and type as the contract gives them...
 //! let spec = Topic::NextCell.spec();
@@ -33,7 +33,7 @@
 //! assert_eq!(bytes[..4], [0, 1, 0, 0]);
 //! assert_eq!(bytes.len(), 4 + 8 + 4 + 4 + 8 + 4 + 4 + 2 + 2);
 //! assert_eq!(from_cdr::<NextCell>(&bytes)?, answer);
-//! # Ok::<(), rc_msgs::CdrError>(())
+//! # Ok::<(), rc_msgs::cdr::CdrError>(())
 //! ```
 
 pub mod cdr;
@@ -44,23 +44,19 @@ pub mod parameters;
 pub mod rc;
 pub mod standard;
 
-pub use cdr::{CdrError, from_cdr, to_cdr};
-pub use contract::{Contract, Durability, Qos, Reliability, TopicSpec};
-pub use definitions::{MessageType, schema_text};
-
 /// A Rust type that mirrors one ROS 2 message definition.
 pub trait Message: serde::Serialize + serde::de::DeserializeOwned + Clone + Send + 'static {
-    const TYPE: MessageType;
+    const TYPE: definitions::MessageType;
 }
 
 /// Declares the ROS type of each Rust mirror.
 macro_rules! message_types {
     ($($ty:ty => $pkg:literal / $name:literal),* $(,)?) => {
         $(impl $crate::Message for $ty {
-            const TYPE: $crate::MessageType = $crate::MessageType::new($pkg, $name);
+            const TYPE: $crate::definitions::MessageType = $crate::definitions::MessageType::new($pkg, $name);
         })*
         /// The ROS types that have a Rust mirror here.
-        pub const MIRRORED: &[$crate::MessageType] = &[$($crate::MessageType::new($pkg, $name)),*];
+        pub const MIRRORED: &[$crate::definitions::MessageType] = &[$($crate::definitions::MessageType::new($pkg, $name)),*];
     };
 }
 

@@ -3,13 +3,14 @@
 //! refuse a payload, never panic or allocate what the payload only claims to hold.
 
 use proptest::prelude::*;
+use rc_msgs::Message;
+use rc_msgs::cdr::{from_cdr, to_cdr};
 use rc_msgs::rc::{
     ActivityLandscape, AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid,
     WindowStats,
 };
 use rc_msgs::standard::nav_msgs::OccupancyGrid;
 use rc_msgs::standard::rosgraph_msgs::Clock;
-use rc_msgs::{Message, from_cdr, to_cdr};
 
 /// A message type's name, a valid payload of it, and its decoder (true: decoded).
 type Sample = (&'static str, Vec<u8>, fn(&[u8]) -> bool);

@@ -5,6 +5,8 @@
 use std::path::Path;
 use std::process::Command;
 
+use rc_msgs::Message;
+use rc_msgs::cdr::to_cdr;
 use rc_msgs::rc::*;
 use rc_msgs::standard::builtin_interfaces::{Duration, Time};
 use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion, Vector3};
@@ -12,7 +14,6 @@ use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path as NavPath};
 use rc_msgs::standard::rosgraph_msgs::Clock;
 use rc_msgs::standard::std_msgs::{ColorRGBA, Header};
 use rc_msgs::standard::visualization_msgs::{Marker, MarkerArray, MeshFile, UVCoordinate};
-use rc_msgs::{Message, to_cdr};
 use serde_json::Value;
 
 fn header(sec: i32) -> Header {

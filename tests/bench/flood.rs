@@ -218,7 +218,8 @@ fn main() -> Result<()> {
     );
     let evolver_log = String::from_utf8_lossy(&evolved.stderr).into_owned()
         + &String::from_utf8_lossy(&evolved.stdout);
-    let got: rc_evolver::RunResult = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
+    let got: rc_evolver::evolution::RunResult =
+        serde_json::from_str(&std::fs::read_to_string(&out)?)?;
     let evolution_ok = got == rc_suite_tests::in_process_evolution(args.seed, args.tournaments);
     let secs = start.elapsed().as_secs_f64();
 

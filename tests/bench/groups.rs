@@ -138,8 +138,8 @@ fn main() -> Result<()> {
     let (fast, slow) = (cli.tournaments, cli.slow_tournaments);
     // What crosses the network between the evolver and a group on another host, per
     // episode: one spec and one result (the group's own traffic stays on its host).
-    let config = rc_evolver::Config::default();
-    let mut evolution = rc_evolver::Evolution::new(3, &config)?;
+    let config = rc_evolver::config::Config::default();
+    let mut evolution = rc_evolver::evolution::Evolution::new(3, &config)?;
     let t = evolution.draw();
     let spec = rc_evolver::remote::spec_for(
         0,
@@ -155,8 +155,8 @@ fn main() -> Result<()> {
     };
     println!(
         "per episode between evolver and group: a spec of {} bytes and a result of {} bytes with a 60-step path (CDR)",
-        rc_msgs::to_cdr(&spec)?.len(),
-        rc_msgs::to_cdr(&result)?.len()
+        rc_msgs::cdr::to_cdr(&spec)?.len(),
+        rc_msgs::cdr::to_cdr(&result)?.len()
     );
     let exe = std::env::current_exe()?;
     let dir = exe.parent().context("binary directory")?.to_path_buf();

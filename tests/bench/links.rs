@@ -145,7 +145,8 @@ fn run(args: &Args, domain: u16, lan: u8, fault: Fault) -> Result<Outcome> {
     } else if !status.success() {
         bail!("the evolver failed ({status}):\n{log}");
     } else {
-        let got: rc_evolver::RunResult = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
+        let got: rc_evolver::evolution::RunResult =
+            serde_json::from_str(&std::fs::read_to_string(&out)?)?;
         let same = got == rc_suite_tests::in_process_evolution(args.seed, args.tournaments);
         (
             if same { "identical" } else { "DIFFERENT" }.to_string(),

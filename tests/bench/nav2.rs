@@ -18,7 +18,7 @@ use std::time::{Duration, Instant};
 use anyhow::{Context as _, Result, bail};
 use rand::SeedableRng;
 use rc_core::{Cell, Class, Grid};
-use rc_planner::movingai::GridMap;
+use rc_planner::GridMap;
 use rc_suite_tests::Procs;
 
 const NS: &str = "/nav2_bench";
@@ -141,7 +141,7 @@ fn time_bfs(map: &GridMap, goal: Cell) -> Result<Duration> {
         .collect();
     let grid = Grid::from_cells(map.width, map.height, cells)?;
     let t = Instant::now();
-    let d = rc_planner::bfs::distances(&grid, [goal], |c| grid.get(c) != Class::Trap);
+    let d = rc_planner::distances(&grid, [goal], |c| grid.get(c) != Class::Trap);
     let elapsed = t.elapsed();
     std::hint::black_box(d);
     Ok(elapsed)

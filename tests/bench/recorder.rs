@@ -135,7 +135,7 @@ fn main() -> Result<()> {
         bag.file_name().and_then(|s| s.to_str()).unwrap_or("")
     ));
     let bytes = std::fs::read(&file).with_context(|| format!("no bag at {}", file.display()))?;
-    let info = rc_recorder::inspect::read_info(&bytes);
+    let info = rc_recorder::read_info(&bytes);
     std::fs::remove_dir_all(&bag).ok();
     let recorded = info
         .topics

@@ -13,7 +13,8 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use clap::Parser;
-use rc_evolver::{Config, Evolution, RunResult};
+use rc_evolver::config::Config;
+use rc_evolver::evolution::{Evolution, RunResult};
 use rc_suite_tests::Procs;
 
 #[derive(Parser)]

@@ -126,7 +126,8 @@ fn run(args: &Args, domain: u16, reader: Reader, fault: Fault) -> Result<Outcome
     if !status.success() {
         bail!("the evolver failed ({status}):\n{log}");
     }
-    let got: rc_evolver::RunResult = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
+    let got: rc_evolver::evolution::RunResult =
+        serde_json::from_str(&std::fs::read_to_string(&out)?)?;
     let identical = got == rc_suite_tests::in_process_evolution(args.seed, args.tournaments);
     let resent = rc_suite_tests::count_before(&log, " episodes re-sent");
     // A frozen reader, thawed, is still a working process.

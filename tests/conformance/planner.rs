@@ -38,9 +38,9 @@ use rc_core::{Cell, Class, Grid};
 use rc_episode::wire::{cells_of, class_code, object_grid};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
-use rc_ros::RosArgs;
+use rc_ros::args::RosArgs;
+use rc_ros::error::received;
 use rc_ros::node::{SuiteNode, run_main};
-use rc_ros::received;
 use rc_ros::ros2_client::{Publisher, Subscription};
 
 #[derive(Parser)]
@@ -334,7 +334,7 @@ impl Wire {
 }
 
 impl Record {
-    fn note_answer(&mut self, m: rc_ros::Result<NextCell>) {
+    fn note_answer(&mut self, m: rc_ros::error::Result<NextCell>) {
         match m {
             Ok(a) => self
                 .answers
@@ -345,7 +345,7 @@ impl Record {
         }
     }
 
-    fn note_landscape(&mut self, m: rc_ros::Result<ActivityLandscape>) {
+    fn note_landscape(&mut self, m: rc_ros::error::Result<ActivityLandscape>) {
         match m {
             Ok(l) => self
                 .landscapes

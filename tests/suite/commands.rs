@@ -203,7 +203,7 @@ fn refusal(q: &Quoted, cache: &mut BTreeMap<String, BTreeSet<String>>) -> Option
     }
     let ros = ros?;
     let words = std::iter::once(head.to_string()).chain(args[ros..].iter().map(|w| value(w)));
-    match rc_ros::RosArgs::split(words) {
+    match rc_ros::args::RosArgs::split(words) {
         Err(e) => Some(e.to_string()),
         Ok((_, parsed)) => {
             let known = parameters(head, cache);

@@ -723,3 +723,79 @@ fn the_bag_page_explains_every_message() {
         "docs/inspect-a-bag.md does not link {missing:?}"
     );
 }
+
+/// Every Rust path the docs quote (`rc_planner::LogField::resettle`, `rc_ros::throttle`)
+/// names public items of that crate: each segment after the crate is declared `pub` (or
+/// is an enum's variant) in the crate's sources (a private module is not).
+#[test]
+fn every_rust_path_the_docs_quote_is_public() {
+    let meta = rc_suite_tests::workspace_metadata();
+    let mut src = std::collections::BTreeMap::new();
+    for package in meta["packages"].as_array().expect("packages") {
+        let dir = std::path::Path::new(package["manifest_path"].as_str().expect("a path"))
+            .parent()
+            .expect("a folder")
+            .join("src");
+        let mut text = String::new();
+        let mut stack = vec![dir];
+        while let Some(d) = stack.pop() {
+            for entry in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+                let p = entry.path();
+                if p.is_dir() {
+                    stack.push(p);
+                } else if p.extension().is_some_and(|e| e == "rs") {
+                    text += &std::fs::read_to_string(&p).expect("a source file");
+                    text += "\n";
+                }
+            }
+        }
+        let name = package["name"].as_str().expect("a name").replace('-', "_");
+        src.insert(name, text);
+    }
+    let declared = |text: &str, seg: &str| {
+        text.lines().any(|l| {
+            let t = l.trim_start();
+            let words: Vec<&str> = t
+                .split(|c: char| !c.is_alphanumeric() && c != '_')
+                .collect();
+            (t.starts_with("pub ")
+                && [
+                    "mod", "struct", "enum", "fn", "trait", "type", "const", "static",
+                ]
+                .iter()
+                .any(|k| t.contains(&format!(" {k} {seg}"))))
+                || (words.first() == Some(&seg)
+                    && l.starts_with("    ")
+                    && !l.starts_with("        ")
+                    && t[seg.len()..].starts_with([',', ' ', '(', '{']))
+        })
+    };
+    let mut bad = Vec::new();
+    for page in rc_suite_tests::documents() {
+        let text = std::fs::read_to_string(format!("{ROOT}/{}", page.display())).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            for span in line.split('`').skip(1).step_by(2) {
+                let path = span.trim_end_matches("()");
+                let mut segs = path.split("::");
+                let Some(krate) = segs.next() else { continue };
+                let Some(code) = src.get(krate) else { continue };
+                // DDS type names (`rc_msgs::msg::dds_::AnimatState_`) are not Rust paths.
+                if path.contains("::dds_::")
+                    || path.contains(|c: char| !c.is_alphanumeric() && c != '_' && c != ':')
+                {
+                    continue;
+                }
+                for seg in segs {
+                    if !declared(code, seg) {
+                        bad.push(format!("{}:{}: {path} ({seg})", page.display(), n + 1));
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "Rust paths in the docs that name no public item: {bad:?}"
+    );
+}

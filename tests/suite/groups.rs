@@ -4,7 +4,7 @@
 
 use std::time::Duration;
 
-use rc_evolver::RunResult;
+use rc_evolver::evolution::RunResult;
 use rc_suite_tests::{Hosts, Procs, in_process_evolution};
 
 const MINUTE: Duration = Duration::from_secs(60);
@@ -285,7 +285,7 @@ fn suite_sh_starts_groups_and_the_bag_keeps_each_groups_episodes_apart() {
         text.contains("2 worker groups in /groups/g1 ... /groups/g2"),
         "{text}"
     );
-    let mut want = rc_evolver::Evolution::new(3, &rc_evolver::Config::default())
+    let mut want = rc_evolver::evolution::Evolution::new(3, &rc_evolver::config::Config::default())
         .unwrap()
         .run(8, &mut |_| {})
         .unwrap();

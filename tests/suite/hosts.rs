@@ -167,7 +167,7 @@ fn the_suite_split_over_three_hosts_plays_as_in_process() {
         .args(["--ros-args", "-p", "expect_nodes:=4"])
         .args(rc_suite_tests::SMALL_CONFIG_PARAMETERS);
     let evolved = p.run_ok("evolver evolve", hosts.on(2, &cmd), 2 * MINUTE);
-    let got: rc_evolver::RunResult =
+    let got: rc_evolver::evolution::RunResult =
         serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
     assert_eq!(got, rc_suite_tests::in_process_evolution(5, 8));
     let status = p.terminate("recorder", MINUTE);
@@ -178,7 +178,7 @@ fn the_suite_split_over_three_hosts_plays_as_in_process() {
     );
     let bytes = std::fs::read(bag.join("bag_0.mcap")).unwrap();
     let (mut specs, mut results) = (0, 0);
-    let info = rc_recorder::inspect::for_each_message(&bytes, |topic, _, _, _| match topic {
+    let info = rc_recorder::for_each_message(&bytes, |topic, _, _, _| match topic {
         "/episode/spec" => specs += 1,
         "/episode/result" => results += 1,
         _ => {}

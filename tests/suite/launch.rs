@@ -108,7 +108,7 @@ fn binaries(cmds: &[String], ns: &str) -> Vec<String> {
             let words: Vec<String> = cmd.split_whitespace().map(String::from).collect();
             let name = words[0].rsplit('/').next().unwrap().to_string();
             bin(&name); // built by this workspace
-            let (own, ros) = rc_ros::RosArgs::split(words.clone()).unwrap();
+            let (own, ros) = rc_ros::args::RosArgs::split(words.clone()).unwrap();
             assert_eq!(ros.namespace.as_deref(), Some(ns), "{cmd}");
             assert_eq!(own[0], words[0]);
             name
@@ -118,7 +118,7 @@ fn binaries(cmds: &[String], ns: &str) -> Vec<String> {
 
 fn params(cmd: &str) -> Vec<(String, String)> {
     let words = cmd.split_whitespace().map(String::from);
-    rc_ros::RosArgs::split(words).unwrap().1.params
+    rc_ros::args::RosArgs::split(words).unwrap().1.params
 }
 
 #[test]

@@ -309,3 +309,41 @@ fn no_two_public_types_share_a_name() {
         "public types that share a name: {shared:?}"
     );
 }
+
+/// One public path per item: a crate either makes a module public or re-exports its
+/// items at the root, never both (`pub mod x;` with `pub use x::...;` gives each item
+/// two names).
+#[test]
+fn each_item_has_one_public_path() {
+    let root = std::path::Path::new(rc_suite_tests::ROOT);
+    let mut libs = vec![root.join("msgs/src/lib.rs")];
+    for entry in std::fs::read_dir(root.join("nodes"))
+        .expect("nodes/")
+        .flatten()
+    {
+        libs.push(entry.path().join("src/lib.rs"));
+    }
+    let mut twice = Vec::new();
+    for lib in libs.iter().filter(|l| l.is_file()) {
+        let text = std::fs::read_to_string(lib).expect("a lib.rs");
+        for line in text.lines() {
+            let Some(name) = line
+                .strip_prefix("pub mod ")
+                .and_then(|l| l.strip_suffix(';'))
+            else {
+                continue;
+            };
+            if text
+                .lines()
+                .any(|l| l.starts_with(&format!("pub use {name}::")))
+            {
+                twice.push(format!("{}: {name}", lib.display()));
+            }
+        }
+    }
+    assert!(libs.len() > 8, "found only {} libraries", libs.len());
+    assert!(
+        twice.is_empty(),
+        "public modules whose items are also re-exported: {twice:?}"
+    );
+}

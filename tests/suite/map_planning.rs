@@ -18,10 +18,11 @@ use rc_msgs::standard::nav2_msgs::{
 };
 use rc_msgs::standard::std_msgs::Header;
 use rc_planner::PlannerKind;
-use rc_planner::occupancy::{MapFrame, OccupancyRules};
+use rc_planner::{MapFrame, OccupancyRules};
 use rc_ros::action::{Client, Wire};
+use rc_ros::args::RosArgs;
+use rc_ros::node::SuiteNode;
 use rc_ros::ros2_client::Publisher;
-use rc_ros::{RosArgs, SuiteNode};
 use rc_suite_tests::Procs;
 use rc_suite_tests::maps::{cell_pose as at, map_json, map_plan, path_json, random_map, xy};
 
@@ -840,7 +841,7 @@ fn rclpy_serves_maps_and_calls_nav2s_action() {
     let small_plan = small_plan.path;
     let big_plan = planned_on(&big, PlannerKind::Wavefront, &s1, &g1).unwrap();
     // The result does not fit one datagram: RustDDS fragments it.
-    let bytes = rc_msgs::to_cdr(&big_plan).unwrap().len();
+    let bytes = rc_msgs::cdr::to_cdr(&big_plan).unwrap().len();
     assert!(bytes > 65_536, "{bytes} bytes");
     let action = r["action"].as_array().unwrap();
     assert_eq!(action.len(), 2);

@@ -196,17 +196,17 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
     let mut decisions: HashMap<(u64, u32), Decision> = HashMap::new();
     let mut moves: HashMap<(u64, u32), NextCell> = HashMap::new();
     let mut results: Vec<EpisodeResult> = Vec::new();
-    let info = rc_recorder::inspect::for_each_message(&bytes, |_, ty, _, cdr| match ty {
-        "rc_msgs/msg/EpisodeSpec" => specs.push(rc_msgs::from_cdr(cdr).unwrap()),
+    let info = rc_recorder::for_each_message(&bytes, |_, ty, _, cdr| match ty {
+        "rc_msgs/msg/EpisodeSpec" => specs.push(rc_msgs::cdr::from_cdr(cdr).unwrap()),
         "rc_msgs/msg/Decision" => {
-            let d: Decision = rc_msgs::from_cdr(cdr).unwrap();
+            let d: Decision = rc_msgs::cdr::from_cdr(cdr).unwrap();
             decisions.insert((d.episode_id, d.seq), d);
         }
         "rc_msgs/msg/NextCell" => {
-            let n: NextCell = rc_msgs::from_cdr(cdr).unwrap();
+            let n: NextCell = rc_msgs::cdr::from_cdr(cdr).unwrap();
             moves.insert((n.episode_id, n.seq), n);
         }
-        "rc_msgs/msg/EpisodeResult" => results.push(rc_msgs::from_cdr(cdr).unwrap()),
+        "rc_msgs/msg/EpisodeResult" => results.push(rc_msgs::cdr::from_cdr(cdr).unwrap()),
         _ => {}
     });
     assert!(info.stopped.is_none());
@@ -295,7 +295,7 @@ fn bag_play_republishes_the_sample_and_a_recorder_gets_it_all_back() {
             .map(|e| e.unwrap().path())
             .find(|p| p.extension().is_some_and(|x| x == "mcap"))
             .unwrap();
-        let info = rc_recorder::inspect::read_info(&std::fs::read(file).unwrap());
+        let info = rc_recorder::read_info(&std::fs::read(file).unwrap());
         info.topics
             .into_iter()
             .filter(|t| t.name != "/rosout" && t.messages > 0)
@@ -368,16 +368,16 @@ fn the_foxglove_layout_shows_what_the_sample_holds() {
     let mut types = BTreeMap::new();
     let mut frames = BTreeMap::<String, BTreeSet<String>>::new();
     let mut grid_size = BTreeSet::new();
-    rc_recorder::inspect::for_each_message(&bytes, |topic, ty, _, cdr| {
+    rc_recorder::for_each_message(&bytes, |topic, ty, _, cdr| {
         types.insert(topic.to_string(), ty.to_string());
         let frame = match ty {
             "nav_msgs/msg/OccupancyGrid" => {
-                let g: OccupancyGrid = rc_msgs::from_cdr(cdr).unwrap();
+                let g: OccupancyGrid = rc_msgs::cdr::from_cdr(cdr).unwrap();
                 grid_size.insert((g.info.width, g.info.height, g.info.resolution.to_bits()));
                 g.header.frame_id
             }
             "visualization_msgs/msg/MarkerArray" => {
-                let m: MarkerArray = rc_msgs::from_cdr(cdr).unwrap();
+                let m: MarkerArray = rc_msgs::cdr::from_cdr(cdr).unwrap();
                 m.markers
                     .into_iter()
                     .map(|m| m.header.frame_id)

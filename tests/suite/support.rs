@@ -363,13 +363,13 @@ pub fn demo_in_process(
     planner: rc_planner::PlannerKind,
 ) -> Vec<(
     rc_world::MapKind,
-    rc_evolver::EpisodeReport,
+    rc_evolver::runner::EpisodeReport,
     Vec<rc_core::Cell>,
 )> {
     use rand::SeedableRng;
     use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
     let c = MapConfig::default();
-    let mut runner = rc_evolver::Runner::with_planner(
+    let mut runner = rc_evolver::runner::Runner::with_planner(
         planner,
         c.width,
         c.height,
@@ -416,8 +416,8 @@ pub fn path_pairs(episode: &serde_json::Value) -> serde_json::Value {
 
 /// The evolver's configuration with small windows (4 tournaments, solved at 10), so that a
 /// few tournaments make several windows.
-pub fn small_config() -> rc_evolver::Config {
-    let mut c = rc_evolver::Config::default();
+pub fn small_config() -> rc_evolver::config::Config {
+    let mut c = rc_evolver::config::Config::default();
     c.ga.window = 4;
     c.ga.solved_threshold = 10;
     c
@@ -453,8 +453,8 @@ pub fn evolve_over_topics(
 
 /// The in-process run of `seed` with [`small_config`] for `tournaments`, its settle
 /// counters zeroed (the nodes' settles are not the evolver's to count).
-pub fn in_process_evolution(seed: u64, tournaments: u64) -> rc_evolver::RunResult {
-    let mut e = rc_evolver::Evolution::new(seed, &small_config()).unwrap();
+pub fn in_process_evolution(seed: u64, tournaments: u64) -> rc_evolver::evolution::RunResult {
+    let mut e = rc_evolver::evolution::Evolution::new(seed, &small_config()).unwrap();
     let mut r = e.run(tournaments, &mut |_| {}).unwrap();
     (r.settles, r.settle_sweeps) = (0, 0);
     r

@@ -6,7 +6,8 @@ use std::time::Duration;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_decision::Genome;
-use rc_evolver::{Config, Evolution, RunResult};
+use rc_evolver::config::Config;
+use rc_evolver::evolution::{Evolution, RunResult};
 use rc_suite_tests::{Procs, in_process_evolution, small_config};
 use serde_json::Value;
 

@@ -17,10 +17,10 @@
 
 #![warn(missing_docs)]
 
-pub mod animat;
-pub mod grid;
-pub mod iota;
+mod animat;
+mod grid;
+mod iota;
 
-pub use animat::{Action, Percept};
-pub use grid::{Cell, Class, Grid, GridError, NEIGHBOURS};
-pub use iota::{ClassIota, Iota};
+pub use animat::*;
+pub use grid::*;
+pub use iota::*;

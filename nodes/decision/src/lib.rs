@@ -2,8 +2,8 @@
 //! from the animat's state to the iota values of the four object classes and the
 //! pick-up/put-down action.
 //!
-//! - [`genome`]: the weights, laid out as one chromosome per neuron.
-//! - [`network`]: the forward pass and the 10-entry decision table it reduces to.
+//! - [`Genome`]: the weights, laid out as one chromosome per neuron.
+//! - [`DecisionTable`]: the forward pass and the 10-entry decision table it reduces to.
 //!
 //! The decision node's side of the lockstep protocol is `rc_episode`'s.
 //!
@@ -22,8 +22,8 @@
 //! # Ok::<(), rc_decision::GenomeError>(())
 //! ```
 
-pub mod genome;
-pub mod network;
+mod genome;
+mod network;
 
-pub use genome::{Genome, GenomeError, NetworkShape};
-pub use network::{Choice, DecisionTable, INPUTS, OUTPUTS};
+pub use genome::*;
+pub use network::*;

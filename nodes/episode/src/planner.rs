@@ -30,7 +30,7 @@ pub struct PlannerSettings {
     pub method: PlannerKind,
     pub shunting: ShuntingParams,
     /// How a `map`'s occupancy values become obstacles (`-p grid.occupied:=50`).
-    pub grid: rc_planner::occupancy::OccupancyRules,
+    pub grid: rc_planner::OccupancyRules,
     /// Publish each landscape also as a standard grid ([`landscape_grid`]), for viewers;
     /// off, an evolution over topics sends a message less per move.
     pub viewer_topics: bool,
@@ -44,7 +44,7 @@ impl Default for PlannerSettings {
         PlannerSettings {
             method: PlannerKind::default(),
             shunting: ShuntingParams::default(),
-            grid: rc_planner::occupancy::OccupancyRules::default(),
+            grid: rc_planner::OccupancyRules::default(),
             viewer_topics: true,
             answer_delay_ms: 0,
         }
@@ -58,7 +58,7 @@ impl Described for PlannerSettings {
             "The planner that answers: shunting (the paper's field) or wavefront (exact path lengths).",
         )])
         .chain(nested::<ShuntingParams>("shunting"))
-        .chain(nested::<rc_planner::occupancy::OccupancyRules>("grid"))
+        .chain(nested::<rc_planner::OccupancyRules>("grid"))
         .chain(leaves(&[
             (
                 "viewer_topics",

@@ -8,9 +8,9 @@ use rc_msgs::rc::{EpisodeEvent, EpisodeResult, EpisodeSpec, ObjectGrid};
 use thiserror::Error;
 
 use rc_core::{Cell, Class, Grid};
-use rc_world::maps::Wall;
+
 use rc_world::{Event, Outcome};
-use rc_world::{Instance, MapConfig, MapError, MapKind, WallTrigger};
+use rc_world::{Instance, MapConfig, MapError, MapKind, Wall, WallTrigger};
 
 #[derive(Debug, Error, PartialEq)]
 pub enum WireError {

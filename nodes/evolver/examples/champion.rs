@@ -7,8 +7,9 @@ use std::collections::BTreeMap;
 
 use rand::Rng;
 use rc_decision::{DecisionTable, Genome};
+use rc_evolver::config::Config;
+use rc_evolver::runner::Runner;
 use rc_evolver::streams::{Purpose, stream};
-use rc_evolver::{Config, Runner};
 use rc_world::{EpisodeRules, Instance, MapKind};
 
 fn main() {
@@ -20,7 +21,7 @@ fn main() {
     } else {
         #[derive(serde::Deserialize)]
         struct Runs {
-            runs: Vec<rc_evolver::RunResult>,
+            runs: Vec<rc_evolver::evolution::RunResult>,
         }
         let path = args.first().expect(usage);
         let seed: u64 = args.get(1).and_then(|a| a.parse().ok()).expect(usage);

@@ -5,9 +5,10 @@ use std::time::Instant;
 
 use rc_core::Cell;
 use rc_decision::{DecisionTable, Genome};
+use rc_evolver::config::Config;
 use rc_evolver::ga::random_genome;
+use rc_evolver::runner::Runner;
 use rc_evolver::streams::{Purpose, stream};
-use rc_evolver::{Config, Runner};
 use rc_planner::ShuntingParams;
 use rc_world::{Instance, MapKind};
 

@@ -286,7 +286,7 @@ pub fn describe(d: &Choice) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Config;
+    use crate::config::Config;
 
     #[test]
     fn every_decision_is_listed_once() {

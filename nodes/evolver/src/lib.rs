@@ -22,7 +22,8 @@
 //! - [`rounds`]: a tournament's episodes as that work, and the next one's played ahead.
 //!
 //! ```
-//! use rc_evolver::{Config, evolve};
+//! use rc_evolver::config::Config;
+//! use rc_evolver::evolution::evolve;
 //!
 //! // Twenty tournaments of the paper's GA from seed 3, twice: same seed, same run.
 //! let config = Config::default();
@@ -47,12 +48,3 @@ pub mod strategy;
 pub mod streams;
 pub mod study;
 pub mod table1;
-
-pub use config::{Config, ConfigError, Curriculum, Evaluation, GaParams, Ties};
-pub use evolution::{
-    Applied, Checkpoint, Evolution, Progress, ResumeError, RunError, RunResult, StopReason,
-    Tournament, evolve,
-};
-pub use plan::{Outcomes, TournamentPlan};
-pub use runner::{EpisodeReport, Runner};
-pub use stats::{MapSummary, Summary, Window};

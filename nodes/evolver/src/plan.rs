@@ -64,7 +64,10 @@ mod tests {
     };
 
     /// The in-process evaluation's loop, written out: one episode after another.
-    fn in_order(plan: TournamentPlan, outcome: &[[bool; 3]; TOURNAMENT]) -> [[bool; 3]; TOURNAMENT] {
+    fn in_order(
+        plan: TournamentPlan,
+        outcome: &[[bool; 3]; TOURNAMENT],
+    ) -> [[bool; 3]; TOURNAMENT] {
         let mut solved = [[false; 3]; TOURNAMENT];
         for (c, row) in outcome.iter().enumerate() {
             for m in 0..plan.maps {

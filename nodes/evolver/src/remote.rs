@@ -83,7 +83,7 @@ impl EpisodeKey {
             header: Default::default(),
             ..spec
         };
-        let bytes = rc_msgs::to_cdr(&spec)
+        let bytes = rc_msgs::cdr::to_cdr(&spec)
             .expect("an EpisodeSpec always encodes")
             .into();
         EpisodeKey {

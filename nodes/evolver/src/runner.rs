@@ -97,7 +97,10 @@ impl Runner {
     }
 
     /// A runner for `config`'s grid, planner and parameters, under `rules`.
-    pub fn for_config(config: &crate::Config, rules: EpisodeRules) -> Result<Runner, ParamError> {
+    pub fn for_config(
+        config: &crate::config::Config,
+        rules: EpisodeRules,
+    ) -> Result<Runner, ParamError> {
         let m = &config.map;
         Runner::with_planner(config.planner, m.width, m.height, config.shunting, rules)
     }

@@ -1,9 +1,9 @@
 //! The steady-state GA end to end: determinism, tournaments, windows and the stopping rule.
 
 use rc_decision::{Genome, NetworkShape};
-use rc_evolver::{
-    Checkpoint, Config, Curriculum, Evaluation, Evolution, Runner, StopReason, Ties, evolve,
-};
+use rc_evolver::config::{Config, Curriculum, Evaluation, Ties};
+use rc_evolver::evolution::{Checkpoint, Evolution, StopReason, evolve};
+use rc_evolver::runner::Runner;
 
 fn config() -> Config {
     Config::default()

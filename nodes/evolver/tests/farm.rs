@@ -7,10 +7,12 @@ use std::collections::BinaryHeap;
 
 use rc_decision::{DecisionTable, Genome, NetworkShape};
 use rc_episode::wire::instance_from_spec;
+use rc_evolver::config::{Config, Curriculum, Evaluation};
+use rc_evolver::evolution::{Evolution, RunResult, StopReason};
 use rc_evolver::farm::{Farm, Received};
 use rc_evolver::remote::EpisodeKey;
 use rc_evolver::rounds::{LOOK_AHEAD, Round};
-use rc_evolver::{Config, Curriculum, Evaluation, Evolution, RunResult, Runner, StopReason};
+use rc_evolver::runner::Runner;
 
 /// One simulated worker group.
 #[derive(Clone, Copy, Default)]

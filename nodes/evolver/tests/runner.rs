@@ -3,8 +3,9 @@
 
 use rc_core::{Cell, Grid};
 use rc_decision::{DecisionTable, Genome, NetworkShape};
+use rc_evolver::config::Config;
+use rc_evolver::runner::Runner;
 use rc_evolver::streams::{Purpose, stream};
-use rc_evolver::{Config, Runner};
 use rc_planner::{MoveTies, Plateau, ShuntingParams};
 use rc_world::{EpisodeRules, Event, Instance, MapConfig, MapKind, Outcome};
 

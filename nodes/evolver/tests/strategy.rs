@@ -5,7 +5,7 @@
 use rc_core::{Action, Class, Percept};
 use rc_core::{ClassIota, Iota};
 use rc_decision::{Choice, DecisionTable, Genome};
-use rc_evolver::Runner;
+use rc_evolver::runner::Runner;
 use rc_evolver::strategy::{Strategy, classify};
 use rc_world::{EpisodeRules, MapConfig};
 

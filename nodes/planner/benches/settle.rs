@@ -12,7 +12,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_core::Cell;
 use rc_core::{ClassIota, Iota};
-use rc_planner::{Inputs, Shunting, ShuntingParams, bfs};
+use rc_planner::{Inputs, Shunting, ShuntingParams, distances};
 use rc_world::{Instance, MapConfig, MapKind};
 
 struct Case {
@@ -51,7 +51,7 @@ fn cases(net: &Shunting) -> Vec<Case> {
 
 fn bfs_map(case: &Case) -> Vec<u32> {
     let g = &case.instance.grid;
-    bfs::distances(g, case.targets.iter().copied(), |c| {
+    distances(g, case.targets.iter().copied(), |c| {
         case.iota.get(g.get(c)) != Iota::Negative
     })
 }

@@ -10,8 +10,8 @@
 use std::time::{Duration, Instant};
 
 use rc_core::Cell;
-use rc_planner::movingai::GridMap;
-use rc_planner::route::GoalField;
+use rc_planner::GoalField;
+use rc_planner::GridMap;
 use rc_planner::{Corners, PlannerKind, ShuntingParams};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -5,20 +5,20 @@
 //! dx_i/dt = -A x_i + I_i + sum_{j in 8-neighbourhood(i)} w_ij [x_j]^+
 //! ```
 //!
-//! - [`params`]: A, E, the weight rule and the convergence rule, validated so that a
+//! - [`ShuntingParams`]: A, E, the weight rule and the convergence rule, validated so that a
 //!   setting whose activity would diverge is refused with the reason.
-//! - [`field`]: the landscape: settling to the steady state and integrating in time.
-//! - [`logfield`]: the same steady state as log-activities, for grids of any size.
-//! - [`ascent`]: gradient ascent, with the tie and plateau rules and the episode's tie
+//! - [`Shunting`]: the landscape: settling to the steady state and integrating in time.
+//! - [`LogField`]: the same steady state as log-activities, for grids of any size.
+//! - [`next_cell`]: gradient ascent, with the tie and plateau rules and the episode's tie
 //!   stream.
-//! - [`wavefront`]: a second planner (exact path lengths) with the same contract.
-//! - [`planner`]: one type for either planner.
-//! - [`route`]: start-to-goal paths on a general grid, by the field or a wavefront.
-//! - [`movingai`]: the Moving AI `.map`/`.scen` formats and a map and scenario generator.
-//! - [`occupancy`]: planning on a ROS map between two poses (topics and nav2's action).
-//! - [`bfs`]: a breadth-first distance map, the reference the field is measured against.
-//! - [`corners`]: whether diagonal steps may cut corners (the animat's) or not (a robot's).
-//! - [`worklist`]: sweeps over only the cells that may still change (warm re-settles).
+//! - [`Wavefront`]: a second planner (exact path lengths) with the same contract.
+//! - [`Planner`]: one type for either planner.
+//! - [`GoalField`]: start-to-goal paths on a general grid, by the field or a wavefront.
+//! - [`GridMap`]: the Moving AI `.map`/`.scen` formats and a map and scenario generator.
+//! - [`MapFrame`]: planning on a ROS map between two poses (topics and nav2's action).
+//! - [`distances`]: a breadth-first distance map, the reference the field is measured against.
+//! - [`Corners`]: whether diagonal steps may cut corners (the animat's) or not (a robot's).
+//! - [`Dirty`]: sweeps over only the cells that may still change (warm re-settles).
 //!
 //! The planner node's side of the lockstep protocol is `rc_episode`'s.
 //!
@@ -41,26 +41,32 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-pub mod ascent;
-pub mod bfs;
-pub mod corners;
-pub mod field;
+mod ascent;
+mod bfs;
+mod corners;
+mod field;
 mod levels;
-pub mod logfield;
-pub mod movingai;
-pub mod occupancy;
-pub mod params;
-pub mod planner;
-pub mod route;
+mod logfield;
+mod movingai;
+mod occupancy;
+mod params;
+mod planner;
+mod route;
 mod scaled;
-pub mod shortcut;
-pub mod wavefront;
-pub mod worklist;
+mod shortcut;
+mod wavefront;
+mod worklist;
 
-pub use ascent::{next_cell, tie_draw};
-pub use corners::Corners;
-pub use field::{Inputs, Landscape, Settle, Shunting, Sign, class_signs};
-pub use logfield::{Activity, LogField, LogSettle};
-pub use params::{MoveTies, ParamError, Plateau, ShuntingParams, WeightRule, ZeroIota};
-pub use planner::{Planner, PlannerKind};
-pub use wavefront::Wavefront;
+pub use ascent::*;
+pub use bfs::*;
+pub use corners::*;
+pub use field::*;
+pub use logfield::*;
+pub use movingai::*;
+pub use occupancy::*;
+pub use params::*;
+pub use planner::*;
+pub use route::*;
+pub use shortcut::*;
+pub use wavefront::*;
+pub use worklist::*;

@@ -81,7 +81,7 @@ pub struct ShuntingParams {
     pub plateau: Plateau,
     pub move_ties: MoveTies,
     /// Gradient ascent treats two activities as tied unless they differ by more than
-    /// this fraction of the larger magnitude (see [`crate::ascent`]). It must be well
+    /// this fraction of the larger magnitude (see [`crate::next_cell`]). It must be well
     /// above `tolerance`, the settle's own error.
     pub tie_tolerance: f64,
     pub zero_iota: ZeroIota,

@@ -16,7 +16,7 @@ pub enum PlannerKind {
     #[default]
     Shunting,
     /// Gradient ascent on `1 / (1 + path length)` to the nearest target (Dijkstra):
-    /// optimal paths, the same iota semantics ([`crate::wavefront`]).
+    /// optimal paths, the same iota semantics ([`crate::Wavefront`]).
     Wavefront,
 }
 

@@ -8,7 +8,7 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rc_core::Cell;
-use rc_planner::bfs::octile_distances;
+use rc_planner::octile_distances;
 use rc_planner::{LogField, ShuntingParams, Sign};
 
 /// A random map of `size` x `size` with `density` obstacles, the two corners free.

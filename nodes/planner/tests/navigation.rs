@@ -6,7 +6,8 @@ use rand_chacha::ChaCha8Rng;
 use rc_core::{Cell, Class, Grid};
 use rc_core::{ClassIota, Iota};
 use rc_planner::{
-    Landscape, MoveTies, Plateau, Shunting, ShuntingParams, WeightRule, bfs, next_cell, tie_draw,
+    Landscape, MoveTies, Plateau, Shunting, ShuntingParams, WeightRule, distances, next_cell,
+    tie_draw,
 };
 use rc_world::{Instance, MapConfig, MapKind};
 
@@ -57,7 +58,7 @@ fn find(grid: &Grid, class: Class) -> Vec<Cell> {
 
 /// Moves of a breadth-first shortest path from `start` to the resource, avoiding traps.
 fn bfs_moves(grid: &Grid, start: Cell) -> u32 {
-    let d = bfs::distances(grid, find(grid, Class::Resource), |c| {
+    let d = distances(grid, find(grid, Class::Resource), |c| {
         grid.get(c) != Class::Trap
     });
     d[grid.index(start)]
@@ -211,7 +212,7 @@ fn fig2_b_no_activity_crosses_the_river_and_the_animat_heads_for_the_nearest_sto
         // Gradient ascent goes to a nearest stone, by a shortest path.
         let stones = find(&i.grid, Class::Stone);
         let passable = |c: Cell| !matches!(i.grid.get(c), Class::Water | Class::Trap);
-        let d = bfs::distances(&i.grid, [i.start], passable);
+        let d = distances(&i.grid, [i.start], passable);
         let nearest = stones.iter().map(|&s| d[i.grid.index(s)]).min().unwrap();
         let path = ascend(&i.grid, &b, ShuntingParams::default(), i.start, |c| {
             stones.contains(&c)

@@ -6,7 +6,7 @@ use std::io::{Seek, Write};
 
 use mcap::records::Record;
 use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
-use rc_msgs::from_cdr;
+use rc_msgs::cdr::from_cdr;
 use rc_msgs::rc::EpisodeResult;
 
 use crate::metadata::BagMetadata;

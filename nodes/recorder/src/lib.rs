@@ -8,8 +8,8 @@
 //! (version 8, QoS as numbers: the newest that Humble reads).
 //!
 //! [`BagWriter`] writes into any `Write + Seek`; where the bytes go and what time it is
-//! are the caller's. [`inspect`] reads a bag back (`bag info`) and salvages a damaged one;
-//! [`metadata`] is `metadata.yaml`.
+//! are the caller's. [`read_info`] reads a bag back (`bag info`), [`salvage`] a damaged one;
+//! [`BagMetadata`] is `metadata.yaml`.
 //!
 //! ```
 //! use rc_msgs::contract::Topic;
@@ -19,20 +19,21 @@
 //! let mut bag = BagWriter::new(std::io::Cursor::new(Vec::new()), "demo_0.mcap")?;
 //! let spec = Topic::NextCell.spec();
 //! let topic = bag.add_topic("/planner/next_cell", &spec.type_name, spec.qos)?;
-//! let cdr = rc_msgs::to_cdr(&NextCell { episode_id: 1, x: 2, ..NextCell::default() })?;
+//! let cdr = rc_msgs::cdr::to_cdr(&NextCell { episode_id: 1, x: 2, ..NextCell::default() })?;
 //! bag.write(topic, 1_000, 1_000, &cdr)?;
 //! let (metadata, file) = bag.finish()?;
 //! assert_eq!(metadata.message_count(), 1);
 //!
-//! let info = rc_recorder::inspect::read_info(file.get_ref());
+//! let info = rc_recorder::read_info(file.get_ref());
 //! assert_eq!(info.messages, 1);
 //! assert_eq!(info.topics[0].type_name, "rc_msgs/msg/NextCell");
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-pub mod inspect;
-pub mod metadata;
-pub mod writer;
+mod inspect;
+mod metadata;
+mod writer;
 
-pub use metadata::{BagMetadata, TopicRecord, offered_qos_yaml};
-pub use writer::{BagError, BagWriter, TopicId};
+pub use inspect::*;
+pub use metadata::*;
+pub use writer::*;

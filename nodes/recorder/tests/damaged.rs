@@ -8,7 +8,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use rc_recorder::inspect::{for_each_message, salvage};
+use rc_recorder::{for_each_message, salvage};
 
 fn sample() -> Vec<u8> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../bags/sample");

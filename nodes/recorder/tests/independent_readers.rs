@@ -6,11 +6,12 @@ use std::fs::File;
 use std::path::Path;
 use std::process::Command;
 
+use rc_msgs::Message;
+use rc_msgs::cdr::to_cdr;
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{AnimatState, EpisodeResult, ObjectGrid};
 use rc_msgs::standard::nav_msgs::OccupancyGrid;
 use rc_msgs::standard::visualization_msgs::{Marker, MarkerArray};
-use rc_msgs::{Message, to_cdr};
 use rc_recorder::BagWriter;
 use serde_json::Value;
 

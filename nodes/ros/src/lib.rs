@@ -14,7 +14,7 @@
 //! refused messages from flooding the logs, and [`error`] says what went wrong.
 //!
 //! ```
-//! use rc_ros::RosArgs;
+//! use rc_ros::args::RosArgs;
 //!
 //! // A command line as `ros2 run` passes it: the node's own options, then ROS's.
 //! let line = "planner_node --print-parameters --ros-args -r __ns:=/robot1 -p method:=wavefront";
@@ -24,7 +24,7 @@
 //! assert_eq!(ros.params, [("method".to_string(), "wavefront".to_string())]);
 //! // The contract's relative names, resolved in that namespace.
 //! assert_eq!(rc_ros::names::resolve("/robot1", "planner/next_cell", &ros.remaps), "/robot1/planner/next_cell");
-//! # Ok::<(), rc_ros::ArgsError>(())
+//! # Ok::<(), rc_ros::args::ArgsError>(())
 //! ```
 
 pub use ros2_client;
@@ -39,7 +39,3 @@ pub mod raw;
 pub mod security;
 pub mod settings;
 pub mod throttle;
-
-pub use args::{ArgsError, RosArgs};
-pub use error::{Error, Inbound, Result, received};
-pub use node::{SuiteNode, shutdown_signal};

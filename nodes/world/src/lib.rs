@@ -6,8 +6,8 @@
 //! The vocabulary it shares with the decision network and the planner (classes, cells,
 //! grids, percepts, actions) is `rc_core`'s.
 //!
-//! - [`maps`]: the three training maps and the Fig. 5 map, and seeded instances of them.
-//! - [`episode`]: the episode rules as a state machine driven by decisions and moves,
+//! - [`Instance`]: the three training maps and the Fig. 5 map, and seeded instances of them.
+//! - [`Episode`]: the episode rules as a state machine driven by decisions and moves,
 //!   so the in-process runner and the world node apply exactly the same rules.
 //!
 //! The world's types on the wire and the world node's side of the lockstep protocol are
@@ -34,8 +34,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-pub mod episode;
-pub mod maps;
+mod episode;
+mod maps;
 
-pub use episode::{Episode, EpisodeError, EpisodeRules, Event, Outcome, Phase, Request, StepOrder};
-pub use maps::{Instance, MapConfig, MapError, MapKind, WallConfig, WallTrigger};
+pub use episode::*;
+pub use maps::*;

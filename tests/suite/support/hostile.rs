@@ -297,7 +297,7 @@ fn ids<M: Message + Clone>(
 
 /// A well-formed spec: a random genome on a map 3 instance.
 fn spec(id: u64, rng: &mut ChaCha8Rng) -> EpisodeSpec {
-    let config = rc_evolver::Config::default();
+    let config = rc_evolver::config::Config::default();
     let genome = rc_evolver::ga::random_genome(config.network, &config.ga, rng);
     let instance = rc_world::Instance::generate(rc_world::MapKind::Wide, &config.map, rng)
         .expect("default maps generate");

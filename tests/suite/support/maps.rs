@@ -7,8 +7,8 @@ use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, Quaternion};
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
 use rc_msgs::standard::std_msgs::Header;
-use rc_planner::movingai::GridMap;
-use rc_planner::occupancy::{MapFrame, MapPlan, OccupancyRules, SettledGoal};
+use rc_planner::GridMap;
+use rc_planner::{MapFrame, MapPlan, OccupancyRules, SettledGoal};
 use rc_planner::{PlannerKind, ShuntingParams};
 
 /// A random map of `width` x `height` (seed 11, 10% obstacles, every 97th cell from the 13th

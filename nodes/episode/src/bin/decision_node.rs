@@ -15,7 +15,7 @@ use rc_episode::decision::DecisionNode;
 use rc_msgs::contract::Topic;
 use rc_msgs::parameters::{Described, leaves};
 use rc_msgs::rc::{AnimatState, Decision, EpisodeSpec};
-use rc_ros::Inbound;
+use rc_ros::error::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use serde::{Deserialize, Serialize};
 

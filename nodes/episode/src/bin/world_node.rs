@@ -14,7 +14,7 @@ use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, O
 use rc_msgs::standard::nav_msgs::OccupancyGrid;
 use rc_msgs::standard::rosgraph_msgs::Clock;
 use rc_msgs::standard::visualization_msgs::MarkerArray;
-use rc_ros::Inbound;
+use rc_ros::error::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use rc_ros::ros2_client::Publisher;
 

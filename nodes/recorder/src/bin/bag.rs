@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, anyhow, bail};
 use clap::{Parser, Subcommand};
-use rc_recorder::inspect::{read_info, salvage};
+use rc_recorder::{read_info, salvage};
 
 /// Tools for the suite's rosbag2 bags (MCAP).
 #[derive(Parser)]
@@ -205,7 +205,7 @@ fn play(bytes: &[u8], rate: f64, wait: Duration) -> Result<()> {
 
     let mut messages: Vec<(usize, u64, Vec<u8>)> = Vec::new();
     let mut topics: Vec<(String, String)> = Vec::new();
-    let info = rc_recorder::inspect::for_each_message(bytes, |topic, ty, log_ns, cdr| {
+    let info = rc_recorder::for_each_message(bytes, |topic, ty, log_ns, cdr| {
         let i = match topics.iter().position(|(t, _)| t == topic) {
             Some(i) => i,
             None => {
@@ -286,7 +286,7 @@ fn export(bytes: &[u8], which: u64, out: &Path) -> Result<()> {
     use rc_core::Cell;
     use rc_draw::{CELL, draw_grid, draw_landscape, draw_path};
     use rc_episode::wire::grid_from_cells;
-    use rc_msgs::from_cdr;
+    use rc_msgs::cdr::from_cdr;
     use rc_msgs::rc::{ActivityLandscape, AnimatState, EpisodeResult, ObjectGrid};
     use rc_planner::Landscape;
 
@@ -294,7 +294,7 @@ fn export(bytes: &[u8], which: u64, out: &Path) -> Result<()> {
     let mut grids: HashMap<(u64, u64), ObjectGrid> = HashMap::new();
     let mut lands: Vec<ActivityLandscape> = Vec::new();
     let mut moves: HashMap<(u64, u32), AnimatState> = HashMap::new();
-    let info = rc_recorder::inspect::for_each_message(bytes, |_, ty, _, cdr| match ty {
+    let info = rc_recorder::for_each_message(bytes, |_, ty, _, cdr| match ty {
         "rc_msgs/msg/EpisodeResult" => results.extend(from_cdr::<EpisodeResult>(cdr).ok()),
         "rc_msgs/msg/ObjectGrid" => {
             if let Ok(g) = from_cdr::<ObjectGrid>(cdr) {

@@ -105,7 +105,7 @@ fn write_metadata(dir: &Path, meta: &BagMetadata) -> Result<()> {
 }
 
 /// The contract's entry for a fully qualified topic name, in any namespace.
-fn contract_topic(name: &str) -> Option<&'static rc_msgs::TopicSpec> {
+fn contract_topic(name: &str) -> Option<&'static rc_msgs::contract::TopicSpec> {
     Contract::get()
         .topics
         .iter()

@@ -15,7 +15,7 @@ use rc_episode::planner::{PlannerNode, PlannerSettings, landscape_grid};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_msgs::standard::nav_msgs::OccupancyGrid;
-use rc_ros::Inbound;
+use rc_ros::error::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use rc_ros::ros2_client::ros2::LogLevel;
 

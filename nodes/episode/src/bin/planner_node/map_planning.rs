@@ -24,10 +24,10 @@ use rc_msgs::standard::nav2_msgs::{
     ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
 };
 use rc_planner::PlannerKind;
-use rc_planner::occupancy::{MapFrame, MapPlan, SettledGoal};
-use rc_ros::SuiteNode;
+use rc_planner::{MapFrame, MapPlan, SettledGoal};
 use rc_ros::action::{Server, Wire};
-use rc_ros::received;
+use rc_ros::error::received;
+use rc_ros::node::SuiteNode;
 use rc_ros::ros2_client::action::GoalEndStatus;
 use rc_ros::ros2_client::ros2::LogLevel;
 use rc_ros::ros2_client::{Publisher, Subscription};
@@ -247,7 +247,7 @@ impl State {
         };
         let failed =
             |e: tokio::task::JoinError| Refusal(Outcome::UNKNOWN, format!("planning failed: {e}"));
-        let refused = |e: rc_planner::occupancy::PlanError| Refusal(e.code(), e.to_string());
+        let refused = |e: rc_planner::PlanError| Refusal(e.code(), e.to_string());
         let same_goal = self.kept.as_ref().filter(|(_, settled)| {
             settled.kind == kind && map.cell_of(&goal) == Some(settled.goal)
         });

@@ -7,8 +7,10 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use rc_core::{Class, Percept};
 use rc_evolver::anatomy::{Census, Tracker, describe, modal_table, single_changes};
+use rc_evolver::config::Config;
+use rc_evolver::evolution::Evolution;
+use rc_evolver::runner::Runner;
 use rc_evolver::strategy::correct_entries;
-use rc_evolver::{Config, Evolution, Runner};
 
 use crate::cli::AnatomyArgs;
 

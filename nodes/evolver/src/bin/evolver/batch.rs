@@ -9,7 +9,9 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
-use rc_evolver::{Checkpoint, Config, Evolution, RunResult, Summary};
+use rc_evolver::config::Config;
+use rc_evolver::evolution::{Checkpoint, Evolution, RunResult};
+use rc_evolver::stats::Summary;
 use serde::Serialize;
 
 use crate::cli::{MAX_RUNS, ParallelArgs};
@@ -116,7 +118,7 @@ pub(crate) fn evolve_seeds(
                 } else {
                     0
                 };
-                let progress = &mut |p: &rc_evolver::Progress| {
+                let progress = &mut |p: &rc_evolver::evolution::Progress| {
                     let step = p.tournaments - done;
                     let total = ran.fetch_add(step, Ordering::Relaxed) + step;
                     bar.inc(step);

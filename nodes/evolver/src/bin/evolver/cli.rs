@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
-use rc_evolver::{Config, Curriculum, Evaluation, Ties};
+use rc_evolver::config::{Config, Curriculum, Evaluation, Ties};
 use rc_planner::{MoveTies, PlannerKind, Plateau, WeightRule, ZeroIota};
 use rc_world::StepOrder;
 

@@ -11,8 +11,10 @@ use rc_core::ClassIota;
 use rc_core::{Cell, Class, Grid};
 use rc_decision::DecisionTable;
 use rc_draw::{Area, CELL, centre, draw_grid, draw_landscape};
+use rc_evolver::config::Config;
+use rc_evolver::evolution::RunResult;
+use rc_evolver::runner::Runner;
 use rc_evolver::streams::{Purpose, stream};
-use rc_evolver::{Config, RunResult, Runner};
 use rc_planner::Shunting;
 use rc_world::{Event, Instance, MapKind};
 

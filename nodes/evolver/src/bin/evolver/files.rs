@@ -20,13 +20,13 @@ pub fn write_atomically(path: &Path, text: &str) -> Result<()> {
 }
 
 /// Reads a checkpoint written by `--checkpoint`.
-pub fn read_checkpoint(path: &Path) -> Result<rc_evolver::Checkpoint> {
+pub fn read_checkpoint(path: &Path) -> Result<rc_evolver::evolution::Checkpoint> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("reading checkpoint {}", path.display()))?;
     serde_json::from_str(&text).with_context(|| format!("parsing checkpoint {}", path.display()))
 }
 
 /// Writes a checkpoint atomically (the `save` of `Evolution::run_checkpointed`).
-pub fn write_checkpoint(path: &Path, c: &rc_evolver::Checkpoint) -> Result<()> {
+pub fn write_checkpoint(path: &Path, c: &rc_evolver::evolution::Checkpoint) -> Result<()> {
     write_atomically(path, &serde_json::to_string(c)?)
 }

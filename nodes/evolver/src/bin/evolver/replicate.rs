@@ -3,7 +3,8 @@
 use std::io::Write;
 
 use anyhow::Result;
-use rc_evolver::{Summary, table1};
+use rc_evolver::stats::Summary;
+use rc_evolver::table1;
 
 use crate::batch::{Checkpointing, evolve_seeds, multi_run_json, report, seeds};
 use crate::cli::ReplicateArgs;

@@ -3,7 +3,7 @@
 use std::io::Write;
 
 use anyhow::{Result, bail};
-use rc_evolver::Config;
+use rc_evolver::config::Config;
 
 use crate::batch::{Checkpointing, evolve_seeds, multi_run_json, report, seeds};
 use crate::cli::{DEFAULT_MAX_TOURNAMENTS, RunArgs};

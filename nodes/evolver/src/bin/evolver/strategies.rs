@@ -33,7 +33,7 @@ pub(crate) fn strategies(args: StrategiesArgs) -> Result<()> {
             continue;
         };
         let c = &run.params;
-        let mut runner = rc_evolver::Runner::for_config(c, c.episode)?;
+        let mut runner = rc_evolver::runner::Runner::for_config(c, c.episode)?;
         let table = rc_decision::DecisionTable::new(genome);
         let r = classify(&table, &mut runner, &c.map, args.instances, run.seed);
         let mark = |b: bool| if b { "yes" } else { "no" };

@@ -11,9 +11,10 @@ use rc_evolver::farm::{Farm, Health, Received};
 use rc_evolver::remote::{EpisodeKey, report_of};
 use rc_msgs::contract::Topic;
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec};
+use rc_ros::error::received;
+use rc_ros::names::qualify;
 use rc_ros::node::SuiteNode;
 use rc_ros::ros2_client::{Publisher, Subscription};
-use rc_ros::{names::qualify, received};
 
 /// A result as the farm keeps it: the message, and whether the episode was solved.
 pub struct Played {
