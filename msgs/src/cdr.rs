@@ -9,20 +9,29 @@ use crate::Message;
 
 const CDR_LE: [u8; 4] = [0x00, 0x01, 0x00, 0x00];
 
+/// Why bytes are not a message of the type asked for, or a message not bytes.
 #[derive(Debug, Error)]
 pub enum CdrError {
+    /// Fewer bytes than the encapsulation header.
     #[error("payload of {0} bytes is shorter than the 4-byte encapsulation header")]
     Short(usize),
+    /// An encapsulation other than plain CDR (these two header bytes).
     #[error("unknown encapsulation {0:02x?} (expected plain CDR, little or big endian)")]
     Encapsulation([u8; 2]),
     #[error("{type_name}: {source}")]
+    /// The body does not decode as the type.
     Decode {
+        /// The type asked for.
         type_name: String,
+        /// The decoder's error.
         source: cdr_encoding::Error,
     },
     #[error("{type_name}: {source}")]
+    /// The message does not encode (a sequence too long for CDR's 32-bit length).
     Encode {
+        /// The type.
         type_name: String,
+        /// The encoder's error.
         source: cdr_encoding::Error,
     },
 }

@@ -8,17 +8,23 @@ use serde::{Deserialize, Serialize};
 
 use crate::definitions::MessageType;
 
+/// DDS reliability, as the contract's `qos.reliability` names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Reliability {
+    /// Samples are repaired until acknowledged.
     Reliable,
+    /// Samples are sent once.
     BestEffort,
 }
 
+/// DDS durability, as the contract's `qos.durability` names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Durability {
+    /// A late reader gets only what is written after it joined.
     Volatile,
+    /// A late reader also gets the writer's last samples (latched, as ROS 2 says).
     TransientLocal,
 }
 
@@ -26,36 +32,51 @@ pub enum Durability {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Qos {
+    /// Whether samples are repaired.
     pub reliability: Reliability,
+    /// Whether a late reader gets earlier samples.
     pub durability: Durability,
+    /// The keep-last history depth.
     pub depth: u32,
 }
 
+/// One topic of the contract.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TopicSpec {
+    /// Its key, the name of its [`Topic`] variant in snake case.
     pub key: String,
     /// Relative to the node's namespace.
     pub name: String,
+    /// Its message type, `pkg/msg/Type`.
     #[serde(rename = "type")]
     pub type_name: String,
+    /// The QoS its writers offer.
     pub qos: Qos,
+    /// The nodes that write it (by their names in the contract).
     pub publishers: Vec<String>,
+    /// The nodes that read it.
     pub subscribers: Vec<String>,
+    /// What it carries.
     pub about: String,
 }
 
 impl TopicSpec {
+    /// Its message type, parsed (`None` for a malformed name, which a test rules out).
     pub fn message_type(&self) -> Option<MessageType> {
         MessageType::parse(&self.type_name)
     }
 }
 
+/// `msgs/topics.json`, parsed.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Contract {
+    /// What the contract is.
     pub about: String,
+    /// The lockstep protocol, rule by rule (`docs/nodes.md` quotes them).
     pub protocol: Vec<String>,
+    /// Every topic, in the file's order.
     pub topics: Vec<TopicSpec>,
 }
 
@@ -66,10 +87,12 @@ pub const CONTRACT_JSON: &str = include_str!("../topics.json");
 /// and [`Topic::key`] cannot drift apart (the file's order is tested against `ALL`).
 macro_rules! topics {
     ($($variant:ident => $key:literal),* $(,)?) => {
-        /// The suite's topics, as typed handles on the contract's entries.
+        /// The suite's topics, as typed handles on the contract's entries: each variant
+        /// is the entry whose key is its name in snake case, and that entry's `about`
+        /// says what it carries (one text, in `msgs/topics.json`).
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
         pub enum Topic {
-            $($variant),*
+            $(#[allow(missing_docs)] $variant),*
         }
 
         impl Topic {

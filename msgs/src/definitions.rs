@@ -6,11 +6,14 @@ use std::fmt;
 /// A ROS 2 message type name: package and type.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct MessageType {
+    /// The package, e.g. `nav_msgs`.
     pub package: &'static str,
+    /// The type's name in it, e.g. `OccupancyGrid`.
     pub name: &'static str,
 }
 
 impl MessageType {
+    /// `package/msg/name`.
     pub const fn new(package: &'static str, name: &'static str) -> MessageType {
         MessageType { package, name }
     }

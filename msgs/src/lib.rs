@@ -36,16 +36,23 @@
 //! # Ok::<(), rc_msgs::cdr::CdrError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod cdr;
 pub mod contract;
 pub mod definitions;
 pub mod lockstep;
 pub mod parameters;
+// The mirrors' fields and constants are the `.msg` definitions' (one text, in `msgs/`,
+// which docs/inspect-a-bag.md explains); their docs are the definitions.
+#[allow(missing_docs)]
 pub mod rc;
+#[allow(missing_docs)]
 pub mod standard;
 
 /// A Rust type that mirrors one ROS 2 message definition.
 pub trait Message: serde::Serialize + serde::de::DeserializeOwned + Clone + Send + 'static {
+    /// Its ROS 2 type (`pkg/msg/Type`).
     const TYPE: definitions::MessageType;
 }
 

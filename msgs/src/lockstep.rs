@@ -20,6 +20,7 @@ pub enum DropReason {
 }
 
 impl DropReason {
+    /// Every reason, in the order the nodes report them.
     pub const ALL: [DropReason; 5] = [
         DropReason::Late,
         DropReason::Duplicate,
@@ -28,6 +29,7 @@ impl DropReason {
         DropReason::Invalid,
     ];
 
+    /// The reason as the logs and `/rosout` name it.
     pub fn name(self) -> &'static str {
         match self {
             DropReason::Late => "late",
@@ -42,11 +44,14 @@ impl DropReason {
 /// A dropped message: the reason and what exactly was wrong.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Dropped {
+    /// Which rule refused it.
     pub reason: DropReason,
+    /// What exactly was wrong, for the log.
     pub why: String,
 }
 
 impl Dropped {
+    /// A drop for `reason`, saying `why`.
     pub fn new(reason: DropReason, why: impl Into<String>) -> Dropped {
         Dropped {
             reason,
@@ -66,6 +71,7 @@ impl fmt::Display for Dropped {
 pub struct DropCounts([u64; 5]);
 
 impl DropCounts {
+    /// One more drop for `reason`.
     pub fn add(&mut self, reason: DropReason) {
         self.0[reason as usize] += 1;
     }
@@ -76,10 +82,12 @@ impl DropCounts {
         d
     }
 
+    /// The drops for `reason`.
     pub fn get(&self, reason: DropReason) -> u64 {
         self.0[reason as usize]
     }
 
+    /// The drops for every reason.
     pub fn total(&self) -> u64 {
         self.0.iter().sum()
     }
@@ -98,6 +106,7 @@ impl fmt::Display for DropCounts {
 /// Where a message's episode stands against the node's current one.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum EpisodeOrder {
+    /// The current episode.
     Current,
     /// Lower than the current episode.
     Older,
@@ -113,10 +122,12 @@ pub struct EpisodeGate {
 }
 
 impl EpisodeGate {
+    /// The current episode's id, once one has started.
     pub fn current(&self) -> Option<u64> {
         self.current
     }
 
+    /// Where episode `id` stands against the current one.
     pub fn order(&self, id: u64) -> EpisodeOrder {
         match self.current {
             Some(c) if id == c => EpisodeOrder::Current,
@@ -175,6 +186,7 @@ pub struct Waiting<T> {
 }
 
 impl<T> Waiting<T> {
+    /// Room for `capacity` messages.
     pub fn new(capacity: usize) -> Waiting<T> {
         Waiting {
             items: Default::default(),

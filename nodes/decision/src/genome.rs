@@ -12,6 +12,7 @@ use crate::network::{INPUTS, OUTPUTS};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct NetworkShape {
+    /// Hidden neurons (at least one).
     pub hidden: usize,
     /// Adds one bias weight per neuron (the paper has none).
     pub biases: bool,
@@ -42,14 +43,17 @@ impl NetworkShape {
         INPUTS + usize::from(self.biases)
     }
 
+    /// Inputs of one output neuron: every hidden neuron (and its bias, if any).
     pub fn output_fan_in(&self) -> usize {
         self.hidden + usize::from(self.biases)
     }
 
+    /// Chromosomes, one per neuron: the hidden ones, then the five outputs.
     pub fn chromosomes(&self) -> usize {
         self.hidden + OUTPUTS
     }
 
+    /// Weights in all: the length of a genome of this shape.
     pub fn weights(&self) -> usize {
         self.hidden * self.hidden_fan_in() + OUTPUTS * self.output_fan_in()
     }
@@ -67,26 +71,51 @@ impl NetworkShape {
     }
 }
 
+/// Why weights do not make a genome.
 #[derive(Debug, Error, PartialEq)]
 pub enum GenomeError {
+    /// A shape without hidden neurons.
     #[error("the network needs at least one hidden neuron")]
     NoHidden,
+    /// A hidden neuron with the wrong number of weights (per-neuron lists).
     #[error("hidden neuron {neuron} has {got} weights; every hidden neuron needs {INPUTS} (or {} with biases), all the same", INPUTS + 1)]
-    HiddenFanIn { neuron: usize, got: usize },
+    HiddenFanIn {
+        /// Which hidden neuron.
+        neuron: usize,
+        /// How many weights it had.
+        got: usize,
+    },
+    /// An output neuron with the wrong number of weights (per-neuron lists).
     #[error(
         "output neuron {neuron} has {got} weights, expected {expected} (one per hidden neuron, plus a bias if the hidden neurons have one)"
     )]
     OutputFanIn {
+        /// Which output neuron (P, R, S, W, T).
         neuron: usize,
+        /// How many weights it had.
         got: usize,
+        /// How many it needs.
         expected: usize,
     },
+    /// Not five output neurons.
     #[error("expected {OUTPUTS} output neurons (P, R, S, W, T), got {0}")]
     OutputCount(usize),
+    /// A flat weight vector of the wrong length for its shape.
     #[error("the network's shape needs {expected} weights, got {got}")]
-    WrongLength { expected: usize, got: usize },
+    WrongLength {
+        /// The shape's number of weights.
+        expected: usize,
+        /// The vector's.
+        got: usize,
+    },
+    /// A weight that is NaN or infinite.
     #[error("weight {index} is {value}, but weights must be finite")]
-    NotFinite { index: usize, value: f64 },
+    NotFinite {
+        /// Its index in the flat vector.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
 }
 
 /// A decision network's weights.
@@ -98,6 +127,8 @@ pub struct Genome {
 }
 
 impl Genome {
+    /// A genome of `shape` from its flat weights (chromosome by chromosome, as
+    /// [`NetworkShape::chromosome`] lays them out), checked.
     pub fn new(shape: NetworkShape, weights: Vec<f64>) -> Result<Genome, GenomeError> {
         if shape.hidden == 0 {
             return Err(GenomeError::NoHidden);
@@ -125,18 +156,22 @@ impl Genome {
         .try_into()
     }
 
+    /// The network's size.
     pub fn shape(&self) -> NetworkShape {
         self.shape
     }
 
+    /// Every weight, flat.
     pub fn weights(&self) -> &[f64] {
         &self.weights
     }
 
+    /// Every weight, flat, for the GA's mutation (the caller keeps them finite).
     pub fn weights_mut(&mut self) -> &mut [f64] {
         &mut self.weights
     }
 
+    /// Neuron `k`'s input weights.
     pub fn chromosome(&self, k: usize) -> &[f64] {
         &self.weights[self.shape.chromosome(k)]
     }

@@ -22,6 +22,8 @@
 //! # Ok::<(), rc_decision::GenomeError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 mod genome;
 mod network;
 

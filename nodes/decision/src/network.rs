@@ -25,7 +25,9 @@ pub const THRESHOLD: f64 = 0.3;
 /// `Decision` message carries it on the wire, with the episode and seq).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct Choice {
+    /// How the planner is to treat each object class.
     pub iota: ClassIota,
+    /// What the animat does with a stone.
     pub action: Action,
 }
 
@@ -98,6 +100,8 @@ pub struct DecisionTable {
 }
 
 impl DecisionTable {
+    /// The genome's network evaluated once for each of the ten states: what it
+    /// decides there, whatever the episode.
     pub fn new(genome: &Genome) -> DecisionTable {
         let mut entries = [Choice {
             iota: ClassIota::ZERO,
@@ -118,6 +122,7 @@ impl DecisionTable {
         self
     }
 
+    /// The decision for `state`.
     pub fn get(&self, state: Percept) -> Choice {
         self.entries[state.index()]
     }

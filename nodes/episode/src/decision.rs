@@ -13,6 +13,8 @@ use rc_decision::{Genome, NetworkShape};
 /// Requests of a newer episode kept until its spec arrives.
 const WAITING: usize = 16;
 
+/// The decision node's state: the current episode's decision table and what it has
+/// answered.
 pub struct DecisionNode {
     own: Option<DecisionTable>,
     table: Option<DecisionTable>,
@@ -38,6 +40,7 @@ impl DecisionNode {
         }
     }
 
+    /// Messages dropped so far, by reason.
     pub fn drops(&self) -> DropCounts {
         self.drops
     }

@@ -7,6 +7,8 @@
 //!   (`msgs/topics.json`), a pure state machine from received messages to messages to
 //!   send; the node binaries only move them over topics.
 
+#![warn(missing_docs)]
+
 pub mod decision;
 pub mod planner;
 pub mod wire;

@@ -28,6 +28,7 @@ pub struct PlannerSettings {
     /// Which planner answers: `-p method:=wavefront` makes this node the wavefront
     /// planner.
     pub method: PlannerKind,
+    /// Eq. 1's parameters and the ascent's rules.
     pub shunting: ShuntingParams,
     /// How a `map`'s occupancy values become obstacles (`-p grid.occupied:=50`).
     pub grid: rc_planner::OccupancyRules,
@@ -83,6 +84,8 @@ enum Early {
     State(AnimatState),
 }
 
+/// The planner node's state: the current episode, the grid versions and decisions it
+/// holds, and the move requests waiting for them.
 pub struct PlannerNode {
     params: ShuntingParams,
     method: PlannerKind,
@@ -145,6 +148,8 @@ pub fn landscape_grid(l: &ActivityLandscape) -> OccupancyGrid {
 pub type Answer = (ActivityLandscape, NextCell);
 
 impl PlannerNode {
+    /// A planner with no episode yet; refuses parameters that would let activity
+    /// diverge.
     pub fn new(settings: PlannerSettings) -> Result<PlannerNode, ParamError> {
         settings.shunting.validate()?;
         Ok(PlannerNode {
@@ -164,6 +169,7 @@ impl PlannerNode {
         })
     }
 
+    /// Messages dropped so far, by reason.
     pub fn drops(&self) -> DropCounts {
         self.drops
     }
@@ -173,6 +179,7 @@ impl PlannerNode {
         self.reanswered
     }
 
+    /// A spec: starts its episode, and answers the requests of it that came first.
     pub fn on_spec(&mut self, spec: &EpisodeSpec) -> Result<Vec<Answer>, Dropped> {
         // Refused by the same rule as in the world and the decision node, so that all
         // three start the same episodes.
@@ -225,6 +232,7 @@ impl PlannerNode {
         }
     }
 
+    /// An object grid: kept by version, and the request waiting for it answered.
     pub fn on_grid(&mut self, g: &ObjectGrid) -> Result<Option<Answer>, Dropped> {
         if !self.admit(g.episode_id, "object grid", || Early::Grid(g.clone()))? {
             return Ok(None);
@@ -258,6 +266,7 @@ impl PlannerNode {
         Ok(self.try_answer())
     }
 
+    /// A decision: its iota values kept by seq, and the request waiting for it answered.
     pub fn on_decision(&mut self, d: &Decision) -> Result<Option<Answer>, Dropped> {
         if !self.admit(d.episode_id, "decision", || Early::Decision(d.clone()))? {
             return Ok(None);
@@ -332,6 +341,8 @@ impl PlannerNode {
         self.last = Some((version, iota, land));
     }
 
+    /// A move request: answered once its decision and grid are here (again, the same,
+    /// when it is repeated).
     pub fn on_state(&mut self, s: &AnimatState) -> Result<Option<Answer>, Dropped> {
         if s.phase != AnimatState::PHASE_MOVE {
             return Ok(None);

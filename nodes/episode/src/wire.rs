@@ -12,40 +12,74 @@ use rc_core::{Cell, Class, Grid};
 use rc_world::{Event, Outcome};
 use rc_world::{Instance, MapConfig, MapError, MapKind, Wall, WallTrigger};
 
+/// Why a message does not make a world's value: each names the field and what was wrong.
 #[derive(Debug, Error, PartialEq)]
 pub enum WireError {
+    /// A `map_kind` code that is no map.
     #[error("map_kind {0} is not a map (0 custom, 1-3 training maps, 4 the Fig. 5 map)")]
     MapKind(u8),
+    /// A custom map without its cells.
     #[error("map_kind 0 (custom) needs the cells")]
     CustomWithoutCells,
+    /// Cells that do not fill the grid.
     #[error("{what}: {len} cells for a {width}x{height} grid")]
     Size {
+        /// Which message's cells.
         what: &'static str,
+        /// How many there were.
         len: usize,
+        /// The grid's width.
         width: u16,
+        /// The grid's height.
         height: u16,
     },
+    /// A cell whose class code is no class.
     #[error("{what}: cell {index} has class {value}, not 0-4")]
     Class {
+        /// Which message's cells.
         what: &'static str,
+        /// The cell's index, row-major.
         index: usize,
+        /// Its code.
         value: u8,
     },
+    /// A `wall_trigger` code that is no trigger.
     #[error("wall_trigger {0} is not 0 (none), 1 (after bridge cells) or 2 (at step)")]
     WallTrigger(u8),
+    /// A wall that leaves the grid.
     #[error("the wall (column {column}, rows {top}..{end}) is outside the grid")]
-    WallOutside { column: u16, top: u16, end: u32 },
+    WallOutside {
+        /// Its column.
+        column: u16,
+        /// Its top row.
+        top: u16,
+        /// The row below its end.
+        end: u32,
+    },
+    /// A map the world's rules refuse (no resource, the start on water, ...).
     #[error(transparent)]
     Map(#[from] MapError),
+    /// A genome weight that is NaN or infinite.
     #[error("genome weight {index} is {value}, not a finite number")]
-    GenomeWeight { index: usize, value: f64 },
+    GenomeWeight {
+        /// Its index.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
+    /// A genome whose length is not its shape's.
     #[error("genome has {len} weights; {hidden} hidden neurons{with} need {expected}")]
     GenomeLength {
+        /// Its length.
         len: usize,
+        /// The spec's hidden neurons.
         hidden: u8,
+        /// " with biases", or "".
         with: &'static str,
+        /// The shape's number of weights.
         expected: usize,
     },
+    /// A genome with no hidden neurons.
     #[error("hidden = 0: the decision network needs at least one hidden neuron")]
     NoHidden,
 }
@@ -109,6 +143,7 @@ pub fn check_genome(spec: &EpisodeSpec) -> Result<(), WireError> {
     Ok(())
 }
 
+/// A map kind's code in `EpisodeSpec.map_kind`.
 pub fn map_kind_code(kind: MapKind) -> u8 {
     match kind {
         MapKind::Custom => EpisodeSpec::MAP_CUSTOM,
@@ -119,6 +154,7 @@ pub fn map_kind_code(kind: MapKind) -> u8 {
     }
 }
 
+/// The map kind of an `EpisodeSpec.map_kind` code.
 pub fn map_kind(code: u8) -> Result<MapKind, WireError> {
     Ok(match code {
         EpisodeSpec::MAP_CUSTOM => MapKind::Custom,
@@ -160,10 +196,12 @@ pub fn grid_from_cells(
     Ok(Grid::from_cells(width, height, classes).map_err(MapError::from)?)
 }
 
+/// A grid's cells as class codes, row-major (`ObjectGrid.cells`, `EpisodeSpec.cells`).
 pub fn cells_of(grid: &Grid) -> Vec<u8> {
     grid.cells().iter().map(|&c| class_code(c)).collect()
 }
 
+/// A grid as an `ObjectGrid` (episode, step and version for the caller to set).
 pub fn object_grid(grid: &Grid) -> ObjectGrid {
     ObjectGrid {
         width: grid.width(),
@@ -238,6 +276,7 @@ pub fn spec_of_instance(instance: &Instance) -> EpisodeSpec {
     }
 }
 
+/// An outcome's code in `EpisodeResult.outcome`.
 pub fn outcome_code(o: Outcome) -> u8 {
     match o {
         Outcome::Success => EpisodeResult::SUCCESS,
@@ -248,6 +287,7 @@ pub fn outcome_code(o: Outcome) -> u8 {
     }
 }
 
+/// The outcome of an `EpisodeResult.outcome` code (`None` for an unknown code).
 pub fn outcome(code: u8) -> Option<Outcome> {
     Some(match code {
         EpisodeResult::SUCCESS => Outcome::Success,
@@ -259,6 +299,7 @@ pub fn outcome(code: u8) -> Option<Outcome> {
     })
 }
 
+/// An episode event as its message.
 pub fn event_msg(e: &Event) -> EpisodeEvent {
     let (kind, step, x, y) = match *e {
         Event::PickedUp { step, cell } => (EpisodeEvent::PICKED_UP, step, cell.x, cell.y),
@@ -270,6 +311,7 @@ pub fn event_msg(e: &Event) -> EpisodeEvent {
     EpisodeEvent { kind, step, x, y }
 }
 
+/// The event an `EpisodeEvent` carries (`None` for an unknown kind).
 pub fn event(m: &EpisodeEvent) -> Option<Event> {
     let cell = Cell::new(m.x, m.y);
     Some(match m.kind {

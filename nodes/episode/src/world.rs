@@ -77,11 +77,17 @@ impl Described for WorldSettings {
 /// A message for the node to publish.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Out {
+    /// On `world/occupancy`, for viewers.
     Occupancy(OccupancyGrid),
+    /// On `world/objects`: the grid the planner plans on.
     Objects(ObjectGrid),
+    /// A request: on `world/state` (a decision) or `world/move` (a move), by its phase.
     State(AnimatState),
+    /// On `world/animat`, for viewers.
     Animat(MarkerArray),
+    /// On `clock`: the episode's simulated time.
     Clock(Clock),
+    /// On `episode/result`: how the episode ended.
     Result(EpisodeResult),
 }
 
@@ -112,6 +118,7 @@ pub struct World {
 }
 
 impl World {
+    /// A world with no episode yet.
     pub fn new(settings: WorldSettings) -> World {
         World {
             settings,
@@ -123,6 +130,7 @@ impl World {
         }
     }
 
+    /// Messages dropped so far, by reason.
     pub fn drops(&self) -> DropCounts {
         self.drops
     }

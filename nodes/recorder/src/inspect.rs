@@ -15,31 +15,45 @@ use crate::writer::{BagError, BagWriter, TopicId};
 /// One topic as the file describes it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct TopicInfo {
+    /// Its channel's topic name.
     pub name: String,
+    /// Its schema's name, `pkg/msg/Type`.
     pub type_name: String,
+    /// Messages read on it.
     pub messages: u64,
+    /// Its schema's data: the definition text.
     pub schema: Vec<u8>,
+    /// The channel's `offered_qos_profiles` metadata, as written.
     pub offered_qos_profiles: String,
 }
 
 /// An episode result found in the bag.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct EpisodeInfo {
+    /// The `episode/result` topic it was on (one per namespace).
     pub topic: String,
+    /// The episode's id.
     pub episode_id: u64,
+    /// How it ended, by name (`solved`, `drowned`, ...).
     pub outcome: &'static str,
+    /// Moves made.
     pub steps: u32,
+    /// Bridge cells laid.
     pub bridges: u32,
 }
 
 /// What a bag's MCAP file holds, read in file order.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct BagInfo {
+    /// Every channel, in file order.
     pub topics: Vec<TopicInfo>,
+    /// Messages read, on every topic.
     pub messages: u64,
     /// Log-time bounds, nanoseconds since the epoch.
     pub start_ns: u64,
+    /// See `start_ns`.
     pub end_ns: u64,
+    /// Every episode result, in file order.
     pub episodes: Vec<EpisodeInfo>,
     /// Why reading stopped before the end of the file (a truncated or corrupt file),
     /// after how many messages and where: the last message read.
@@ -53,7 +67,9 @@ pub struct BagInfo {
 pub struct GroupEpisodes {
     /// The namespace (`/` for the root).
     pub namespace: String,
+    /// Episode results recorded.
     pub episodes: usize,
+    /// Of them, solved.
     pub successes: usize,
 }
 

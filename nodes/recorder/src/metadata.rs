@@ -14,6 +14,7 @@ pub struct TopicRecord {
     pub type_name: String,
     /// The offered QoS as rosbag2 stores it ([`offered_qos_yaml`]).
     pub offered_qos_profiles: String,
+    /// Messages recorded on it.
     pub message_count: u64,
 }
 
@@ -24,7 +25,9 @@ pub struct BagMetadata {
     pub file: String,
     /// Earliest and latest log time, in nanoseconds since the epoch (0, 0 when empty).
     pub start_ns: u64,
+    /// See `start_ns`.
     pub end_ns: u64,
+    /// Every topic recorded, in the order they were added.
     pub topics: Vec<TopicRecord>,
 }
 
@@ -69,10 +72,12 @@ fn quoted(s: &str) -> String {
 }
 
 impl BagMetadata {
+    /// Messages recorded on all topics.
     pub fn message_count(&self) -> u64 {
         self.topics.iter().map(|t| t.message_count).sum()
     }
 
+    /// From the first message's log time to the last's.
     pub fn duration_ns(&self) -> u64 {
         self.end_ns.saturating_sub(self.start_ns)
     }

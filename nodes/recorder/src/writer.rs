@@ -11,14 +11,20 @@ use thiserror::Error;
 
 use crate::metadata::{BagMetadata, TopicRecord, offered_qos_yaml};
 
+/// Why a bag could not be written.
 #[derive(Debug, Error)]
 pub enum BagError {
+    /// A message type without a definition to write as its schema.
     #[error("type {0:?} has no definition in msgs/ (cannot write its schema)")]
     UnknownType(String),
+    /// A topic added twice.
     #[error("topic {0:?} is already in the bag")]
     DuplicateTopic(String),
+    /// A [`TopicId`] of another writer.
     #[error("no topic with id {0}")]
     UnknownTopic(usize),
+    /// The MCAP writer's error, as it gave it.
+    ///
     /// (No `#[from]`, which would make the MCAP error the source too: a report would
     /// print its message twice.)
     #[error("MCAP: {0}")]
