@@ -579,8 +579,6 @@ const OTHER_TOOLS: &[(&str, &[&str])] = &[
         &["--zero-commit", "--no-signature", "--no-numbered"],
     ),
     ("valgrind", &["--tool"]),
-    // The planner crate's timing example `large_settle`, not a binary.
-    ("large_settle", &["--once"]),
 ];
 
 /// Every option the docs quote is one that some binary or script of ours prints in its
@@ -763,7 +761,11 @@ fn every_rust_path_the_docs_quote_is_public() {
                     "mod", "struct", "enum", "fn", "trait", "type", "const", "static",
                 ]
                 .iter()
-                .any(|k| t.contains(&format!(" {k} {seg}"))))
+                .any(|k| {
+                    t.match_indices(&format!(" {k} {seg}")).any(|(i, m)| {
+                        !t[i + m.len()..].starts_with(|c: char| c.is_alphanumeric() || c == '_')
+                    })
+                }))
                 || (words.first() == Some(&seg)
                     && l.starts_with("    ")
                     && !l.starts_with("        ")
