@@ -52,15 +52,17 @@ fi
 # on Fast DDS) in a private venv, and rc_msgs (with nav2's ComputePathToPose and
 # map_msgs' OccupancyGridUpdate) built for rclpy by ROS 2's own rosidl toolchain from the
 # venv's wheels, again whenever the definitions, the wheels or the script change.
+py=target/py
+ros=target/ros
+export RC_PYTHON="$PWD/$py/bin/python" RC_ROS_MSGS="$PWD/$ros/install"
 python_clients() {
-    local py=target/py stamp=target/py/.requirements ros=target/ros want
+    local stamp=$py/.requirements want
     if ! cmp -s tests/requirements.txt "$stamp" 2> /dev/null; then
         stage "installing tests/requirements.txt into $py"
         python3 -m venv "$py"
         "$py/bin/pip" install --quiet --disable-pip-version-check -r tests/requirements.txt
         cp tests/requirements.txt "$stamp"
     fi
-    export RC_PYTHON="$PWD/$py/bin/python"
     want=$(cat msgs/rc_msgs/package.xml msgs/rc_msgs/CMakeLists.txt msgs/rc_msgs/msg/*.msg \
         msgs/std/nav2_msgs/action/*.action msgs/std/map_msgs/msg/*.msg tests/requirements.txt \
         tests/interop/build_ros_msgs.sh |
@@ -71,25 +73,51 @@ python_clients() {
         bash tests/interop/build_ros_msgs.sh "$py" "$ros/build" "$ros/install"
         echo "$want" > "$ros/.stamp"
     fi
-    export RC_ROS_MSGS="$PWD/$ros/install"
+}
+
+# Runs "$@" (a function of this script) in the background, its output into a log that
+# is printed when it is awaited; `awaited NAME` fails when the job failed.
+declare -A bg_pids
+beside() {
+    local name=$1
+    shift
+    mkdir -p target/run-logs
+    stage "$name: started beside what follows (target/run-logs/$name.log)"
+    ("$@") > "target/run-logs/$name.log" 2>&1 &
+    bg_pids[$name]=$!
+}
+awaited() {
+    local name=$1 rc=0
+    wait "${bg_pids[$name]}" || rc=$?
+    stage "$name: done (exit $rc)"
+    cat "target/run-logs/$name.log"
+    return $rc
 }
 
 lints() {
     stage "cargo fmt --check"
     cargo fmt --all -- --check
+    # In a target directory of their own, so that they never wait for (or hold) the lock
+    # of the build the tests use when they run beside the tests.
     stage "cargo clippy"
-    cargo clippy --workspace --all-targets --locked -- -D warnings
+    CARGO_TARGET_DIR=target/lint cargo clippy --workspace --all-targets --locked -- -D warnings
     stage "cargo doc"
-    RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
+    RUSTDOCFLAGS="-D warnings" CARGO_TARGET_DIR=target/lint \
+        cargo doc --workspace --no-deps --locked --quiet
 }
 
-# Runs nextest with profile $1 (the tests need the node binaries built), in a private
-# network namespace when one can be made.
+# Builds what the tests run: the test binaries and, for the packages' integration tests,
+# every binary of the workspace, in one build (a separate `cargo build --bins` resolves
+# features without the dev-dependencies and would build the shared crates twice).
+build_tests() {
+    stage "cargo nextest: building the tests and the binaries"
+    cargo nextest run --workspace --locked --no-run --cargo-quiet
+}
+
+# Runs nextest with profile $1, in a private network namespace when one can be made.
 tests() {
     local profile=$1
     stage "cargo nextest ($profile)"
-    cargo build --workspace --bins --locked --quiet
-    cargo nextest run --workspace --locked --no-run --cargo-quiet
     local run=(cargo nextest run --workspace --locked --offline --cargo-quiet --profile "$profile")
     if [ "$profile" = quick ]; then
         "${run[@]}"
@@ -109,6 +137,7 @@ doctests() {
 case $tier in
 quick)
     lints
+    build_tests
     tests quick
     doctests
     ;;
@@ -116,18 +145,26 @@ dds)
     python_clients
     # The vendored crates' registry releases, for tests/suite/vendor.rs (run offline).
     bash vendor/vendor.sh fetch
+    build_tests
     tests dds
     ;;
 net)
     python_clients
+    build_tests
     tests net
     ;;
 full)
-    python_clients
+    # What can run at once runs at once: the Python clients install while the tests
+    # build, and the lints run beside the tests, which hold to their bounds under load
+    # (the DDS tier passes beside a two-process CPU hog: tests/beside_a_hog.sh).
+    beside python python_clients
     bash vendor/vendor.sh fetch
-    lints
+    build_tests
+    awaited python
+    beside lints lints
     tests default
     doctests
+    awaited lints
     ;;
 esac
 echo "== tests/run.sh $tier: passed in $((SECONDS - start)) s"

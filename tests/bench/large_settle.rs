@@ -3,7 +3,7 @@
 //! (map planning's default) on one thread and on every core (checking the fields are the
 //! same to the bit), each against a breadth-first distance map of the same map timed
 //! right after them in the same process:
-//! `cargo run --release -p rc-planner --example large_settle -- [SIZE...]`.
+//! `cargo run --release -p rc-suite-tests --bin large_settle -- [SIZE...]`.
 //! With `--once`, only the settle map planning makes (corners avoided, every core) and
 //! the BFS, then the process's peak resident memory: the 4096 x 4096 figure.
 
@@ -12,19 +12,20 @@ use rand_chacha::ChaCha8Rng;
 use rc_core::{Cell, Class, Grid};
 use rc_planner::{Corners, LogField, ShuntingParams, Sign, distances};
 
+/// Times the log-space settle on random maps of growing size against a BFS map.
+#[derive(clap::Parser)]
+#[command(name = "large_settle")]
+struct Cli {
+    /// Sides of the square maps [default: 128 256 512].
+    sizes: Vec<u16>,
+    /// Only the settle map planning makes (corners avoided, every core) and the BFS, then
+    /// the peak resident memory.
+    #[arg(long)]
+    once: bool,
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let mut sizes = Vec::new();
-    let mut once = false;
-    for a in std::env::args().skip(1) {
-        if a == "--once" {
-            once = true;
-            continue;
-        }
-        sizes.push(
-            a.parse::<u16>()
-                .map_err(|e| format!("size {a:?}: {e} (a side from 1 to 65535)"))?,
-        );
-    }
+    let Cli { mut sizes, once } = clap::Parser::parse();
     if sizes.is_empty() {
         sizes = vec![128, 256, 512];
     }

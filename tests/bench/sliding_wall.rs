@@ -4,7 +4,7 @@
 //! each step's field is settled warm from the last one (what the planner node does when
 //! `map_updates` move an obstacle) and, for comparison, cold, in the same run. Prints
 //! the mean time of each and their ratio, and checks the two agree on every move:
-//! `cargo run --release -p rc-planner --example sliding_wall -- [SIZE] [STEPS]`
+//! `cargo run --release -p rc-suite-tests --bin sliding_wall -- [SIZE] [STEPS]`
 //! (256 and 30 by default).
 
 use std::time::{Duration, Instant};
@@ -14,14 +14,20 @@ use rc_planner::GoalField;
 use rc_planner::GridMap;
 use rc_planner::{Corners, PlannerKind, ShuntingParams};
 
+/// A wall sliding across a corridor, replanned warm and cold every step.
+#[derive(clap::Parser)]
+#[command(name = "sliding_wall")]
+struct Cli {
+    /// The corridor's length (its height is a quarter of it).
+    #[arg(default_value_t = 256)]
+    size: u16,
+    /// Steps of the robot (and the wall).
+    #[arg(default_value_t = 30)]
+    steps: u64,
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let arg = |k: usize, default: u64| -> Result<u64, Box<dyn std::error::Error>> {
-        Ok(match std::env::args().nth(k) {
-            Some(a) => a.parse().map_err(|e| format!("argument {k} {a:?}: {e}"))?,
-            None => default,
-        })
-    };
-    let (size, steps) = (arg(1, 256)? as u16, arg(2, 30)?);
+    let Cli { size, steps } = clap::Parser::parse();
     if size < 32 {
         return Err("SIZE must be at least 32".into());
     }

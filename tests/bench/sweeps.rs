@@ -1,5 +1,5 @@
 //! Prints the sweeps and time a settle takes on RC maps, per relaxation factor: how the
-//! default `relaxation` was chosen. `cargo run --release -p rc-planner --example sweeps`
+//! default `relaxation` was chosen. `cargo run --release -p rc-suite-tests --bin sweeps`
 use std::time::Instant;
 
 use rand::SeedableRng;
@@ -8,7 +8,13 @@ use rc_core::{ClassIota, Iota};
 use rc_planner::{Inputs, Shunting, ShuntingParams};
 use rc_world::{Instance, MapConfig, MapKind};
 
+/// Sweeps and time of a settle on RC maps, per relaxation factor.
+#[derive(clap::Parser)]
+#[command(name = "sweeps")]
+struct Cli {}
+
 fn main() {
+    let Cli {} = clap::Parser::parse();
     let config = MapConfig::default();
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let instances: Vec<Instance> = (0..30)

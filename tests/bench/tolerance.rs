@@ -1,6 +1,6 @@
 //! How the settle tolerance affects trajectories and cost: runs the same episodes under
 //! a very tight reference tolerance and under looser ones, and counts episodes whose
-//! trajectory differs. `cargo run --release -p rc-evolver --example tolerance [episodes]`
+//! trajectory differs. `cargo run --release -p rc-suite-tests --bin tolerance [episodes]`
 use std::time::Instant;
 
 use rc_core::Cell;
@@ -12,11 +12,17 @@ use rc_evolver::streams::{Purpose, stream};
 use rc_planner::ShuntingParams;
 use rc_world::{Instance, MapKind};
 
+/// Trajectories under looser settle tolerances against a very tight one.
+#[derive(clap::Parser)]
+#[command(name = "tolerance")]
+struct Cli {
+    /// Episodes to play under each tolerance.
+    #[arg(default_value_t = 3000)]
+    episodes: usize,
+}
+
 fn main() {
-    let n: usize = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(3000);
+    let Cli { episodes: n } = clap::Parser::parse();
     let config = Config::default();
     let mut rng = stream(21, Purpose::Population);
     let mut tables: Vec<DecisionTable> = (0..n / 2)

@@ -5,17 +5,23 @@
 //! pairs and cell updates (a warm re-settle updates only the cells the change reaches),
 //! the largest difference of the two fields in log-activity, the cells from which
 //! the move differs, and the share of cells the change moved by more than 1e-8 in log:
-//! `cargo run --release -p rc-planner --example warm_settle -- [SIZE]` (256 by default).
+//! `cargo run --release -p rc-suite-tests --bin warm_settle -- [SIZE]` (256 by default).
 
 use rand::{Rng, SeedableRng};
 use rc_core::Cell;
 use rc_planner::{Activity, Corners, LogField, ShuntingParams, Sign};
 
+/// A changed map settled warm against cold.
+#[derive(clap::Parser)]
+#[command(name = "warm_settle")]
+struct Cli {
+    /// The square map's side.
+    #[arg(default_value_t = 256)]
+    size: u16,
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let size: u16 = match std::env::args().nth(1) {
-        Some(a) => a.parse().map_err(|e| format!("size {a:?}: {e}"))?,
-        None => 256,
-    };
+    let Cli { size } = clap::Parser::parse();
     if size < 64 {
         return Err("the size must be at least 64".into());
     }

@@ -57,7 +57,7 @@
 //!
 //! # Cost
 //!
-//! The sweeps needed grow with the grid (`examples/large_settle.rs` prints them; 94
+//! The sweeps needed grow with the grid (`tests/bench/large_settle.rs` prints them; 94
 //! sweep pairs at 1024 with corners cut, where plain Gauss-Seidel needed 363), and this
 //! module controls the cost of a sweep (step 2 is in `crate::scaled`, and runs on
 //! several threads by depth level, `crate::levels`, with the same result to the bit).
@@ -79,7 +79,7 @@ use crate::scaled::{Linear, Scaled, scaled_sweeps};
 use crate::worklist::{self, Dirty};
 
 /// Grids of fewer cells than this settle on one thread whatever they are given: at 256
-/// x 256 (65,536 cells) two threads gained nothing measurable (`examples/large_settle`),
+/// x 256 (65,536 cells) two threads gained nothing measurable (`tests/bench/large_settle.rs`),
 /// and on a busy machine each meeting of the threads can wait for one the scheduler has
 /// put aside.
 pub const MIN_PARALLEL_CELLS: usize = 1 << 17;

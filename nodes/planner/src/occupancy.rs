@@ -27,7 +27,7 @@ use crate::shortcut::shortcut;
 
 /// The largest map accepted, in cells (4096 x 4096; a cold settle of the log-space field
 /// there peaks at 914 MB, about 54 bytes a cell, and takes minutes:
-/// `examples/large_settle -- --once 4096`).
+/// `tests/bench/large_settle.rs -- --once 4096`).
 pub const MAX_CELLS: u64 = 1 << 24;
 
 /// The planner node's `grid.*` parameters: how occupancy values become obstacles, and how

@@ -115,7 +115,7 @@ fn connected(removed: u8, k: usize) -> bool {
 /// Threads sweeping one depth level ([`crate::levels`]) share the grid through
 /// [`Shared`]. The scales and flags are atomics (relaxed: plain moves; the levels'
 /// barriers order them), and the activities plain cells: as atomics they made a sweep
-/// about 1.4x slower on one thread (measured at 256, `examples/large_settle`).
+/// about 1.4x slower on one thread (measured at 256, `tests/bench/large_settle.rs`).
 pub(crate) struct Scaled {
     pub(crate) stride: usize,
     /// Each cell's `m`, and the factor of its last forward update less 1 (its rise,

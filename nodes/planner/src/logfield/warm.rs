@@ -6,7 +6,7 @@ use super::*;
 /// the change reaches.
 const FINDING_PAIRS: u32 = 2;
 /// At most this many pairs of full sweeps over that region then (measured with the
-/// undamped prediction at 1024 x 1024 after a block appeared, `examples/warm_settle`: 0,
+/// undamped prediction at 1024 x 1024 after a block appeared, `tests/bench/warm_settle.rs`: 0,
 /// 8, 16, 24 and 40 pairs took the re-settle 693, 566, 474, 435 and 457 ms; at 256 x 256,
 /// 24 pairs took 27-29 ms against 34-37; not re-tuned for the damped one). On one thread:
 /// the region's depth levels are short, and two gained nothing.
