@@ -21,6 +21,7 @@ impl<T: Serialize + serde::de::DeserializeOwned> ros2_client::Message for Wire<T
 
 /// An action server or client on typed parts.
 pub type Server<G, R, F> = AsyncActionServer<Wire<G>, Wire<R>, Wire<F>>;
+/// An action client on typed parts (the tests' nav2 client).
 pub type Client<G, R, F> = ActionClient<Wire<G>, Wire<R>, Wire<F>>;
 
 /// ROS 2's defaults: the services and the feedback volatile, the status transient

@@ -10,31 +10,42 @@
 
 use thiserror::Error;
 
+/// What a node's `--ros-args` say.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct RosArgs {
     /// Topic remaps, in order (the first match wins, as in ROS 2).
     pub remaps: Vec<(String, String)>,
+    /// `-r __ns:=/NAME`: the node's namespace.
     pub namespace: Option<String>,
+    /// `-r __node:=NAME`: the node's name.
     pub node_name: Option<String>,
     /// `-p` assignments, in order (a later one overrides an earlier one).
     pub params: Vec<(String, String)>,
+    /// `--log-level LEVEL`.
     pub log_level: Option<String>,
     /// The SROS2 enclave whose credentials the node joins with.
     pub enclave: Option<String>,
 }
 
+/// `--ros-args` that do not parse.
 #[derive(Debug, Error, PartialEq, Eq)]
+#[allow(missing_docs)] // the fields: what the message names
 pub enum ArgsError {
+    /// A flag at the end, without its value.
     #[error("--ros-args: {flag} needs a value")]
     Missing { flag: String },
+    /// A remap or parameter without `:=`.
     #[error("--ros-args: {flag} {value:?} is not of the form NAME:=VALUE")]
     NotAssignment { flag: String, value: String },
+    /// An argument the suite's nodes do not take.
     #[error(
         "--ros-args: unsupported argument {0:?} (supported: -r/--remap, -p/--param, --log-level, -e/--enclave)"
     )]
     Unsupported(String),
+    /// A namespace that does not start with `/`.
     #[error("--ros-args: namespace {0:?} must be absolute (start with '/')")]
     RelativeNamespace(String),
+    /// A log level ROS 2 does not have.
     #[error("--ros-args: log level {0:?} is not one of debug, info, warn, error, fatal")]
     LogLevel(String),
 }

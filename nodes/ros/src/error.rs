@@ -13,29 +13,39 @@ use crate::network::NetworkError;
 use crate::security::SecurityError;
 use crate::settings::SettingsError;
 
+/// What can go wrong in a node's ROS 2 plumbing, each with what it was about.
 #[derive(Debug, Error)]
+#[allow(missing_docs)] // the fields: what the message names
 pub enum Error {
+    /// Bad `--ros-args`.
     #[error(transparent)]
     Args(#[from] ArgsError),
+    /// Bad discovery settings (`ROS_AUTOMATIC_DISCOVERY_RANGE`, `ROS_STATIC_PEERS`).
     #[error(transparent)]
     Network(#[from] NetworkError),
+    /// Parameters the node's settings refuse.
     #[error(transparent)]
     Settings(#[from] SettingsError),
+    /// SROS2 settings or credentials that do not work.
     #[error(transparent)]
     Security(#[from] SecurityError),
+    /// Settings that do not turn into parameters.
     #[error("the settings as parameters: {0}")]
     SettingsValue(#[from] serde_json::Error),
+    /// A node, namespace or topic name ROS 2 refuses.
     #[error("bad {what} name {name:?}: {source}")]
     Name {
         what: &'static str,
         name: String,
         source: NameError,
     },
+    /// A DDS participant that cannot be made.
     #[error("cannot join DDS domain {domain}: {source}")]
     Domain {
         domain: u16,
         source: ros2_client::dds::rustdds::dds::CreateError,
     },
+    /// A ROS 2 node that cannot be made.
     #[error("cannot create node {name}: {source}")]
     Node {
         name: String,
@@ -44,14 +54,17 @@ pub enum Error {
     /// A context, topic, reader, writer, spinner or action endpoint.
     #[error("cannot create {what}: {source}")]
     Create { what: String, source: CreateError },
+    /// A topic opened with another type than the contract's.
     #[error("topic {topic} carries {contract}, not {asked} (msgs/topics.json)")]
     WrongType {
         topic: String,
         contract: String,
         asked: String,
     },
+    /// A sample that does not decode as its topic's type.
     #[error("undecodable message: {0}")]
     Undecodable(#[source] ReadError),
+    /// A signal handler that cannot be installed.
     #[error("cannot watch {signal}: {source}")]
     Signal {
         signal: &'static str,
@@ -59,6 +72,7 @@ pub enum Error {
     },
 }
 
+/// A result with this crate's [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 /// What became of one message read from a subscription and given to a node's handler.

@@ -27,6 +27,8 @@
 //! # Ok::<(), rc_ros::args::ArgsError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub use ros2_client;
 
 pub mod action;

@@ -14,22 +14,29 @@ use thiserror::Error;
 /// The highest domain id whose ports RustDDS computes without overflow.
 pub const MAX_DOMAIN_ID: u16 = 232;
 
+/// Discovery settings the suite cannot run with.
 #[derive(Debug, Error, PartialEq, Eq)]
 pub enum NetworkError {
+    /// A `ROS_DOMAIN_ID` that is no domain id (or one RustDDS's ports overflow on).
     #[error("ROS_DOMAIN_ID={0:?} is not a domain id (0 to {MAX_DOMAIN_ID})")]
     DomainId(String),
+    /// A `ROS_AUTOMATIC_DISCOVERY_RANGE` ROS 2 does not have.
     #[error(
         "ROS_AUTOMATIC_DISCOVERY_RANGE={0:?} is not one of LOCALHOST, SUBNET, SYSTEM_DEFAULT, OFF"
     )]
     Range(String),
+    /// `ROS_AUTOMATIC_DISCOVERY_RANGE=OFF`.
     #[error("ROS_AUTOMATIC_DISCOVERY_RANGE=OFF: discovery is off, the suite cannot run")]
     Off,
+    /// A static peer that is no address and does not resolve.
     #[error("ROS_STATIC_PEERS: {0:?} is neither an IP address nor a host name that resolves")]
     StaticPeer(String),
 }
 
+/// Where a node's DDS traffic goes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Range {
+    /// Loopback only: the suite's default.
     Localhost,
     /// Every interface (the machine's real networks).
     Subnet,

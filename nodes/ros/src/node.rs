@@ -121,6 +121,7 @@ impl SuiteNode {
         })
     }
 
+    /// The ros2-client node, for what the suite's wrapper does not offer.
     pub fn node(&self) -> &Node {
         &self.node
     }
@@ -129,6 +130,7 @@ impl SuiteNode {
         &mut self.node
     }
 
+    /// The node's namespace (`/` for the root).
     pub fn namespace(&self) -> &str {
         &self.namespace
     }
@@ -137,6 +139,7 @@ impl SuiteNode {
         &self.remaps
     }
 
+    /// The ros2-client context (the DDS participant).
     pub fn context(&self) -> &Context {
         &self.context
     }
@@ -187,6 +190,8 @@ impl SuiteNode {
         Ok((t, qos, full))
     }
 
+    /// A writer of a contract topic, in the node's namespace, with the contract's type
+    /// and QoS.
     pub fn publisher<M: Message>(&mut self, topic: Topic) -> Result<Publisher<M>> {
         let ns = self.namespace.clone();
         self.publisher_in(&ns, topic)
@@ -312,14 +317,17 @@ impl SuiteNode {
         );
     }
 
+    /// Logs at INFO, to stderr and `/rosout`.
     pub fn info(&self, message: &str) {
         self.log(LogLevel::Info, message);
     }
 
+    /// Logs at DEBUG (stderr only: `/rosout` is transient local).
     pub fn debug(&self, message: &str) {
         self.log(LogLevel::Debug, message);
     }
 
+    /// Logs at WARN, to stderr and `/rosout`.
     pub fn warn(&self, message: &str) {
         self.log(LogLevel::Warn, message);
     }

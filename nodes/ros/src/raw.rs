@@ -16,6 +16,7 @@ pub struct RawCdr(pub Vec<u8>);
 /// Keeps the bytes; CDR in either byte order.
 pub struct RawAdapter;
 
+/// The decoder [`RawAdapter`] hands ros2-client: the payload as it came.
 #[derive(Clone, Copy)]
 pub struct RawDecoder;
 

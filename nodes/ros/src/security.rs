@@ -22,12 +22,17 @@ pub const ENCLAVE_FILES: [&str; 6] = [
     "permissions.p7s",
 ];
 
+/// SROS2 settings a node cannot join with.
 #[derive(Debug, Error, PartialEq, Eq)]
+#[allow(missing_docs)] // the fields: what the message names
 pub enum SecurityError {
+    /// Security asked for without a keystore.
     #[error("ROS_SECURITY_ENABLE=true but ROS_SECURITY_KEYSTORE is not set")]
     NoKeystore,
+    /// An enclave name that does not start with `/`.
     #[error("enclave {0:?} must be absolute (start with '/')")]
     RelativeEnclave(String),
+    /// Under `Enforce`, an enclave without one of its files.
     #[error(
         "ROS_SECURITY_STRATEGY=Enforce: enclave {enclave} has no {file} in {} (make the keystore with launch_scripts/keystore.sh)",
         dir.display()
@@ -37,6 +42,7 @@ pub enum SecurityError {
         dir: PathBuf,
         file: &'static str,
     },
+    /// Security asked of a build without it.
     #[cfg(not(feature = "security"))]
     #[error(
         "ROS_SECURITY_ENABLE=true: this build has no DDS Security (built without rc-ros's `security` feature)"
@@ -46,6 +52,7 @@ pub enum SecurityError {
 
 /// What the environment asks for.
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[allow(missing_docs)] // the fields: the enclave's name, its directory, the missing file
 pub enum Credentials {
     /// Join without security.
     None,
@@ -59,9 +66,13 @@ pub enum Credentials {
 /// The environment's values, as [`credentials`] reads them.
 #[derive(Clone, Debug, Default)]
 pub struct Env<'a> {
+    /// `ROS_SECURITY_ENABLE`.
     pub enable: Option<&'a str>,
+    /// `ROS_SECURITY_STRATEGY`.
     pub strategy: Option<&'a str>,
+    /// `ROS_SECURITY_KEYSTORE`.
     pub keystore: Option<&'a str>,
+    /// `ROS_SECURITY_ENCLAVE_OVERRIDE`.
     pub enclave_override: Option<&'a str>,
 }
 

@@ -10,16 +10,21 @@ use serde::de::DeserializeOwned;
 use serde_json::{Map, Value};
 use thiserror::Error;
 
+/// Parameters a node's settings refuse.
 #[derive(Debug, Error, PartialEq, Eq)]
+#[allow(missing_docs)] // the fields: what the message names
 pub enum SettingsError {
+    /// A parameter the node does not have.
     #[error("unknown parameter {name:?}; the parameters are: {known}")]
     Unknown { name: String, known: String },
+    /// A value of the wrong type for its parameter.
     #[error("parameter {name}: {value:?} is not {expected}")]
     Type {
         name: String,
         value: String,
         expected: &'static str,
     },
+    /// Values the settings' own checks refuse.
     #[error("parameters: {0}")]
     Invalid(String),
     /// A defect of the node, not of its input: its settings type and its descriptions

@@ -29,6 +29,7 @@ struct Window {
 }
 
 impl Throttle {
+    /// One line per key per `interval`.
     pub fn new(interval: Duration) -> Throttle {
         Throttle {
             interval,

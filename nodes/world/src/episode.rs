@@ -47,6 +47,7 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    /// Whether the animat reached the resource.
     pub fn solved(self) -> bool {
         self == Outcome::Success
     }
@@ -59,25 +60,33 @@ pub enum Request {
     Decide(Percept),
     /// A move: the next cell, from the latest decision's iota values.
     Move,
+    /// Nothing: the episode is over, with this outcome.
     Done(Outcome),
 }
 
 /// Something that changed the world or the animat, for logs and analysis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "kind")]
+#[allow(missing_docs)] // the fields: the step it happened in, and where
 pub enum Event {
+    /// A stone picked up from `cell`.
     PickedUp { step: u32, cell: Cell },
+    /// A stone put down on grass at `cell`.
     PutDown { step: u32, cell: Cell },
+    /// A stone put down on water at `cell`, which became a bridge cell.
     Bridged { step: u32, cell: Cell },
+    /// The Fig. 5 wall slid down to start at row `top`.
     WallMoved { step: u32, top: u16 },
 }
 
+/// The rules of an episode that the paper leaves open.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct EpisodeRules {
     /// Moves before the episode ends with no reward (decision record 0002: 200, which
     /// the paper does not state).
     pub step_limit: u32,
+    /// Which decision steers a step whose action changed the animat's state.
     pub step_order: StepOrder,
 }
 
@@ -126,16 +135,26 @@ pub enum StepOrder {
     OneDecision,
 }
 
+/// Input the episode cannot take now.
 #[derive(Debug, Error, PartialEq, Eq)]
 pub enum EpisodeError {
+    /// Any input after the end.
     #[error("the episode is over ({0:?}) and takes no more input")]
     Finished(Outcome),
+    /// A move where a decision is due.
     #[error("the episode expects a decision, not a move")]
     ExpectsDecision,
+    /// A decision where a move is due.
     #[error("the episode expects a move, not a decision")]
     ExpectsMove,
+    /// A move that is not a step to a neighbour on the grid, nor a stay.
     #[error("move from {from} to {to} is not to an 8-neighbour inside the grid or a stay")]
-    BadMove { from: Cell, to: Cell },
+    BadMove {
+        /// Where the animat is.
+        from: Cell,
+        /// Where the move would take it.
+        to: Cell,
+    },
 }
 
 /// Where the episode is within a step (what [`Episode::request`] asks for, and why).
@@ -145,9 +164,11 @@ pub enum Phase {
     Act,
     /// After an action changed the state: the decision only steers.
     Steer,
+    /// The decision is in: the planner's next cell is due.
     Move,
     /// Just moved onto water: bridge or drown.
     Water,
+    /// Over, with this outcome.
     Done(Outcome),
 }
 
@@ -171,6 +192,7 @@ pub struct Episode {
 }
 
 impl Episode {
+    /// The episode at step 0 on `instance`, asking for the first decision.
     pub fn new(instance: &Instance, rules: EpisodeRules) -> Episode {
         Episode {
             grid: instance.grid.clone(),
@@ -194,6 +216,7 @@ impl Episode {
         }
     }
 
+    /// What the episode needs next.
     pub fn request(&self) -> Request {
         match self.phase {
             Phase::Act | Phase::Steer | Phase::Water => Request::Decide(self.state()),
@@ -202,10 +225,12 @@ impl Episode {
         }
     }
 
+    /// Where in its step the episode is.
     pub fn phase(&self) -> Phase {
         self.phase
     }
 
+    /// What the animat perceives: the class underfoot and whether it carries a stone.
     pub fn state(&self) -> Percept {
         Percept {
             class: self.grid.get(self.position),
@@ -213,14 +238,17 @@ impl Episode {
         }
     }
 
+    /// The grid as it is now (stones moved, bridges laid, the wall where it is).
     pub fn grid(&self) -> &Grid {
         &self.grid
     }
 
+    /// The animat's cell.
     pub fn position(&self) -> Cell {
         self.position
     }
 
+    /// Whether the animat carries a stone.
     pub fn carrying(&self) -> bool {
         self.carrying
     }
@@ -235,10 +263,12 @@ impl Episode {
         self.version
     }
 
+    /// Bridge cells laid so far.
     pub fn bridges(&self) -> u32 {
         self.bridges
     }
 
+    /// How the episode ended, once it has.
     pub fn outcome(&self) -> Option<Outcome> {
         match self.phase {
             Phase::Done(o) => Some(o),
@@ -246,6 +276,7 @@ impl Episode {
         }
     }
 
+    /// Everything that changed the world or the animat, in order.
     pub fn events(&self) -> &[Event] {
         &self.events
     }

@@ -42,6 +42,7 @@ impl MapKind {
         }
     }
 
+    /// The generated map kind of a name of [`MapKind::name`] (`None` for another).
     pub fn from_name(name: &str) -> Option<MapKind> {
         [
             MapKind::Bridged,
@@ -71,7 +72,9 @@ pub enum WallTrigger {
 /// blocks the route the animat started to build.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct WallConfig {
+    /// Traps in the wall.
     pub length: u16,
+    /// When it moves.
     pub trigger: WallTrigger,
 }
 
@@ -80,7 +83,9 @@ pub struct WallConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MapConfig {
+    /// Cells across the grid.
     pub width: u16,
+    /// Cells down the grid.
     pub height: u16,
     /// First (leftmost) river column of the training maps.
     pub river_x: u16,
@@ -90,12 +95,17 @@ pub struct MapConfig {
     pub bridge_row: u16,
     /// River width of map 1 (map 2 is always 1, map 3 always 2).
     pub bridged_river_width: u16,
+    /// Stones on each training map.
     pub stones: u16,
+    /// Traps on each training map.
     pub traps: u16,
     /// Fig. 5 map: its own river, stone count and wall.
     pub dynamic_river_x: u16,
+    /// River width of the Fig. 5 map.
     pub dynamic_river_width: u16,
+    /// Stones on the Fig. 5 map.
     pub dynamic_stones: u16,
+    /// The Fig. 5 map's moving wall.
     pub wall: WallConfig,
 }
 
@@ -155,10 +165,14 @@ impl Described for MapConfig {
     }
 }
 
+/// Why a map configuration or a hand-made grid cannot make an instance.
 #[derive(Debug, Error, PartialEq, Eq)]
+#[allow(missing_docs)] // the fields: the values the message names
 pub enum MapError {
+    /// A grid of no cells or too many.
     #[error(transparent)]
     Grid(#[from] GridError),
+    /// A cell of the configuration off the grid.
     #[error("{what} = {value} is outside the {width}x{height} grid")]
     Outside {
         what: &'static str,
@@ -169,6 +183,7 @@ pub enum MapError {
     #[error(
         "{map}: the river (columns {river_x}..{river_end}) must leave at least 2 columns on the left bank and have the resource to its right, not touching it (resource at column {resource_x})"
     )]
+    /// A river that leaves no left bank or reaches the resource.
     BadRiver {
         map: &'static str,
         river_x: u16,
@@ -176,6 +191,7 @@ pub enum MapError {
         resource_x: u16,
     },
     #[error("{map}: {stones} stones cannot bridge a river {needed} cells wide")]
+    /// Fewer stones than the river is wide.
     TooFewStones {
         map: &'static str,
         stones: u16,
@@ -184,6 +200,7 @@ pub enum MapError {
     #[error(
         "{map}: {wanted} stones and traps do not fit on {free} free grass cells ({left_free} of them left of the river)"
     )]
+    /// More stones and traps than free cells to put them on.
     TooCrowded {
         map: &'static str,
         wanted: usize,
@@ -191,18 +208,22 @@ pub enum MapError {
         left_free: usize,
     },
     #[error("the start {start} is outside the {width}x{height} grid")]
+    /// A hand-made instance's start off its grid.
     StartOutside {
         start: Cell,
         width: u16,
         height: u16,
     },
     #[error("the grid has no resource cell")]
+    /// A hand-made grid without a resource.
     NoResource,
     #[error("custom maps are made with Instance::custom, not generated")]
+    /// `MapKind::Custom` given to the generator.
     NotGenerated,
     #[error(
         "fig5: the wall ({length} cells) must be shorter than the grid height ({height}) and at least 1, and its column ({column}) must be inside the grid"
     )]
+    /// A Fig. 5 wall that does not fit its column.
     BadWall {
         length: u16,
         height: u16,
@@ -322,22 +343,32 @@ impl MapConfig {
 /// The wall of a Fig. 5 instance.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Wall {
+    /// Its column.
     pub column: u16,
     /// Top row of the wall before it moves.
     pub top: u16,
+    /// Traps in it.
     pub length: u16,
+    /// When it moves.
     pub trigger: WallTrigger,
 }
 
 /// One generated environment: the grid at step 0 and where the animat starts.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Instance {
+    /// Which map it is an instance of.
     pub kind: MapKind,
+    /// The grid at step 0.
     pub grid: Grid,
+    /// The animat's first cell.
     pub start: Cell,
+    /// The resource's cell.
     pub resource: Cell,
+    /// The river's first column.
     pub river_x: u16,
+    /// The river's width in columns.
     pub river_width: u16,
+    /// The Fig. 5 map's wall (`None` on the others).
     pub wall: Option<Wall>,
 }
 
