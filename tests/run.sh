@@ -119,6 +119,11 @@ tests() {
     local profile=$1
     stage "cargo nextest ($profile)"
     local run=(cargo nextest run --workspace --locked --offline --cargo-quiet --profile "$profile")
+    # Beyond the quick tier, twice as many tests as cores at once: most of them wait on
+    # discovery, deadlines and other processes more than they compute, and each wait is
+    # for its event under a generous ceiling (the DDS tier passes beside a two-process
+    # CPU hog). The tests that must run alone say so in .config/nextest.toml.
+    [ "$profile" = quick ] || run+=(--test-threads "$((2 * $(nproc)))")
     if [ "$profile" = quick ]; then
         "${run[@]}"
     elif unshare -n true 2> /dev/null; then
