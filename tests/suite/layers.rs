@@ -175,8 +175,8 @@ fn sources(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
     }
 }
 
-#[test]
-fn no_source_file_is_longer_than_a_reader_takes_in() {
+/// Every `.rs` file under the `src/` of the workspace's library crates (msgs/, nodes/*).
+fn crate_sources() -> Vec<std::path::PathBuf> {
     let root = std::path::Path::new(rc_suite_tests::ROOT);
     let mut files = Vec::new();
     sources(&root.join("msgs/src"), &mut files);
@@ -188,6 +188,12 @@ fn no_source_file_is_longer_than_a_reader_takes_in() {
             sources(&entry.path().join("src"), &mut files);
         }
     }
+    files
+}
+
+#[test]
+fn no_source_file_is_longer_than_a_reader_takes_in() {
+    let files = crate_sources();
     assert!(files.len() > 50, "found only {} files", files.len());
     let long: Vec<String> = files
         .iter()
@@ -267,16 +273,7 @@ fn binaries_keep_their_modules_beside_them() {
 #[test]
 fn no_two_public_types_share_a_name() {
     let root = std::path::Path::new(rc_suite_tests::ROOT);
-    let mut files = Vec::new();
-    sources(&root.join("msgs/src"), &mut files);
-    for entry in std::fs::read_dir(root.join("nodes"))
-        .expect("nodes/")
-        .flatten()
-    {
-        if entry.path().join("src").is_dir() {
-            sources(&entry.path().join("src"), &mut files);
-        }
-    }
+    let files = crate_sources();
     let mut seen: BTreeMap<String, Vec<String>> = BTreeMap::new();
     for f in &files {
         let text = std::fs::read_to_string(f).expect("a source file");
