@@ -89,10 +89,21 @@ beside() {
 awaited() {
     local name=$1 rc=0
     wait "${bg_pids[$name]}" || rc=$?
+    unset 'bg_pids[$name]'
     stage "$name: done (exit $rc)"
     cat "target/run-logs/$name.log"
     return $rc
 }
+# A run that stops early stops what it started beside it too, by id (with the job's
+# own children: pip, rosidl, cargo).
+stop_beside() {
+    local p
+    for p in "${bg_pids[@]}"; do
+        pkill -P "$p" 2> /dev/null || true
+        kill "$p" 2> /dev/null || true
+    done
+}
+trap stop_beside EXIT
 
 lints() {
     stage "cargo fmt --check"
@@ -123,10 +134,12 @@ tests() {
     # discovery, deadlines and other processes more than they compute, and each wait is
     # for its event under a generous ceiling (the DDS tier passes beside a two-process
     # CPU hog). The tests that must run alone say so in .config/nextest.toml.
-    [ "$profile" = quick ] || run+=(--test-threads "$((2 * $(nproc)))")
     if [ "$profile" = quick ]; then
         "${run[@]}"
-    elif unshare -n true 2> /dev/null; then
+        return
+    fi
+    run+=(--test-threads "$((2 * $(nproc)))")
+    if unshare -n true 2> /dev/null; then
         unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec "$@"' sh "${run[@]}"
     else
         stage "(no private network namespace without root: the DDS tests run on the host's loopback, each on its own domain)"

@@ -772,7 +772,7 @@ fn every_rust_path_the_docs_quote_is_public() {
                     && t[seg.len()..].starts_with([',', ' ', '(', '{']))
         })
     };
-    let mut bad = Vec::new();
+    let (mut bad, mut checked) = (Vec::new(), 0);
     for page in rc_suite_tests::documents() {
         let text = std::fs::read_to_string(format!("{ROOT}/{}", page.display())).unwrap();
         for (n, line) in text.lines().enumerate() {
@@ -787,6 +787,7 @@ fn every_rust_path_the_docs_quote_is_public() {
                 {
                     continue;
                 }
+                checked += 1;
                 for seg in segs {
                     if !declared(code, seg) {
                         bad.push(format!("{}:{}: {path} ({seg})", page.display(), n + 1));
@@ -796,6 +797,7 @@ fn every_rust_path_the_docs_quote_is_public() {
             }
         }
     }
+    assert!(checked > 20, "found only {checked} Rust paths in the docs");
     assert!(
         bad.is_empty(),
         "Rust paths in the docs that name no public item: {bad:?}"
