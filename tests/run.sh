@@ -130,15 +130,13 @@ tests() {
     local profile=$1
     stage "cargo nextest ($profile)"
     local run=(cargo nextest run --workspace --locked --offline --cargo-quiet --profile "$profile")
-    # Beyond the quick tier, twice as many tests as cores at once: most of them wait on
-    # discovery, deadlines and other processes more than they compute, and each wait is
-    # for its event under a generous ceiling (the DDS tier passes beside a two-process
-    # CPU hog). The tests that must run alone say so in .config/nextest.toml.
+    # One test per core. (Twice as many at once cut the full run to 12.1-13.0 min but
+    # lost a one-shot goal from a fresh Cyclone DDS writer once in three runs: the loss of
+    # samples from a just-discovered writer, which the tests must not paper over.)
     if [ "$profile" = quick ]; then
         "${run[@]}"
         return
     fi
-    run+=(--test-threads "$((2 * $(nproc)))")
     if unshare -n true 2> /dev/null; then
         unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && exec "$@"' sh "${run[@]}"
     else
