@@ -20,6 +20,16 @@ pub fn nested<T: Described>(field: &str) -> impl Iterator<Item = (String, &'stat
         .map(move |(path, d)| (format!("{field}.{path}"), d))
 }
 
+/// Descriptions of leaves written out by path, under `field.`: for a type whose crate
+/// lists its fields' descriptions without depending on this one.
+pub fn under<'a>(
+    field: &'a str,
+    list: &'a [(&'static str, &'static str)],
+) -> impl Iterator<Item = (String, &'static str)> + 'a {
+    list.iter()
+        .map(move |&(path, d)| (format!("{field}.{path}"), d))
+}
+
 /// Descriptions of leaves written out by path.
 pub fn leaves<'a>(
     list: &'a [(&'static str, &'static str)],

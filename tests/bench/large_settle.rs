@@ -9,8 +9,9 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_core::{Cell, Class, Grid};
-use rc_planner::{Corners, LogField, ShuntingParams, Sign, distances};
+use rc_core::{Class, Grid};
+use rc_lattice::Cell;
+use rc_shunting::{Corners, LogField, ShuntingParams, Sign, distances};
 
 /// Times the log-space settle on random maps of growing size against a BFS map.
 #[derive(clap::Parser)]
@@ -44,7 +45,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         signs[0] = Sign::Positive;
         signs[n - 1] = Sign::Zero;
         let p = ShuntingParams::default();
-        let threads = if n >= rc_planner::MIN_PARALLEL_CELLS {
+        let threads = if n >= rc_shunting::MIN_PARALLEL_CELLS {
             std::thread::available_parallelism().map_or(1, |n| n.get())
         } else {
             1 // what `settle_on` uses on a grid this small, whatever it is given
@@ -111,7 +112,9 @@ fn time_bfs(size: u16, signs: &[Sign]) -> Result<std::time::Duration, Box<dyn st
         .collect();
     let grid = Grid::from_cells(size, size, cells)?;
     let t = std::time::Instant::now();
-    let d = distances(&grid, [Cell::new(0, 0)], |c| grid.get(c) != Class::Trap);
+    let d = distances(grid.width(), grid.height(), [Cell::new(0, 0)], |c| {
+        grid.get(c) != Class::Trap
+    });
     let bfs = t.elapsed();
     std::hint::black_box(d);
     Ok(bfs)

@@ -17,8 +17,9 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context as _, Result, bail};
 use rand::SeedableRng;
-use rc_core::{Cell, Class, Grid};
-use rc_planner::GridMap;
+use rc_core::{Class, Grid};
+use rc_lattice::Cell;
+use rc_maps::GridMap;
 use rc_suite_tests::Procs;
 
 const NS: &str = "/nav2_bench";
@@ -141,7 +142,9 @@ fn time_bfs(map: &GridMap, goal: Cell) -> Result<Duration> {
         .collect();
     let grid = Grid::from_cells(map.width, map.height, cells)?;
     let t = Instant::now();
-    let d = rc_planner::distances(&grid, [goal], |c| grid.get(c) != Class::Trap);
+    let d = rc_shunting::distances(grid.width(), grid.height(), [goal], |c| {
+        grid.get(c) != Class::Trap
+    });
     let elapsed = t.elapsed();
     std::hint::black_box(d);
     Ok(elapsed)

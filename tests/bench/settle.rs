@@ -10,9 +10,9 @@ use std::time::Instant;
 use criterion::{Criterion, criterion_group};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_core::Cell;
 use rc_core::{ClassIota, Iota};
-use rc_planner::{Inputs, Shunting, ShuntingParams, distances};
+use rc_lattice::Cell;
+use rc_shunting::{Inputs, Shunting, ShuntingParams, distances};
 use rc_world::{Instance, MapConfig, MapKind};
 
 struct Case {
@@ -32,7 +32,7 @@ fn cases(net: &Shunting) -> Vec<Case> {
     for i in 0..30 {
         let instance = Instance::generate(MapKind::TRAINING[i % 3], &config, &mut rng).unwrap();
         for iota in settings {
-            let inputs = net.inputs(&instance.grid, &iota);
+            let inputs = rc_planner::inputs_from_grid(&instance.grid, &iota, net.params());
             let g = &instance.grid;
             let targets = (0..g.len())
                 .map(|k| g.cell(k))
@@ -51,7 +51,7 @@ fn cases(net: &Shunting) -> Vec<Case> {
 
 fn bfs_map(case: &Case) -> Vec<u32> {
     let g = &case.instance.grid;
-    distances(g, case.targets.iter().copied(), |c| {
+    distances(g.width(), g.height(), case.targets.iter().copied(), |c| {
         case.iota.get(g.get(c)) != Iota::Negative
     })
 }

@@ -9,10 +9,10 @@
 
 use std::time::{Duration, Instant};
 
-use rc_core::Cell;
-use rc_planner::GoalField;
-use rc_planner::GridMap;
-use rc_planner::{Corners, PlannerKind, ShuntingParams};
+use rc_lattice::Cell;
+use rc_maps::GoalField;
+use rc_maps::GridMap;
+use rc_shunting::{Corners, PlannerKind, ShuntingParams};
 
 /// A wall sliding across a corridor, replanned warm and cold every step.
 #[derive(clap::Parser)]

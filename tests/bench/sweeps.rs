@@ -5,7 +5,7 @@ use std::time::Instant;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_core::{ClassIota, Iota};
-use rc_planner::{Inputs, Shunting, ShuntingParams};
+use rc_shunting::{Inputs, Shunting, ShuntingParams};
 use rc_world::{Instance, MapConfig, MapKind};
 
 /// Sweeps and time of a settle on RC maps, per relaxation factor.
@@ -39,7 +39,11 @@ fn main() {
         let net = Shunting::new(20, 20, params).unwrap();
         let inputs: Vec<Inputs> = instances
             .iter()
-            .flat_map(|i| settings.iter().map(|s| net.inputs(&i.grid, s)))
+            .flat_map(|i| {
+                settings
+                    .iter()
+                    .map(|s| rc_planner::inputs_from_grid(&i.grid, s, net.params()))
+            })
             .collect();
         let mut land = net.landscape();
         let mut sweeps = 0;

@@ -15,7 +15,7 @@ use rc_evolver::config::Config;
 use rc_evolver::evolution::Evolution;
 use rc_evolver::runner::Runner;
 use rc_evolver::streams::{Purpose, stream};
-use rc_planner::distances;
+use rc_shunting::distances;
 use rc_world::{Instance, MapKind};
 
 /// Tournaments per measured batch: short enough that a random population stays random.
@@ -96,7 +96,7 @@ fn bfs_seconds(config: &Config) -> f64 {
         for _ in 0..reps {
             for i in &instances {
                 let g = &i.grid;
-                black_box(distances(g, [i.resource], |c| {
+                black_box(distances(g.width(), g.height(), [i.resource], |c| {
                     iota.get(g.get(c)) != Iota::Negative
                 }));
             }

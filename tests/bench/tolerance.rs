@@ -3,13 +3,13 @@
 //! trajectory differs. `cargo run --release -p rc-suite-tests --bin tolerance [episodes]`
 use std::time::Instant;
 
-use rc_core::Cell;
 use rc_decision::{DecisionTable, Genome};
 use rc_evolver::config::Config;
 use rc_evolver::ga::random_genome;
 use rc_evolver::runner::Runner;
 use rc_evolver::streams::{Purpose, stream};
-use rc_planner::ShuntingParams;
+use rc_lattice::Cell;
+use rc_shunting::ShuntingParams;
 use rc_world::{Instance, MapKind};
 
 /// Trajectories under looser settle tolerances against a very tight one.
@@ -131,7 +131,7 @@ fn debug_episode(i: &Instance, table: &DecisionTable, config: &Config, tol: f64,
                     }
                     return;
                 }
-                let next = rc_planner::next_cell(&l2, ep.position(), &config.shunting, 0);
+                let next = rc_shunting::next_cell(&l2, ep.position(), &config.shunting, 0);
                 ep.move_to(next).unwrap();
             }
             Request::Done(_) => return,

@@ -8,8 +8,8 @@
 //! `cargo run --release -p rc-suite-tests --bin warm_settle -- [SIZE]` (256 by default).
 
 use rand::{Rng, SeedableRng};
-use rc_core::Cell;
-use rc_planner::{Activity, Corners, LogField, ShuntingParams, Sign};
+use rc_lattice::Cell;
+use rc_shunting::{Activity, Corners, LogField, ShuntingParams, Sign};
 
 /// A changed map settled warm against cold.
 #[derive(clap::Parser)]

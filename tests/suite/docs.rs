@@ -722,7 +722,7 @@ fn the_bag_page_explains_every_message() {
     );
 }
 
-/// Every Rust path the docs quote (`rc_planner::LogField::resettle`, `rc_ros::throttle`)
+/// Every Rust path the docs quote (`rc_shunting::LogField::resettle`, `rc_ros::throttle`)
 /// names public items of that crate: each segment after the crate is declared `pub` (or
 /// is an enum's variant) in the crate's sources (a private module is not).
 #[test]

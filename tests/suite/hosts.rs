@@ -117,7 +117,7 @@ fn a_viewer_on_another_host_sees_the_suite_only_on_the_subnet() {
         serde_json::from_str(&std::fs::read_to_string(&report_path).unwrap()).unwrap();
     assert_eq!(plans["errors"], serde_json::json!([]));
     let want = path_json(
-        &map_plan(&map, rc_planner::PlannerKind::Shunting, &start, &goal)
+        &map_plan(&map, rc_shunting::PlannerKind::Shunting, &start, &goal)
             .unwrap()
             .1
             .path,

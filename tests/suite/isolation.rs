@@ -70,7 +70,7 @@ fn paths(seed: u64) -> Vec<Value> {
     rc_suite_tests::demo_in_process(
         &rc_suite_tests::champion(),
         seed,
-        rc_planner::PlannerKind::Shunting,
+        rc_shunting::PlannerKind::Shunting,
     )
     .iter()
     .map(|(_, _, path)| rc_suite_tests::path_json(path))

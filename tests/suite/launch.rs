@@ -4,7 +4,7 @@
 
 use std::time::Duration;
 
-use rc_planner::PlannerKind;
+use rc_shunting::PlannerKind;
 use rc_suite_tests::{Procs, bin, champion, demo_in_process, path_json, read_bag};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");

@@ -32,17 +32,59 @@ fn workspace() -> BTreeMap<String, Deps> {
 /// it is given a layer here and on that page.
 const LAYERS: &[(&str, u8)] = &[
     ("rc-msgs", 0),
-    ("rc-core", 0),
+    ("rc-lattice", 0),
+    ("rc-core", 1),
+    ("rc-shunting", 1),
     ("rc-ros", 1),
-    ("rc-world", 1),
-    ("rc-decision", 1),
-    ("rc-planner", 1),
-    ("rc-episode", 2),
+    ("rc-world", 2),
+    ("rc-decision", 2),
+    ("rc-planner", 2),
+    ("rc-maps", 2),
     ("rc-draw", 2),
-    ("rc-evolver", 3),
-    ("rc-recorder", 3),
-    ("rc-suite-tests", 4),
+    ("rc-episode", 3),
+    ("rc-evolver", 4),
+    ("rc-recorder", 4),
+    ("rc-suite-tests", 5),
 ];
+
+/// The crates of the river-crossing task, which the shunting field and map planning
+/// never import (directly or through another crate): they serve any grid.
+const TASK: &[&str] = &[
+    "rc-core",
+    "rc-world",
+    "rc-decision",
+    "rc-planner",
+    "rc-episode",
+];
+const TASK_FREE: &[&str] = &["rc-lattice", "rc-shunting", "rc-maps"];
+
+/// Every workspace crate `name` depends on, directly or through others (features on).
+fn reach(crates: &BTreeMap<String, Deps>, name: &str) -> Vec<String> {
+    let mut seen: Vec<String> = Vec::new();
+    let mut todo = vec![name.to_string()];
+    while let Some(c) = todo.pop() {
+        for dep in crates.get(&c).into_iter().flat_map(|d| d.keys()) {
+            if crates.contains_key(dep) && !seen.contains(dep) {
+                seen.push(dep.clone());
+                todo.push(dep.clone());
+            }
+        }
+    }
+    seen
+}
+
+/// The task crates each task-free crate reaches.
+fn task_imports(crates: &BTreeMap<String, Deps>) -> Vec<String> {
+    let mut bad = Vec::new();
+    for free in TASK_FREE {
+        for dep in reach(crates, free) {
+            if TASK.contains(&dep.as_str()) {
+                bad.push(format!("{free} -> {dep}"));
+            }
+        }
+    }
+    bad
+}
 
 /// The imports among `crates` that do not go down a layer (or whose crate has none).
 fn upward_or_sideways(crates: &BTreeMap<String, Deps>) -> Vec<String> {
@@ -82,6 +124,16 @@ fn every_crate_imports_only_crates_on_the_layers_below_it() {
 }
 
 #[test]
+fn the_field_and_map_planning_know_nothing_of_river_crossing() {
+    let crates = workspace();
+    for free in TASK_FREE {
+        assert!(crates.contains_key(*free), "{free} is not in the workspace");
+    }
+    let bad = task_imports(&crates);
+    assert!(bad.is_empty(), "task crates imported: {bad:?}");
+}
+
+#[test]
 fn libraries_pull_in_ros_tokio_clap_and_plotters_only_behind_a_feature() {
     let crates = workspace();
     let mut bad = Vec::new();
@@ -114,6 +166,17 @@ fn the_rules_see_what_they_forbid() {
     assert_eq!(upward_or_sideways(&crates), ["rc-planner -> rc-decision"]);
     crates.insert("rc-new".to_string(), Deps::new());
     assert_eq!(upward_or_sideways(&crates)[0], "rc-new has no layer");
+    // Map planning reaching the task's vocabulary through the field.
+    let mut shunting = Deps::new();
+    shunting.insert("rc-core".into(), false);
+    crates.insert("rc-shunting".to_string(), shunting);
+    let mut maps = Deps::new();
+    maps.insert("rc-shunting".into(), false);
+    crates.insert("rc-maps".to_string(), maps);
+    assert_eq!(
+        task_imports(&crates),
+        ["rc-shunting -> rc-core", "rc-maps -> rc-core"]
+    );
 
     let mut evolver = Deps::new();
     evolver.insert("clap".into(), false);

@@ -8,6 +8,7 @@ use std::pin::pin;
 use std::time::Duration;
 
 use futures::StreamExt;
+use rc_maps::{MapFrame, OccupancyRules};
 use rc_msgs::contract::Topic;
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
@@ -17,12 +18,11 @@ use rc_msgs::standard::nav2_msgs::{
     ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
 };
 use rc_msgs::standard::std_msgs::Header;
-use rc_planner::PlannerKind;
-use rc_planner::{MapFrame, OccupancyRules};
 use rc_ros::action::{Client, Wire};
 use rc_ros::args::RosArgs;
 use rc_ros::node::SuiteNode;
 use rc_ros::ros2_client::Publisher;
+use rc_shunting::PlannerKind;
 use rc_suite_tests::Procs;
 use rc_suite_tests::maps::{cell_pose as at, map_json, map_plan, path_json, random_map, xy};
 
@@ -194,7 +194,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
 
         let frame = MapFrame::from_msg(&map(), &OccupancyRules::default()).unwrap();
         let free = |x, y| {
-            let c = rc_core::Cell::new(x, y);
+            let c = rc_lattice::Cell::new(x, y);
             assert!(!frame.grid.is_blocked(c), "{c} is blocked");
             frame.pose_of(c)
         };
@@ -238,7 +238,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
         // planner server publishes successful plans only): the next plan is the next
         // good one, and the failure is in the log.
         let blocked = (0..64u16)
-            .flat_map(|x| (0..48u16).map(move |y| rc_core::Cell::new(x, y)))
+            .flat_map(|x| (0..48u16).map(move |y| rc_lattice::Cell::new(x, y)))
             .find(|&c| frame.grid.is_blocked(c))
             .unwrap();
         goals.publish(stamped(frame.pose_of(blocked))).unwrap();
@@ -332,7 +332,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
             ..Default::default()
         };
         let blocked = (0..64u16)
-            .flat_map(|x| (0..48u16).map(move |y| rc_core::Cell::new(x, y)))
+            .flat_map(|x| (0..48u16).map(move |y| rc_lattice::Cell::new(x, y)))
             .find(|&c| frame.grid.is_blocked(c))
             .unwrap();
         let wall = frame.pose_of(blocked);
@@ -362,7 +362,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
 /// A real-size map (1024 x 1024, 1 MB of occupancy) through the wire: the wavefront's
 /// path from corner to corner on `plan` (1,169 poses, about 85 KB) is the one planned in
 /// process. (The shunting field of such a map takes seconds in a release build and far
-/// longer in the debug build these tests run: `nodes/planner/tests/large.rs` settles
+/// longer in the debug build these tests run: `nodes/shunting/tests/large.rs` settles
 /// one, and `the_rc_task_is_answered_while_a_large_map_settles` makes use of the wait.)
 #[test]
 fn a_1024_map_goes_over_the_wire_and_is_planned() {
@@ -465,7 +465,7 @@ fn a_changed_map_resettles_from_the_kept_field() {
         .await;
         let before = map();
         let frame = MapFrame::from_msg(&before, &OccupancyRules::default()).unwrap();
-        let cell = |x, y| frame.pose_of(rc_core::Cell::new(x, y));
+        let cell = |x, y| frame.pose_of(rc_lattice::Cell::new(x, y));
         let (a, b, c) = (cell(1, 1), cell(60, 44), cell(30, 3));
         let block = |x: i32, y: i32| OccupancyGridUpdate {
             header: before.header.clone(),
@@ -567,8 +567,8 @@ fn corner_to_corner_1024() -> (OccupancyGrid, Pose, Pose) {
     let map = random_map(1024, 1024, &free);
     let frame = MapFrame::from_msg(&map, &OccupancyRules::default()).unwrap();
     let (start, goal) = (
-        frame.pose_of(rc_core::Cell::new(0, 0)),
-        frame.pose_of(rc_core::Cell::new(1023, 1023)),
+        frame.pose_of(rc_lattice::Cell::new(0, 0)),
+        frame.pose_of(rc_lattice::Cell::new(1023, 1023)),
     );
     (map, start, goal)
 }
@@ -645,8 +645,8 @@ fn an_action_result_above_64_kib_arrives() {
     let m = random_map(900, 900, &[(0, 0), (899, 899)]);
     let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();
     let (start, goal) = (
-        frame.pose_of(rc_core::Cell::new(0, 0)),
-        frame.pose_of(rc_core::Cell::new(899, 899)),
+        frame.pose_of(rc_lattice::Cell::new(0, 0)),
+        frame.pose_of(rc_lattice::Cell::new(899, 899)),
     );
     let mut s = session("map-planning-64k", 89, &format!("{NS}_64k"), &[]);
     let (p, node) = (&s.p, &mut s.node);
@@ -690,8 +690,8 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     let m = map();
     let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();
     let (start, goal) = (
-        frame.pose_of(rc_core::Cell::new(1, 1)),
-        frame.pose_of(rc_core::Cell::new(60, 44)),
+        frame.pose_of(rc_lattice::Cell::new(1, 1)),
+        frame.pose_of(rc_lattice::Cell::new(60, 44)),
     );
     let o = m.info.origin;
     let request = serde_json::json!({
@@ -712,7 +712,7 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
         planned(PlannerKind::Shunting, &start, &goal).unwrap(),
     );
     for _ in 0..20 {
-        let cells: Vec<rc_core::Cell> = path
+        let cells: Vec<rc_lattice::Cell> = path
             .poses
             .iter()
             .map(|q| frame.cell_of(&q.pose).unwrap())
@@ -730,7 +730,7 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
                 let mut data = Vec::new();
                 for yy in y..y + 3 {
                     for xx in x..x + 3 {
-                        let c = rc_core::Cell::new(xx as u16, yy as u16);
+                        let c = rc_lattice::Cell::new(xx as u16, yy as u16);
                         let v = if ends.contains(&c) { 0 } else { 100 };
                         next.data[yy as usize * 64 + xx as usize] = v;
                         data.push(v);

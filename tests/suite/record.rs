@@ -57,7 +57,7 @@ fn the_demo_is_recorded_and_the_bag_opens_in_independent_readers() {
     let want = rc_suite_tests::demo_in_process(
         &rc_suite_tests::champion(),
         1,
-        rc_planner::PlannerKind::Shunting,
+        rc_shunting::PlannerKind::Shunting,
     );
     for ((kind, report, path), rec) in want.iter().zip(results) {
         assert_eq!(rec["path"], rc_suite_tests::path_json(path), "{kind:?}");
@@ -184,10 +184,11 @@ fn the_committed_sample_opens_in_independent_readers() {
 
 #[test]
 fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories() {
-    use rc_core::{Action, Cell};
+    use rc_core::Action;
     use rc_episode::wire::instance_from_spec;
+    use rc_lattice::Cell;
     use rc_msgs::rc::{Decision, EpisodeResult, EpisodeSpec, NextCell};
-    use rc_planner::{Shunting, next_cell};
+    use rc_shunting::{Shunting, next_cell};
     use rc_world::{Episode, Request};
     use std::collections::HashMap;
 
@@ -212,7 +213,7 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
     assert!(info.stopped.is_none());
     assert_eq!(results.len(), 4);
     let c = MapConfig::default();
-    let params = rc_planner::ShuntingParams::default();
+    let params = rc_shunting::ShuntingParams::default();
     let net = Shunting::new(c.width, c.height, params).unwrap();
     for result in &results {
         let spec = specs
@@ -245,8 +246,11 @@ fn replaying_the_recorded_decisions_in_process_gives_the_recorded_trajectories()
                         trap: rc_core::Iota::from_value(d.iota_trap).unwrap(),
                     };
                     let mut land = net.landscape();
-                    net.settle(&net.inputs(ep.grid(), &iota), &mut land);
-                    let draw = rc_planner::tie_draw(spec.tie_seed, ep.step());
+                    net.settle(
+                        &rc_planner::inputs_from_grid(ep.grid(), &iota, net.params()),
+                        &mut land,
+                    );
+                    let draw = rc_shunting::tie_draw(spec.tie_seed, ep.step());
                     let to = next_cell(&land, ep.position(), &params, draw);
                     let recorded = &moves[&(result.episode_id, seq)];
                     assert_eq!(

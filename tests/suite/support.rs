@@ -360,11 +360,11 @@ pub fn read_bag(bag: &Path) -> serde_json::Value {
 pub fn demo_in_process(
     genome: &rc_decision::Genome,
     seed: u64,
-    planner: rc_planner::PlannerKind,
+    planner: rc_shunting::PlannerKind,
 ) -> Vec<(
     rc_world::MapKind,
     rc_evolver::runner::EpisodeReport,
-    Vec<rc_core::Cell>,
+    Vec<rc_lattice::Cell>,
 )> {
     use rand::SeedableRng;
     use rc_world::{EpisodeRules, Instance, MapConfig, MapKind};
@@ -463,7 +463,7 @@ pub fn in_process_evolution(seed: u64, tournaments: u64) -> rc_evolver::evolutio
 /// [`demo_in_process`] with the shunting planner as `evolver_node demo --json` writes it:
 /// one JSON line per episode.
 pub fn demo_lines(genome: &rc_decision::Genome, seed: u64) -> Vec<serde_json::Value> {
-    demo_in_process(genome, seed, rc_planner::PlannerKind::Shunting)
+    demo_in_process(genome, seed, rc_shunting::PlannerKind::Shunting)
         .into_iter()
         .map(|(kind, report, path)| {
             serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path })
@@ -482,7 +482,7 @@ pub fn champion() -> rc_decision::Genome {
 }
 
 /// A path as the bag readers report it: `[[x, y], ...]`.
-pub fn path_json(path: &[rc_core::Cell]) -> serde_json::Value {
+pub fn path_json(path: &[rc_lattice::Cell]) -> serde_json::Value {
     serde_json::Value::Array(path.iter().map(|c| serde_json::json!([c.x, c.y])).collect())
 }
 

@@ -134,7 +134,7 @@ fn an_evolution_with_the_wavefront_planner_over_topics_equals_the_in_process_one
         ("evolve-wavefront", 80, 4),
         &["method:=wavefront"],
         &["config.planner:=wavefront"],
-        |c| c.planner = rc_planner::PlannerKind::Wavefront,
+        |c| c.planner = rc_shunting::PlannerKind::Wavefront,
     );
     assert_eq!(got, want);
     // The planner matters: with the shunting field this seed's windows differ.
@@ -157,8 +157,8 @@ fn an_evolution_with_first_move_ties_and_stay_at_peak_over_topics_equals_the_in_
             "config.shunting.plateau:=stay_at_peak",
         ],
         |c| {
-            c.shunting.move_ties = rc_planner::MoveTies::First;
-            c.shunting.plateau = rc_planner::Plateau::StayAtPeak;
+            c.shunting.move_ties = rc_shunting::MoveTies::First;
+            c.shunting.plateau = rc_shunting::Plateau::StayAtPeak;
         },
     );
     assert_eq!(got, want);

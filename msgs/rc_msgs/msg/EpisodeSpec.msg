@@ -33,5 +33,5 @@ uint8 hidden
 bool biases
 # The episode's tie stream: the planner breaks ties between equally active neighbours
 # with word `step` of SplitMix64 from this seed when its shunting.move_ties is random
-# (rc_planner::navigate::tie_draw); unused when ties go to the first neighbour.
+# (rc_shunting::tie_draw); unused when ties go to the first neighbour.
 uint64 tie_seed

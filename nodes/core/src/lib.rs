@@ -1,12 +1,15 @@
 //! The river-crossing vocabulary that the world, the decision network and the planner
-//! share: object classes, cells and grids with their 8-neighbourhood, what the animat
+//! share: object classes and the grids they fill, what the animat
 //! perceives and does, and iota, the sign of a class's input to the shunting field.
 //!
 //! Pure data and its rules, no ROS, no I/O; each of `rc-world`, `rc-decision` and
-//! `rc-planner` builds on it without importing another (docs/architecture.md).
+//! `rc-planner` builds on it without importing another; cells and the
+//! neighbourhood are `rc-lattice`'s, shared with the field and map planning that know
+//! nothing of the task (docs/architecture.md).
 //!
 //! ```
-//! use rc_core::{Cell, Class, ClassIota, Grid, Iota};
+//! use rc_lattice::Cell;
+//! use rc_core::{Class, ClassIota, Grid, Iota};
 //!
 //! let grid = Grid::parse(&["r.", "ws"])?;
 //! assert_eq!(grid.get(Cell::new(0, 1)), Class::Water);

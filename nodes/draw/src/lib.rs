@@ -4,7 +4,8 @@
 //!
 //! ```
 //! use plotters::prelude::*;
-//! use rc_core::{Cell, Class, Grid};
+//! use rc_lattice::Cell;
+//! use rc_core::{Class, Grid};
 //!
 //! let mut grid = Grid::new(3, 2, Class::Grass)?;
 //! grid.set(Cell::new(2, 0), Class::Resource);
@@ -26,8 +27,9 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use rc_core::{Cell, Class, Grid};
-use rc_planner::Landscape;
+use rc_core::{Class, Grid};
+use rc_lattice::Cell;
+use rc_shunting::Landscape;
 
 /// Pixels per cell.
 pub const CELL: u32 = 22;

@@ -7,19 +7,21 @@
 //! ascent, exactly as the in-process runner computes them (ties drawn, under
 //! `shunting.move_ties: random`, from the spec's tie seed and the request's step).
 
-use rc_core::{Cell, Grid};
+use rc_lattice::Cell;
+
+use rc_core::Grid;
 use rc_core::{ClassIota, Iota};
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
-use rc_msgs::parameters::{Described, leaves, nested};
+use rc_msgs::parameters::{Described, leaves, nested, under};
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_msgs::standard::geometry_msgs::Pose;
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid};
 use serde::{Deserialize, Serialize};
 
-use rc_planner::{Inputs, Landscape};
-use rc_planner::{ParamError, ShuntingParams};
-use rc_planner::{Planner, PlannerKind};
-use rc_planner::{next_cell, tie_draw};
+use rc_shunting::Landscape;
+use rc_shunting::{ParamError, ShuntingParams};
+use rc_shunting::{Planner, PlannerKind};
+use rc_shunting::{next_cell, tie_draw};
 
 /// The planner node's settings (its ROS parameters).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -31,7 +33,7 @@ pub struct PlannerSettings {
     /// Eq. 1's parameters and the ascent's rules.
     pub shunting: ShuntingParams,
     /// How a `map`'s occupancy values become obstacles (`-p grid.occupied:=50`).
-    pub grid: rc_planner::OccupancyRules,
+    pub grid: rc_maps::OccupancyRules,
     /// Publish each landscape also as a standard grid ([`landscape_grid`]), for viewers;
     /// off, an evolution over topics sends a message less per move.
     pub viewer_topics: bool,
@@ -45,7 +47,7 @@ impl Default for PlannerSettings {
         PlannerSettings {
             method: PlannerKind::default(),
             shunting: ShuntingParams::default(),
-            grid: rc_planner::OccupancyRules::default(),
+            grid: rc_maps::OccupancyRules::default(),
             viewer_topics: true,
             answer_delay_ms: 0,
         }
@@ -58,8 +60,8 @@ impl Described for PlannerSettings {
             "method",
             "The planner that answers: shunting (the paper's field) or wavefront (exact path lengths).",
         )])
-        .chain(nested::<ShuntingParams>("shunting"))
-        .chain(nested::<rc_planner::OccupancyRules>("grid"))
+        .chain(under("shunting", ShuntingParams::DESCRIPTIONS))
+        .chain(nested::<rc_maps::OccupancyRules>("grid"))
         .chain(leaves(&[
             (
                 "viewer_topics",
@@ -328,7 +330,7 @@ impl PlannerNode {
         let (Some((_, grid)), Some(net)) = (self.grid.as_ref(), self.net.as_ref()) else {
             return;
         };
-        let inputs = Inputs::from_grid(grid, &iota, &self.params);
+        let inputs = rc_planner::inputs_from_grid(grid, &iota, &self.params);
         let mut land = match self.last.take() {
             Some((_, _, land))
                 if land.width() == grid.width() && land.height() == grid.height() =>
@@ -423,7 +425,7 @@ mod tests {
     use rc_msgs::standard::builtin_interfaces::Time;
     use rc_msgs::standard::std_msgs::Header;
 
-    use rc_planner::{Inputs, Shunting};
+    use rc_shunting::Shunting;
 
     fn header() -> Header {
         Header {
@@ -449,7 +451,10 @@ mod tests {
         let params = ShuntingParams::default();
         let field = Shunting::new(5, 3, params).unwrap();
         let mut land = field.landscape();
-        field.settle(&Inputs::from_grid(&grid, &iota, &params), &mut land);
+        field.settle(
+            &rc_planner::inputs_from_grid(&grid, &iota, &params),
+            &mut land,
+        );
         let msg = ActivityLandscape {
             header: header(),
             width: 5,

@@ -7,7 +7,9 @@ use rand_chacha::ChaCha8Rng;
 use rc_msgs::rc::{EpisodeEvent, EpisodeResult, EpisodeSpec, ObjectGrid};
 use thiserror::Error;
 
-use rc_core::{Cell, Class, Grid};
+use rc_lattice::Cell;
+
+use rc_core::{Class, Grid};
 
 use rc_world::{Event, Outcome};
 use rc_world::{Instance, MapConfig, MapError, MapKind, Wall, WallTrigger};

@@ -20,7 +20,8 @@ use crate::wire::{
     check_genome, class_code, event_msg, instance_from_spec, object_grid, outcome_code,
 };
 use rc_core::Action;
-use rc_core::{Cell, Class, Grid};
+use rc_core::{Class, Grid};
+use rc_lattice::Cell;
 use rc_world::{Episode, EpisodeRules, Event, Phase, Request};
 use rc_world::{Instance, MapConfig};
 

@@ -4,8 +4,9 @@
 //! grid, carried, or in a bridge.
 
 use proptest::prelude::*;
-use rc_core::{Action, Cell, Class, Grid};
+use rc_core::{Action, Class, Grid};
 use rc_episode::wire::{check_spec, instance_from_spec, spec_of_instance};
+use rc_lattice::Cell;
 use rc_world::{
     Episode, EpisodeError, EpisodeRules, Instance, MapConfig, MapKind, Request, StepOrder,
 };

@@ -23,6 +23,7 @@ use crate::streams::{Purpose, stream};
 /// The population at the end of a window, and the births since the last census.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Census {
+    /// Tournaments so far.
     pub tournaments: u64,
     /// The window's solves of maps 1, 2, 3.
     pub solved: [u32; 3],
@@ -30,18 +31,23 @@ pub struct Census {
     pub distinct: usize,
     /// Animats with the most common table, and that table's correct entries.
     pub modal_count: usize,
+    /// The modal table's correct entries.
     pub modal_entries: [bool; 4],
     /// Animats with each of the four entries of the correct strategy, and with all four.
     pub with_entry: [usize; 4],
+    /// Animats with all four.
     pub correct: usize,
     /// Children born, those whose table differs from both parents', and those of them
     /// with more correct entries than either parent ("better").
     pub births: u32,
+    /// Children whose table differs from both parents'.
     pub novel: u32,
+    /// Novel children with more correct entries than either parent.
     pub better: u32,
     /// Better children replaced since the last census, and their mean life in
     /// tournaments.
     pub better_died: u32,
+    /// Their mean life in tournaments (`None`: none died).
     pub better_mean_life: Option<f64>,
     /// The longest-lived better child alive now (tournaments since its birth).
     pub better_oldest: Option<u64>,
@@ -63,6 +69,7 @@ pub struct Tracker {
 }
 
 impl Tracker {
+    /// A tracker of `evolution`'s population as it is now (every animat born at 0).
     pub fn new(evolution: &Evolution) -> Tracker {
         let n = evolution.genomes().len();
         Tracker {
@@ -173,7 +180,9 @@ pub fn modal_table(evolution: &Evolution) -> DecisionTable {
 /// A table with one state's decision changed, and how it played.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Variant {
+    /// The state whose decision changed.
     pub state: Percept,
+    /// The decision it got instead.
     pub decision: Choice,
     /// Successes on maps 1, 2, 3 over the same instances as the base table.
     pub solved: [u32; 3],

@@ -2,8 +2,8 @@
 //! and the `--config` file the evolver reads; defaults live here and nowhere else.
 
 use rc_decision::NetworkShape;
-use rc_msgs::parameters::{Described, leaves, nested};
-use rc_planner::{ParamError, PlannerKind, ShuntingParams};
+use rc_msgs::parameters::{Described, leaves, nested, under};
+use rc_shunting::{ParamError, PlannerKind, ShuntingParams};
 use rc_world::{EpisodeRules, MapConfig, MapError};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -46,6 +46,7 @@ pub enum Ties {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct GaParams {
+    /// Animats in the population.
     pub population: usize,
     /// Initial weights are uniform in `[-init_range, init_range]`.
     pub init_range: f64,
@@ -59,8 +60,11 @@ pub struct GaParams {
     pub weight_bound: f64,
     /// Reward per solved map.
     pub fitness_per_map: u32,
+    /// Which maps an animat plays in a tournament.
     pub evaluation: Evaluation,
+    /// Which maps tournaments play as the run goes.
     pub curriculum: Curriculum,
+    /// Who is replaced when the lowest fitness is shared.
     pub ties: Ties,
     /// Tournaments per statistics window.
     pub window: u64,
@@ -140,7 +144,7 @@ impl Described for Config {
                 "planner",
                 "The planner the animat steers by: shunting or wavefront.",
             )]))
-            .chain(nested::<ShuntingParams>("shunting"))
+            .chain(under("shunting", ShuntingParams::DESCRIPTIONS))
             .chain(nested::<NetworkShape>("network"))
             .chain(nested::<GaParams>("ga"))
             .collect()
@@ -150,32 +154,47 @@ impl Described for Config {
 /// Animats per tournament (the paper's 3; the worst is replaced by a child of the others).
 pub const TOURNAMENT: usize = 3;
 
+/// Everything an evolution is run with besides its seed: the `config.*` parameters, and
+/// the `params` of a result's JSON.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
 pub struct Config {
+    /// The maps' size and layout.
     pub map: MapConfig,
+    /// The episode rules.
     pub episode: EpisodeRules,
     /// The planner the animat steers by (the paper's shunting field by default).
     pub planner: PlannerKind,
+    /// The planner's settings.
     pub shunting: ShuntingParams,
+    /// The decision network's size.
     pub network: NetworkShape,
+    /// The GA's settings.
     pub ga: GaParams,
 }
 
+/// A configuration refused, with the setting and why.
 #[derive(Debug, Error)]
 pub enum ConfigError {
     // Not `#[from]`: that would also make the inner error the source, and a report
     // would print its message twice.
+    /// The map settings are refused.
     #[error("map: {0}")]
     Map(MapError),
+    /// The planner's settings are refused.
     #[error("shunting: {0}")]
     Shunting(ParamError),
+    /// A GA setting out of its range.
     #[error("ga.{name} = {value} is invalid: {why}")]
     Ga {
+        /// The setting under `ga.`.
         name: &'static str,
+        /// Its value, as given.
         value: String,
+        /// The range it must lie in.
         why: &'static str,
     },
+    /// A network without hidden neurons.
     #[error("network.hidden must be at least 1")]
     NoHidden,
 }
@@ -193,6 +212,7 @@ impl From<ParamError> for ConfigError {
 }
 
 impl Config {
+    /// Refuses a configuration no run can use, naming the setting.
     pub fn validate(&self) -> Result<(), ConfigError> {
         self.map.validate()?;
         self.shunting.validate()?;

@@ -27,6 +27,7 @@ use crate::runner::Runner;
 use crate::stats::Window;
 use crate::streams::{Purpose, stream, tie_seed};
 
+/// Why a run stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StopReason {
@@ -39,9 +40,13 @@ pub enum StopReason {
 /// Everything a run produced; its JSON is the output of `evolver run --json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunResult {
+    /// The run's seed: with `params`, all that decides it.
     pub seed: u64,
+    /// The configuration it ran with.
     pub params: Config,
+    /// Tournaments played.
     pub tournaments: u64,
+    /// Why it stopped.
     pub stopped: StopReason,
     /// Closed windows only; a partial last window is not reported.
     pub windows: Vec<Window>,
@@ -53,6 +58,7 @@ pub struct RunResult {
     /// Landscapes settled (cache misses) over the run, and the sweep pairs they took
     /// (a settle without positive input takes none).
     pub settles: u64,
+    /// Sweep pairs of those settles.
     pub settle_sweeps: u64,
     /// The most recent animat that solved all three maps of a tournament, if any.
     pub champion: Option<Genome>,
@@ -72,6 +78,7 @@ pub struct Tournament {
 /// What applying a tournament did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Applied {
+    /// Each contestant's fitness in this tournament.
     pub fitness: [u32; TOURNAMENT],
     /// Index into the contestants of the one replaced (`None`: all three tied under
     /// [`Ties::SpareAllTied`]).
@@ -85,6 +92,7 @@ pub struct Applied {
 /// A snapshot for progress displays, after every tournament.
 #[derive(Clone, Copy, Debug)]
 pub struct Progress {
+    /// Tournaments so far.
     pub tournaments: u64,
     /// The window being filled.
     pub current: Window,
@@ -120,36 +128,53 @@ pub struct Evolution {
 pub struct Checkpoint {
     /// The file's format; [`Checkpoint::FORMAT`].
     pub format: u32,
+    /// The run's seed.
     pub seed: u64,
+    /// The run's configuration.
     pub config: Config,
     /// The run's tournament limit, so that a resumed run stops where the original would.
     pub max_tournaments: u64,
+    /// Tournaments played.
     pub tournaments: u64,
+    /// The population, in order.
     pub genomes: Vec<Genome>,
+    /// The contestant-drawing stream, where it is.
     pub select: ChaCha8Rng,
+    /// The instance-drawing stream, where it is.
     pub maps: ChaCha8Rng,
+    /// The crossover and mutation stream, where it is.
     pub breeding: ChaCha8Rng,
+    /// Windows closed so far.
     pub windows: Vec<Window>,
+    /// The window being filled.
     pub current: Window,
+    /// As [`RunResult::reached_80`], so far.
     pub reached_80: [Option<u64>; 3],
+    /// As [`RunResult::reached_all`], so far.
     pub reached_all: Option<u64>,
+    /// As [`RunResult::champion`], so far.
     pub champion: Option<Genome>,
-    /// Settles and sweep pairs so far.
+    /// Settles so far.
     pub settles: u64,
+    /// Their sweep pairs.
     pub settle_sweeps: u64,
 }
 
 impl Checkpoint {
+    /// The format this version writes and reads.
     pub const FORMAT: u32 = 1;
 }
 
 /// Why a checkpoint cannot be resumed.
 #[derive(Debug, thiserror::Error)]
 pub enum ResumeError {
+    /// Written by a version with another format.
     #[error("checkpoint format {0} is not {FORMAT} (written by another version)", FORMAT = Checkpoint::FORMAT)]
     Format(u32),
+    /// Its configuration is refused.
     #[error("checkpoint configuration")]
     Config(#[from] ConfigError),
+    /// Its parts do not fit together (say, the population's size and the config's).
     #[error("checkpoint is inconsistent: {0}")]
     Inconsistent(String),
 }
@@ -268,10 +293,12 @@ impl Evolution {
         self.reached_all.is_some()
     }
 
+    /// The configuration it runs with.
     pub fn config(&self) -> &Config {
         &self.config
     }
 
+    /// Its seed.
     pub fn seed(&self) -> u64 {
         self.seed
     }
@@ -281,10 +308,12 @@ impl Evolution {
         &self.windows
     }
 
+    /// The population, in order.
     pub fn genomes(&self) -> &[Genome] {
         &self.genomes
     }
 
+    /// Animat `index`'s decision table.
     pub fn table(&self, index: usize) -> &DecisionTable {
         &self.tables[index]
     }
@@ -294,6 +323,7 @@ impl Evolution {
         self.champion.as_ref()
     }
 
+    /// Tournaments played.
     pub fn tournaments(&self) -> u64 {
         self.tournaments
     }
@@ -431,6 +461,7 @@ impl Evolution {
         }
     }
 
+    /// Where it is, for a progress display.
     pub fn progress(&self) -> Progress {
         Progress {
             tournaments: self.tournaments,
@@ -512,8 +543,10 @@ impl Evolution {
 /// Why an in-process run stopped early.
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
+    /// The configuration is refused.
     #[error(transparent)]
     Config(#[from] ConfigError),
+    /// A checkpoint could not be written.
     #[error("writing a checkpoint: {0}")]
     Checkpoint(String),
 }

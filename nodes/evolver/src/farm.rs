@@ -24,14 +24,18 @@ use std::hash::Hash;
 /// The longest back-off of a suspect group, in deadlines.
 pub const MAX_BACKOFF: u64 = 16;
 
+/// Whether a group is given work.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Health {
     /// Not (or no longer) seen in the graph.
     Waiting,
+    /// Its nodes are seen and it keeps its deadlines.
     Ready,
     /// Missed a deadline; tried again at `retry_ms`.
     Suspect {
+        /// Deadlines missed in a row.
         misses: u32,
+        /// When it is given an episode again (the farm's clock, ms).
         retry_ms: u64,
     },
 }
@@ -39,7 +43,9 @@ pub enum Health {
 /// One worker group and what it has done.
 #[derive(Clone, Debug)]
 pub struct Group {
+    /// Its namespace, as the evolver was given it.
     pub name: String,
+    /// Whether it is given work.
     pub health: Health,
     /// The episode id it is playing.
     pub busy: Option<u64>,
@@ -67,8 +73,11 @@ impl Group {
 /// A spec to publish: episode `id`, the episode `key`, to group `group`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Send<K> {
+    /// The group's index.
     pub group: usize,
+    /// The episode id the spec goes under.
     pub id: u64,
+    /// The episode.
     pub key: K,
 }
 
@@ -79,19 +88,33 @@ struct Flight<K> {
     sent_ms: u64,
 }
 
+/// Why the farm gave up.
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
 pub enum FarmError {
     #[error(
         "an episode had no result after {attempts} attempts (groups: {groups}); are the worker groups (world, decision, planner) running?"
     )]
-    GaveUp { attempts: u32, groups: String },
+    /// An episode failed on every attempt.
+    GaveUp {
+        /// Attempts made.
+        attempts: u32,
+        /// The groups and their health, for the message.
+        groups: String,
+    },
 }
 
 /// What happened to a result that came in.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Received<K> {
     /// The result of episode `key`, played by `group` (`late`: after its deadline).
-    Result { key: K, group: usize, late: bool },
+    Result {
+        /// The episode.
+        key: K,
+        /// The group that played it.
+        group: usize,
+        /// Whether it came after the deadline.
+        late: bool,
+    },
     /// An id this farm never sent, or one whose episode already has a result.
     Ignored,
 }
@@ -139,10 +162,12 @@ impl<K: Clone + Eq + Hash, R> Farm<K, R> {
         self.groups.len() - 1
     }
 
+    /// The groups, by index.
     pub fn groups(&self) -> &[Group] {
         &self.groups
     }
 
+    /// The first episode id this farm sends under.
     pub fn first_id(&self) -> u64 {
         self.first_id
     }
@@ -208,6 +233,7 @@ impl<K: Clone + Eq + Hash, R> Farm<K, R> {
         }
     }
 
+    /// The result of episode `key`, once in.
     pub fn result(&self, key: &K) -> Option<&R> {
         self.done.get(key)
     }

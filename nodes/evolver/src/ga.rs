@@ -49,6 +49,8 @@ pub fn breed<R: Rng + ?Sized>(a: &Genome, b: &Genome, params: &GaParams, rng: &m
     child
 }
 
+/// Mutates each weight with probability `p_mutation` by N(0, `mutation_sigma`),
+/// clamped to `weight_bound`.
 pub fn mutate<R: Rng + ?Sized>(genome: &mut Genome, params: &GaParams, rng: &mut R) {
     let bound = params.weight_bound;
     for w in genome.weights_mut() {

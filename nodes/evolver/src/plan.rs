@@ -13,7 +13,9 @@ pub type Outcomes = [[Option<bool>; 3]; TOURNAMENT];
 /// `until_failure` none of a contestant's maps after one it failed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TournamentPlan {
+    /// Training maps each contestant plays, in curriculum order.
     pub maps: usize,
+    /// Whether a contestant's maps stop at its first failure.
     pub until_failure: bool,
 }
 

@@ -5,9 +5,9 @@
 use std::hash::{Hash, Hasher};
 use std::sync::Arc;
 
-use rc_core::Cell;
 use rc_decision::Genome;
 use rc_episode::wire::{event, outcome, spec_of_instance};
+use rc_lattice::Cell;
 use rc_msgs::rc::{EpisodeResult, EpisodeSpec};
 use rc_world::{EpisodeRules, Instance};
 
@@ -77,6 +77,8 @@ pub struct EpisodeKey {
 }
 
 impl EpisodeKey {
+    /// The key of `spec`, its episode id cleared: two specs that differ only in id
+    /// are one episode.
     pub fn new(spec: EpisodeSpec) -> EpisodeKey {
         let spec = EpisodeSpec {
             episode_id: 0,

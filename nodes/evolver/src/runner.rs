@@ -11,11 +11,12 @@
 use std::collections::HashMap;
 
 use rc_core::ClassIota;
-use rc_core::{Cell, Grid};
+use rc_core::Grid;
 use rc_decision::{Choice, DecisionTable};
-use rc_planner::{
-    Inputs, Landscape, ParamError, Planner, PlannerKind, ShuntingParams, Sign, class_signs,
-    next_cell, tie_draw,
+use rc_lattice::Cell;
+use rc_planner::class_signs;
+use rc_shunting::{
+    Inputs, Landscape, ParamError, Planner, PlannerKind, ShuntingParams, Sign, next_cell, tie_draw,
 };
 use rc_world::{Episode, EpisodeRules, Event, Instance, Outcome, Request};
 use serde::{Deserialize, Serialize};
@@ -23,9 +24,11 @@ use serde::{Deserialize, Serialize};
 /// What happened in one episode.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct EpisodeReport {
+    /// How it ended.
     pub outcome: Outcome,
     /// Moves made.
     pub steps: u32,
+    /// Bridge cells laid.
     pub bridges: u32,
     /// Pick-ups, put-downs, bridge cells and wall moves, in order.
     pub events: Vec<Event>,
@@ -105,6 +108,7 @@ impl Runner {
         Runner::with_planner(config.planner, m.width, m.height, config.shunting, rules)
     }
 
+    /// As [`Runner::new`], with the planner `kind` instead of the shunting field.
     pub fn with_planner(
         kind: PlannerKind,
         width: u16,
@@ -124,6 +128,7 @@ impl Runner {
         })
     }
 
+    /// The episode rules it plays by.
     pub fn rules(&self) -> EpisodeRules {
         self.rules
     }

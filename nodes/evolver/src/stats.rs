@@ -20,18 +20,22 @@ pub struct MapSummary {
     pub reached: usize,
     /// Runs that never did (excluded from the statistics).
     pub never: usize,
+    /// Mean tournaments over the runs that reached 80%.
     pub mean: Option<f64>,
     /// The middle run (the mean of the two middle ones for an even count): with a heavy
     /// tail, closer to a typical run than the mean. Absent from results made before it.
     #[serde(default)]
     pub median: Option<f64>,
+    /// The fastest run's tournaments.
     pub best: Option<u64>,
+    /// The slowest run's tournaments.
     pub worst: Option<u64>,
     /// Sample standard deviation (n - 1); `None` for fewer than two runs.
     pub stdev: Option<f64>,
 }
 
 impl MapSummary {
+    /// The statistics of one map's tournaments-to-80% per run (`None`: never).
     pub fn of(values: &[Option<u64>]) -> MapSummary {
         let mut xs: Vec<u64> = values.iter().flatten().copied().collect();
         xs.sort_unstable();
@@ -57,11 +61,14 @@ impl MapSummary {
 /// Table 1 for a set of runs, map by map.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
+    /// Runs summarised.
     pub runs: usize,
+    /// Maps 1, 2, 3.
     pub maps: [MapSummary; 3],
 }
 
 impl Summary {
+    /// The table of runs' tournaments-to-80%, `[run][map]`.
     pub fn of(reached: &[[Option<u64>; 3]]) -> Summary {
         let per_map = |m: usize| MapSummary::of(&reached.iter().map(|r| r[m]).collect::<Vec<_>>());
         Summary {

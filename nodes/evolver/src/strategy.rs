@@ -30,15 +30,20 @@ use serde::{Deserialize, Serialize};
 
 use crate::runner::Runner;
 
+/// The paper's names for how an animat crosses (Sect. 3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Strategy {
+    /// The table has the four correct entries (module docs).
     Correct,
+    /// Carrying on grass, it is attracted to water as well as to the resource.
     BruteForce,
+    /// Neither (e.g. a champion that does not pick up stones).
     Other,
 }
 
 impl Strategy {
+    /// How reports print it.
     pub fn name(self) -> &'static str {
         match self {
             Strategy::Correct => "correct",
@@ -51,6 +56,7 @@ impl Strategy {
 /// How a champion plays, over fresh instances of each training map.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct StrategyReport {
+    /// Which strategy the decision table is.
     pub strategy: Strategy,
     /// The table's entries that make the correct strategy, each true or false:
     /// seek stones, pick up, carry to the resource ignoring water, bridge.
@@ -59,6 +65,7 @@ pub struct StrategyReport {
     pub carries_to_water: bool,
     /// Instances per map, and successes on maps 1, 2, 3.
     pub instances: u32,
+    /// Successes on maps 1, 2, 3.
     pub solved: [u32; 3],
     /// Mean bridge cells laid beyond the river's width, over successes on maps 2 and 3
     /// (`null` without successes).

@@ -27,6 +27,8 @@ pub enum Purpose {
     MoveTies = 4,
 }
 
+/// The random stream for `purpose` of the run seeded `seed`: one ChaCha8 key, a stream
+/// per purpose, so that no use of randomness shifts another's.
 pub fn stream(seed: u64, purpose: Purpose) -> ChaCha8Rng {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(purpose as u64);

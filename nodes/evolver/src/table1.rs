@@ -9,9 +9,13 @@ use crate::stats::{MapSummary, Summary};
 /// One map's row of the paper's Table 1 (15 runs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PaperRow {
+    /// Mean tournaments to reach 80%.
     pub mean: f64,
+    /// The fastest run's tournaments.
     pub best: u64,
+    /// The slowest run's tournaments.
     pub worst: u64,
+    /// Their standard deviation.
     pub stdev: f64,
 }
 
@@ -91,8 +95,11 @@ pub fn csv(summary: &Summary) -> String {
 
 /// What produced a table, for its header.
 pub struct Provenance<'a> {
+    /// The command line that made the table.
     pub command: &'a str,
+    /// Wall-clock seconds it took.
     pub seconds: f64,
+    /// Threads the runs shared.
     pub threads: usize,
     /// The tournament limit of each run.
     pub cap: u64,

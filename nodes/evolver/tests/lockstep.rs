@@ -9,7 +9,6 @@ use std::collections::VecDeque;
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_core::Cell;
 use rc_decision::{DecisionTable, Genome};
 use rc_episode::decision::DecisionNode;
 use rc_episode::planner::{PlannerNode, PlannerSettings};
@@ -18,8 +17,9 @@ use rc_evolver::config::Config;
 use rc_evolver::ga::random_genome;
 use rc_evolver::remote::{report_of, spec_for};
 use rc_evolver::runner::{EpisodeReport, Runner};
+use rc_lattice::Cell;
 use rc_msgs::rc::{AnimatState, Decision, EpisodeResult, EpisodeSpec, NextCell, ObjectGrid};
-use rc_planner::{MoveTies, Plateau, ShuntingParams};
+use rc_shunting::{MoveTies, Plateau, ShuntingParams};
 use rc_world::{EpisodeRules, Instance, MapConfig, MapKind, Outcome};
 
 #[derive(Clone, Debug)]

@@ -1,12 +1,14 @@
 //! The in-process episode runner: exact trajectories, the hand-written bridge builder on
 //! every map type, and a cache that changes no result.
 
-use rc_core::{Cell, Grid};
+use rc_lattice::Cell;
+
+use rc_core::Grid;
 use rc_decision::{DecisionTable, Genome, NetworkShape};
 use rc_evolver::config::Config;
 use rc_evolver::runner::Runner;
 use rc_evolver::streams::{Purpose, stream};
-use rc_planner::{MoveTies, Plateau, ShuntingParams};
+use rc_shunting::{MoveTies, Plateau, ShuntingParams};
 use rc_world::{EpisodeRules, Event, Instance, MapConfig, MapKind, Outcome};
 
 fn corridor(rows: &[&str], start: Cell) -> Instance {

@@ -4,11 +4,11 @@
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_core::Cell;
 use rc_core::{ClassIota, Iota};
-use rc_planner::{
-    Activity, LogField, MoveTies, Plateau, Shunting, ShuntingParams, ZeroIota, class_signs,
-    next_cell,
+use rc_lattice::Cell;
+use rc_planner::{class_signs, inputs_from_grid};
+use rc_shunting::{
+    Activity, LogField, MoveTies, Plateau, Shunting, ShuntingParams, ZeroIota, next_cell,
 };
 use rc_world::{Instance, MapConfig, MapKind};
 
@@ -61,11 +61,11 @@ fn log_space_has_the_linear_fixed_point_and_the_same_moves() {
                 let code = iota.code();
                 let mut lin = net.landscape();
                 assert!(
-                    net.settle(&net.inputs(&inst.grid, &iota), &mut lin)
+                    net.settle(&inputs_from_grid(&inst.grid, &iota, net.params()), &mut lin)
                         .converged
                 );
                 let per = class_signs(&iota, &params);
-                let signs: Vec<rc_planner::Sign> =
+                let signs: Vec<rc_shunting::Sign> =
                     inst.grid.cells().iter().map(|c| per[c.index()]).collect();
                 let (log, s) = LogField::settle(&params, 20, 20, &signs).unwrap();
                 assert!(s.converged, "{kind:?} {code}: {s:?}");

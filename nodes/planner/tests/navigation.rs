@@ -3,9 +3,11 @@
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_core::{Cell, Class, Grid};
+use rc_core::{Class, Grid};
 use rc_core::{ClassIota, Iota};
-use rc_planner::{
+use rc_lattice::Cell;
+use rc_planner::inputs_from_grid;
+use rc_shunting::{
     Landscape, MoveTies, Plateau, Shunting, ShuntingParams, WeightRule, distances, next_cell,
     tie_draw,
 };
@@ -27,7 +29,10 @@ fn ascend(
 ) -> Vec<Cell> {
     let net = Shunting::new(grid.width(), grid.height(), params).unwrap();
     let mut land = net.landscape();
-    assert!(net.settle(&net.inputs(grid, iota), &mut land).converged);
+    assert!(
+        net.settle(&inputs_from_grid(grid, iota, net.params()), &mut land)
+            .converged
+    );
     let mut path = vec![start];
     let mut at = start;
     while !arrived(at) {
@@ -58,9 +63,12 @@ fn find(grid: &Grid, class: Class) -> Vec<Cell> {
 
 /// Moves of a breadth-first shortest path from `start` to the resource, avoiding traps.
 fn bfs_moves(grid: &Grid, start: Cell) -> u32 {
-    let d = distances(grid, find(grid, Class::Resource), |c| {
-        grid.get(c) != Class::Trap
-    });
+    let d = distances(
+        grid.width(),
+        grid.height(),
+        find(grid, Class::Resource),
+        |c| grid.get(c) != Class::Trap,
+    );
     d[grid.index(start)]
 }
 
@@ -181,7 +189,7 @@ fn fig2_b_no_activity_crosses_the_river_and_the_animat_heads_for_the_nearest_sto
     for seed in 0..20 {
         let i = map3(seed);
         let mut land = net.landscape();
-        net.settle(&net.inputs(&i.grid, &b), &mut land);
+        net.settle(&inputs_from_grid(&i.grid, &b, net.params()), &mut land);
         for c in find(&i.grid, Class::Water) {
             assert!(
                 land.get(c) < 0.0,
@@ -198,7 +206,7 @@ fn fig2_b_no_activity_crosses_the_river_and_the_animat_heads_for_the_nearest_sto
             }
         }
         let mut land2 = net.landscape();
-        net.settle(&net.inputs(&left_only, &b), &mut land2);
+        net.settle(&inputs_from_grid(&left_only, &b, net.params()), &mut land2);
         for y in 0..20 {
             for x in 0..12 {
                 let c = Cell::new(x, y);
@@ -212,7 +220,7 @@ fn fig2_b_no_activity_crosses_the_river_and_the_animat_heads_for_the_nearest_sto
         // Gradient ascent goes to a nearest stone, by a shortest path.
         let stones = find(&i.grid, Class::Stone);
         let passable = |c: Cell| !matches!(i.grid.get(c), Class::Water | Class::Trap);
-        let d = distances(&i.grid, [i.start], passable);
+        let d = distances(i.grid.width(), i.grid.height(), [i.start], passable);
         let nearest = stones.iter().map(|&s| d[i.grid.index(s)]).min().unwrap();
         let path = ascend(&i.grid, &b, ShuntingParams::default(), i.start, |c| {
             stones.contains(&c)

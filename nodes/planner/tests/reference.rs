@@ -5,9 +5,11 @@
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rc_core::{Cell, Grid};
+use rc_core::Grid;
 use rc_core::{ClassIota, Iota};
-use rc_planner::{Shunting, ShuntingParams, WeightRule};
+use rc_lattice::Cell;
+use rc_planner::inputs_from_grid;
+use rc_shunting::{Shunting, ShuntingParams, WeightRule};
 use rc_world::{Instance, MapConfig, MapKind};
 
 /// Over-relaxed symmetric Gauss-Seidel, one cell at a time, in the documented order of
@@ -106,7 +108,7 @@ fn settle_is_bit_identical_to_the_plain_sweep() {
             let i = Instance::generate(kind, &MapConfig::default(), &mut rng).unwrap();
             for iota in &settings {
                 let mut land = net.landscape();
-                let s = net.settle(&net.inputs(&i.grid, iota), &mut land);
+                let s = net.settle(&inputs_from_grid(&i.grid, iota, net.params()), &mut land);
                 let (expect, sweeps) = reference(&i.grid, iota, &params);
                 assert_eq!(s.sweeps, sweeps);
                 let got: Vec<u64> = land.to_vec().iter().map(|v| v.to_bits()).collect();

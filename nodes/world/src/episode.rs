@@ -28,7 +28,8 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::maps::{Instance, Wall, WallTrigger};
-use rc_core::{Action, Cell, Class, Grid, Percept};
+use rc_core::{Action, Class, Grid, Percept};
+use rc_lattice::Cell;
 
 /// How an episode ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]

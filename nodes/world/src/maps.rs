@@ -9,7 +9,9 @@ use rc_msgs::parameters::{Described, leaves};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use rc_core::{Cell, Class, Grid, GridError};
+use rc_lattice::Cell;
+
+use rc_core::{Class, Grid, GridError};
 
 /// The map types: the three training maps of Fig. 3 and the dynamic map of Fig. 5.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]

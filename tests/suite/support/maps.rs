@@ -3,13 +3,13 @@
 //! client (`tests/interop/rclpy_nav2_client.py`) takes and reports them.
 
 use rand::SeedableRng;
+use rc_maps::GridMap;
+use rc_maps::{MapFrame, MapPlan, OccupancyRules, SettledGoal};
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, Quaternion};
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid, Path};
 use rc_msgs::standard::std_msgs::Header;
-use rc_planner::GridMap;
-use rc_planner::{MapFrame, MapPlan, OccupancyRules, SettledGoal};
-use rc_planner::{PlannerKind, ShuntingParams};
+use rc_shunting::{PlannerKind, ShuntingParams};
 
 /// A random map of `width` x `height` (seed 11, 10% obstacles, every 97th cell from the 13th
 /// unknown, 0.25 m cells, the origin at (-3, 2) turned by 0.3 rad), with `free` cells free.
@@ -114,7 +114,7 @@ pub fn path_json(p: &Path) -> serde_json::Value {
 /// The pose of cell (`x`, `y`)'s centre on `map`, unturned: what the rclpy client sends.
 pub fn cell_pose(map: &OccupancyGrid, x: u16, y: u16) -> Pose {
     let frame = MapFrame::from_msg(map, &OccupancyRules::default()).unwrap();
-    let mut pose = frame.pose_of(rc_core::Cell::new(x, y));
+    let mut pose = frame.pose_of(rc_lattice::Cell::new(x, y));
     pose.orientation = Quaternion::default();
     pose
 }

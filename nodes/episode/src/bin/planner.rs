@@ -16,12 +16,12 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use rand::SeedableRng;
 use rc_core::Class;
-use rc_planner::GoalField;
-use rc_planner::OccupancyRules;
-use rc_planner::ShuntingParams;
-use rc_planner::{Corners, PlannerKind};
-use rc_planner::{GridMap, generate_scenarios, parse_scenarios, scenarios_text};
-use rc_planner::{route_optimum, shortcut};
+use rc_maps::GoalField;
+use rc_maps::OccupancyRules;
+use rc_maps::{GridMap, generate_scenarios, parse_scenarios, scenarios_text};
+use rc_maps::{route_optimum, shortcut};
+use rc_shunting::ShuntingParams;
+use rc_shunting::{Corners, PlannerKind};
 use rc_world::{Instance, MapConfig, MapKind};
 use serde::Serialize;
 
@@ -116,7 +116,7 @@ struct Row {
     optimal: f64,
     reached: bool,
     length: f64,
-    /// The path shortcut within line of sight (`rc_planner::shortcut`).
+    /// The path shortcut within line of sight (`rc_maps::shortcut`).
     shortcut_length: f64,
     /// The shortest path within two cells of the planned one (`route_optimum`): what
     /// its route allows.
@@ -220,7 +220,7 @@ fn main() -> Result<()> {
                 // Every scenario ends at the resource.
                 let mut r2 = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
                 let i = Instance::generate(MapKind::Bridged, &MapConfig::default(), &mut r2)?;
-                let dist = rc_planner::octile_distances_from(
+                let dist = rc_shunting::octile_distances_from(
                     map.width,
                     map.height,
                     &map.blocked,

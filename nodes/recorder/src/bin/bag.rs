@@ -283,12 +283,12 @@ fn export(bytes: &[u8], which: u64, out: &Path) -> Result<()> {
     use std::collections::HashMap;
 
     use plotters::prelude::*;
-    use rc_core::Cell;
     use rc_draw::{CELL, draw_grid, draw_landscape, draw_path};
     use rc_episode::wire::grid_from_cells;
+    use rc_lattice::Cell;
     use rc_msgs::cdr::from_cdr;
     use rc_msgs::rc::{ActivityLandscape, AnimatState, EpisodeResult, ObjectGrid};
-    use rc_planner::Landscape;
+    use rc_shunting::Landscape;
 
     let mut results: Vec<EpisodeResult> = Vec::new();
     let mut grids: HashMap<(u64, u64), ObjectGrid> = HashMap::new();

@@ -28,7 +28,7 @@ mod map_planning;
 struct Cli {}
 
 /// A method's parameter value (`shunting`, `wavefront`), from its serde name.
-fn method_name(kind: rc_planner::PlannerKind) -> String {
+fn method_name(kind: rc_shunting::PlannerKind) -> String {
     serde_json::to_value(kind)
         .ok()
         .and_then(|v| v.as_str().map(String::from))

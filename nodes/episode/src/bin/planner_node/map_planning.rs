@@ -14,6 +14,7 @@ use std::time::{Duration, Instant, SystemTime};
 use anyhow::Result;
 use futures::StreamExt;
 use rc_episode::planner::PlannerSettings;
+use rc_maps::{MapFrame, MapPlan, SettledGoal};
 use rc_msgs::contract::Topic;
 use rc_msgs::standard::builtin_interfaces::{Duration as RosDuration, Time};
 use rc_msgs::standard::geometry_msgs::{Pose, PoseStamped};
@@ -23,14 +24,13 @@ use rc_msgs::standard::nav2_msgs::{
     COMPUTE_PATH_TO_POSE, COMPUTE_PATH_TO_POSE_NAME, ComputePathToPoseFeedback as Feedback,
     ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
 };
-use rc_planner::PlannerKind;
-use rc_planner::{MapFrame, MapPlan, SettledGoal};
 use rc_ros::action::{Server, Wire};
 use rc_ros::error::received;
 use rc_ros::node::SuiteNode;
 use rc_ros::ros2_client::action::GoalEndStatus;
 use rc_ros::ros2_client::ros2::LogLevel;
 use rc_ros::ros2_client::{Publisher, Subscription};
+use rc_shunting::PlannerKind;
 use tokio::sync::mpsc::UnboundedSender;
 
 /// A log line for the node's task to write.
@@ -247,7 +247,7 @@ impl State {
         };
         let failed =
             |e: tokio::task::JoinError| Refusal(Outcome::UNKNOWN, format!("planning failed: {e}"));
-        let refused = |e: rc_planner::PlanError| Refusal(e.code(), e.to_string());
+        let refused = |e: rc_maps::PlanError| Refusal(e.code(), e.to_string());
         let same_goal = self.kept.as_ref().filter(|(_, settled)| {
             settled.kind == kind && map.cell_of(&goal) == Some(settled.goal)
         });

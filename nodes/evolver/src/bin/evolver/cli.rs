@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use rc_evolver::config::{Config, Curriculum, Evaluation, Ties};
-use rc_planner::{MoveTies, PlannerKind, Plateau, WeightRule, ZeroIota};
+use rc_shunting::{MoveTies, PlannerKind, Plateau, WeightRule, ZeroIota};
 use rc_world::StepOrder;
 
 #[derive(Parser)]

@@ -8,14 +8,15 @@ use anyhow::{Context, Result, bail};
 use plotters::prelude::*;
 use rand::Rng;
 use rc_core::ClassIota;
-use rc_core::{Cell, Class, Grid};
+use rc_core::{Class, Grid};
 use rc_decision::DecisionTable;
 use rc_draw::{Area, CELL, centre, draw_grid, draw_landscape};
 use rc_evolver::config::Config;
 use rc_evolver::evolution::RunResult;
 use rc_evolver::runner::Runner;
 use rc_evolver::streams::{Purpose, stream};
-use rc_planner::Shunting;
+use rc_lattice::Cell;
+use rc_shunting::Shunting;
 use rc_world::{Event, Instance, MapKind};
 
 use crate::cli::FiguresArgs;
@@ -116,7 +117,10 @@ pub fn fig2(config: &Config, path: &Path) -> Result<()> {
     )?;
     for (panel, (name, iota)) in panels[1..].iter().zip(settings) {
         let mut land = net.landscape();
-        net.settle(&net.inputs(&env.grid, &iota), &mut land);
+        net.settle(
+            &rc_planner::inputs_from_grid(&env.grid, &iota, net.params()),
+            &mut land,
+        );
         draw_landscape(&titled(panel, name)?, &land)?;
     }
     legend

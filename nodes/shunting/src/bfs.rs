@@ -1,35 +1,38 @@
 //! Breadth-first distance maps on the 8-connected grid: the reference the shunting field
 //! is compared with, in tests (path lengths) and benchmarks (speed).
 
-use rc_core::{Cell, Grid, NEIGHBOURS};
+use rc_lattice::{Cell, NEIGHBOURS};
 
 use crate::corners::{Corners, allowed, removed_steps};
 
 /// Unreachable cells.
 pub const UNREACHABLE: u32 = u32::MAX;
 
-/// Moves from every cell to the nearest target, moving only through cells for which
-/// `passable` holds (targets count as passable). Row-major, [`UNREACHABLE`] where no path.
+/// Moves from every cell of a `width` x `height` grid to the nearest target, moving only
+/// through cells for which `passable` holds (targets count as passable). Row-major,
+/// [`UNREACHABLE`] where no path.
 ///
 /// `passable` is asked once per cell; the queue is a plain vector (every cell enters it
 /// at most once).
 pub fn distances(
-    grid: &Grid,
+    width: u16,
+    height: u16,
     targets: impl IntoIterator<Item = Cell>,
     passable: impl Fn(Cell) -> bool,
 ) -> Vec<u32> {
-    let (w, h) = (grid.width() as i32, grid.height() as i32);
-    let mut open = Vec::with_capacity(grid.len());
-    for y in 0..grid.height() {
-        for x in 0..grid.width() {
+    let (w, h) = (width as i32, height as i32);
+    let len = width as usize * height as usize;
+    let mut open = Vec::with_capacity(len);
+    for y in 0..height {
+        for x in 0..width {
             open.push(passable(Cell::new(x, y)));
         }
     }
-    let mut dist = vec![UNREACHABLE; grid.len()];
+    let mut dist = vec![UNREACHABLE; len];
     // Cells as (x, y), so that no index is ever divided back into coordinates.
-    let mut queue: Vec<(i32, i32)> = Vec::with_capacity(grid.len());
+    let mut queue: Vec<(i32, i32)> = Vec::with_capacity(len);
     for t in targets {
-        let i = grid.index(t);
+        let i = t.y as usize * width as usize + t.x as usize;
         if dist[i] != 0 {
             dist[i] = 0;
             queue.push((t.x as i32, t.y as i32));
@@ -56,7 +59,7 @@ pub fn distances(
 }
 
 /// Shortest 8-connected path lengths to `target` (orthogonal steps 1, diagonal steps
-/// sqrt 2, any move between free cells allowed, as the animat moves) on a row-major
+/// sqrt 2, any move between free cells allowed, as the paper's animat moves) on a row-major
 /// grid of `blocked` flags; `f64::INFINITY` where unreachable. Dijkstra: the exact
 /// reference for path lengths.
 pub fn octile_distances(width: u16, height: u16, blocked: &[bool], target: Cell) -> Vec<f64> {
@@ -119,8 +122,9 @@ mod tests {
 
     #[test]
     fn distances_round_a_wall() {
-        let g = Grid::parse(&["r.t..", "..t..", "....."]).unwrap();
-        let d = distances(&g, [Cell::new(0, 0)], |c| g.get(c) != rc_core::Class::Trap);
+        let rows = ["+.#..", "..#..", "....."];
+        let open = |c: Cell| rows[c.y as usize].as_bytes()[c.x as usize] != b'#';
+        let d = distances(5, 3, [Cell::new(0, 0)], open);
         #[rustfmt::skip]
         let expect = [
             0, 1, UNREACHABLE, 4, 4,
@@ -140,7 +144,7 @@ mod tests {
         let r2 = std::f64::consts::SQRT_2;
         assert_eq!(d[1], 1.0);
         assert_eq!(d[2], f64::INFINITY);
-        // Corners may be cut, as the animat moves: (1, 0) to (2, 1) is one diagonal.
+        // Corners may be cut, as the paper's animat moves: (1, 0) to (2, 1) is one diagonal.
         assert_eq!(d[5], 1.0 + r2);
         assert_eq!(d[8], 2.0 + r2);
         // Without cutting corners (1, 0) to (2, 1) is not a step: all the way round.

@@ -15,12 +15,14 @@ pub struct Dirty {
 }
 
 impl Dirty {
+    /// An empty set over positions `0..len`.
     pub fn new(len: usize) -> Dirty {
         Dirty {
             words: vec![0; len.div_ceil(64)],
         }
     }
 
+    /// Adds position `at`.
     pub fn insert(&mut self, at: usize) {
         self.words[at / 64] |= 1 << (at % 64);
     }
@@ -78,6 +80,7 @@ pub struct Swept {
     pub pairs: u32,
     /// Cell updates, over all passes.
     pub updates: u64,
+    /// Whether the last backward pass met the tolerance within `max` pairs.
     pub converged: bool,
 }
 

@@ -4,54 +4,33 @@
 //! eight neighbours and the inner loop needs no bounds tests; the border stands for
 //! "outside the world", which never has activity.
 
-use rc_core::{Cell, Class, Grid, NEIGHBOURS};
-use rc_core::{ClassIota, Iota};
+use rc_lattice::{Cell, NEIGHBOURS};
 use serde::{Deserialize, Serialize};
 
-use crate::params::{ParamError, ShuntingParams, ZeroIota};
+use crate::params::{ParamError, ShuntingParams};
 
 /// What one cell puts into Eq. 1: the sign of its external input (times E), or held at
-/// zero activity. A landscape is a function of its cells' signs, so they are also the
-/// runner's cache key.
+/// zero activity. A landscape is a function of its cells' signs, so they are also a
+/// natural cache key.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[repr(i8)]
 pub enum Sign {
-    /// Input -E: an obstacle, or a class of iota -1.
+    /// Input -E: an obstacle.
     Negative = -1,
     /// No input: activity only from the neighbours.
     Zero = 0,
     /// Input +E: a target.
     Positive = 1,
-    /// Pinned at zero activity: an object class of iota 0 under [`ZeroIota::Insulate`].
+    /// Pinned at zero activity: neither attracts nor repels, and passes nothing on
+    /// (what [`ZeroIota::Insulate`](crate::ZeroIota::Insulate) makes of a labelled cell of no input).
     Held = 2,
 }
 
 impl Sign {
-    /// The sign of an iota value.
-    pub fn of(iota: Iota) -> Sign {
-        match iota {
-            Iota::Negative => Sign::Negative,
-            Iota::Zero => Sign::Zero,
-            Iota::Positive => Sign::Positive,
-        }
-    }
-
     /// Whether activity can spread through the cell (free or a target).
     pub fn conducts(self) -> bool {
         matches!(self, Sign::Zero | Sign::Positive)
     }
-}
-
-/// The sign each class gets under `iota` (indexed by [`Class::index`]).
-pub fn class_signs(iota: &ClassIota, params: &ShuntingParams) -> [Sign; Class::ALL.len()] {
-    Class::ALL.map(|c| {
-        let v = iota.get(c);
-        if v == Iota::Zero && c != Class::Grass && params.zero_iota == ZeroIota::Insulate {
-            Sign::Held
-        } else {
-            Sign::of(v)
-        }
-    })
 }
 
 /// The external input `I_i` of every cell (padded), and the cells held at zero.
@@ -81,6 +60,7 @@ pub struct Landscape {
 pub struct Settle {
     /// Forward-and-backward sweep pairs done (0 when the steady state is known exactly).
     pub sweeps: u32,
+    /// Whether the last sweep pair met the tolerance (false: `max_sweeps` ran out first).
     pub converged: bool,
 }
 
@@ -102,22 +82,6 @@ impl Inputs {
             held: Vec::new(),
             any_positive: false,
         }
-    }
-
-    /// The RC task's inputs: `iota(class) * E` for each cell's class, grass 0, with
-    /// `params.zero_iota` applied.
-    pub fn from_grid(grid: &Grid, iota: &ClassIota, params: &ShuntingParams) -> Inputs {
-        let mut inputs = Inputs::zeros(grid.width(), grid.height());
-        inputs.fill_from_grid(grid, iota, params);
-        inputs
-    }
-
-    /// As [`Inputs::from_grid`], reusing this buffer (which must have the grid's size).
-    pub fn fill_from_grid(&mut self, grid: &Grid, iota: &ClassIota, params: &ShuntingParams) {
-        assert_eq!((self.width, self.height), (grid.width(), grid.height()));
-        let per_class = class_signs(iota, params);
-        let signs: Vec<Sign> = grid.cells().iter().map(|&c| per_class[c.index()]).collect();
-        self.fill_from_signs(&signs, params.e);
     }
 
     /// Inputs from one sign per cell (row-major): `sign * E`, or a held cell for
@@ -152,6 +116,11 @@ impl Inputs {
         self.any_positive = any;
     }
 
+    /// The grid size: (width, height).
+    pub fn size(&self) -> (u16, u16) {
+        (self.width, self.height)
+    }
+
     /// Gives `cell` the external input `value` (and releases it if it was held).
     pub fn set(&mut self, cell: Cell, value: f64) {
         let i = padded_index(self.width, cell);
@@ -171,12 +140,14 @@ impl Inputs {
         }
     }
 
+    /// The external input of `cell`.
     pub fn get(&self, cell: Cell) -> f64 {
         self.values[padded_index(self.width, cell)]
     }
 }
 
 impl Landscape {
+    /// Zero activity everywhere: the state settling starts from.
     pub fn zeros(width: u16, height: u16) -> Landscape {
         Landscape {
             width,
@@ -201,14 +172,17 @@ impl Landscape {
         Some(land)
     }
 
+    /// The grid width in cells.
     pub fn width(&self) -> u16 {
         self.width
     }
 
+    /// The grid height in cells.
     pub fn height(&self) -> u16 {
         self.height
     }
 
+    /// The activity of `cell`.
     pub fn get(&self, cell: Cell) -> f64 {
         self.values[padded_index(self.width, cell)]
     }
@@ -388,6 +362,8 @@ pub struct Shunting {
 }
 
 impl Shunting {
+    /// A network for a `width` x `height` grid, refused if `params` would let activity
+    /// diverge or cannot converge ([`ShuntingParams::validate`]).
     pub fn new(width: u16, height: u16, params: ShuntingParams) -> Result<Shunting, ParamError> {
         params.validate()?;
         let (o, d) = params.weights();
@@ -406,16 +382,14 @@ impl Shunting {
         (self.width, self.height)
     }
 
+    /// The parameters the network was made with.
     pub fn params(&self) -> &ShuntingParams {
         &self.params
     }
 
+    /// A zero landscape of the network's size, to settle into.
     pub fn landscape(&self) -> Landscape {
         Landscape::zeros(self.width, self.height)
-    }
-
-    pub fn inputs(&self, grid: &Grid, iota: &ClassIota) -> Inputs {
-        Inputs::from_grid(grid, iota, &self.params)
     }
 
     fn check(&self, w: u16, h: u16) {
@@ -608,64 +582,6 @@ mod tests {
                 let c = Cell::new(x, y);
                 let error = (loose.get(c) - exact.get(c)).abs() / exact.get(c);
                 assert!(error < 1e-5, "{c:?}: relative error {error:e}");
-            }
-        }
-    }
-
-    #[test]
-    fn held_cells_are_zero_and_pass_nothing() {
-        // A target left of a wall-to-wall column of water, the far side beyond it.
-        let rows = ["..w..", ".rw..", "..w.."];
-        let grid = Grid::parse(&rows).unwrap();
-        let iota = ClassIota {
-            water: rc_core::Iota::Zero,
-            ..ClassIota::FIG2_A
-        };
-        let conduct = ShuntingParams::default();
-        let insulate = ShuntingParams {
-            zero_iota: ZeroIota::Insulate,
-            ..conduct
-        };
-        assert_eq!(
-            class_signs(&iota, &conduct)[Class::Water.index()],
-            Sign::Zero
-        );
-        assert_eq!(
-            class_signs(&iota, &insulate)[Class::Water.index()],
-            Sign::Held
-        );
-        assert_eq!(
-            class_signs(&iota, &insulate)[Class::Grass.index()],
-            Sign::Zero
-        );
-        let settle = |params: ShuntingParams| {
-            let net = Shunting::new(5, 3, params).unwrap();
-            let inputs = net.inputs(&grid, &iota);
-            let mut land = net.landscape();
-            assert!(net.settle(&inputs, &mut land).converged);
-            assert!(net.residual(&inputs, &land) < 1e-8);
-            land
-        };
-        let (c, i) = (settle(conduct), settle(insulate));
-        let far = Cell::new(4, 1);
-        assert!(c.get(far) > 0.0 && c.get(Cell::new(2, 1)) > 0.0);
-        assert_eq!(i.get(far), 0.0);
-        for y in 0..3 {
-            assert_eq!(i.get(Cell::new(2, y)), 0.0);
-        }
-        // Exactly the landscape of a negative river, with the river itself at 0.
-        let negative = ClassIota {
-            water: rc_core::Iota::Negative,
-            ..iota
-        };
-        let net = Shunting::new(5, 3, conduct).unwrap();
-        let mut n = net.landscape();
-        net.settle(&net.inputs(&grid, &negative), &mut n);
-        for (k, (a, b)) in i.to_vec().iter().zip(n.to_vec()).enumerate() {
-            if k % 5 == 2 {
-                assert!(b < 0.0 && *a == 0.0);
-            } else {
-                assert_eq!(*a, b);
             }
         }
     }

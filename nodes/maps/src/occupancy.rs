@@ -7,7 +7,7 @@
 //! origin's yaw honoured). A pose is in the cell whose square holds it; poses are taken
 //! to be in the map's frame (the suite has no TF).
 
-use rc_core::Cell;
+use rc_lattice::Cell;
 use rc_msgs::parameters::{Described, leaves};
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
@@ -18,12 +18,12 @@ use rc_msgs::standard::std_msgs::Header;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::corners::Corners;
 use crate::movingai::GridMap;
-use crate::params::{ParamError, ShuntingParams};
-use crate::planner::PlannerKind;
 use crate::route::GoalField;
 use crate::shortcut::shortcut;
+use rc_shunting::Corners;
+use rc_shunting::PlannerKind;
+use rc_shunting::{ParamError, ShuntingParams};
 
 /// The largest map accepted, in cells (4096 x 4096; a cold settle of the log-space field
 /// there peaks at 914 MB, about 54 bytes a cell, and takes minutes:
@@ -84,6 +84,7 @@ impl OccupancyRules {
         }
     }
 
+    /// The corner rule `cut_corners` stands for.
     pub fn corners(&self) -> Corners {
         if self.cut_corners {
             Corners::Cut
@@ -124,48 +125,97 @@ impl Described for OccupancyRules {
 /// Why a map message was refused.
 #[derive(Debug, Error, PartialEq)]
 pub enum OccupancyError {
+    /// No cells.
     #[error("the map is {width} x {height} cells: it must have at least one")]
-    Empty { width: u32, height: u32 },
+    Empty {
+        /// The message's `info.width`.
+        width: u32,
+        /// The message's `info.height`.
+        height: u32,
+    },
+    /// More cells than are planned on.
     #[error(
         "the map is {width} x {height} cells: at most 65535 a side and {MAX_CELLS} in all are planned"
     )]
-    TooLarge { width: u32, height: u32 },
+    TooLarge {
+        /// The message's `info.width`.
+        width: u32,
+        /// The message's `info.height`.
+        height: u32,
+    },
+    /// `data` not one value per cell.
     #[error("the map has {len} values for {width} x {height} cells")]
-    Length { len: usize, width: u32, height: u32 },
+    Length {
+        /// Values in `data`.
+        len: usize,
+        /// The message's `info.width`.
+        width: u32,
+        /// The message's `info.height`.
+        height: u32,
+    },
+    /// A resolution that is not a positive number.
     #[error("the map's resolution {0} is not a positive number of metres")]
     Resolution(f32),
+    /// An origin pose with a NaN or infinite component.
     #[error("the map's origin is not finite")]
     Origin,
+    /// An occupancy value outside -1 and 0 to 100.
     #[error("cell {index} holds {value}: occupancy is -1 (unknown) or 0 to 100")]
-    Value { index: usize, value: i8 },
+    Value {
+        /// The cell's index in `data`.
+        index: usize,
+        /// What it holds.
+        value: i8,
+    },
+    /// A `map_msgs/OccupancyGridUpdate` reaching past the map's edge.
     #[error(
         "the update's {width} x {height} cells from ({x}, {y}) do not lie on the {map_width} x {map_height} map"
     )]
     UpdateOutside {
+        /// The update's first column.
         x: i32,
+        /// The update's first row.
         y: i32,
+        /// Its columns.
         width: u32,
+        /// Its rows.
         height: u32,
+        /// The map's columns.
         map_width: u16,
+        /// The map's rows.
         map_height: u16,
     },
+    /// An update whose `data` is not one value per cell.
     #[error("the update has {len} values for {width} x {height} cells")]
-    UpdateLength { len: usize, width: u32, height: u32 },
+    UpdateLength {
+        /// Values in `data`.
+        len: usize,
+        /// Its columns.
+        width: u32,
+        /// Its rows.
+        height: u32,
+    },
 }
 
 /// Why no path was planned, with nav2's error code for each.
 #[derive(Debug, Error, PartialEq)]
 pub enum PlanError {
+    /// The start's (x, y) in the map frame lies on no cell.
     #[error("the start pose ({0}, {1}) is outside the map")]
     StartOutside(f64, f64),
+    /// The goal's (x, y) in the map frame lies on no cell.
     #[error("the goal pose ({0}, {1}) is outside the map")]
     GoalOutside(f64, f64),
+    /// The start's cell is occupied.
     #[error("the start cell {0} is an obstacle")]
     StartOccupied(Cell),
+    /// The goal's cell is occupied.
     #[error("the goal cell {0} is an obstacle")]
     GoalOccupied(Cell),
+    /// Gradient ascent from the start did not reach the goal.
     #[error("no path from {0} to {1}")]
     NoPath(Cell, Cell),
+    /// The planner's parameters were refused.
     #[error("{0}")]
     Params(ParamError),
 }
@@ -187,6 +237,7 @@ impl PlanError {
 /// A map ready to plan on.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MapFrame {
+    /// The map's cells, blocked where the occupancy rules say.
     pub grid: GridMap,
     header: Header,
     info: MapMetaData,
@@ -202,6 +253,8 @@ fn yaw_of(q: &Quaternion) -> f64 {
 }
 
 impl MapFrame {
+    /// The map of a `nav_msgs/OccupancyGrid`, its cells blocked under `rules`; refused
+    /// with the reason when the message describes no plannable map.
     pub fn from_msg(
         msg: &OccupancyGrid,
         rules: &OccupancyRules,
@@ -513,6 +566,7 @@ impl MapFrame {
 /// A plan on a map.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MapPlan {
+    /// The `nav_msgs/Path` in the map's frame: a pose per cell centre, start to goal.
     pub path: Path,
     /// The cells of the path, start first.
     pub cells: Vec<Cell>,
@@ -522,7 +576,9 @@ pub struct MapPlan {
 
 /// A field settled towards one goal on one map, for plans from any start.
 pub struct SettledGoal {
+    /// The goal's cell.
     pub goal: Cell,
+    /// The planner that settled it.
     pub kind: PlannerKind,
     field: GoalField,
     /// The field as the `planner/map_landscape` costmap.

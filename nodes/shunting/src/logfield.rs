@@ -69,7 +69,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use rc_core::{Cell, NEIGHBOURS};
+use rc_lattice::{Cell, NEIGHBOURS};
 
 use crate::corners::{self, Corners};
 use crate::field::Sign;
@@ -109,6 +109,7 @@ pub struct LogSettle {
     /// Forward-and-backward sweep pairs in log space after them (the two together stay
     /// within `max_sweeps`).
     pub sweeps: u32,
+    /// Whether the settle met the tolerance within `max_sweeps`.
     pub converged: bool,
     /// How many scales of `2^512` the linear sweeps' activities spanned at the end (1
     /// when they all fit one `f64` range; 0 without linear sweeps). A local re-settle
@@ -122,8 +123,14 @@ pub struct LogSettle {
 /// (by log), zero, negative (by value).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Activity {
-    Positive { log: f64 },
+    /// Above zero, by its natural log (far activities underflow an `f64` otherwise).
+    Positive {
+        /// `ln x`.
+        log: f64,
+    },
+    /// Exactly zero: a held cell, or one no target reaches.
     Zero,
+    /// Below zero: the activity itself (obstacles, which pass nothing on).
     Negative(f64),
 }
 
@@ -266,10 +273,12 @@ impl LogField {
         ))
     }
 
+    /// The grid width in cells.
     pub fn width(&self) -> u16 {
         self.width
     }
 
+    /// The grid height in cells.
     pub fn height(&self) -> u16 {
         self.height
     }
@@ -278,6 +287,7 @@ impl LogField {
         c.y as usize * self.width as usize + c.x as usize
     }
 
+    /// The activity of `c`.
     pub fn get(&self, c: Cell) -> Activity {
         let i = self.index(c);
         if self.log[i] > f64::NEG_INFINITY {

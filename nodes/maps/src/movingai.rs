@@ -11,14 +11,16 @@
 use rand::Rng;
 use thiserror::Error;
 
-use crate::bfs::octile_distances_from;
-use crate::corners::Corners;
-use rc_core::Cell;
+use rc_lattice::Cell;
+use rc_shunting::Corners;
+use rc_shunting::octile_distances_from;
 
 /// A grid of passable and blocked cells.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct GridMap {
+    /// Columns.
     pub width: u16,
+    /// Rows.
     pub height: u16,
     /// Row-major, `true` where blocked.
     pub blocked: Vec<bool>,
@@ -27,19 +29,37 @@ pub struct GridMap {
 /// One scenario: a start, a goal and the optimal path length between them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scenario {
+    /// The benchmark's difficulty bucket (optimal length / 4, rounded down).
     pub bucket: u32,
+    /// The map file the scenario is on.
     pub map: String,
+    /// Where the path starts.
     pub start: Cell,
+    /// Where it ends.
     pub goal: Cell,
+    /// The shortest path's length (orthogonal steps 1, diagonal sqrt 2).
     pub optimal: f64,
 }
 
+/// A `.map` or `.scen` file that cannot be read, and where.
 #[derive(Debug, Error, PartialEq)]
 pub enum FormatError {
+    /// A line that is not what the format allows there.
     #[error("line {line}: {why}")]
-    Line { line: usize, why: String },
+    Line {
+        /// 1-based.
+        line: usize,
+        /// What is wrong with it.
+        why: String,
+    },
+    /// Fewer or more rows of cells than the header's height.
     #[error("the map has {found} rows of cells, its header says {height}")]
-    Rows { found: usize, height: u16 },
+    Rows {
+        /// Rows read.
+        found: usize,
+        /// Rows the header promised.
+        height: u16,
+    },
 }
 
 fn bad(line: usize, why: impl Into<String>) -> FormatError {
@@ -50,6 +70,7 @@ fn bad(line: usize, why: impl Into<String>) -> FormatError {
 }
 
 impl GridMap {
+    /// Whether `c` is blocked.
     pub fn is_blocked(&self, c: Cell) -> bool {
         self.blocked[c.y as usize * self.width as usize + c.x as usize]
     }
@@ -324,8 +345,8 @@ pub fn generate_scenarios<R: Rng + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bfs::octile_distances;
     use rand::SeedableRng;
+    use rc_shunting::octile_distances;
 
     #[test]
     fn maps_and_scenarios_round_trip_through_their_text() {

@@ -1,8 +1,9 @@
 //! Plans on a Moving AI map with the shunting field and with the wavefront, and compares
-//! each path with the map's own optimum: `cargo run --release -p rc-planner --example
+//! each path with the map's own optimum: `cargo run --release -p rc-maps --example
 //! plan_on_a_map [FILE.map]` (a random 64 x 64 map when no file is given).
 use rand::SeedableRng;
-use rc_planner::{Corners, GridMap, PlannerKind, ShuntingParams, generate_scenarios, plan};
+use rc_maps::{GridMap, generate_scenarios, plan};
+use rc_shunting::{Corners, PlannerKind, ShuntingParams};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);

@@ -7,9 +7,9 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rc_core::Cell;
-use rc_planner::octile_distances;
-use rc_planner::{LogField, ShuntingParams, Sign};
+use rc_lattice::Cell;
+use rc_shunting::octile_distances;
+use rc_shunting::{LogField, ShuntingParams, Sign};
 
 /// A random map of `size` x `size` with `density` obstacles, the two corners free.
 fn random_map(size: u16, density: f64, seed: u64) -> Vec<bool> {
@@ -75,7 +75,7 @@ fn gradient_ascent_crosses_a_1024_map_within_5_percent_of_the_shortest_path() {
     // of arithmetic in the sweeps shows here first.
     assert_eq!((settle.linear_sweeps, settle.sweeps), (94, 1), "{settle:?}");
     // The far corner's activity is e^(log), far below f64's smallest number.
-    let rc_planner::Activity::Positive { log } = field.get(start) else {
+    let rc_shunting::Activity::Positive { log } = field.get(start) else {
         panic!("no activity reached the start");
     };
     // Below the log of f64's smallest positive number (about -744.4).

@@ -1,21 +1,23 @@
 //! Planning on a general grid (a Moving AI map, an occupancy grid): from a start to a
 //! goal, by the shunting field or by a wavefront, as a path of cells.
 
-use rc_core::{Cell, NEIGHBOURS};
+use rc_lattice::{Cell, NEIGHBOURS};
 
-use crate::bfs::octile_distances_from;
-use crate::corners::{self, Corners};
-use crate::field::Sign;
-use crate::logfield::LogField;
 use crate::movingai::GridMap;
-use crate::params::{ParamError, ShuntingParams};
-use crate::planner::PlannerKind;
+use rc_shunting::Corners;
+use rc_shunting::LogField;
+use rc_shunting::PlannerKind;
+use rc_shunting::Sign;
+use rc_shunting::octile_distances_from;
+use rc_shunting::{ParamError, ShuntingParams};
 
 /// A planned path.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
     /// Start, then every cell moved to.
     pub path: Vec<Cell>,
+    /// Whether the path ends on the goal (false: the step limit ran out, or ascent
+    /// stayed).
     pub reached: bool,
     /// Orthogonal steps 1, diagonal sqrt 2.
     pub length: f64,
@@ -55,16 +57,24 @@ fn follow(start: Cell, goal: Cell, limit: usize, mut next: impl FnMut(Cell) -> C
 /// A planner's field towards one goal on a general grid, settled once for any number of
 /// starts.
 pub enum GoalField {
+    /// Eq. 1's steady state in log space, climbed by gradient ascent.
     Shunting {
+        /// The settled field.
         field: LogField,
+        /// Its settings (ascent's rules among them).
         params: ShuntingParams,
     },
+    /// Exact path lengths to the goal, descended.
     Wavefront {
+        /// Columns.
         width: u16,
+        /// Rows.
         height: u16,
+        /// Row-major, `true` where blocked.
         blocked: Vec<bool>,
+        /// Path length from each cell to the goal (infinite where unreachable).
         dist: Vec<f64>,
-        /// The steps the corner rule removed ([`corners::removed_steps`]).
+        /// The steps the corner rule removed ([`rc_shunting::removed_steps`]).
         removed: Option<Vec<u8>>,
     },
 }
@@ -105,7 +115,7 @@ impl GoalField {
                         corners,
                         [goal],
                     ),
-                    removed: corners::removed_steps(corners, w, map.height as usize, |i| {
+                    removed: rc_shunting::removed_steps(corners, w, map.height as usize, |i| {
                         map.blocked[i]
                     }),
                 }
@@ -139,7 +149,7 @@ impl GoalField {
     pub fn pull(&self, cell: Cell) -> Option<f64> {
         match self {
             GoalField::Shunting { field, .. } => match field.get(cell) {
-                crate::Activity::Positive { log } => Some(log),
+                rc_shunting::Activity::Positive { log } => Some(log),
                 _ => None,
             },
             GoalField::Wavefront { width, dist, .. } => {
@@ -170,7 +180,7 @@ impl GoalField {
                         || y < 0
                         || x >= *width as i32
                         || y >= *height as i32
-                        || !corners::allowed(removed.as_deref(), here, k)
+                        || !rc_shunting::allowed(removed.as_deref(), here, k)
                     {
                         continue;
                     }

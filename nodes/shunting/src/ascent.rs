@@ -1,14 +1,15 @@
 //! Gradient ascent on the landscape (`docs/decisions/0004-navigation.md`).
 //!
-//! The animat moves to the most active of its in-grid 8-neighbours. Two activities count
+//! A step goes to the most active of the in-grid 8-neighbours (the paper's animat's move). Two activities count
 //! as tied unless one is above the other by more than `tie_tolerance` times its
 //! magnitude, so that differences a settle leaves only through its own rounding and
 //! convergence noise (as at exact symmetries) never decide a move, for any planner whose
 //! error is below the tolerance. [`MoveTies`] says which of the tied best neighbours is
-//! taken: the first clockwise from north, or one drawn uniformly from the episode's tie
-//! stream ([`tie_draw`]). [`Plateau`] says when the animat stays instead.
+//! taken: the first clockwise from north, or one drawn uniformly from a tie stream indexed
+//! by the move ([`tie_draw`]; each episode of the task has its own). [`Plateau`] says when
+//! the walker stays instead.
 
-use rc_core::Cell;
+use rc_lattice::Cell;
 
 use crate::field::Landscape;
 use crate::params::{MoveTies, Plateau, ShuntingParams};
@@ -37,7 +38,7 @@ fn pick(draw: u64, n: usize) -> usize {
 }
 
 /// The rule over any kind of activity: `here` is the current cell's, `neighbours` the
-/// in-grid neighbours' in [`rc_core::NEIGHBOURS`] order, and `above(v, w, tie)` whether
+/// in-grid neighbours' in [`rc_lattice::NEIGHBOURS`] order, and `above(v, w, tie)` whether
 /// `v` exceeds `w` by more than the relative tolerance `tie` (0: at all). `None`: stay.
 pub(crate) fn ascend<T: Copy>(
     here: T,

@@ -1,7 +1,6 @@
 //! The shunting network's parameters and why they are what they are
 //! (`docs/decisions/0001-shunting-parameters.md`).
 
-use rc_msgs::parameters::{Described, leaves};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -35,7 +34,7 @@ pub enum Plateau {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MoveTies {
-    /// The first in [`rc_core::NEIGHBOURS`] order, clockwise from north.
+    /// The first in [`rc_lattice::NEIGHBOURS`] order, clockwise from north.
     First,
     /// Uniformly at random, from the episode's own tie stream
     /// ([`crate::ascent::tie_draw`]). Plans between poses on maps keep
@@ -45,19 +44,24 @@ pub enum MoveTies {
     Random,
 }
 
-/// What an iota of 0 on an object class (resource, stone, water, trap) means for the
-/// landscape. Grass never has external input and always conducts.
+/// What an input sign ("iota", as the paper names it) of 0 means on a labelled cell, one
+/// that is not background: the caller that turns its labels into [`Sign`](crate::Sign)s
+/// reads it (the river-crossing task's object classes, `rc_planner::class_signs`); the
+/// solvers take signs and never read it. Background cells always conduct.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ZeroIota {
-    /// No external input: the cell conducts activity as grass does (the paper's Fig. 2a,
-    /// where activity from the resource flows through a river of iota 0). Default.
+    /// No external input: the cell conducts activity as background does (the paper's
+    /// Fig. 2a, where activity from the resource flows through a river of iota 0).
+    /// Default.
     Conduct,
-    /// The cell is held at zero activity: it neither attracts nor repels, and passes no
-    /// activity on (the class is "switched off" rather than ignored).
+    /// The cell is held at zero activity ([`Sign::Held`](crate::Sign::Held)): it neither
+    /// attracts nor repels, and passes no activity on ("switched off" rather than ignored).
     Insulate,
 }
 
+/// The shunting network's settings: Eq. 1's constants, how settling converges, and
+/// gradient ascent's rules. The `shunting.*` parameters of the nodes and the evolver.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ShuntingParams {
@@ -67,6 +71,7 @@ pub struct ShuntingParams {
     pub e: f64,
     /// Weight scale mu.
     pub mu: f64,
+    /// How a lateral weight depends on the distance between two cells.
     pub weights: WeightRule,
     /// Settling stops after the first forward-and-backward sweep pair whose backward
     /// sweep changed no cell's activity by more than `tolerance` times that cell's own
@@ -78,12 +83,16 @@ pub struct ShuntingParams {
     pub relaxation: f64,
     /// Settling gives up (reporting `converged: false`) after this many sweeps.
     pub max_sweeps: u32,
+    /// What gradient ascent does where no neighbour is more active.
     pub plateau: Plateau,
+    /// Which of several equally active neighbours gradient ascent takes.
     pub move_ties: MoveTies,
     /// Gradient ascent treats two activities as tied unless they differ by more than
     /// this fraction of the larger magnitude (see [`crate::next_cell`]). It must be well
     /// above `tolerance`, the settle's own error.
     pub tie_tolerance: f64,
+    /// What an input sign of 0 means on a labelled cell (read by the task's
+    /// `rc_planner::class_signs`, never by the solvers).
     pub zero_iota: ZeroIota,
 }
 
@@ -105,52 +114,105 @@ impl Default for ShuntingParams {
     }
 }
 
-impl Described for ShuntingParams {
-    fn descriptions() -> Vec<(String, &'static str)> {
-        leaves(&[
-            ("a", "Passive decay rate A; must exceed the weights' row sum."),
-            ("e", "External input E: +E on targets, -E on obstacles."),
-            ("mu", "Weight scale mu."),
-            ("weights", "inverse_distance: w = mu / d (Yang & Meng); distance: w = mu * d (the paper's text)."),
-            ("tolerance", "Settling stops when a sweep pair changes no cell's activity by more than tolerance times its own."),
-            ("relaxation", "Over-relaxation of the sweeps (1: plain Gauss-Seidel); changes the speed, not the steady state."),
-            ("max_sweeps", "Settling gives up (not converged) after this many sweeps."),
-            ("plateau", "With no neighbour more active: move (to the most active), stay, or stay_at_peak."),
-            ("move_ties", "Among equally active neighbours: first (clockwise from north) or random (the episode's tie stream)."),
-            ("tie_tolerance", "Two activities tie unless they differ by more than this fraction of the larger."),
-            ("zero_iota", "An object class of iota 0: conduct (as grass) or insulate (held at zero activity)."),
-        ])
-        .collect()
-    }
+impl ShuntingParams {
+    /// One line on each field, by name: what a node's `--print-parameters` and a ROS
+    /// parameter description say under `shunting.`.
+    pub const DESCRIPTIONS: &'static [(&'static str, &'static str)] = &[
+        (
+            "a",
+            "Passive decay rate A; must exceed the weights' row sum.",
+        ),
+        ("e", "External input E: +E on targets, -E on obstacles."),
+        ("mu", "Weight scale mu."),
+        (
+            "weights",
+            "inverse_distance: w = mu / d (Yang & Meng); distance: w = mu * d (the paper's text).",
+        ),
+        (
+            "tolerance",
+            "Settling stops when a sweep pair changes no cell's activity by more than tolerance times its own.",
+        ),
+        (
+            "relaxation",
+            "Over-relaxation of the sweeps (1: plain Gauss-Seidel); changes the speed, not the steady state.",
+        ),
+        (
+            "max_sweeps",
+            "Settling gives up (not converged) after this many sweeps.",
+        ),
+        (
+            "plateau",
+            "With no neighbour more active: move (to the most active), stay, or stay_at_peak.",
+        ),
+        (
+            "move_ties",
+            "Among equally active neighbours: first (clockwise from north) or random (the episode's tie stream).",
+        ),
+        (
+            "tie_tolerance",
+            "Two activities tie unless they differ by more than this fraction of the larger.",
+        ),
+        (
+            "zero_iota",
+            "An object class of iota 0: conduct (as grass) or insulate (held at zero activity).",
+        ),
+    ];
 }
 
+/// A setting refused, with the bound it broke.
 #[derive(Debug, Error, PartialEq)]
 pub enum ParamError {
+    /// A, E or mu is not a finite positive number.
     #[error("{name} = {value} is invalid: it must be a finite number above 0")]
-    NotPositive { name: &'static str, value: f64 },
+    NotPositive {
+        /// The setting's name as the paper writes it.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A at or below the weights' row sum, where activity can grow without bound.
     #[error(
         "A = {a} would let activity diverge: A must exceed the weights' row sum {row_sum:.4} (4 orthogonal weights {orth:.4} and 4 diagonal weights {diag:.4}); choose A > {row_sum:.4} or a smaller mu"
     )]
     Unstable {
+        /// The decay rate given.
         a: f64,
+        /// The bound it must exceed: 4 orthogonal and 4 diagonal weights.
         row_sum: f64,
+        /// One orthogonal weight.
         orth: f64,
+        /// One diagonal weight.
         diag: f64,
     },
+    /// A tolerance outside (0, 1).
     #[error("tolerance = {0} is invalid: it must be above 0 and below 1")]
     Tolerance(f64),
+    /// An over-relaxation factor outside (0, 2).
     #[error("relaxation = {0} is invalid: over-relaxation converges only for 0 < relaxation < 2")]
     Relaxation(f64),
+    /// A tie tolerance so small that the settle's own error would decide ties.
     #[error(
         "tie_tolerance = {tie} is invalid: it must be below 1 and at least 10 x tolerance ({tolerance}), or settling noise would decide ties"
     )]
-    TieTolerance { tie: f64, tolerance: f64 },
+    TieTolerance {
+        /// The tie tolerance given.
+        tie: f64,
+        /// The settle's tolerance it must be ten times.
+        tolerance: f64,
+    },
+    /// No sweeps allowed at all.
     #[error("max_sweeps must be at least 1")]
     NoSweeps,
+    /// An Euler step too long for the explicit integration to be stable.
     #[error(
         "dt = {dt} is invalid: explicit Euler on this network is stable only for 0 < dt < 2 / (A + row sum) = {limit:.6}"
     )]
-    TimeStep { dt: f64, limit: f64 },
+    TimeStep {
+        /// The step given.
+        dt: f64,
+        /// The stability bound `2 / (A + row sum)`.
+        limit: f64,
+    },
 }
 
 impl ShuntingParams {

@@ -1,12 +1,12 @@
-//! A wavefront planner with the shunting planner's contract: the same inputs (the
-//! classes' iota values), the same landscape message and the same gradient ascent.
+//! A wavefront planner with the shunting planner's contract: the same inputs (a sign
+//! per cell), the same landscape and the same gradient ascent.
 //!
 //! Its landscape is `1 / (1 + d)`, `d` the exact 8-connected path length (orthogonal
-//! steps 1, diagonal sqrt 2, corners may be cut, as the animat moves) from the cell to
-//! the nearest target (an iota +1 class) through passable cells. Passable are the
-//! cells of no external input: grass, and a class of iota 0 under
-//! [`ZeroIota::Conduct`](crate::ZeroIota). Obstacles (iota -1) are never passed and
-//! read -1; held cells ([`ZeroIota::Insulate`](crate::ZeroIota)) are never passed and
+//! steps 1, diagonal sqrt 2, corners may be cut, as the paper's animat moves) from the
+//! cell to the nearest target ([`Sign::Positive`](crate::Sign)) through passable cells.
+//! Passable are the cells of no external input ([`Sign::Zero`](crate::Sign)).
+//! Obstacles ([`Sign::Negative`](crate::Sign)) are never passed and read -1; held cells
+//! ([`Sign::Held`](crate::Sign)) are never passed and
 //! read 0, as do cells from which no target can be reached. So gradient ascent climbs
 //! along a shortest path, steps onto an obstacle only when every neighbour is one, and
 //! on a target (1, above every neighbour) follows the [`Plateau`](crate::Plateau) rule
@@ -16,7 +16,7 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use rc_core::NEIGHBOURS;
+use rc_lattice::NEIGHBOURS;
 
 use crate::field::{Inputs, Landscape, Settle, stride};
 use crate::params::{ParamError, ShuntingParams};
@@ -31,6 +31,8 @@ pub struct Wavefront {
 }
 
 impl Wavefront {
+    /// A wavefront for a `width` x `height` grid; `params` are validated as for the
+    /// shunting field, whose plateau, tie and corner rules it shares.
     pub fn new(width: u16, height: u16, params: ShuntingParams) -> Result<Wavefront, ParamError> {
         params.validate()?;
         Ok(Wavefront {
@@ -40,10 +42,12 @@ impl Wavefront {
         })
     }
 
+    /// The grid size it serves: (width, height).
     pub fn size(&self) -> (u16, u16) {
         (self.width, self.height)
     }
 
+    /// The parameters it was made with.
     pub fn params(&self) -> &ShuntingParams {
         &self.params
     }
@@ -127,29 +131,19 @@ impl Wavefront {
 mod tests {
     use super::*;
     use crate::ascent::next_cell;
-    use crate::params::{Plateau, ZeroIota};
-    use rc_core::{Cell, Grid};
-    use rc_core::{ClassIota, Iota};
-
-    fn iota(resource: i8, stone: i8, water: i8, trap: i8) -> ClassIota {
-        let i = |v| Iota::from_value(v).unwrap();
-        ClassIota {
-            resource: i(resource),
-            stone: i(stone),
-            water: i(water),
-            trap: i(trap),
-        }
-    }
+    use crate::params::Plateau;
+    use crate::test_inputs;
+    use rc_lattice::Cell;
 
     #[test]
     fn the_landscape_is_one_over_one_plus_the_path_length() {
-        // r . t
-        // . w .
-        let g = Grid::parse(&["r.t", ".w."]).unwrap();
+        // A target, a free cell and an obstacle over a free row whose middle is
+        // labelled (a river of iota 0, in the task's terms).
+        let rows = ["+.-", "..."];
         let p = ShuntingParams::default();
         let wf = Wavefront::new(3, 2, p).unwrap();
         let mut land = Landscape::zeros(3, 2);
-        let s = wf.settle(&Inputs::from_grid(&g, &iota(1, 0, 0, -1), &p), &mut land);
+        let s = wf.settle(&test_inputs(&rows, p.e), &mut land);
         assert_eq!(
             s,
             Settle {
@@ -158,32 +152,27 @@ mod tests {
             }
         );
         let r2 = std::f64::consts::SQRT_2;
-        // Water at iota 0 is passed; the trap is an obstacle; (2, 1) is reached through
-        // the water cell diagonally.
+        // The labelled cell is passed; the obstacle is not; (2, 1) is reached through
+        // the labelled cell diagonally.
         let expect = [1.0, 0.5, -1.0, 0.5, 1.0 / (1.0 + r2), 1.0 / (2.0 + r2)];
         assert_eq!(land.to_vec(), expect);
-        // Under Insulate the water is held (0) and the far cell is reached by cutting the
-        // corner past it, from (1, 0).
-        let q = ShuntingParams {
-            zero_iota: ZeroIota::Insulate,
-            ..p
-        };
-        let wf = Wavefront::new(3, 2, q).unwrap();
-        wf.settle(&Inputs::from_grid(&g, &iota(1, 0, 0, -1), &q), &mut land);
+        // Held (as ZeroIota::Insulate makes it) the labelled cell reads 0 and the far
+        // cell is reached by cutting the corner past it, from (1, 0).
+        wf.settle(&test_inputs(&["+.-", ".h."], p.e), &mut land);
         assert_eq!(land.to_vec(), [1.0, 0.5, -1.0, 0.5, 0.0, 1.0 / (2.0 + r2)]);
     }
 
     #[test]
     fn gradient_ascent_follows_a_shortest_path_round_a_wall() {
-        // The resource behind a wall of traps with one gap at the bottom.
-        let g = Grid::parse(&[".t..r", ".t...", ".t...", "....."]).unwrap();
+        // The target behind a wall of obstacles with one gap at the bottom.
+        let rows = [".-..+", ".-...", ".-...", "....."];
         let p = ShuntingParams {
             plateau: Plateau::Stay,
             ..ShuntingParams::default()
         };
         let wf = Wavefront::new(5, 4, p).unwrap();
         let mut land = Landscape::zeros(5, 4);
-        wf.settle(&Inputs::from_grid(&g, &iota(1, 0, 0, -1), &p), &mut land);
+        wf.settle(&test_inputs(&rows, p.e), &mut land);
         let mut at = Cell::new(0, 0);
         let mut path = vec![at];
         while at != Cell::new(4, 0) && path.len() < 20 {
@@ -191,7 +180,7 @@ mod tests {
             path.push(at);
         }
         let cells: Vec<(u16, u16)> = path.iter().map(|c| (c.x, c.y)).collect();
-        // Down the left column, diagonally through the gap, then up to the resource;
+        // Down the left column, diagonally through the gap, then up to the target;
         // ties go to the first neighbour clockwise from north.
         assert_eq!(
             cells,

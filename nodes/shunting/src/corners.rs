@@ -8,7 +8,7 @@
 //! field itself (the connection between the two diagonal cells is removed, in Eq. 1 as
 //! in the moves), so gradient ascent never meets a step it may not take.
 
-use rc_core::NEIGHBOURS;
+use rc_lattice::NEIGHBOURS;
 use serde::{Deserialize, Serialize};
 
 /// Whether a diagonal step may pass the corner of a cell that blocks.

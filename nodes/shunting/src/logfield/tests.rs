@@ -122,8 +122,8 @@ fn the_linear_sweeps_reach_the_log_space_fixed_point_in_every_scale() {
 
 #[test]
 fn a_warm_resettle_after_a_map_change_is_the_cold_settle() {
-    use crate::movingai::GridMap;
     use rand::SeedableRng;
+    use rc_maps::GridMap;
     let p = ShuntingParams::default();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
     for (name, map) in [
@@ -194,8 +194,8 @@ fn a_warm_resettle_after_a_map_change_is_the_cold_settle() {
 
 #[test]
 fn the_field_is_the_same_to_the_bit_on_any_number_of_threads() {
-    use crate::movingai::GridMap;
     use rand::SeedableRng;
+    use rc_maps::GridMap;
     let p = ShuntingParams::default();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
     // Levels wide enough to split over threads (the random map's reach 300 cells),

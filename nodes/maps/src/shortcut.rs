@@ -15,12 +15,12 @@
 //! (the route optimum over the optimum) and its shape's (the path over the route
 //! optimum); `planner bench` reports both.
 
-use rc_core::Cell;
+use rc_lattice::Cell;
 
-use crate::bfs::octile_distances_from;
-use crate::corners::Corners;
 use crate::movingai::GridMap;
 use crate::route::{Plan, step_length};
+use rc_shunting::Corners;
+use rc_shunting::octile_distances_from;
 
 /// The cells after `a` of the straight grid line from `a` to `b`: one step along the
 /// longer axis each, and along the shorter one where the rounded line moves, so its
@@ -122,11 +122,11 @@ pub fn route_optimum(map: &GridMap, path: &[Cell], radius: u16, corners: Corners
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ShuntingParams;
     use crate::movingai::generate_scenarios;
-    use crate::planner::PlannerKind;
     use crate::route::plan;
     use rand::SeedableRng;
+    use rc_shunting::PlannerKind;
+    use rc_shunting::ShuntingParams;
     use std::f64::consts::SQRT_2;
 
     fn cells(v: &[(u16, u16)]) -> Vec<Cell> {

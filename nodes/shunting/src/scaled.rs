@@ -77,7 +77,7 @@ const PREDICTION: f64 = 4.0;
 /// pairs. At 0.9 a disturbance fades within a few dozen cells (decision record 0008).
 const DAMPING: f64 = 0.9;
 
-/// For each mask of later neighbours ([`rc_core::NEIGHBOURS`] order, bit `n` for
+/// For each mask of later neighbours ([`rc_lattice::NEIGHBOURS`] order, bit `n` for
 /// neighbour `n`), each neighbour's factor: 1 for a later one, else 0.
 const LATER: [[f64; 8]; 256] = bit_factors(1.0, 0.0);
 
@@ -90,7 +90,7 @@ fn removed_of(flags: u16) -> u8 {
     (flags >> REMOVED_SHIFT & 0xf) as u8
 }
 
-/// Whether neighbour `k` (in [`rc_core::NEIGHBOURS`] order) is connected, given the removed
+/// Whether neighbour `k` (in [`rc_lattice::NEIGHBOURS`] order) is connected, given the removed
 /// diagonals `removed` ([`removed_of`] a cell's flags).
 fn connected(removed: u8, k: usize) -> bool {
     k.is_multiple_of(2) || removed >> (k / 2) & 1 == 0
@@ -223,7 +223,7 @@ impl Scaled {
         (p / self.stride - 1) * w + p % self.stride - 1
     }
 
-    /// In [`rc_core::NEIGHBOURS`] order.
+    /// In [`rc_lattice::NEIGHBOURS`] order.
     pub(crate) fn neighbours(&self, p: usize) -> [usize; 8] {
         let s = self.stride;
         [
@@ -631,7 +631,7 @@ pub(crate) fn scaled_sweeps(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rc_core::NEIGHBOURS;
+    use rc_lattice::NEIGHBOURS;
 
     #[test]
     fn the_grids_neighbours_are_in_neighbours_order() {

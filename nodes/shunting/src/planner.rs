@@ -23,11 +23,14 @@ pub enum PlannerKind {
 /// A planner for one grid size and parameter set.
 #[derive(Clone, Debug)]
 pub enum Planner {
+    /// Eq. 1 settled by sweeps.
     Shunting(Shunting),
+    /// Exact path lengths by Dijkstra.
     Wavefront(Wavefront),
 }
 
 impl Planner {
+    /// A planner of `kind` for a `width` x `height` grid, refused if `params` are.
     pub fn new(
         kind: PlannerKind,
         width: u16,
@@ -40,6 +43,7 @@ impl Planner {
         })
     }
 
+    /// Which planner this is.
     pub fn kind(&self) -> PlannerKind {
         match self {
             Planner::Shunting(_) => PlannerKind::Shunting,
@@ -47,6 +51,7 @@ impl Planner {
         }
     }
 
+    /// The grid size it serves: (width, height).
     pub fn size(&self) -> (u16, u16) {
         match self {
             Planner::Shunting(n) => n.size(),
@@ -54,6 +59,7 @@ impl Planner {
         }
     }
 
+    /// The parameters it was made with.
     pub fn params(&self) -> &ShuntingParams {
         match self {
             Planner::Shunting(n) => n.params(),
