@@ -407,3 +407,29 @@ fn each_item_has_one_public_path() {
         "public modules whose items are also re-exported: {twice:?}"
     );
 }
+
+/// Every library of the workspace warns on an undocumented public item (and the lint
+/// step, `-D warnings`, makes that an error): its `lib.rs` says so at the top.
+#[test]
+fn every_library_warns_on_missing_docs() {
+    let root = std::path::Path::new(rc_suite_tests::ROOT);
+    let mut libs = vec![root.join("msgs/src/lib.rs")];
+    for entry in std::fs::read_dir(root.join("nodes"))
+        .expect("nodes/")
+        .flatten()
+    {
+        libs.push(entry.path().join("src/lib.rs"));
+    }
+    let libs: Vec<_> = libs.into_iter().filter(|l| l.is_file()).collect();
+    assert!(libs.len() >= 13, "libraries found: {libs:?}");
+    let silent: Vec<_> = libs
+        .iter()
+        .filter(|l| {
+            !std::fs::read_to_string(l)
+                .expect("a lib.rs")
+                .lines()
+                .any(|line| line.trim() == "#![warn(missing_docs)]")
+        })
+        .collect();
+    assert!(silent.is_empty(), "without #![warn(missing_docs)]: {silent:?}");
+}
