@@ -7,10 +7,11 @@
 //! With `--once`, only the settle map planning makes (corners avoided, every core) and
 //! the BFS, then the process's peak resident memory: the 4096 x 4096 figure.
 
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rc_core::{Class, Grid};
 use rc_lattice::Cell;
+use rc_maps::GridMap;
 use rc_shunting::{Corners, LogField, ShuntingParams, Sign, distances};
 
 /// Times the log-space settle on random maps of growing size against a BFS map.
@@ -31,18 +32,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         sizes = vec![128, 256, 512];
     }
     for size in sizes {
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
         let n = size as usize * size as usize;
-        let mut signs: Vec<Sign> = (0..n)
-            .map(|_| {
-                if rng.random_bool(0.1) {
-                    Sign::Negative
-                } else {
-                    Sign::Zero
-                }
-            })
-            .collect();
-        signs[0] = Sign::Positive;
+        let map = GridMap::random(size, size, 0.1, &mut ChaCha8Rng::seed_from_u64(1));
+        let mut signs = map.goal_signs(Cell::new(0, 0));
         signs[n - 1] = Sign::Zero;
         let p = ShuntingParams::default();
         let threads = if n >= rc_shunting::MIN_PARALLEL_CELLS {

@@ -7,8 +7,10 @@
 //! the move differs, and the share of cells the change moved by more than 1e-8 in log:
 //! `cargo run --release -p rc-suite-tests --bin warm_settle -- [SIZE]` (256 by default).
 
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
 use rc_lattice::Cell;
+use rc_maps::GridMap;
 use rc_shunting::{Activity, Corners, LogField, ShuntingParams, Sign};
 
 /// A changed map settled warm against cold.
@@ -26,17 +28,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         return Err("the size must be at least 64".into());
     }
     let n = size as usize;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-    let mut open: Vec<Sign> = (0..n * n)
-        .map(|_| {
-            if rng.random_bool(0.1) {
-                Sign::Negative
-            } else {
-                Sign::Zero
-            }
-        })
-        .collect();
-    open[0] = Sign::Positive;
+    let map = GridMap::random(size, size, 0.1, &mut ChaCha8Rng::seed_from_u64(1));
+    let open = map.goal_signs(Cell::new(0, 0));
     let with_block = |at: usize| {
         let mut s = open.clone();
         for y in at..at + 10 {

@@ -431,5 +431,8 @@ fn every_library_warns_on_missing_docs() {
                 .any(|line| line.trim() == "#![warn(missing_docs)]")
         })
         .collect();
-    assert!(silent.is_empty(), "without #![warn(missing_docs)]: {silent:?}");
+    assert!(
+        silent.is_empty(),
+        "without #![warn(missing_docs)]: {silent:?}"
+    );
 }

@@ -12,8 +12,8 @@ use rand::Rng;
 use thiserror::Error;
 
 use rc_lattice::Cell;
-use rc_shunting::Corners;
 use rc_shunting::octile_distances_from;
+use rc_shunting::{Corners, Sign};
 
 /// A grid of passable and blocked cells.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -73,6 +73,23 @@ impl GridMap {
     /// Whether `c` is blocked.
     pub fn is_blocked(&self, c: Cell) -> bool {
         self.blocked[c.y as usize * self.width as usize + c.x as usize]
+    }
+
+    /// Eq. 1's inputs for planning to `goal`: the goal the only target, blocked cells
+    /// obstacles, the rest free.
+    pub fn goal_signs(&self, goal: Cell) -> Vec<Sign> {
+        let goal_index = goal.y as usize * self.width as usize + goal.x as usize;
+        (0..self.blocked.len())
+            .map(|i| {
+                if i == goal_index {
+                    Sign::Positive
+                } else if self.blocked[i] {
+                    Sign::Negative
+                } else {
+                    Sign::Zero
+                }
+            })
+            .collect()
     }
 
     /// Reads a `.map` file: `type octile`, `height H`, `width W`, `map`, then H rows of

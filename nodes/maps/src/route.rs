@@ -4,12 +4,9 @@
 use rc_lattice::{Cell, NEIGHBOURS};
 
 use crate::movingai::GridMap;
-use rc_shunting::Corners;
-use rc_shunting::LogField;
-use rc_shunting::PlannerKind;
-use rc_shunting::Sign;
-use rc_shunting::octile_distances_from;
-use rc_shunting::{ParamError, ShuntingParams};
+use rc_shunting::{
+    Corners, LogField, ParamError, PlannerKind, ShuntingParams, octile_distances_from,
+};
 
 /// A planned path.
 #[derive(Clone, Debug, PartialEq)]
@@ -94,7 +91,7 @@ impl GoalField {
         let w = map.width as usize;
         Ok(match kind {
             PlannerKind::Shunting => {
-                let signs = goal_signs(map, goal);
+                let signs = map.goal_signs(goal);
                 let (field, _) =
                     LogField::settle_on(params, map.width, map.height, &signs, corners, threads)?;
                 GoalField::Shunting {
@@ -136,7 +133,7 @@ impl GoalField {
         let GoalField::Shunting { field, .. } = self else {
             return None;
         };
-        let resettled = field.resettle(params, &goal_signs(map, goal), corners)?;
+        let resettled = field.resettle(params, &map.goal_signs(goal), corners)?;
         Some(resettled.map(|(field, _)| GoalField::Shunting {
             field,
             params: *params,
@@ -209,21 +206,6 @@ impl GoalField {
 
 /// Eq. 1's signs on `map` towards `goal`: the goal the only target, blocked cells
 /// obstacles.
-fn goal_signs(map: &GridMap, goal: Cell) -> Vec<Sign> {
-    let goal_index = goal.y as usize * map.width as usize + goal.x as usize;
-    (0..map.blocked.len())
-        .map(|i| {
-            if i == goal_index {
-                Sign::Positive
-            } else if map.blocked[i] {
-                Sign::Negative
-            } else {
-                Sign::Zero
-            }
-        })
-        .collect()
-}
-
 /// Plans from `start` to `goal` on `map` under `corners`, at most `limit` moves.
 pub fn plan(
     kind: PlannerKind,

@@ -1,21 +1,25 @@
 use super::*;
 
+/// Eq. 1's inputs on a map: blocked cells obstacles, `target` the only target. (Not
+/// `GridMap::goal_signs`: rc-maps links its own build of this crate, whose `Sign` is
+/// another type than the one under test.)
+fn signs_of(blocked: &[bool], target: usize) -> Vec<Sign> {
+    let mut signs: Vec<Sign> = blocked
+        .iter()
+        .map(|&b| if b { Sign::Negative } else { Sign::Zero })
+        .collect();
+    signs[target] = Sign::Positive;
+    signs
+}
+
 /// A `size` x `size` map, 10% obstacles, the target in one corner.
 fn random_signs(size: u16, seed: u64) -> Vec<Sign> {
-    use rand::{Rng, SeedableRng};
+    use rand::SeedableRng;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    let n = size as usize * size as usize;
-    let mut signs: Vec<Sign> = (0..n)
-        .map(|_| {
-            if rng.random_bool(0.1) {
-                Sign::Negative
-            } else {
-                Sign::Zero
-            }
-        })
-        .collect();
-    signs[0] = Sign::Positive;
-    signs
+    signs_of(
+        &rc_maps::GridMap::random(size, size, 0.1, &mut rng).blocked,
+        0,
+    )
 }
 
 #[test]
@@ -133,14 +137,6 @@ fn a_warm_resettle_after_a_map_change_is_the_cold_settle() {
     ] {
         let (w, h) = (map.width, map.height);
         let n = w as usize;
-        let signs_of = |blocked: &[bool]| -> Vec<Sign> {
-            let mut s: Vec<Sign> = blocked
-                .iter()
-                .map(|&b| if b { Sign::Negative } else { Sign::Zero })
-                .collect();
-            s[n + 1] = Sign::Positive;
-            s
-        };
         // A 6 x 6 block of obstacles placed at (x, y), the goal's cell kept free.
         let with_block = |x: usize, y: usize| {
             let mut b = map.blocked.clone();
@@ -162,8 +158,8 @@ fn a_warm_resettle_after_a_map_change_is_the_cold_settle() {
             for (change, before, after) in &changes {
                 let label = format!("{name}, {corners:?}, a block {change}");
                 let (old, _) =
-                    LogField::settle_on(&p, w, h, &signs_of(before), corners, 1).unwrap();
-                let signs = signs_of(after);
+                    LogField::settle_on(&p, w, h, &signs_of(before, n + 1), corners, 1).unwrap();
+                let signs = signs_of(after, n + 1);
                 let (cold, cold_settle) =
                     LogField::settle_on(&p, w, h, &signs, corners, 1).unwrap();
                 let (warm, warm_settle) = old.resettle(&p, &signs, corners).unwrap().unwrap();
@@ -222,12 +218,7 @@ fn the_field_is_the_same_to_the_bit_on_any_number_of_threads() {
         ),
     ] {
         let n = map.width as usize;
-        let mut signs: Vec<Sign> = map
-            .blocked
-            .iter()
-            .map(|&b| if b { Sign::Negative } else { Sign::Zero })
-            .collect();
-        signs[n + 1] = Sign::Positive;
+        let signs = signs_of(&map.blocked, n + 1);
         // Below `MIN_PARALLEL_CELLS`: `settle_with` takes the threads it is given.
         let settle = |threads| {
             LogField::settle_with(&p, map.width, map.height, &signs, corners, true, threads)
