@@ -37,6 +37,11 @@ struct Args {
     /// Only these scenarios (by number, 1 the baseline), comma-separated.
     #[arg(long, value_delimiter = ',')]
     only: Vec<usize>,
+    /// Runs the scenarios at once (each its own suite on its own domain), sharing the
+    /// machine: what the test does, to be done sooner. The figures in the docs come from
+    /// scenarios run one after another.
+    #[arg(long)]
+    at_once: bool,
 }
 
 /// The reader beside the suite, and what happens to it.
@@ -167,12 +172,34 @@ fn main() -> Result<()> {
     );
     println!("| scenario | run | longest without an episode | episodes re-sent | result |");
     println!("|---|---|---|---|---|");
+    let chosen: Vec<_> = scenarios
+        .into_iter()
+        .enumerate()
+        .filter(|(i, _)| args.only.is_empty() || args.only.contains(&(i + 1)))
+        .map(|(i, (reader, fault, name))| (first + i as u16, reader, fault, name))
+        .collect();
+    let outcomes: Vec<Result<Outcome>> = if args.at_once {
+        let args = &args;
+        std::thread::scope(|s| {
+            let runs: Vec<_> = chosen
+                .iter()
+                .map(|&(domain, reader, fault, _)| {
+                    s.spawn(move || run(args, domain, reader, fault))
+                })
+                .collect();
+            runs.into_iter()
+                .map(|r| r.join().unwrap_or_else(|_| bail!("a scenario panicked")))
+                .collect()
+        })
+    } else {
+        chosen
+            .iter()
+            .map(|&(domain, reader, fault, _)| run(&args, domain, reader, fault))
+            .collect()
+    };
     let mut failures = Vec::new();
-    for (i, (reader, fault, name)) in scenarios.into_iter().enumerate() {
-        if !args.only.is_empty() && !args.only.contains(&(i + 1)) {
-            continue;
-        }
-        let o = run(&args, first + i as u16, reader, fault)?;
+    for ((_, _, _, name), o) in chosen.iter().zip(outcomes) {
+        let o = o?;
         println!(
             "| {name} | {:.1} s | {:.2} s | {} | {} |",
             o.secs,

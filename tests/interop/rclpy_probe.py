@@ -1,11 +1,15 @@
 """ROS 2 itself (rclpy on rmw_fastrtps_cpp) looking at the suite, as `ros2 node list`,
 `ros2 topic list -t`, `ros2 service list -t`, `ros2 param` and `ros2 topic echo` would.
 
-Usage: rclpy_probe.py REPORT NODE... ; ROS_DOMAIN_ID selects the domain. It waits (30 s at
-most) for every NODE, records the graph and the planner's parameters, then listens to
-/clock, /world/animat, /planner/landscape_grid and /rosout until the file REPORT.stop appears (or 120 s pass), then
-joins /world/occupancy late (transient local), and writes REPORT as JSON. REPORT.ready
-appears once it listens. Every wait is bounded; a timeout is written into the report.
+Usage: rclpy_probe.py [--patience S] REPORT NODE... ; ROS_DOMAIN_ID selects the domain. It
+waits (30 s at most) for every NODE, records the graph and, if it sees the planner, its
+parameters, then listens to /clock, /world/animat, /planner/landscape_grid and /rosout until
+the file REPORT.stop appears (or 120 s pass), records the graph again, then joins
+/world/occupancy late (transient local, 10 s at most), and writes REPORT as JSON.
+REPORT.ready appears once it listens. Every wait is bounded; a timeout is written into the
+report. `--patience S` bounds the waits for the nodes and for the occupancy grid by S
+seconds instead: for a caller that expects to see neither (a suite it has no credentials
+for), whose evidence is what the probe hears while it listens.
 """
 
 import os
@@ -71,7 +75,12 @@ def parameters(node, target, errors):
 
 
 def main():
-    report, expected = sys.argv[1], sys.argv[2:]
+    args = sys.argv[1:]
+    patience = None
+    if args[:1] == ["--patience"]:
+        patience, args = float(args[1]), args[2:]
+    report, expected = args[0], args[1:]
+    node_wait, grid_wait = (30.0, 10.0) if patience is None else (patience, patience)
     rclpy.init()
     node = rclpy.create_node("rclpy_probe")
     errors = []
@@ -79,16 +88,19 @@ def main():
     def seen():
         return {n for n, _ in node.get_node_names_and_namespaces()}
 
-    if not spin_until(node, lambda: set(expected) <= seen(), 30.0):
-        errors.append(f"nodes missing after 30 s: {sorted(set(expected) - seen())}")
+    if not spin_until(node, lambda: set(expected) <= seen(), node_wait):
+        errors.append(f"nodes missing after {node_wait:g} s: {sorted(set(expected) - seen())}")
     # Give discovery a moment to deliver every endpoint of the nodes it has found.
     spin_until(node, lambda: False, 2.0)
-    graph = {
-        "nodes": sorted([n, ns] for n, ns in node.get_node_names_and_namespaces()),
-        "topics": {t: types for t, types in node.get_topic_names_and_types()},
-        "services": {s: types for s, types in node.get_service_names_and_types()},
-        "by_node": {},
-    }
+
+    def graph_now():
+        return {
+            "nodes": sorted([n, ns] for n, ns in node.get_node_names_and_namespaces()),
+            "topics": {t: types for t, types in node.get_topic_names_and_types()},
+            "services": {s: types for s, types in node.get_service_names_and_types()},
+        }
+
+    graph = graph_now() | {"by_node": {}}
     for name in expected:
         if name not in seen():
             continue
@@ -97,7 +109,7 @@ def main():
             "subscribes": {t: ty for t, ty in node.get_subscriber_names_and_types_by_node(name, "/")},
             "services": {s: ty for s, ty in node.get_service_names_and_types_by_node(name, "/")},
         }
-    params = parameters(node, "planner", errors) if "planner" in expected else {}
+    params = parameters(node, "planner", errors) if "planner" in expected and "planner" in seen() else {}
 
     reliable = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
     clock, markers, logs = [], [], []
@@ -123,6 +135,7 @@ def main():
         errors.append("no stop file within 120 s")
     # What is still in flight.
     spin_until(node, lambda: False, 1.0)
+    graph_at_end = graph_now()
 
     grids = []
     node.create_subscription(
@@ -139,13 +152,14 @@ def main():
         ),
         QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL),
     )
-    if not spin_until(node, lambda: grids, 10.0):
-        errors.append("a late joiner got no /world/occupancy within 10 s")
+    if not spin_until(node, lambda: grids, grid_wait):
+        errors.append(f"a late joiner got no /world/occupancy within {grid_wait:g} s")
     spin_until(node, lambda: False, 0.5)
 
     out = {
         "errors": errors,
         "graph": graph,
+        "graph_at_end": graph_at_end,
         "parameters": params,
         "clock": clock,
         "markers": markers,

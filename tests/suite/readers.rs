@@ -1,8 +1,9 @@
 //! Dead and frozen readers: a recorder or an rclpy viewer SIGKILLed or SIGSTOPped in the
 //! middle of an evolution over topics holds the suite up for less than the bound (the
 //! `stall` binary's four fault scenarios; its baseline and longer runs are
-//! `cargo run --release -p rc-suite-tests --bin stall`). A test binary of its own, so that
-//! no other test's load stretches the gaps it measures.
+//! `cargo run --release -p rc-suite-tests --bin stall`), run at once, each its own suite,
+//! to be done in the time of one. The test runs alone (.config/nextest.toml), so that no
+//! other test's load adds to the four's.
 
 use std::time::Duration;
 
@@ -13,7 +14,7 @@ fn a_dead_or_frozen_reader_holds_the_suite_up_less_than_five_seconds() {
     let mut p = Procs::new("readers", 111);
     let mut cmd = std::process::Command::new(rc_suite_tests::bin("stall"));
     // Domains 112 to 115, one per scenario.
-    cmd.args(["--only", "2,3,4,5", "--bound-ms", "5000"])
+    cmd.args(["--only", "2,3,4,5", "--bound-ms", "5000", "--at-once"])
         .env("ROS_DOMAIN_ID", "111");
     let out = p.run("stall", cmd, Duration::from_secs(600));
     let text = String::from_utf8_lossy(&out.stdout);

@@ -39,12 +39,37 @@ fn with_credentials_the_suite_works_and_without_nothing_is_read_or_written() {
         }
     }
 
-    // ROS 2 itself without credentials: it waits for the nodes, then listens.
+    // ROS 2 itself without credentials: it looks for the nodes briefly (what shows that
+    // it cannot see them is the graph and the samples while the demo runs), then listens.
     let report = p.dir.join("rclpy.json");
     let mut probe = rc_suite_tests::rclpy("rclpy_probe.py", domain);
-    probe.arg(&report).args(["world", "decision", "planner"]);
+    probe
+        .args(["--patience", "3"])
+        .arg(&report)
+        .args(["world", "decision", "planner"]);
     p.spawn("rclpy", probe);
     p.wait_for_file(&report.with_extension("json.ready"), "rclpy", 2 * MINUTE);
+
+    // Cyclone DDS without credentials, while the demo runs, matches no suite reader to
+    // write to.
+    let corpus = p.dir.join("corpus.json");
+    let spec: Vec<_> = rc_suite_tests::hostile::corpus(3, 1)
+        .into_iter()
+        .filter(|s| s.topic == "rt/episode/spec")
+        .collect();
+    std::fs::write(&corpus, serde_json::to_string(&spec).unwrap()).unwrap();
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let mut flood = std::process::Command::new(python);
+    flood
+        .arg(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/interop/cyclone_flood.py"
+        ))
+        .arg(domain.to_string())
+        .arg(&corpus)
+        .arg(p.dir.join("flood.json"))
+        .args(["--seconds", "2", "--match-timeout", "10"]);
+    p.spawn("cyclone", flood);
 
     // The demo, its evolver holding credentials too: the in-process episodes.
     let demo = p.dir.join("demo.jsonl");
@@ -69,46 +94,40 @@ fn with_credentials_the_suite_works_and_without_nothing_is_read_or_written() {
         String::from_utf8_lossy(&run.stderr)
     );
 
-    // Cyclone DDS without credentials matches no suite reader to write to.
-    let corpus = p.dir.join("corpus.json");
-    let spec: Vec<_> = rc_suite_tests::hostile::corpus(3, 1)
-        .into_iter()
-        .filter(|s| s.topic == "rt/episode/spec")
-        .collect();
-    std::fs::write(&corpus, serde_json::to_string(&spec).unwrap()).unwrap();
-    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
-    let mut flood = std::process::Command::new(python);
-    flood
-        .arg(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/interop/cyclone_flood.py"
-        ))
-        .arg(domain.to_string())
-        .arg(&corpus)
-        .arg(p.dir.join("flood.json"))
-        .args(["--seconds", "2", "--match-timeout", "10"]);
-    let out = p.run("cyclone", flood, MINUTE);
-    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    let status = p.finished("cyclone", MINUTE);
+    assert_eq!(status.code(), Some(2), "{}", p.log("cyclone"));
     assert!(
-        String::from_utf8_lossy(&out.stderr)
+        p.log("cyclone")
             .contains("no suite reader matched within 10.0 s on: rt/episode/spec"),
         "{}",
-        String::from_utf8_lossy(&out.stderr)
+        p.log("cyclone")
     );
 
     // rclpy saw no suite node, no topic of theirs and no message.
     std::fs::write(report.with_extension("json.stop"), "").unwrap();
     p.wait_for_file(&report, "rclpy", MINUTE);
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
-    assert_eq!(
-        r["graph"]["nodes"],
-        json!([["rclpy_probe", "/"]]),
-        "{}",
-        p.log("rclpy")
-    );
-    for topic in ["/world/state", "/episode/result", "/clock", "/world/animat"] {
-        assert!(r["graph"]["topics"].get(topic).is_none(), "{}", r["graph"]);
+    // The graph as the probe began to listen, and after the demo (when it shows the
+    // probe's own subscriptions and the Cyclone writer's topic too).
+    let at_start = ["/world/state", "/episode/result", "/clock", "/world/animat"];
+    for (graph, topics) in [("graph", &at_start[..]), ("graph_at_end", &at_start[..2])] {
+        assert_eq!(
+            r[graph]["nodes"],
+            json!([["rclpy_probe", "/"]]),
+            "{}",
+            p.log("rclpy")
+        );
+        for topic in topics {
+            assert!(r[graph]["topics"].get(topic).is_none(), "{}", r[graph]);
+        }
     }
+    assert_eq!(
+        r["errors"],
+        json!([
+            "nodes missing after 3 s: ['decision', 'planner', 'world']",
+            "a late joiner got no /world/occupancy within 3 s"
+        ])
+    );
     for heard in ["clock", "markers", "landscape_grids", "rosout", "occupancy"] {
         assert_eq!(r[heard], json!([]), "rclpy heard {heard}: {}", r[heard]);
     }
