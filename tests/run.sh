@@ -108,28 +108,34 @@ trap stop_beside EXIT
 lints() {
     stage "cargo fmt --check"
     cargo fmt --all -- --check
-    # In a target directory of their own, so that they never wait for (or hold) the lock
-    # of the build the tests use when they run beside the tests.
+    # In the tests' target directory, whose build scripts and proc-macros they reuse (a
+    # directory of their own cost a second build of those: 177 s of CPU for clippy
+    # against 126). The tests run without cargo (below), so the lock is the lints' alone.
     stage "cargo clippy"
-    CARGO_TARGET_DIR=target/lint cargo clippy --workspace --all-targets --locked -- -D warnings
+    cargo clippy --workspace --all-targets --locked -- -D warnings
     stage "cargo doc"
-    RUSTDOCFLAGS="-D warnings" CARGO_TARGET_DIR=target/lint \
-        cargo doc --workspace --no-deps --locked --quiet
+    RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked --quiet
 }
 
 # Builds what the tests run: the test binaries and, for the packages' integration tests,
 # every binary of the workspace, in one build (a separate `cargo build --bins` resolves
-# features without the dev-dependencies and would build the shared crates twice).
+# features without the dev-dependencies and would build the shared crates twice). It
+# writes down what it built, so that the tests run from that without calling cargo.
+reuse=target/nextest-reuse
 build_tests() {
     stage "cargo nextest: building the tests and the binaries"
-    cargo nextest run --workspace --locked --no-run --cargo-quiet
+    mkdir -p "$reuse"
+    cargo nextest list --workspace --locked --cargo-quiet --list-type binaries-only \
+        --message-format json > "$reuse/binaries.json"
+    cargo metadata --format-version 1 --locked --no-deps > "$reuse/cargo-metadata.json"
 }
 
 # Runs nextest with profile $1, in a private network namespace when one can be made.
 tests() {
     local profile=$1
     stage "cargo nextest ($profile)"
-    local run=(cargo nextest run --workspace --locked --offline --cargo-quiet --profile "$profile")
+    local run=(cargo nextest run --binaries-metadata "$reuse/binaries.json"
+        --cargo-metadata "$reuse/cargo-metadata.json" --profile "$profile")
     # One test per core. (Twice as many at once cut the full run to 12.1-13.0 min but
     # lost a one-shot goal from a fresh Cyclone DDS writer once in three runs: the loss of
     # samples from a just-discovered writer, which the tests must not paper over.)
