@@ -370,11 +370,9 @@ fn no_two_public_types_share_a_name() {
     );
 }
 
-/// One public path per item: a crate either makes a module public or re-exports its
-/// items at the root, never both (`pub mod x;` with `pub use x::...;` gives each item
-/// two names).
-#[test]
-fn each_item_has_one_public_path() {
+/// The `lib.rs` of every library of the workspace: `msgs/` and each crate under `nodes/`
+/// that has one.
+fn library_roots() -> Vec<std::path::PathBuf> {
     let root = std::path::Path::new(rc_suite_tests::ROOT);
     let mut libs = vec![root.join("msgs/src/lib.rs")];
     for entry in std::fs::read_dir(root.join("nodes"))
@@ -383,8 +381,18 @@ fn each_item_has_one_public_path() {
     {
         libs.push(entry.path().join("src/lib.rs"));
     }
+    libs.retain(|l| l.is_file());
+    libs
+}
+
+/// One public path per item: a crate either makes a module public or re-exports its
+/// items at the root, never both (`pub mod x;` with `pub use x::...;` gives each item
+/// two names).
+#[test]
+fn each_item_has_one_public_path() {
+    let libs = library_roots();
     let mut twice = Vec::new();
-    for lib in libs.iter().filter(|l| l.is_file()) {
+    for lib in &libs {
         let text = std::fs::read_to_string(lib).expect("a lib.rs");
         for line in text.lines() {
             let Some(name) = line
@@ -412,15 +420,7 @@ fn each_item_has_one_public_path() {
 /// step, `-D warnings`, makes that an error): its `lib.rs` says so at the top.
 #[test]
 fn every_library_warns_on_missing_docs() {
-    let root = std::path::Path::new(rc_suite_tests::ROOT);
-    let mut libs = vec![root.join("msgs/src/lib.rs")];
-    for entry in std::fs::read_dir(root.join("nodes"))
-        .expect("nodes/")
-        .flatten()
-    {
-        libs.push(entry.path().join("src/lib.rs"));
-    }
-    let libs: Vec<_> = libs.into_iter().filter(|l| l.is_file()).collect();
+    let libs = library_roots();
     assert!(libs.len() >= 13, "libraries found: {libs:?}");
     let silent: Vec<_> = libs
         .iter()
