@@ -7,9 +7,12 @@ map_server does) and its start pose on NAMESPACE/planner/start, then, once the p
 NAMESPACE/goal_pose and waits for the path on NAMESPACE/plan (reliable, transient local,
 as RViz subscribes to it). Then, as a costmap would, for each of the
 request's "updates" ([x, y, width, height, data]) at most 10 a second: the update on
-NAMESPACE/map_updates, the goal again, and the next path. Writes the first path's frame
-and positions to REPORT_JSON, with the paths after the updates and the rate achieved.
-Gives up after 60 s.
+NAMESPACE/map_updates, the goal again, and the next path. Then, as `ros2 topic pub
+--once` and scripts do, each of the request's "one_shot_goals" ([x, y]) from a writer of
+its own, written as soon as the writer has matched the planner and deleted right after
+(every second one in a participant of its own), and the path that answers it. Writes the first path's frame
+and positions to REPORT_JSON, with the paths after the updates, the rate achieved and
+the one-shot goals' paths. Gives up after 60 s.
 """
 
 import json
@@ -115,6 +118,21 @@ def main():
                 sys.exit(f"no path after update {k} within 60 s of the start")
             report["after_updates"].append(positions(p))
         report["updates_per_second"] = len(updates) / (time.time() - began)
+    report["one_shot_paths"] = []
+    for k, (x, y) in enumerate(req.get("one_shot_goals", [])):
+        # The writer matches the planner's reader before the planner has processed the
+        # writer's announcement: the sample arrives from a writer it does not know yet.
+        owner = DomainParticipant(int(domain)) if k % 2 else dp
+        once = DataWriter(owner, Topic(owner, f"rt{ns}/goal_pose", PoseStamped), qos=volatile)
+        while once.get_matched_subscriptions() == [] and time.time() < deadline:
+            time.sleep(0.001)
+        once.write(PoseStamped(header, pose(x, y)))
+        # And is gone at once, as `ros2 topic pub --once` is.
+        del once, owner
+        p = next_path(plans, min(deadline, time.time() + 10))
+        if p is None:
+            sys.exit(f"no path for one-shot goal {k} ({x}, {y}) within 10 s")
+        report["one_shot_paths"].append(positions(p))
     json.dump(report, open(report_path, "w"))
 
 

@@ -674,12 +674,24 @@ fn an_action_result_above_64_kib_arrives() {
     });
 }
 
+/// A path's positions as the Python clients report them: `[x, y]` of each pose.
+fn positions(path: &Path) -> Vec<serde_json::Value> {
+    path.poses
+        .iter()
+        .map(|q| serde_json::json!([q.pose.position.x, q.pose.position.y]))
+        .collect()
+}
+
 /// Cyclone DDS (Python) in the roles of nav2's map_server, a costmap and RViz: it
 /// publishes the map, the start and the goal, and reads the path on `plan`, which is the
 /// one the library plans in process (`tests/interop/cyclone_map_client.py`); then it
 /// sends 20 updates on `map_updates` at up to 10 a second, each a block on the latest
 /// path, and gets a fresh path after each: the one planned in process on the map with
-/// every update so far, from a warm re-settle.
+/// every update so far, from a warm re-settle. Last, ten goals as `ros2 topic pub --once`
+/// sends them, each from a fresh writer the moment it matches the planner (half of them
+/// in fresh participants): each gets its path. (Before RustDDS patch 0007 the planner
+/// dropped the sample of a writer whose announcement it had not processed yet: 7 of 20
+/// such goals were lost from fresh writers, 9 of 10 from fresh participants.)
 #[test]
 fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     let mut p = Procs::new("map-planning-cyclone", 90);
@@ -742,15 +754,27 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
             .expect("somewhere to put a block");
         updates.push(update);
         (current, path) = (next, after);
-        paths_after.push(
-            path.poses
-                .iter()
-                .map(|q| serde_json::json!([q.pose.position.x, q.pose.position.y]))
-                .collect::<Vec<_>>(),
-        );
+        paths_after.push(positions(&path));
     }
+    // Ten reachable goals along the map's diagonal, each a cold settle on the final map.
+    let one_shot: Vec<(Pose, Path)> = (0..48)
+        .map(|k| frame.pose_of(rc_lattice::Cell::new(8 + k, 4 + k * 40 / 48)))
+        .filter_map(|g| {
+            Some((
+                g,
+                planned_on(&current, PlannerKind::Shunting, &start, &g).ok()?,
+            ))
+        })
+        .step_by(3)
+        .take(10)
+        .collect();
+    assert_eq!(one_shot.len(), 10);
     let mut request = request;
     request["updates"] = serde_json::Value::Array(updates);
+    request["one_shot_goals"] = one_shot
+        .iter()
+        .map(|(g, _)| serde_json::json!([g.position.x, g.position.y]))
+        .collect();
     let request_path = p.dir.join("request.json");
     let report_path = p.dir.join("report.json");
     std::fs::write(&request_path, request.to_string()).unwrap();
@@ -769,12 +793,7 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&report_path).unwrap()).unwrap();
     assert_eq!(report["frame"], "map");
-    let want: Vec<serde_json::Value> = planned(PlannerKind::Shunting, &start, &goal)
-        .unwrap()
-        .poses
-        .iter()
-        .map(|q| serde_json::json!([q.pose.position.x, q.pose.position.y]))
-        .collect();
+    let want = positions(&planned(PlannerKind::Shunting, &start, &goal).unwrap());
     assert!(want.len() > 50);
     assert_eq!(report["positions"].as_array().unwrap(), &want);
     let after = report["after_updates"].as_array().unwrap();
@@ -784,15 +803,28 @@ fn cyclone_dds_serves_the_map_and_gets_the_plan() {
     }
     // The blocks lie on the paths: they keep changing.
     assert!(paths_after.windows(2).filter(|w| w[0] != w[1]).count() >= 15);
-    // The planner logs each plan as it publishes it: wait (bounded) for the 21 lines.
+    let one_shot_paths = report["one_shot_paths"].as_array().unwrap();
+    assert_eq!(one_shot_paths.len(), one_shot.len());
+    for (k, (got, (_, want))) in one_shot_paths.iter().zip(&one_shot).enumerate() {
+        assert_eq!(
+            got.as_array().unwrap(),
+            &positions(want),
+            "one-shot goal {k}"
+        );
+    }
+    // The planner logs each plan as it publishes it: wait (bounded) for the 31 lines.
     p.wait_for_log(
         "planner",
-        |log| log.matches("INFO rc_ros::node: plan: ").count() >= 21,
+        |log| log.matches("INFO rc_ros::node: plan: ").count() >= 31,
         LIMIT,
     );
     let kinds = p.log("planner");
     let warm = kinds.matches("(warm: the map changed").count();
-    assert_eq!((kinds.matches("(cold: ").count(), warm), (1, 20), "{kinds}");
+    assert_eq!(
+        (kinds.matches("(cold: ").count(), warm),
+        (11, 20),
+        "{kinds}"
+    );
     eprintln!(
         "map updates: {:.1} a second with a fresh path after each",
         report["updates_per_second"].as_f64().unwrap()

@@ -214,10 +214,10 @@ impl SuiteNode {
 
     /// A best-effort, volatile subscription, whatever the writer offers: RustDDS holds
     /// a reliable writer's samples until every reliable reader acknowledges them
-    /// (blocking writes past 8192 outstanding), and a SIGKILLed reader stays matched
-    /// for its 50 s lease, which would stall the whole suite. The protocol recovers
-    /// lost messages itself (the world repeats unanswered requests, the evolver
-    /// re-sends episodes without a result).
+    /// (blocking writes past 8192 outstanding, and for 2 s after a reader died), so
+    /// with reliable readers each node would hold back the others. The protocol
+    /// recovers lost messages itself (the world repeats unanswered requests, the
+    /// evolver re-sends episodes without a result); docs/nodes.md has the reasons.
     pub fn subscription<M: Message + DeserializeOwned>(
         &mut self,
         topic: Topic,
