@@ -136,9 +136,6 @@ tests() {
     stage "cargo nextest ($profile)"
     local run=(cargo nextest run --binaries-metadata "$reuse/binaries.json"
         --cargo-metadata "$reuse/cargo-metadata.json" --profile "$profile")
-    # One test per core. (Twice as many at once cut the full run to 12.1-13.0 min but
-    # lost a one-shot goal from a fresh Cyclone DDS writer once in three runs: the loss of
-    # samples from a just-discovered writer, which the tests must not paper over.)
     if [ "$profile" = quick ]; then
         "${run[@]}"
         return
