@@ -40,6 +40,10 @@ fn replace_in(path: &Path, from: &str, to: &str) {
 }
 
 const SILENT_AFTER: &str = "std::time::Duration::from_secs(2);";
+/// A line that the series' last patch adds (a patch before it is context for the ones
+/// after: spoiling it would stop the series applying, a failure of another kind).
+const HOLD_TIME: &str =
+    "UNMATCHED_HOLD_TIME: std::time::Duration = std::time::Duration::from_secs(5);";
 
 #[test]
 fn the_vendored_trees_are_the_releases_plus_their_patches() {
@@ -52,7 +56,7 @@ fn the_vendored_trees_are_the_releases_plus_their_patches() {
     );
     assert_eq!(
         stdout,
-        "vendor/rustdds: rustdds 0.15.1 plus 6 patches, exactly\n\
+        "vendor/rustdds: rustdds 0.15.1 plus 7 patches, exactly\n\
          vendor/ros2-client: ros2-client 0.12.1 plus 4 patches, exactly\n"
     );
 }
@@ -64,13 +68,13 @@ fn a_patch_changed_by_hand_fails_the_check() {
     let series: Vec<_> = std::fs::read_dir(&patches)
         .expect("the series")
         .map(|e| e.expect("entry").path())
-        .filter(|p| p.to_string_lossy().contains("0006-"))
+        .filter(|p| p.to_string_lossy().contains("0007-"))
         .collect();
-    assert_eq!(series.len(), 1, "one patch 0006 in {}", patches.display());
+    assert_eq!(series.len(), 1, "one patch 0007 in {}", patches.display());
     replace_in(
         &series[0],
-        SILENT_AFTER,
-        "std::time::Duration::from_secs(3);",
+        HOLD_TIME,
+        "UNMATCHED_HOLD_TIME: std::time::Duration = std::time::Duration::from_secs(6);",
     );
     let out = check(&vendor);
     let stdout = String::from_utf8_lossy(&out.stdout);
