@@ -15,6 +15,7 @@
 //! - [`cdr`]: payloads as DDS and rosbag2 carry them.
 //! - [`contract`]: the topics, their types and QoS (`msgs/topics.json`).
 //! - [`lockstep`]: the episode-id and request-number rules every node applies.
+//! - [`lifecycle`]: ROS 2's managed-node state machine, as `rcl_lifecycle` has it.
 //! - [`parameters`]: what each of a node's parameters means.
 //!
 //! ```
@@ -41,6 +42,7 @@
 pub mod cdr;
 pub mod contract;
 pub mod definitions;
+pub mod lifecycle;
 pub mod lockstep;
 pub mod parameters;
 // The mirrors' fields and constants are the `.msg` definitions' (one text, in `msgs/`,
@@ -82,6 +84,10 @@ message_types! {
     standard::nav_msgs::Path => "nav_msgs" / "Path",
     standard::map_msgs::OccupancyGridUpdate => "map_msgs" / "OccupancyGridUpdate",
     standard::rosgraph_msgs::Clock => "rosgraph_msgs" / "Clock",
+    standard::lifecycle_msgs::State => "lifecycle_msgs" / "State",
+    standard::lifecycle_msgs::Transition => "lifecycle_msgs" / "Transition",
+    standard::lifecycle_msgs::TransitionDescription => "lifecycle_msgs" / "TransitionDescription",
+    standard::lifecycle_msgs::TransitionEvent => "lifecycle_msgs" / "TransitionEvent",
     standard::sensor_msgs::CompressedImage => "sensor_msgs" / "CompressedImage",
     standard::visualization_msgs::Marker => "visualization_msgs" / "Marker",
     standard::visualization_msgs::MarkerArray => "visualization_msgs" / "MarkerArray",

@@ -254,6 +254,8 @@ pub mod visualization_msgs {
 
 /// nav2's planner interface (Jazzy): the `nav2_msgs/action/ComputePathToPose` action,
 /// defined in `msgs/std/nav2_msgs/action/ComputePathToPose.action`.
+pub mod lifecycle_msgs;
+
 pub mod nav2_msgs {
     use serde::{Deserialize, Serialize};
 

@@ -239,6 +239,35 @@ fn samples() -> Samples {
             Marker::default(),
         ],
     });
+    // A managed node's transition, as `<node>/transition_event` carries it.
+    use rc_msgs::standard::lifecycle_msgs::{
+        State, Transition, TransitionDescription, TransitionEvent,
+    };
+    let (inactive, activating) = (
+        State {
+            id: 2,
+            label: "inactive".into(),
+        },
+        State {
+            id: 13,
+            label: "activating".into(),
+        },
+    );
+    let activate = Transition {
+        id: 3,
+        label: "activate".into(),
+    };
+    s.add(TransitionEvent {
+        timestamp: u64::MAX - 1,
+        transition: activate.clone(),
+        start_state: inactive.clone(),
+        goal_state: activating.clone(),
+    });
+    s.add(TransitionDescription {
+        transition: activate,
+        start_state: inactive,
+        goal_state: activating,
+    });
     s
 }
 

@@ -10,7 +10,8 @@ request's "updates" ([x, y, width, height, data]) at most 10 a second: the updat
 NAMESPACE/map_updates, the goal again, and the next path. Then, as `ros2 topic pub
 --once` and scripts do, each of the request's "one_shot_goals" ([x, y]) from a writer of
 its own, written as soon as the writer has matched the planner and deleted right after
-(every second one in a participant of its own), and the path that answers it. Writes the first path's frame
+(every second one in a participant of its own, which stays until the path is back), and
+the path that answers it. Writes the first path's frame
 and positions to REPORT_JSON, with the paths after the updates, the rate achieved and
 the one-shot goals' paths. Gives up after 60 s.
 """
@@ -127,12 +128,15 @@ def main():
         while once.get_matched_subscriptions() == [] and time.time() < deadline:
             time.sleep(0.001)
         once.write(PoseStamped(header, pose(x, y)))
-        # And is gone at once, as `ros2 topic pub --once` is.
-        del once, owner
+        # The writer is gone at once; its participant stays until the path is back (one
+        # that left at once could leave before the planner has heard of it:
+        # docs/ros2-planning.md).
+        del once
         p = next_path(plans, min(deadline, time.time() + 10))
         if p is None:
             sys.exit(f"no path for one-shot goal {k} ({x}, {y}) within 10 s")
         report["one_shot_paths"].append(positions(p))
+        del owner
     json.dump(report, open(report_path, "w"))
 
 

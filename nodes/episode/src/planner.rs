@@ -40,6 +40,10 @@ pub struct PlannerSettings {
     /// The node waits this long before each answer: a stand-in for a slower planner
     /// (how many worker groups pay off is measured with it).
     pub answer_delay_ms: u64,
+    /// A managed (lifecycle) node: it starts unconfigured and serves only while a
+    /// lifecycle manager (nav2's, `ros2 lifecycle set`) has it active. Off by default,
+    /// so that the RC suite, which has no manager, starts as it always has.
+    pub managed: bool,
 }
 
 impl Default for PlannerSettings {
@@ -50,6 +54,7 @@ impl Default for PlannerSettings {
             grid: rc_maps::OccupancyRules::default(),
             viewer_topics: true,
             answer_delay_ms: 0,
+            managed: false,
         }
     }
 }
@@ -70,6 +75,10 @@ impl Described for PlannerSettings {
             (
                 "answer_delay_ms",
                 "Wait this long before each answer: a stand-in for a slower planner (benchmarks).",
+            ),
+            (
+                "managed",
+                "A managed (lifecycle) node: start unconfigured and serve only while active, as nav2's lifecycle_manager brings its servers up.",
             ),
         ]))
         .collect()

@@ -26,7 +26,7 @@ pub type Client<G, R, F> = ActionClient<Wire<G>, Wire<R>, Wire<F>>;
 
 /// ROS 2's defaults: the services and the feedback volatile, the status transient
 /// local (a client asks for that, and a volatile writer would not match it).
-fn service_qos() -> QosProfile {
+pub(crate) fn service_qos() -> QosProfile {
     QosProfile::publisher_default()
         .durability(Durability::Volatile)
         .history(History::KeepLast { depth: 10 })

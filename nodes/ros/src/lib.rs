@@ -9,6 +9,7 @@
 //! The pure parts (argument grammar [`args`], name resolution [`names`], settings as
 //! parameters [`settings`], the discovery range [`network`]) are plain functions with unit
 //! tests; [`node::SuiteNode`] puts them on a real node, [`action`] adds nav2-style actions,
+//! [`lifecycle`] the services of a managed node,
 //! [`raw`] subscriptions that keep the bytes (for recording), [`security`] finds SROS2
 //! credentials, [`throttle`] keeps a flood of
 //! refused messages from flooding the logs, and [`error`] says what went wrong.
@@ -34,6 +35,7 @@ pub use ros2_client;
 pub mod action;
 pub mod args;
 pub mod error;
+pub mod lifecycle;
 pub mod names;
 pub mod network;
 pub mod node;

@@ -13,11 +13,15 @@ use clap::Parser;
 use futures::StreamExt;
 use rc_episode::planner::{PlannerNode, PlannerSettings, landscape_grid};
 use rc_msgs::contract::Topic;
+use rc_msgs::lifecycle::CallbackReturn;
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
+use rc_msgs::standard::lifecycle_msgs::Transition;
 use rc_msgs::standard::nav_msgs::OccupancyGrid;
 use rc_ros::error::Inbound;
+use rc_ros::lifecycle::{Lifecycle, LifecycleRequest};
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use rc_ros::ros2_client::ros2::LogLevel;
+use tokio::sync::watch;
 
 mod map_planning;
 
@@ -33,6 +37,35 @@ fn method_name(kind: rc_shunting::PlannerKind) -> String {
         .ok()
         .and_then(|v| v.as_str().map(String::from))
         .unwrap_or_default()
+}
+
+/// The next request to a managed node's lifecycle services; never, for a node that is
+/// not managed.
+async fn next_request(lifecycle: &Option<Lifecycle>) -> Result<LifecycleRequest, String> {
+    match lifecycle {
+        Some(l) => l.next().await,
+        None => std::future::pending().await,
+    }
+}
+
+/// What each transition does to the node: activation starts its service, deactivation
+/// and shutdown stop it; configure and cleanup change nothing (its settings are fixed
+/// at start, and the map it has is kept: `map` is latched, a fresh reader would get it
+/// again).
+fn on_transition(id: u8, active: &watch::Sender<bool>) -> CallbackReturn {
+    match id {
+        Transition::TRANSITION_ACTIVATE => {
+            active.send_replace(true);
+        }
+        Transition::TRANSITION_DEACTIVATE
+        | Transition::TRANSITION_UNCONFIGURED_SHUTDOWN
+        | Transition::TRANSITION_INACTIVE_SHUTDOWN
+        | Transition::TRANSITION_ACTIVE_SHUTDOWN => {
+            active.send_replace(false);
+        }
+        _ => {}
+    }
+    CallbackReturn::Success
 }
 
 fn main() -> std::process::ExitCode {
@@ -51,21 +84,59 @@ async fn run() -> Result<()> {
     let landscapes = node.publisher::<ActivityLandscape>(Topic::Landscape)?;
     let grids_out = node.publisher::<OccupancyGrid>(Topic::LandscapeGrid)?;
     let next_cells = node.publisher::<NextCell>(Topic::NextCell)?;
+    // A managed node serves only while active; any other is active from the start.
+    let mut lifecycle = settings.managed.then(|| node.lifecycle()).transpose()?;
+    let (active, is_active) = watch::channel(!settings.managed);
     // Plans on a map (map, goal_pose, nav2's compute_path_to_pose) beside the RC task.
     let (log, mut map_log) = tokio::sync::mpsc::unbounded_channel();
-    let map_task = tokio::spawn(map_planning::MapPlanning::new(&mut node, settings, log)?.run());
+    let map_task = tokio::spawn(
+        map_planning::MapPlanning::new(&mut node, settings, is_active.clone(), log)?.run(),
+    );
     let mut undecodable = 0u64;
     let mut specs = pin!(specs.async_stream());
     let mut grids = pin!(grids.async_stream());
     let mut decisions = pin!(decisions.async_stream());
     let mut states = pin!(states.async_stream());
     let mut stop = pin!(shutdown_signal());
-    node.info(&format!("planner ready ({})", method_name(settings.method)));
+    node.info(&format!(
+        "planner ready ({}{})",
+        method_name(settings.method),
+        if settings.managed {
+            ", managed: unconfigured until a lifecycle manager configures and activates it"
+        } else {
+            ""
+        }
+    ));
     let mut busy = rc_ros::node::Busy::default();
     let mut since: std::time::Instant;
     loop {
+        // Inactive, the RC task's messages wait in their readers.
+        let serving = *is_active.borrow();
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
+            r = next_request(&lifecycle) => {
+                let request = match r {
+                    Ok(request) => request,
+                    Err(e) => {
+                        node.warn_throttled("lifecycle", &e);
+                        continue;
+                    }
+                };
+                let Some(l) = lifecycle.as_mut() else { continue };
+                let before = l.state_label();
+                match l.answer(request, |id| on_transition(id, &active)).await {
+                    Ok(Some((asked, done))) => node.info(&format!(
+                        "lifecycle: transition {} {:?} from {before}: {}, now {}",
+                        asked.id,
+                        asked.label,
+                        if done { "done" } else { "refused" },
+                        l.state_label()
+                    )),
+                    Ok(None) => {}
+                    Err(e) => node.warn(&format!("lifecycle: {e}")),
+                }
+                continue;
+            }
             // The map task's lines: the node is this task's to log through.
             // Its warnings are about what came from outside (maps, goals): throttled by
             // what precedes their first colon (the topic, or what was refused).
@@ -76,10 +147,10 @@ async fn run() -> Result<()> {
                 }
                 continue;
             }
-            Some(m) = specs.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Spec, m, |s| planner.on_spec(&s)) },
-            Some(m) = grids.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Objects, m, |g| planner.on_grid(&g).map(|a| a.into_iter().collect())) },
-            Some(m) = decisions.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Decision, m, |d| planner.on_decision(&d).map(|a| a.into_iter().collect())) },
-            Some(m) = states.next() => { since = std::time::Instant::now(); Inbound::read(Topic::Move, m, |s| planner.on_state(&s).map(|a| a.into_iter().collect())) },
+            Some(m) = specs.next(), if serving => { since = std::time::Instant::now(); Inbound::read(Topic::Spec, m, |s| planner.on_spec(&s)) },
+            Some(m) = grids.next(), if serving => { since = std::time::Instant::now(); Inbound::read(Topic::Objects, m, |g| planner.on_grid(&g).map(|a| a.into_iter().collect())) },
+            Some(m) = decisions.next(), if serving => { since = std::time::Instant::now(); Inbound::read(Topic::Decision, m, |d| planner.on_decision(&d).map(|a| a.into_iter().collect())) },
+            Some(m) = states.next(), if serving => { since = std::time::Instant::now(); Inbound::read(Topic::Move, m, |s| planner.on_state(&s).map(|a| a.into_iter().collect())) },
         };
         if let Some(answers) = node.handled(handled, &mut undecodable) {
             for (landscape, next) in answers {

@@ -32,6 +32,7 @@ use rc_ros::ros2_client::ros2::LogLevel;
 use rc_ros::ros2_client::{Publisher, Subscription};
 use rc_shunting::PlannerKind;
 use tokio::sync::mpsc::UnboundedSender;
+use tokio::sync::watch;
 
 /// A log line for the node's task to write.
 pub type Line = (LogLevel, String);
@@ -59,6 +60,8 @@ struct State {
     /// settle from it on a changed one.
     kept: Option<(u64, Arc<SettledGoal>)>,
     start: Option<Pose>,
+    /// Whether the node serves: a managed node only while it is active.
+    active: watch::Receiver<bool>,
     log: UnboundedSender<Line>,
 }
 
@@ -104,6 +107,10 @@ impl Planned {
     }
 }
 
+/// Why a managed node that is not active does not plan.
+const INACTIVE: &str =
+    "the node is not active (a managed node plans only while a lifecycle manager has it active)";
+
 /// How long a finished action goal waits for its client to ask for the result.
 const RESULT_WAIT: Duration = Duration::from_secs(10);
 
@@ -121,6 +128,7 @@ impl MapPlanning {
     pub fn new(
         node: &mut SuiteNode,
         settings: PlannerSettings,
+        active: watch::Receiver<bool>,
         log: UnboundedSender<Line>,
     ) -> Result<MapPlanning> {
         Ok(MapPlanning {
@@ -138,6 +146,7 @@ impl MapPlanning {
                 map_version: 0,
                 kept: None,
                 start: None,
+                active,
                 log,
             },
         })
@@ -305,6 +314,9 @@ impl State {
     }
 
     async fn on_goal_pose(&mut self, goal: PoseStamped) {
+        if !*self.active.borrow() {
+            return self.warn(format!("goal_pose: ignored: {INACTIVE}"));
+        }
         let Some(start) = self.start else {
             self.warn("goal_pose: no start pose yet (publish one on planner/start)".into());
             return;
@@ -389,6 +401,16 @@ impl State {
         let Some(Wire(goal)) = self.action.get_new_goal(handle.clone()) else {
             return;
         };
+        // As nav2's action servers: an inactive server rejects goals.
+        if !*self.active.borrow() {
+            self.warn(format!(
+                "{COMPUTE_PATH_TO_POSE_NAME}: goal rejected: {INACTIVE}"
+            ));
+            if let Err(e) = self.action.reject_goal(handle).await {
+                self.warn(format!("{COMPUTE_PATH_TO_POSE_NAME}: cannot reject: {e:?}"));
+            }
+            return;
+        }
         let accepted = match self.action.accept_goal(handle).await {
             Ok(a) => a,
             Err(e) => {
