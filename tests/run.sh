@@ -51,7 +51,8 @@ fi
 # Independent clients (rosbags, mcap, Cyclone DDS's Python binding, ROS 2 Jazzy's rclpy
 # on Fast DDS) in a private venv, and rc_msgs (with nav2's ComputePathToPose and
 # map_msgs' OccupancyGridUpdate) built for rclpy by ROS 2's own rosidl toolchain from the
-# venv's wheels, again whenever the definitions, the wheels or the script change.
+# venv's wheels (and bond_core's bond), again whenever the definitions, the wheels or
+# the script change.
 py=target/py
 ros=target/ros
 export RC_PYTHON="$PWD/$py/bin/python" RC_ROS_MSGS="$PWD/$ros/install"
@@ -64,7 +65,8 @@ python_clients() {
         cp tests/requirements.txt "$stamp"
     fi
     want=$(cat msgs/rc_msgs/package.xml msgs/rc_msgs/CMakeLists.txt msgs/rc_msgs/msg/*.msg \
-        msgs/std/nav2_msgs/action/*.action msgs/std/map_msgs/msg/*.msg tests/requirements.txt \
+        msgs/std/nav2_msgs/action/*.action msgs/std/map_msgs/msg/*.msg msgs/std/bond/msg/*.msg \
+        tests/requirements.txt \
         tests/interop/build_ros_msgs.sh |
         sha256sum)
     if [ "$(cat "$ros/.stamp" 2> /dev/null)" != "$want" ]; then

@@ -81,6 +81,7 @@ definitions! {
     "std" => "rcl_interfaces" / "ParameterEvent",
     "std" => "rcl_interfaces" / "Parameter",
     "std" => "rcl_interfaces" / "ParameterValue",
+    "std" => "bond" / "Status",
     "std" => "lifecycle_msgs" / "State",
     "std" => "lifecycle_msgs" / "Transition",
     "std" => "lifecycle_msgs" / "TransitionDescription",

@@ -84,6 +84,7 @@ message_types! {
     standard::nav_msgs::Path => "nav_msgs" / "Path",
     standard::map_msgs::OccupancyGridUpdate => "map_msgs" / "OccupancyGridUpdate",
     standard::rosgraph_msgs::Clock => "rosgraph_msgs" / "Clock",
+    standard::bond::Status => "bond" / "Status",
     standard::lifecycle_msgs::State => "lifecycle_msgs" / "State",
     standard::lifecycle_msgs::Transition => "lifecycle_msgs" / "Transition",
     standard::lifecycle_msgs::TransitionDescription => "lifecycle_msgs" / "TransitionDescription",

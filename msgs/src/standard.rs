@@ -256,6 +256,32 @@ pub mod visualization_msgs {
 /// defined in `msgs/std/nav2_msgs/action/ComputePathToPose.action`.
 pub mod lifecycle_msgs;
 
+/// `bond` (bond_core): the heartbeats by which nav2's lifecycle_manager watches its
+/// servers.
+pub mod bond {
+    use serde::{Deserialize, Serialize};
+
+    use super::std_msgs::Header;
+
+    /// The topic both sides of a bond publish on, relative to the namespace.
+    pub const TOPIC: &str = "bond";
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Status {
+        pub header: Header,
+        /// The bond's id: nav2 names it after the server node.
+        pub id: String,
+        /// This side's own id, new for each bond it forms.
+        pub instance_id: String,
+        pub active: bool,
+        pub heartbeat_timeout: f32,
+        pub heartbeat_period: f32,
+    }
+
+    /// nav2's servers' heartbeat timeout (nav2_util's LifecycleNode::createBond).
+    pub const SERVER_HEARTBEAT_TIMEOUT: f32 = 4.0;
+}
+
 pub mod nav2_msgs {
     use serde::{Deserialize, Serialize};
 

@@ -239,6 +239,15 @@ fn samples() -> Samples {
             Marker::default(),
         ],
     });
+    // A server's heartbeat to nav2's lifecycle manager.
+    s.add(rc_msgs::standard::bond::Status {
+        header: header(9),
+        id: "planner_server".into(),
+        instance_id: "4f1c-77".into(),
+        active: true,
+        heartbeat_timeout: 4.0,
+        heartbeat_period: 0.1,
+    });
     // A managed node's transition, as `<node>/transition_event` carries it.
     use rc_msgs::standard::lifecycle_msgs::{
         State, Transition, TransitionDescription, TransitionEvent,

@@ -2,8 +2,9 @@
 # Builds msgs/rc_msgs with ROS 2's own rosidl toolchain, from the PyPI wheels in a venv, the
 # way a colcon workspace builds it (CMake: configure, build, install), so that rclpy can use
 # the suite's own types; a minimal nav2_msgs (only ComputePathToPose, from
-# msgs/std/nav2_msgs), for rclpy's ActionClient; and a minimal map_msgs (only
-# OccupancyGridUpdate). tests/run.sh calls it; the rclpy tests read the result.
+# msgs/std/nav2_msgs), for rclpy's ActionClient; a minimal map_msgs (only
+# OccupancyGridUpdate); and bond_core's bond. tests/run.sh calls it; the rclpy tests
+# read the result.
 #
 #   tests/interop/build_ros_msgs.sh VENV BUILD_DIR INSTALL_DIR
 set -euo pipefail
@@ -121,3 +122,40 @@ rosidl_generate_interfaces(${PROJECT_NAME}
 ament_package()
 CMAKE
 package map_msgs "$map"
+
+# bond (bond_core), with its Status and Constants: what bondpy (tests/interop/bond_core/)
+# imports, as nav2's lifecycle manager watches its servers.
+bond="$build/bond_src"
+rm -rf "$bond"
+mkdir -p "$bond/msg"
+cp "$root/msgs/std/bond/msg/Status.msg" "$root/msgs/std/bond/msg/Constants.msg" "$bond/msg/"
+cat >"$bond/package.xml" <<'XML'
+<?xml version="1.0"?>
+<package format="3">
+  <name>bond</name>
+  <version>4.0.0</version>
+  <description>bond_core's messages, for the suite's rclpy lifecycle manager.</description>
+  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>ament_cmake</buildtool_depend>
+  <buildtool_depend>rosidl_default_generators</buildtool_depend>
+  <depend>std_msgs</depend>
+  <exec_depend>rosidl_default_runtime</exec_depend>
+  <member_of_group>rosidl_interface_packages</member_of_group>
+  <export><build_type>ament_cmake</build_type></export>
+</package>
+XML
+cat >"$bond/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.8)
+project(bond)
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(std_msgs REQUIRED)
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/Constants.msg"
+  "msg/Status.msg"
+  DEPENDENCIES std_msgs
+)
+ament_package()
+CMAKE
+package bond "$bond"

@@ -1,7 +1,8 @@
 """rclpy (ROS 2 Jazzy on rmw_fastrtps_cpp) as nav2's lifecycle_manager: it drives a
 managed node through lifecycle_msgs' services, as nav2_lifecycle_manager does (configure,
-activate; deactivate, cleanup and back; shutdown), and asks for a plan with nav2's
-ComputePathToPose between the steps.
+activate; deactivate, cleanup and back; shutdown), watches it over a bond with bond_core's
+own bondpy (tests/interop/bond_core/) as the manager does with bondcpp, and asks for a
+plan with nav2's ComputePathToPose between the steps.
 
 Usage: rclpy_lifecycle_manager.py NODE REQUEST_JSON REPORT_JSON ; ROS_DOMAIN_ID selects the
 domain. NODE is the managed node's fully qualified name (`/planner_server`);
@@ -14,7 +15,11 @@ transition (by id, or by label where the step gives one) the answer of change_st
 get_state and get_available_transitions after it; a refused transition (activate while
 active, one id from another state) is asked too. Where a step says "plan", a goal is sent
 to NODE's ComputePathToPose and the report says whether it was accepted and its error
-code. Every transition_event NODE publishes is reported as [start, goal] labels.
+code. After each activation a bond to NODE's name on NAMESPACE/bond is started with
+nav2's timeouts (heartbeat 4 s, period 0.1 s) and the report says whether it formed
+within 2 s (nav2 waits half its bond_timeout); after each deactivation or shutdown,
+whether it broke within 2 s. Every transition_event NODE publishes is reported as
+[timestamp, transition id, label, start, goal].
 
 With "reference", the same steps (without the refused ones and the plans, which rclpy's
 own LifecycleNode would raise on or lacks) run against an rclpy LifecycleNode in this
@@ -24,7 +29,9 @@ Every wait is bounded (30 s); a missing answer is reported under "errors".
 """
 
 import json
+import os
 import sys
+import threading
 
 import rclpy
 from rclpy.action import ActionClient
@@ -38,6 +45,9 @@ from lifecycle_msgs.srv import ChangeState, GetAvailableStates, GetAvailableTran
 from nav_msgs.msg import OccupancyGrid
 from nav2_msgs.action import ComputePathToPose
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "bond_core"))
+from bondpy.bondpy import Bond  # noqa: E402  (bond_core's, carried with its licence)
+
 LIMIT = 30.0
 
 # (transition id, label, whether to plan after it, whether rcl refuses it here)
@@ -46,16 +56,20 @@ STEPS = [
     (Transition.TRANSITION_CONFIGURE, ""),
     ("plan",),
     (Transition.TRANSITION_ACTIVATE, ""),
+    ("bond formed",),
     ("plan",),
     (Transition.TRANSITION_ACTIVATE, "", "refused"),
     (0, "deactivate"),
+    ("bond broken",),
     ("plan",),
     (Transition.TRANSITION_CLEANUP, ""),
     (Transition.TRANSITION_CONFIGURE, ""),
     (0, "activate"),
+    ("bond formed",),
     ("plan",),
     (Transition.TRANSITION_UNCONFIGURED_SHUTDOWN, "", "refused"),
     (Transition.TRANSITION_ACTIVE_SHUTDOWN, ""),
+    ("bond broken",),
     ("plan",),
 ]
 
@@ -89,7 +103,7 @@ class Manager:
             return None
         return future.result()
 
-    def steps(self, spin, plan=None, refused=True):
+    def steps(self, spin, plan=None, bond=None, refused=True):
         out = []
         r = self.call(GetAvailableStates, "get_available_states", GetAvailableStates.Request(), spin)
         out.append(["states", [[s.id, s.label] for s in r.available_states] if r else None])
@@ -101,6 +115,10 @@ class Manager:
             if step[0] == "plan":
                 if plan is not None:
                     out.append(["plan", plan()])
+                continue
+            if step[0] in ("bond formed", "bond broken"):
+                if bond is not None:
+                    out.append([step[0], bond(step[0])])
                 continue
             if len(step) > 2 and not refused:
                 continue
@@ -169,8 +187,39 @@ def main():
     for publisher in (maps, starts):
         if not publisher.wait_for_all_acked(Duration(seconds=LIMIT)):
             errors.append(f"{publisher.topic_name} was not acknowledged within {LIMIT} s")
+    # bondpy blocks in wait_until_formed/_broken while its subscription's callbacks run:
+    # each bond's node spins in a thread of its own, until the bond is over. (A bond's
+    # shutdown destroys its subscription behind its node's back, which leaves rclpy's
+    # executor failing on it: a broken bond is left as it is, unspun.)
+    bonds = []
+
+    def bond(step):
+        if step == "bond formed":
+            watcher = rclpy.create_node(f"rclpy_lifecycle_manager_bond_{len(bonds)}", namespace=ns or "/")
+            watching = rclpy.executors.SingleThreadedExecutor()
+            watching.add_node(watcher)
+            over = threading.Event()
+
+            def watch():
+                while rclpy.ok() and not over.is_set():
+                    watching.spin_once(timeout_sec=0.05)
+
+            thread = threading.Thread(target=watch, daemon=True)
+            thread.start()
+            b = Bond(watcher, "bond", target.rstrip("/").rsplit("/", 1)[-1])
+            b.set_heartbeat_timeout(4.0)
+            b.set_heartbeat_period(0.1)
+            b.start()
+            bonds.append((b, over, thread))
+            return b.wait_until_formed(Duration(seconds=2.0))
+        b, over, thread = bonds[-1]
+        broken = b.wait_until_broken(Duration(seconds=2.0))
+        over.set()
+        thread.join()
+        return broken
+
     manager = Manager(node, target, errors)
-    report["steps"] = manager.steps(spin, plan)
+    report["steps"] = manager.steps(spin, plan, bond)
     spin_until(node, lambda: len(manager.events) >= 14, 5.0)
     report["events"] = manager.events
     if request.get("reference"):
@@ -189,6 +238,12 @@ def main():
             executor.spin_once(timeout_sec=0.05)
         report["reference_events"] = ours.events
     write_report(report_path, report)
+    # Every thread that spins ends before rclpy does (one left in a wait at exit aborts).
+    for b, over, thread in bonds:
+        over.set()
+        thread.join()
+        b.shutdown()
+    rclpy.shutdown()
 
 
 if __name__ == "__main__":

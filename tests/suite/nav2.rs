@@ -22,8 +22,10 @@ fn report(p: &mut Procs, script: &str, target: &str, request: Value) -> Value {
 /// nav2's lifecycle_manager's part, from rclpy: `-p managed:=true` makes the planner a
 /// managed node that answers the lifecycle services exactly as ROS 2's own
 /// (`rclpy.lifecycle.LifecycleNode`, on the same rcl_lifecycle) does, step for step, with
-/// the same transition events; it refuses what rclcpp refuses; and it plans only while
-/// active (an inactive server rejects ComputePathToPose goals, as nav2's do).
+/// the same transition events; it refuses what rclcpp refuses; it keeps a bond with the
+/// manager while active, which bond_core's own bondpy sees formed within nav2's 2 s and
+/// broken at once on deactivation and shutdown; and it plans only while active (an
+/// inactive server rejects ComputePathToPose goals, as nav2's do).
 #[test]
 fn a_managed_planner_answers_as_ros_2s_lifecycle_node_and_plans_only_when_active() {
     let mut p = Procs::new("nav2-lifecycle", 150);
@@ -70,7 +72,8 @@ fn a_managed_planner_answers_as_ros_2s_lifecycle_node_and_plans_only_when_active
     // Every other answer is rcl_lifecycle's, in order.
     let ours: Vec<&Value> = steps
         .iter()
-        .filter(|s| s[0] != "plan" && !(s[0] == "change" && s[3] == false))
+        .filter(|s| ["states", "graph", "state", "change"].contains(&s[0].as_str().unwrap()))
+        .filter(|s| !(s[0] == "change" && s[3] == false))
         .collect();
     let reference: Vec<&Value> = r["reference"].as_array().unwrap().iter().collect();
     assert_eq!(ours.len(), 10);
@@ -94,7 +97,26 @@ fn a_managed_planner_answers_as_ros_2s_lifecycle_node_and_plans_only_when_active
         assert_eq!(plans[k]["error_code"], 0, "plan {k}: {plans:?}");
         assert_eq!(plans[k]["poses"], 16, "plan {k}: {plans:?}");
     }
+    let bonds: Vec<(&str, &Value)> = steps
+        .iter()
+        .filter(|s| s[0].as_str().unwrap().starts_with("bond"))
+        .map(|s| (s[0].as_str().unwrap(), &s[1]))
+        .collect();
+    let t = &json!(true);
+    assert_eq!(
+        bonds,
+        [
+            ("bond formed", t),
+            ("bond broken", t),
+            ("bond formed", t),
+            ("bond broken", t)
+        ]
+    );
     let log = p.log("planner");
+    assert!(
+        log.contains("bond: heartbeat every 100ms while active"),
+        "{log}"
+    );
     assert!(
         log.contains("lifecycle: transition 0 \"activate\" from inactive: done, now active"),
         "{log}"

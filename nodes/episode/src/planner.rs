@@ -44,6 +44,9 @@ pub struct PlannerSettings {
     /// lifecycle manager (nav2's, `ros2 lifecycle set`) has it active. Off by default,
     /// so that the RC suite, which has no manager, starts as it always has.
     pub managed: bool,
+    /// A managed node's heartbeat to nav2's lifecycle_manager while active, every this
+    /// many seconds (0: no bond): nav2's servers' parameter of that name and default.
+    pub bond_heartbeat_period: f64,
 }
 
 impl Default for PlannerSettings {
@@ -55,6 +58,7 @@ impl Default for PlannerSettings {
             viewer_topics: true,
             answer_delay_ms: 0,
             managed: false,
+            bond_heartbeat_period: 0.1,
         }
     }
 }
@@ -79,6 +83,10 @@ impl Described for PlannerSettings {
             (
                 "managed",
                 "A managed (lifecycle) node: start unconfigured and serve only while active, as nav2's lifecycle_manager brings its servers up.",
+            ),
+            (
+                "bond_heartbeat_period",
+                "A managed node's bond heartbeat to nav2's lifecycle_manager, every this many seconds while active (0: no bond).",
             ),
         ]))
         .collect()

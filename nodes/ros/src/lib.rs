@@ -9,7 +9,7 @@
 //! The pure parts (argument grammar [`args`], name resolution [`names`], settings as
 //! parameters [`settings`], the discovery range [`network`]) are plain functions with unit
 //! tests; [`node::SuiteNode`] puts them on a real node, [`action`] adds nav2-style actions,
-//! [`lifecycle`] the services of a managed node,
+//! [`lifecycle`] the services of a managed node, [`bond`] its heartbeat to nav2's manager,
 //! [`raw`] subscriptions that keep the bytes (for recording), [`security`] finds SROS2
 //! credentials, [`throttle`] keeps a flood of
 //! refused messages from flooding the logs, and [`error`] says what went wrong.
@@ -34,6 +34,7 @@ pub use ros2_client;
 
 pub mod action;
 pub mod args;
+pub mod bond;
 pub mod error;
 pub mod lifecycle;
 pub mod names;

@@ -86,6 +86,16 @@ async fn run() -> Result<()> {
     let next_cells = node.publisher::<NextCell>(Topic::NextCell)?;
     // A managed node serves only while active; any other is active from the start.
     let mut lifecycle = settings.managed.then(|| node.lifecycle()).transpose()?;
+    let mut heartbeat = match settings.managed {
+        true => node.heartbeat(settings.bond_heartbeat_period)?,
+        false => None,
+    };
+    let mut beats = tokio::time::interval(
+        heartbeat
+            .as_ref()
+            .map_or(std::time::Duration::from_secs(3600), |h| h.period()),
+    );
+    beats.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
     let (active, is_active) = watch::channel(!settings.managed);
     // Plans on a map (map, goal_pose, nav2's compute_path_to_pose) beside the RC task.
     let (log, mut map_log) = tokio::sync::mpsc::unbounded_channel();
@@ -112,8 +122,15 @@ async fn run() -> Result<()> {
     loop {
         // Inactive, the RC task's messages wait in their readers.
         let serving = *is_active.borrow();
+        let beating = heartbeat.as_ref().is_some_and(|h| h.beating());
         let handled = tokio::select! {
             r = &mut stop => { r?; break; }
+            _ = beats.tick(), if beating => {
+                if let Some(Err(e)) = heartbeat.as_mut().map(|h| h.beat()) {
+                    node.warn_throttled("bond", &e);
+                }
+                continue;
+            }
             r = next_request(&lifecycle) => {
                 let request = match r {
                     Ok(request) => request,
@@ -134,6 +151,18 @@ async fn run() -> Result<()> {
                     )),
                     Ok(None) => {}
                     Err(e) => node.warn(&format!("lifecycle: {e}")),
+                }
+                // As nav2's servers: a bond while active, broken on leaving it.
+                if let Some(h) = heartbeat.as_mut().filter(|h| h.beating() != l.is_active()) {
+                    match h.set(l.is_active()) {
+                        Ok(()) if h.beating() => node.info(&format!(
+                            "bond: heartbeat every {:?} while active",
+                            h.period()
+                        )),
+                        Ok(()) => node.info("bond: ended (no longer active)"),
+                        Err(e) => node.warn(&e),
+                    }
+                    beats.reset();
                 }
                 continue;
             }
