@@ -66,6 +66,7 @@ python_clients() {
     fi
     want=$(cat msgs/rc_msgs/package.xml msgs/rc_msgs/CMakeLists.txt msgs/rc_msgs/msg/*.msg \
         msgs/std/nav2_msgs/action/*.action msgs/std/map_msgs/msg/*.msg msgs/std/bond/msg/*.msg \
+        msgs/std/tf2_msgs/msg/*.msg \
         tests/requirements.txt \
         tests/interop/build_ros_msgs.sh |
         sha256sum)

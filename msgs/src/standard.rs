@@ -112,6 +112,36 @@ pub mod geometry_msgs {
         pub y: f64,
         pub z: f64,
     }
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Transform {
+        pub translation: Vector3,
+        pub rotation: Quaternion,
+    }
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct TransformStamped {
+        pub header: Header,
+        pub child_frame_id: String,
+        pub transform: Transform,
+    }
+}
+
+/// `tf2_msgs`: the transforms on `/tf` and `/tf_static`.
+pub mod tf2_msgs {
+    use serde::{Deserialize, Serialize};
+
+    use super::geometry_msgs::TransformStamped;
+
+    /// The topics of moving and of fixed transforms (absolute: TF is one tree per
+    /// robot, and nav2 remaps these for namespaced robots).
+    pub const TF: &str = "/tf";
+    pub const TF_STATIC: &str = "/tf_static";
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct TFMessage {
+        pub transforms: Vec<TransformStamped>,
+    }
 }
 
 pub mod nav_msgs {

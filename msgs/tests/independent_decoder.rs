@@ -239,6 +239,27 @@ fn samples() -> Samples {
             Marker::default(),
         ],
     });
+    // A robot's place: map -> odom, as a localiser publishes it on /tf.
+    use rc_msgs::standard::geometry_msgs::{Transform, TransformStamped};
+    s.add(rc_msgs::standard::tf2_msgs::TFMessage {
+        transforms: vec![TransformStamped {
+            header: header(8),
+            child_frame_id: "odom".into(),
+            transform: Transform {
+                translation: Vector3 {
+                    x: 1.5,
+                    y: -2.25,
+                    z: 0.0,
+                },
+                rotation: Quaternion {
+                    x: 0.0,
+                    y: 0.0,
+                    z: 0.6,
+                    w: 0.8,
+                },
+            },
+        }],
+    });
     // A server's heartbeat to nav2's lifecycle manager.
     s.add(rc_msgs::standard::bond::Status {
         header: header(9),

@@ -3,8 +3,8 @@
 # way a colcon workspace builds it (CMake: configure, build, install), so that rclpy can use
 # the suite's own types; a minimal nav2_msgs (only ComputePathToPose, from
 # msgs/std/nav2_msgs), for rclpy's ActionClient; a minimal map_msgs (only
-# OccupancyGridUpdate); and bond_core's bond. tests/run.sh calls it; the rclpy tests
-# read the result.
+# OccupancyGridUpdate); bond_core's bond; and a minimal tf2_msgs (only TFMessage).
+# tests/run.sh calls it; the rclpy tests read the result.
 #
 #   tests/interop/build_ros_msgs.sh VENV BUILD_DIR INSTALL_DIR
 set -euo pipefail
@@ -159,3 +159,39 @@ rosidl_generate_interfaces(${PROJECT_NAME}
 ament_package()
 CMAKE
 package bond "$bond"
+
+# tf2_msgs with TFMessage alone: what /tf and /tf_static carry, for the rclpy TF
+# broadcaster.
+tf2="$build/tf2_msgs_src"
+rm -rf "$tf2"
+mkdir -p "$tf2/msg"
+cp "$root/msgs/std/tf2_msgs/msg/TFMessage.msg" "$tf2/msg/"
+cat >"$tf2/package.xml" <<'XML'
+<?xml version="1.0"?>
+<package format="3">
+  <name>tf2_msgs</name>
+  <version>0.36.4</version>
+  <description>tf2_msgs' TFMessage alone, for the suite's rclpy TF broadcaster.</description>
+  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>ament_cmake</buildtool_depend>
+  <buildtool_depend>rosidl_default_generators</buildtool_depend>
+  <depend>geometry_msgs</depend>
+  <exec_depend>rosidl_default_runtime</exec_depend>
+  <member_of_group>rosidl_interface_packages</member_of_group>
+  <export><build_type>ament_cmake</build_type></export>
+</package>
+XML
+cat >"$tf2/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.8)
+project(tf2_msgs)
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(geometry_msgs REQUIRED)
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/TFMessage.msg"
+  DEPENDENCIES geometry_msgs
+)
+ament_package()
+CMAKE
+package tf2_msgs "$tf2"

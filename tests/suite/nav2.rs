@@ -122,3 +122,44 @@ fn a_managed_planner_answers_as_ros_2s_lifecycle_node_and_plans_only_when_active
         "{log}"
     );
 }
+
+/// nav2's BT navigator asks for paths with `use_start: false`: the start is the robot's
+/// pose from TF. An rclpy robot publishes map -> odom (static, turned a quarter) and
+/// odom -> base_link (20 Hz): each path starts at the cell TF puts the robot in, and
+/// once the robot's transforms stop, the next request is refused as stale, with nav2's
+/// TF_ERROR and the reason.
+#[test]
+fn use_start_false_plans_from_the_robots_pose_on_tf_and_refuses_a_stale_one() {
+    let mut p = Procs::new("nav2-tf", 151);
+    let ns = format!("{NS}_tf");
+    let mut planner = p.command("planner_node");
+    planner.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
+    p.spawn("planner", planner);
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let request = json!({
+        "map": { "width": 20, "height": 20, "resolution": 0.5, "data": vec![0; 400] },
+        "odom": [1.0, 0.5, quarter],
+        // base_link in odom; in map (odom turned a quarter, moved by (1, 0.5)):
+        // (1.0, 1.5) and (2.0, 2.5).
+        "robot": [[1.0, 0.0, 0.0], [2.0, -1.0, 0.0]],
+        "goal": [8.25, 6.25],
+        "stale_after": 1.0,
+    });
+    let r = report(&mut p, "rclpy_tf_client.py", &ns, request);
+    assert_eq!(r["errors"], json!([]), "{r}");
+    let plans = r["plans"].as_array().unwrap();
+    // The centres of cells (2, 3) and (4, 5) at 0.5 m.
+    for (plan, first) in plans.iter().zip([[1.25, 1.75], [2.25, 2.75]]) {
+        assert_eq!(plan["error_code"], 0, "{plan}");
+        assert_eq!(plan["first"], json!(first), "{plan}");
+    }
+    assert_eq!(plans.len(), 2);
+    let stale = &r["stale"];
+    assert_eq!(stale["error_code"], 202, "{stale}");
+    let why = stale["error_msg"].as_str().unwrap();
+    assert!(
+        why.starts_with("the robot's pose: the transform odom -> base_link is ")
+            && why.ends_with(" s old, more than transform_tolerance (0.300 s)"),
+        "{why}"
+    );
+}

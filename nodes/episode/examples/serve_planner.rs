@@ -18,7 +18,7 @@ fn main() -> std::process::ExitCode {
 async fn run() -> anyhow::Result<()> {
     // `--ros-args` (names, remaps, `-p` parameters) as every node of the suite takes them.
     let (_own, ros, settings) = start::<PlannerSettings>()?;
-    let mut planner = PlannerNode::new(settings)?; // the pure state machine
+    let mut planner = PlannerNode::new(settings.clone())?; // the pure state machine
     let mut node = SuiteNode::new("planner", &ros, &settings)?; // the DDS side
     let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
     let grids = node.subscription::<ObjectGrid>(Topic::Objects)?;

@@ -24,7 +24,7 @@ use rc_shunting::{Planner, PlannerKind};
 use rc_shunting::{next_cell, tie_draw};
 
 /// The planner node's settings (its ROS parameters).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSettings {
     /// Which planner answers: `-p method:=wavefront` makes this node the wavefront
@@ -47,6 +47,15 @@ pub struct PlannerSettings {
     /// A managed node's heartbeat to nav2's lifecycle_manager while active, every this
     /// many seconds (0: no bond): nav2's servers' parameter of that name and default.
     pub bond_heartbeat_period: f64,
+    /// The frame the map is in and plans are made in (nav2's costmap parameter and
+    /// default).
+    pub global_frame: String,
+    /// The robot's frame: a plan without a start (`use_start: false`, `goal_pose`)
+    /// starts at its pose in `global_frame`, from `/tf` and `/tf_static`.
+    pub robot_base_frame: String,
+    /// How old, in seconds, a moving transform may be for the robot's pose (nav2's
+    /// costmap default).
+    pub transform_tolerance: f64,
 }
 
 impl Default for PlannerSettings {
@@ -59,6 +68,9 @@ impl Default for PlannerSettings {
             answer_delay_ms: 0,
             managed: false,
             bond_heartbeat_period: 0.1,
+            global_frame: "map".into(),
+            robot_base_frame: "base_link".into(),
+            transform_tolerance: 0.3,
         }
     }
 }
@@ -87,6 +99,15 @@ impl Described for PlannerSettings {
             (
                 "bond_heartbeat_period",
                 "A managed node's bond heartbeat to nav2's lifecycle_manager, every this many seconds while active (0: no bond).",
+            ),
+            ("global_frame", "The frame maps and plans are in."),
+            (
+                "robot_base_frame",
+                "The robot's frame: plans without a start begin at its pose in global_frame, from /tf and /tf_static (else the pose on planner/start).",
+            ),
+            (
+                "transform_tolerance",
+                "How old (s) a moving transform may be for the robot's pose.",
             ),
         ]))
         .collect()

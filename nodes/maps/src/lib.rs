@@ -8,6 +8,7 @@
 //! - [`shortcut`]: a planned path straightened within line of sight.
 //! - [`MapFrame`]: planning on a ROS map (`nav_msgs/OccupancyGrid`) between two poses, for
 //!   the planner node's topics and nav2's `ComputePathToPose` action.
+//! - [`tf`]: the robot's pose from TF's transforms, as nav2 finds the start.
 //!
 //! ```
 //! use rc_lattice::Cell;
@@ -32,6 +33,7 @@ mod movingai;
 mod occupancy;
 mod route;
 mod shortcut;
+pub mod tf;
 
 pub use movingai::*;
 pub use occupancy::*;

@@ -5,7 +5,7 @@
 //! Geometry: cell `(x, y)` is data index `y * width + x`; its centre in the map's frame
 //! is the origin pose applied to `((x + 1/2) r, (y + 1/2) r)` (`r` the resolution, the
 //! origin's yaw honoured). A pose is in the cell whose square holds it; poses are taken
-//! to be in the map's frame (the suite has no TF).
+//! to be in the map's frame ([`crate::tf`] puts the robot's pose there).
 
 use rc_lattice::Cell;
 use rc_msgs::parameters::{Described, leaves};

@@ -14,16 +14,14 @@ use rc_msgs::standard::bond::{SERVER_HEARTBEAT_TIMEOUT, Status, TOPIC};
 use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::std_msgs::Header;
 use ros2_client::qos::{Durability, History};
-use ros2_client::{MessageTypeName, Name, Publisher, QosProfile};
+use ros2_client::{Publisher, QosProfile};
 
-use crate::action::Wire;
-use crate::error::{Error, Result};
-use crate::names::resolve;
+use crate::error::Result;
 use crate::node::SuiteNode;
 
 /// The heartbeat of one node.
 pub struct Heartbeat {
-    publisher: Publisher<Wire<Status>>,
+    publisher: Publisher<Status>,
     status: Status,
     period: Duration,
     /// Bonds formed so far: each gets an instance id of its own.
@@ -44,30 +42,11 @@ impl SuiteNode {
         if !(period_s > 0.0 && period_s.is_finite()) {
             return Ok(None);
         }
-        let full = resolve(self.namespace(), TOPIC, self.remaps());
-        let name = Name::parse(&full).map_err(|source| Error::Name {
-            what: "topic",
-            name: full.clone(),
-            source,
-        })?;
         // bondcpp's: reliable, volatile, the last 5.
         let qos = QosProfile::publisher_default()
             .durability(Durability::Volatile)
             .history(History::KeepLast { depth: 5 });
-        let topic = self
-            .node_mut()
-            .create_topic(&name, MessageTypeName::new("bond", "Status"), &qos)
-            .map_err(|source| Error::Create {
-                what: format!("topic {full}"),
-                source,
-            })?;
-        let publisher = self
-            .node_mut()
-            .create_publisher(&topic, Some(qos))
-            .map_err(|source| Error::Create {
-                what: format!("a publisher of {full}"),
-                source,
-            })?;
+        let publisher = self.publisher_named(TOPIC, qos)?;
         let fqn = self.node().fully_qualified_name();
         let id = fqn.rsplit('/').next().unwrap_or_default().to_string();
         Ok(Some(Heartbeat {
@@ -124,7 +103,7 @@ impl Heartbeat {
     fn send(&mut self) -> std::result::Result<(), String> {
         self.status.header.stamp = now();
         self.publisher
-            .publish(Wire(self.status.clone()))
+            .publish(self.status.clone())
             .map_err(|e| format!("bond: {e:?}"))
     }
 }

@@ -15,8 +15,7 @@ use rc_msgs::standard::lifecycle_msgs::srv::{
 };
 use rc_msgs::standard::lifecycle_msgs::{Empty, Transition, TransitionEvent};
 use ros2_client::{
-    MessageTypeName, Name, Publisher, QosProfile, ReadResult, RmwRequestId, Server, ServiceMapping,
-    ServiceTypeName,
+    Name, Publisher, ReadResult, RmwRequestId, Server, ServiceMapping, ServiceTypeName,
 };
 use serde::{Serialize, de::DeserializeOwned};
 
@@ -49,7 +48,7 @@ pub struct Lifecycle {
     get_available_states: Service<Empty, GetAvailableStatesResponse>,
     get_available_transitions: Service<Empty, GetAvailableTransitionsResponse>,
     get_transition_graph: Service<Empty, GetAvailableTransitionsResponse>,
-    events: Publisher<Wire<TransitionEvent>>,
+    events: Publisher<TransitionEvent>,
 }
 
 impl SuiteNode {
@@ -88,27 +87,13 @@ impl SuiteNode {
 
     /// Makes the node a managed one: it starts unconfigured.
     pub fn lifecycle(&mut self) -> Result<Lifecycle> {
-        let name = self.private_name(srv::TRANSITION_EVENT)?;
         // rcl's: reliable, volatile, the last 10.
-        let qos: QosProfile = service_qos();
-        let topic = self
-            .node_mut()
-            .create_topic(
-                &name,
-                MessageTypeName::new("lifecycle_msgs", "TransitionEvent"),
-                &qos,
-            )
-            .map_err(|source| Error::Create {
-                what: "the topic transition_event".into(),
-                source,
-            })?;
-        let events = self
-            .node_mut()
-            .create_publisher(&topic, Some(qos))
-            .map_err(|source| Error::Create {
-                what: "a publisher of transition_event".into(),
-                source,
-            })?;
+        let name = format!(
+            "{}/{}",
+            self.node().fully_qualified_name(),
+            srv::TRANSITION_EVENT
+        );
+        let events = self.publisher_named(&name, service_qos())?;
         Ok(Lifecycle {
             machine: Machine::default(),
             change_state: self.lifecycle_server(srv::CHANGE_STATE)?,
@@ -219,7 +204,7 @@ impl Lifecycle {
                     .change(&transition, callback, || CallbackReturn::Success);
                 for e in events {
                     self.events
-                        .async_publish(Wire(e))
+                        .async_publish(e)
                         .await
                         .map_err(|e| format!("transition_event: {e:?}"))?;
                 }

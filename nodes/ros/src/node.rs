@@ -290,6 +290,60 @@ impl SuiteNode {
             })
     }
 
+    /// A DDS topic outside the contract (ROS's own: `/tf`, `bond`), by name (resolved
+    /// against the namespace and the remaps) and type.
+    fn named_topic(
+        &mut self,
+        name: &str,
+        ty: rc_msgs::definitions::MessageType,
+        qos: &QosProfile,
+    ) -> Result<(DdsTopic, String)> {
+        let full = resolve(&self.namespace, name, &self.remaps);
+        let parsed = Name::parse(&full).map_err(|source| Error::Name {
+            what: "topic",
+            name: full.clone(),
+            source,
+        })?;
+        let t = self
+            .node
+            .create_topic(&parsed, MessageTypeName::new(ty.package, ty.name), qos)
+            .map_err(|source| Error::Create {
+                what: format!("topic {full}"),
+                source,
+            })?;
+        Ok((t, full))
+    }
+
+    /// A publisher of a topic outside the contract, with the QoS given.
+    pub fn publisher_named<M: Message>(
+        &mut self,
+        name: &str,
+        qos: QosProfile,
+    ) -> Result<Publisher<M>> {
+        let (t, full) = self.named_topic(name, M::TYPE, &qos)?;
+        self.node
+            .create_publisher(&t, Some(qos))
+            .map_err(|source| Error::Create {
+                what: format!("a publisher of {full}"),
+                source,
+            })
+    }
+
+    /// A subscription to a topic outside the contract, with the QoS given.
+    pub fn subscription_named<M: Message + DeserializeOwned>(
+        &mut self,
+        name: &str,
+        qos: QosProfile,
+    ) -> Result<Subscription<M>> {
+        let (t, full) = self.named_topic(name, M::TYPE, &qos)?;
+        self.node
+            .create_subscription(&t, Some(qos))
+            .map_err(|source| Error::Create {
+                what: format!("a subscription to {full}"),
+                source,
+            })
+    }
+
     /// Logs to the terminal (tracing) and to `/rosout`. Debug messages go to `/rosout`
     /// only when debug logging is on (as in rcl, where the logger level filters both):
     /// `/rosout` is transient local, and RustDDS keeps up to 8,192 samples of such a

@@ -75,7 +75,7 @@ fn main() -> std::process::ExitCode {
 async fn run() -> Result<()> {
     let (own, ros, settings) = start::<PlannerSettings>()?;
     Cli::parse_from(own);
-    let mut planner = PlannerNode::new(settings)?;
+    let mut planner = PlannerNode::new(settings.clone())?;
     let mut node = SuiteNode::new("planner", &ros, &settings)?;
     let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
     let grids = node.subscription::<ObjectGrid>(Topic::Objects)?;
@@ -100,7 +100,7 @@ async fn run() -> Result<()> {
     // Plans on a map (map, goal_pose, nav2's compute_path_to_pose) beside the RC task.
     let (log, mut map_log) = tokio::sync::mpsc::unbounded_channel();
     let map_task = tokio::spawn(
-        map_planning::MapPlanning::new(&mut node, settings, is_active.clone(), log)?.run(),
+        map_planning::MapPlanning::new(&mut node, settings.clone(), is_active.clone(), log)?.run(),
     );
     let mut undecodable = 0u64;
     let mut specs = pin!(specs.async_stream());

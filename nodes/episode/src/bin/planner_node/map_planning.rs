@@ -14,6 +14,7 @@ use std::time::{Duration, Instant, SystemTime};
 use anyhow::Result;
 use futures::StreamExt;
 use rc_episode::planner::PlannerSettings;
+use rc_maps::tf::TfBuffer;
 use rc_maps::{MapFrame, MapPlan, SettledGoal};
 use rc_msgs::contract::Topic;
 use rc_msgs::standard::builtin_interfaces::{Duration as RosDuration, Time};
@@ -24,6 +25,7 @@ use rc_msgs::standard::nav2_msgs::{
     COMPUTE_PATH_TO_POSE, COMPUTE_PATH_TO_POSE_NAME, ComputePathToPoseFeedback as Feedback,
     ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
 };
+use rc_msgs::standard::tf2_msgs::{TF, TF_STATIC, TFMessage};
 use rc_ros::action::{Server, Wire};
 use rc_ros::error::received;
 use rc_ros::node::SuiteNode;
@@ -39,6 +41,8 @@ pub type Line = (LogLevel, String);
 
 /// Everything the task owns: its subscriptions, and the state they change.
 pub struct MapPlanning {
+    tf: Subscription<TFMessage>,
+    tf_static: Subscription<TFMessage>,
     maps: Subscription<OccupancyGrid>,
     updates: Subscription<OccupancyGridUpdate>,
     goals: Subscription<PoseStamped>,
@@ -60,6 +64,8 @@ struct State {
     /// settle from it on a changed one.
     kept: Option<(u64, Arc<SettledGoal>)>,
     start: Option<Pose>,
+    /// The robot's transforms.
+    tf: TfBuffer,
     /// Whether the node serves: a managed node only while it is active.
     active: watch::Receiver<bool>,
     log: UnboundedSender<Line>,
@@ -131,7 +137,20 @@ impl MapPlanning {
         active: watch::Receiver<bool>,
         log: UnboundedSender<Line>,
     ) -> Result<MapPlanning> {
+        // tf2's listeners': reliable, the last 100; the fixed ones transient local.
+        let tf_qos = rc_ros::ros2_client::QosProfile::publisher_default()
+            .history(rc_ros::ros2_client::qos::History::KeepLast { depth: 100 });
         Ok(MapPlanning {
+            tf: node.subscription_named(
+                TF,
+                tf_qos
+                    .clone()
+                    .durability(rc_ros::ros2_client::qos::Durability::Volatile),
+            )?,
+            tf_static: node.subscription_named(
+                TF_STATIC,
+                tf_qos.durability(rc_ros::ros2_client::qos::Durability::TransientLocal),
+            )?,
             maps: node.latched_subscription(Topic::Map)?,
             // Reliable: an update lost would leave the map wrong until the next whole one.
             updates: node.latched_subscription(Topic::MapUpdates)?,
@@ -146,6 +165,7 @@ impl MapPlanning {
                 map_version: 0,
                 kept: None,
                 start: None,
+                tf: TfBuffer::default(),
                 active,
                 log,
             },
@@ -155,12 +175,16 @@ impl MapPlanning {
     /// Serves until the task is dropped.
     pub async fn run(self) {
         let MapPlanning {
+            tf,
+            tf_static,
             maps,
             updates,
             goals,
             starts,
             mut state,
         } = self;
+        let mut tf = pin!(tf.async_stream());
+        let mut tf_static = pin!(tf_static.async_stream());
         let mut maps = pin!(maps.async_stream());
         let mut updates = pin!(updates.async_stream());
         let mut goals = pin!(goals.async_stream());
@@ -179,6 +203,14 @@ impl MapPlanning {
                 Some(u) = updates.next() => match received(u) {
                     Ok(u) => state.on_update(&u),
                     Err(e) => state.warn(format!("map_updates: {e}")),
+                },
+                Some(m) = tf_static.next() => match received(m) {
+                    Ok(m) => state.on_tf(&m, true),
+                    Err(e) => state.warn(format!("{TF_STATIC}: {e}")),
+                },
+                Some(m) = tf.next() => match received(m) {
+                    Ok(m) => state.on_tf(&m, false),
+                    Err(e) => state.warn(format!("{TF}: {e}")),
                 },
                 Some(m) = starts.next() => match received(m) {
                     Ok(s) => state.start = Some(s.pose),
@@ -205,6 +237,45 @@ impl State {
 
     fn warn(&self, line: String) {
         let _ = self.log.send((LogLevel::Warn, line));
+    }
+
+    fn on_tf(&mut self, m: &TFMessage, fixed: bool) {
+        for t in &m.transforms {
+            // tf2 names frames without a leading slash; some publishers still send one.
+            let (parent, child) = (
+                t.header.frame_id.trim_start_matches('/'),
+                t.child_frame_id.trim_start_matches('/'),
+            );
+            let stamp = t.header.stamp.to_nanos();
+            self.tf.insert(parent, child, t.transform, stamp, fixed);
+        }
+    }
+
+    /// Where a plan without a start begins: the robot's pose from TF when TF has its
+    /// frame, else the latest pose on `planner/start`.
+    fn robot_pose(&self) -> Result<Pose, Refusal> {
+        let s = &self.settings;
+        if self.tf.knows(&s.robot_base_frame) {
+            let tolerance = (s.transform_tolerance.max(0.0) * 1e9).min(i64::MAX as f64) as i64;
+            return self
+                .tf
+                .pose(
+                    &s.global_frame,
+                    &s.robot_base_frame,
+                    now().to_nanos(),
+                    tolerance,
+                )
+                .map_err(|e| Refusal(Outcome::TF_ERROR, format!("the robot's pose: {e}")));
+        }
+        self.start.ok_or_else(|| {
+            Refusal(
+                Outcome::TF_ERROR,
+                format!(
+                    "no start: no transform {} -> {} on {TF} or {TF_STATIC}, and no pose on planner/start",
+                    s.global_frame, s.robot_base_frame
+                ),
+            )
+        })
     }
 
     fn on_map(&mut self, m: &OccupancyGrid) {
@@ -317,9 +388,9 @@ impl State {
         if !*self.active.borrow() {
             return self.warn(format!("goal_pose: ignored: {INACTIVE}"));
         }
-        let Some(start) = self.start else {
-            self.warn("goal_pose: no start pose yet (publish one on planner/start)".into());
-            return;
+        let start = match self.robot_pose() {
+            Ok(start) => start,
+            Err(Refusal(_, why)) => return self.warn(format!("goal_pose: {why}")),
         };
         // As nav2's planner server: only a plan is published, on the latched `plan`
         // topic, so a failure never replaces a viewer's last good path.
@@ -363,14 +434,9 @@ impl State {
         let start = if goal.use_start {
             goal.start.pose
         } else {
-            match self.start {
-                Some(s) => s,
-                None => {
-                    return refused(Refusal(
-                        Outcome::TF_ERROR,
-                        "use_start is false and no robot pose has been published on planner/start (this server does not read TF)".into(),
-                    ));
-                }
+            match self.robot_pose() {
+                Ok(s) => s,
+                Err(r) => return refused(r),
             }
         };
         match self.plan(kind, start, goal.goal.pose).await {
