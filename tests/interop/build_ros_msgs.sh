@@ -45,153 +45,50 @@ package() {
 
 package rc_msgs "$root/msgs/rc_msgs"
 
-# nav2_msgs with ComputePathToPose alone: the suite's copy of nav2's definition, in a
-# package of nav2's name and dependencies.
-nav2="$build/nav2_msgs_src"
-rm -rf "$nav2"
-mkdir -p "$nav2/action"
-cp "$root/msgs/std/nav2_msgs/action/ComputePathToPose.action" "$nav2/action/"
-cat >"$nav2/package.xml" <<'XML'
-<?xml version="1.0"?>
-<package format="3">
-  <name>nav2_msgs</name>
-  <version>1.3.0</version>
-  <description>nav2's ComputePathToPose action alone, for the suite's rclpy tests.</description>
-  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
-  <license>Apache-2.0</license>
-  <buildtool_depend>ament_cmake</buildtool_depend>
-  <buildtool_depend>rosidl_default_generators</buildtool_depend>
-  <depend>builtin_interfaces</depend>
-  <depend>geometry_msgs</depend>
-  <depend>nav_msgs</depend>
-  <depend>action_msgs</depend>
-  <exec_depend>rosidl_default_runtime</exec_depend>
-  <member_of_group>rosidl_interface_packages</member_of_group>
-  <export><build_type>ament_cmake</build_type></export>
-</package>
-XML
-cat >"$nav2/CMakeLists.txt" <<'CMAKE'
-cmake_minimum_required(VERSION 3.8)
-project(nav2_msgs)
-find_package(ament_cmake REQUIRED)
-find_package(rosidl_default_generators REQUIRED)
-find_package(builtin_interfaces REQUIRED)
-find_package(geometry_msgs REQUIRED)
-find_package(nav_msgs REQUIRED)
-find_package(action_msgs REQUIRED)
-rosidl_generate_interfaces(${PROJECT_NAME}
-  "action/ComputePathToPose.action"
-  DEPENDENCIES builtin_interfaces geometry_msgs nav_msgs action_msgs
-)
-ament_package()
-CMAKE
-package nav2_msgs "$nav2"
+# A package of standard interfaces made of the suite's copies of their definitions
+# (msgs/std/NAME/...), under the standard package's name and dependencies:
+#   interfaces NAME VERSION LICENSE DESCRIPTION "DEPENDENCIES" FILE...
+interfaces() {
+    local name=$1 version=$2 license=$3 description=$4 deps=$5 src="$build/$1_src" d f
+    shift 5
+    rm -rf "$src"
+    for f in "$@"; do
+        mkdir -p "$src/$(dirname "$f")"
+        cp "$root/msgs/std/$name/$f" "$src/$f"
+    done
+    {
+        printf '<?xml version="1.0"?>\n<package format="3">\n  <name>%s</name>\n' "$name"
+        printf '  <version>%s</version>\n  <description>%s</description>\n' "$version" "$description"
+        printf '  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>\n'
+        printf '  <license>%s</license>\n' "$license"
+        printf '  <buildtool_depend>ament_cmake</buildtool_depend>\n'
+        printf '  <buildtool_depend>rosidl_default_generators</buildtool_depend>\n'
+        for d in $deps; do printf '  <depend>%s</depend>\n' "$d"; done
+        printf '  <exec_depend>rosidl_default_runtime</exec_depend>\n'
+        printf '  <member_of_group>rosidl_interface_packages</member_of_group>\n'
+        printf '  <export><build_type>ament_cmake</build_type></export>\n</package>\n'
+    } >"$src/package.xml"
+    {
+        printf 'cmake_minimum_required(VERSION 3.8)\nproject(%s)\n' "$name"
+        printf 'find_package(ament_cmake REQUIRED)\nfind_package(rosidl_default_generators REQUIRED)\n'
+        for d in $deps; do printf 'find_package(%s REQUIRED)\n' "$d"; done
+        printf 'rosidl_generate_interfaces(${PROJECT_NAME}\n'
+        for f in "$@"; do printf '  "%s"\n' "$f"; done
+        printf '  DEPENDENCIES %s\n)\nament_package()\n' "$deps"
+    } >"$src/CMakeLists.txt"
+    package "$name" "$src"
+}
 
-# map_msgs with OccupancyGridUpdate alone (nav2's costmaps publish it on map_updates): the
-# suite's copy of the definition, for the rclpy map-update benchmark.
-map="$build/map_msgs_src"
-rm -rf "$map"
-mkdir -p "$map/msg"
-cp "$root/msgs/std/map_msgs/msg/OccupancyGridUpdate.msg" "$map/msg/"
-cat >"$map/package.xml" <<'XML'
-<?xml version="1.0"?>
-<package format="3">
-  <name>map_msgs</name>
-  <version>2.4.1</version>
-  <description>map_msgs' OccupancyGridUpdate alone, for the suite's rclpy clients.</description>
-  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
-  <license>BSD-3-Clause</license>
-  <buildtool_depend>ament_cmake</buildtool_depend>
-  <buildtool_depend>rosidl_default_generators</buildtool_depend>
-  <depend>std_msgs</depend>
-  <exec_depend>rosidl_default_runtime</exec_depend>
-  <member_of_group>rosidl_interface_packages</member_of_group>
-  <export><build_type>ament_cmake</build_type></export>
-</package>
-XML
-cat >"$map/CMakeLists.txt" <<'CMAKE'
-cmake_minimum_required(VERSION 3.8)
-project(map_msgs)
-find_package(ament_cmake REQUIRED)
-find_package(rosidl_default_generators REQUIRED)
-find_package(std_msgs REQUIRED)
-rosidl_generate_interfaces(${PROJECT_NAME}
-  "msg/OccupancyGridUpdate.msg"
-  DEPENDENCIES std_msgs
-)
-ament_package()
-CMAKE
-package map_msgs "$map"
-
-# bond (bond_core), with its Status and Constants: what bondpy (tests/interop/bond_core/)
-# imports, as nav2's lifecycle manager watches its servers.
-bond="$build/bond_src"
-rm -rf "$bond"
-mkdir -p "$bond/msg"
-cp "$root/msgs/std/bond/msg/Status.msg" "$root/msgs/std/bond/msg/Constants.msg" "$bond/msg/"
-cat >"$bond/package.xml" <<'XML'
-<?xml version="1.0"?>
-<package format="3">
-  <name>bond</name>
-  <version>4.0.0</version>
-  <description>bond_core's messages, for the suite's rclpy lifecycle manager.</description>
-  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
-  <license>BSD-3-Clause</license>
-  <buildtool_depend>ament_cmake</buildtool_depend>
-  <buildtool_depend>rosidl_default_generators</buildtool_depend>
-  <depend>std_msgs</depend>
-  <exec_depend>rosidl_default_runtime</exec_depend>
-  <member_of_group>rosidl_interface_packages</member_of_group>
-  <export><build_type>ament_cmake</build_type></export>
-</package>
-XML
-cat >"$bond/CMakeLists.txt" <<'CMAKE'
-cmake_minimum_required(VERSION 3.8)
-project(bond)
-find_package(ament_cmake REQUIRED)
-find_package(rosidl_default_generators REQUIRED)
-find_package(std_msgs REQUIRED)
-rosidl_generate_interfaces(${PROJECT_NAME}
-  "msg/Constants.msg"
-  "msg/Status.msg"
-  DEPENDENCIES std_msgs
-)
-ament_package()
-CMAKE
-package bond "$bond"
-
-# tf2_msgs with TFMessage alone: what /tf and /tf_static carry, for the rclpy TF
-# broadcaster.
-tf2="$build/tf2_msgs_src"
-rm -rf "$tf2"
-mkdir -p "$tf2/msg"
-cp "$root/msgs/std/tf2_msgs/msg/TFMessage.msg" "$tf2/msg/"
-cat >"$tf2/package.xml" <<'XML'
-<?xml version="1.0"?>
-<package format="3">
-  <name>tf2_msgs</name>
-  <version>0.36.4</version>
-  <description>tf2_msgs' TFMessage alone, for the suite's rclpy TF broadcaster.</description>
-  <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
-  <license>BSD-3-Clause</license>
-  <buildtool_depend>ament_cmake</buildtool_depend>
-  <buildtool_depend>rosidl_default_generators</buildtool_depend>
-  <depend>geometry_msgs</depend>
-  <exec_depend>rosidl_default_runtime</exec_depend>
-  <member_of_group>rosidl_interface_packages</member_of_group>
-  <export><build_type>ament_cmake</build_type></export>
-</package>
-XML
-cat >"$tf2/CMakeLists.txt" <<'CMAKE'
-cmake_minimum_required(VERSION 3.8)
-project(tf2_msgs)
-find_package(ament_cmake REQUIRED)
-find_package(rosidl_default_generators REQUIRED)
-find_package(geometry_msgs REQUIRED)
-rosidl_generate_interfaces(${PROJECT_NAME}
-  "msg/TFMessage.msg"
-  DEPENDENCIES geometry_msgs
-)
-ament_package()
-CMAKE
-package tf2_msgs "$tf2"
+# nav2's ComputePathToPose, for rclpy's ActionClient.
+interfaces nav2_msgs 1.3.0 Apache-2.0 "nav2's ComputePathToPose action alone, for the suite's rclpy tests." \
+    "builtin_interfaces geometry_msgs nav_msgs action_msgs" action/ComputePathToPose.action
+# What nav2's costmaps publish on costmap_updates (the suite's map_updates).
+interfaces map_msgs 2.4.1 BSD-3-Clause "map_msgs' OccupancyGridUpdate alone, for the suite's rclpy clients." \
+    std_msgs msg/OccupancyGridUpdate.msg
+# What bondpy (tests/interop/bond_core/) imports, as nav2's lifecycle manager watches its
+# servers.
+interfaces bond 4.0.0 BSD-3-Clause "bond_core's messages, for the suite's rclpy lifecycle manager." \
+    std_msgs msg/Constants.msg msg/Status.msg
+# What /tf and /tf_static carry, for the rclpy TF broadcaster.
+interfaces tf2_msgs 0.36.4 BSD-3-Clause "tf2_msgs' TFMessage alone, for the suite's rclpy TF broadcaster." \
+    geometry_msgs msg/TFMessage.msg

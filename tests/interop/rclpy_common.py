@@ -6,6 +6,7 @@ import time
 
 import rclpy
 from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import OccupancyGrid
 
 
 def spin_until(node, done, seconds):
@@ -23,6 +24,19 @@ def write_report(path, report):
     with open(path + ".tmp", "w") as f:
         json.dump(report, f)
     os.rename(path + ".tmp", path)
+
+
+def grid(m):
+    """An OccupancyGrid in frame "map" from {"width", "height", "resolution", "data"} and
+    an optional "origin": [x, y, qz, qw] (else at 0 unrotated)."""
+    g = OccupancyGrid()
+    g.header.frame_id = "map"
+    g.info.width, g.info.height, g.info.resolution = m["width"], m["height"], m["resolution"]
+    ox, oy, qz, qw = m.get("origin", [0.0, 0.0, 0.0, 1.0])
+    g.info.origin.position.x, g.info.origin.position.y = float(ox), float(oy)
+    g.info.origin.orientation.z, g.info.origin.orientation.w = float(qz), float(qw)
+    g.data = m["data"]
+    return g
 
 
 def pose(xy, frame="map"):

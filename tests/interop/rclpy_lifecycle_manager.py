@@ -38,7 +38,7 @@ from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.lifecycle import LifecycleNode
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy_common import pose, spin_until, write_report
+from rclpy_common import grid, pose, spin_until, write_report
 from geometry_msgs.msg import PoseStamped
 from lifecycle_msgs.msg import Transition, TransitionEvent
 from lifecycle_msgs.srv import ChangeState, GetAvailableStates, GetAvailableTransitions, GetState
@@ -147,13 +147,7 @@ def main():
     ns = target.rstrip("/").rsplit("/", 1)[0]
     maps = node.create_publisher(OccupancyGrid, f"{ns}/map", latched)
     starts = node.create_publisher(PoseStamped, f"{ns}/planner/start", latched)
-    m = request["map"]
-    grid = OccupancyGrid()
-    grid.header.frame_id = "map"
-    grid.info.width, grid.info.height, grid.info.resolution = m["width"], m["height"], m["resolution"]
-    grid.info.origin.orientation.w = 1.0
-    grid.data = m["data"]
-    maps.publish(grid)
+    maps.publish(grid(request["map"]))
     starts.publish(pose(request["start"]))
     action = ActionClient(node, ComputePathToPose, f"{ns}/compute_path_to_pose")
 

@@ -16,7 +16,7 @@ import json
 import sys
 
 import rclpy
-from rclpy_common import pose, spin_until, write_report
+from rclpy_common import grid, pose, spin_until, write_report
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -61,14 +61,7 @@ def main():
     if not spin_until(node, lambda: maps.get_subscription_count() > 0 and goals.get_subscription_count() > 0, LIMIT):
         fail("the planner never subscribed to map and goal_pose")
     for m in request["maps"]:
-        grid = OccupancyGrid()
-        grid.header.frame_id = "map"
-        grid.info.width, grid.info.height, grid.info.resolution = m["width"], m["height"], m["resolution"]
-        ox, oy, qz, qw = m["origin"]
-        grid.info.origin.position.x, grid.info.origin.position.y = ox, oy
-        grid.info.origin.orientation.z, grid.info.origin.orientation.w = qz, qw
-        grid.data = m["data"]
-        maps.publish(grid)
+        maps.publish(grid(m))
         # Delivered once the planner's reliable reader acknowledges it (a repair after a
         # lost first send can wait for a heartbeat); then give it the time to take it (it
         # says nothing when it has).

@@ -22,7 +22,7 @@ import rclpy
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy_common import pose, spin_until, write_report
+from rclpy_common import grid, pose, spin_until, write_report
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import OccupancyGrid
 from nav2_msgs.action import ComputePathToPose
@@ -52,13 +52,7 @@ def main():
     # tf2_ros's broadcasters' QoS: /tf_static latched, /tf the last 100.
     static = node.create_publisher(TFMessage, "/tf_static", QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
     moving = node.create_publisher(TFMessage, "/tf", QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
-    m = request["map"]
-    grid = OccupancyGrid()
-    grid.header.frame_id = "map"
-    grid.info.width, grid.info.height, grid.info.resolution = m["width"], m["height"], m["resolution"]
-    grid.info.origin.orientation.w = 1.0
-    grid.data = m["data"]
-    maps.publish(grid)
+    maps.publish(grid(request["map"]))
     static.publish(TFMessage(transforms=[transform(node, "map", "odom", *request["odom"])]))
     robot = {"at": request["robot"][0], "on": True}
 

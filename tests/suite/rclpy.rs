@@ -85,8 +85,9 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
     );
 
     // Every node publishes and subscribes exactly the contract's topics, with their types,
-    // besides what every ROS 2 node publishes (/rosout, /parameter_events) and the
-    // planner's nav2 action. (ros2-client's /clock reader for sim time belongs to the
+    // besides what every ROS 2 node publishes (/rosout, /parameter_events), the
+    // planner's nav2 action, and ROS's TF topics, which the planner reads for the robot's
+    // pose as nav2's planner server does. (ros2-client's /clock reader for sim time belongs to the
     // participant, not the node, so the graph lists it under no node.)
     let contract = Contract::get();
     for name in ["world", "decision", "planner"] {
@@ -110,6 +111,11 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
                     "/parameter_events".into(),
                     serde_json::json!(["rcl_interfaces/msg/ParameterEvent"]),
                 );
+            } else if name == "planner" {
+                use rc_msgs::standard::tf2_msgs::{TF, TF_STATIC};
+                for tf in [TF, TF_STATIC] {
+                    want.insert(tf.into(), serde_json::json!(["tf2_msgs/msg/TFMessage"]));
+                }
             }
             let got: BTreeMap<String, Value> = by[role]
                 .as_object()
