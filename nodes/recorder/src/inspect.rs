@@ -148,7 +148,7 @@ fn walk(bytes: &[u8], mut each: impl FnMut(u16, Read<'_>)) -> Result<(), String>
             .with_record_length_limit(RECORD_LIMIT),
     );
     let mut rest = bytes;
-    let mut header = false;
+    let (mut header, mut footer) = (false, false);
     let mut schemas: BTreeMap<u16, (String, Vec<u8>)> = BTreeMap::new();
     let mut channels: BTreeMap<u16, Channel> = BTreeMap::new();
     while let Some(event) = reader.next_event() {
@@ -168,6 +168,7 @@ fn walk(bytes: &[u8], mut each: impl FnMut(u16, Read<'_>)) -> Result<(), String>
         }
         match record {
             Record::Header(_) => header = true,
+            Record::Footer(_) => footer = true,
             Record::Schema { header, data } => {
                 schemas.insert(header.id, (header.name, data.into_owned()));
             }
@@ -207,6 +208,12 @@ fn walk(bytes: &[u8], mut each: impl FnMut(u16, Read<'_>)) -> Result<(), String>
     }
     if !header {
         return Err("the file ends before the MCAP header record".into());
+    }
+    // A writer killed between two chunks leaves a file that ends on a whole record.
+    if !footer {
+        return Err(
+            "MCAP file ended between two records, before its footer (it was never finished)".into(),
+        );
     }
     Ok(())
 }

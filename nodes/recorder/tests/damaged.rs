@@ -155,3 +155,21 @@ fn bag_info_says_what_is_wrong_and_where_and_recover_mends_it() {
     assert_eq!(info.status.code(), Some(2), "{text}");
     assert!(text.contains("damaged:  reading stopped"), "{text}");
 }
+
+/// A recorder killed between two chunks leaves a file that ends on a whole record, with
+/// no summary and no footer: every message reads, and it is still a damaged file.
+#[test]
+fn a_file_cut_between_two_records_is_damaged_too() {
+    let bytes = sample();
+    let cut = mcap::read::footer(&bytes).unwrap().summary_start as usize;
+    assert!(0 < cut && cut < bytes.len(), "summary at {cut}");
+    let (read, stopped) = messages(&bytes[..cut]);
+    assert_eq!(read.len(), 1146);
+    let why = stopped.expect("flagged");
+    assert!(
+        why.ends_with(
+            "MCAP file ended between two records, before its footer (it was never finished)"
+        ),
+        "{why}"
+    );
+}
