@@ -26,6 +26,21 @@ def write_report(path, report):
     os.rename(path + ".tmp", path)
 
 
+def compute_path(node, action, goal, seconds):
+    """Sends `goal` to a ComputePathToPose ActionClient and waits, each step bounded by
+    `seconds`: ("no answer", None), ("rejected", None), ("no result", None) or
+    ("done", the result)."""
+    sent = action.send_goal_async(goal)
+    if not spin_until(node, sent.done, seconds):
+        return "no answer", None
+    if not sent.result().accepted:
+        return "rejected", None
+    result = sent.result().get_result_async()
+    if not spin_until(node, result.done, seconds):
+        return "no result", None
+    return "done", result.result().result
+
+
 def grid(m):
     """An OccupancyGrid in frame "map" from {"width", "height", "resolution", "data"} and
     an optional "origin": [x, y, qz, qw] (else at 0 unrotated)."""

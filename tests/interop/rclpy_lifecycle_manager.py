@@ -38,7 +38,7 @@ from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.lifecycle import LifecycleNode
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy_common import grid, pose, spin_until, write_report
+from rclpy_common import compute_path, grid, pose, spin_until, write_report
 from geometry_msgs.msg import PoseStamped
 from lifecycle_msgs.msg import Transition, TransitionEvent
 from lifecycle_msgs.srv import ChangeState, GetAvailableStates, GetAvailableTransitions, GetState
@@ -158,21 +158,13 @@ def main():
         goal = ComputePathToPose.Goal()
         goal.goal = pose(request["goal"])
         goal.use_start = False
-        sent = action.send_goal_async(goal)
-        spin(sent)
-        if not sent.done():
-            errors.append("no answer to a ComputePathToPose goal")
-            return None
-        handle = sent.result()
-        if not handle.accepted:
+        status, r = compute_path(node, action, goal, LIMIT)
+        if status == "rejected":
             return {"accepted": False}
-        result = handle.get_result_async()
-        spin(result)
-        if not result.done():
-            errors.append("no ComputePathToPose result")
-            return {"accepted": True}
-        return {"accepted": True, "error_code": result.result().result.error_code,
-                "poses": len(result.result().result.path.poses)}
+        if r is None:
+            errors.append(f"a ComputePathToPose goal: {status}")
+            return None
+        return {"accepted": True, "error_code": r.error_code, "poses": len(r.path.poses)}
 
     # The map and the start reach the node before the first plan: wait until its
     # readers have them (reliable, latched: acknowledged).

@@ -16,7 +16,7 @@ import json
 import sys
 
 import rclpy
-from rclpy_common import grid, pose, spin_until, write_report
+from rclpy_common import compute_path, grid, pose, spin_until, write_report
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -72,15 +72,10 @@ def main():
             goal = ComputePathToPose.Goal()
             goal.goal, goal.start = pose(g["goal"]), pose(g["start"])
             goal.planner_id, goal.use_start = g["planner_id"], True
-            sent = action.send_goal_async(goal)
-            if not spin_until(node, sent.done, LIMIT) or not sent.result().accepted:
-                fail(f"goal not accepted: {g}")
+            status, r = compute_path(node, action, goal, LIMIT)
+            if r is None:
+                fail(f"{status} within {LIMIT} s: {g}")
                 continue
-            result = sent.result().get_result_async()
-            if not spin_until(node, result.done, LIMIT):
-                fail(f"no result within {LIMIT} s: {g}")
-                continue
-            r = result.result().result
             report["action"].append({"error_code": r.error_code, "error_msg": r.error_msg, "path": poses(r.path),
                                      "frame": r.path.header.frame_id})
         if m.get("topic_goal"):

@@ -22,7 +22,7 @@ import rclpy
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy_common import grid, pose, spin_until, write_report
+from rclpy_common import compute_path, grid, pose, spin_until, write_report
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import OccupancyGrid
 from nav2_msgs.action import ComputePathToPose
@@ -77,17 +77,10 @@ def main():
         goal = ComputePathToPose.Goal()
         goal.goal = pose(request["goal"])
         goal.use_start = False
-        sent = action.send_goal_async(goal)
-        spin_until(node, sent.done, LIMIT)
-        if not sent.done() or not sent.result().accepted:
-            errors.append("a ComputePathToPose goal was not accepted")
+        status, r = compute_path(node, action, goal, LIMIT)
+        if r is None:
+            errors.append(f"a ComputePathToPose goal: {status}")
             return None
-        result = sent.result().get_result_async()
-        spin_until(node, result.done, LIMIT)
-        if not result.done():
-            errors.append("no ComputePathToPose result")
-            return None
-        r = result.result().result
         first = [r.path.poses[0].pose.position.x, r.path.poses[0].pose.position.y] if r.path.poses else None
         return {"error_code": r.error_code, "error_msg": r.error_msg, "first": first, "poses": len(r.path.poses)}
 

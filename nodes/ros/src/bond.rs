@@ -8,16 +8,15 @@
 //! dead when none comes for its timeout. A server's bondcpp also listens to the
 //! manager, but nav2's servers do nothing with what it hears, so this side only speaks.
 
-use std::time::{Duration, SystemTime};
+use std::time::Duration;
 
 use rc_msgs::standard::bond::{SERVER_HEARTBEAT_TIMEOUT, Status, TOPIC};
-use rc_msgs::standard::builtin_interfaces::Time;
 use rc_msgs::standard::std_msgs::Header;
 use ros2_client::qos::{Durability, History};
 use ros2_client::{Publisher, QosProfile};
 
 use crate::error::Result;
-use crate::node::SuiteNode;
+use crate::node::{SuiteNode, now};
 
 /// The heartbeat of one node.
 pub struct Heartbeat {
@@ -26,13 +25,6 @@ pub struct Heartbeat {
     period: Duration,
     /// Bonds formed so far: each gets an instance id of its own.
     bonds: u64,
-}
-
-fn now() -> Time {
-    let nanos = SystemTime::now()
-        .duration_since(SystemTime::UNIX_EPOCH)
-        .map_or(0, |d| d.as_nanos().min(i64::MAX as u128) as i64);
-    Time::from_nanos(nanos)
 }
 
 impl SuiteNode {

@@ -53,8 +53,12 @@ pub struct Lifecycle {
 
 impl SuiteNode {
     /// The name `<node>/<leaf>` of one of the node's own services or topics.
+    fn private(&self, leaf: &str) -> String {
+        format!("{}/{leaf}", self.node().fully_qualified_name())
+    }
+
     fn private_name(&self, leaf: &str) -> Result<Name> {
-        let full = format!("{}/{leaf}", self.node().fully_qualified_name());
+        let full = self.private(leaf);
         Name::parse(&full).map_err(|source| Error::Name {
             what: "lifecycle service",
             name: full.clone(),
@@ -88,12 +92,7 @@ impl SuiteNode {
     /// Makes the node a managed one: it starts unconfigured.
     pub fn lifecycle(&mut self) -> Result<Lifecycle> {
         // rcl's: reliable, volatile, the last 10.
-        let name = format!(
-            "{}/{}",
-            self.node().fully_qualified_name(),
-            srv::TRANSITION_EVENT
-        );
-        let events = self.publisher_named(&name, service_qos())?;
+        let events = self.publisher_named(&self.private(srv::TRANSITION_EVENT), service_qos())?;
         Ok(Lifecycle {
             machine: Machine::default(),
             change_state: self.lifecycle_server(srv::CHANGE_STATE)?,
@@ -149,17 +148,20 @@ impl Lifecycle {
                 Ok(LifecycleRequest::Change(id, q.transition))
             }
             r = self.get_state.async_receive_request() => {
-                taken("get_state", r).map(|(id, _)| LifecycleRequest::State(id))
+                let (id, _) = taken("get_state", r)?;
+                Ok(LifecycleRequest::State(id))
             }
             r = self.get_available_states.async_receive_request() => {
-                taken("get_available_states", r).map(|(id, _)| LifecycleRequest::States(id))
+                let (id, _) = taken("get_available_states", r)?;
+                Ok(LifecycleRequest::States(id))
             }
             r = self.get_available_transitions.async_receive_request() => {
                 let (id, _) = taken("get_available_transitions", r)?;
                 Ok(LifecycleRequest::Transitions(id))
             }
             r = self.get_transition_graph.async_receive_request() => {
-                taken("get_transition_graph", r).map(|(id, _)| LifecycleRequest::Graph(id))
+                let (id, _) = taken("get_transition_graph", r)?;
+                Ok(LifecycleRequest::Graph(id))
             }
         }
     }

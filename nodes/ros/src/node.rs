@@ -170,24 +170,29 @@ impl SuiteNode {
             });
         }
         let full = self.topic_name_in(namespace, topic);
-        let name = Name::parse(&full).map_err(|source| Error::Name {
+        let qos = qos(topic);
+        let t = self.dds_topic(&full, M::TYPE, &qos)?;
+        Ok((t, qos, full))
+    }
+
+    /// The DDS topic of the fully qualified name `full` and type `ty`.
+    fn dds_topic(
+        &mut self,
+        full: &str,
+        ty: rc_msgs::definitions::MessageType,
+        qos: &QosProfile,
+    ) -> Result<DdsTopic> {
+        let name = Name::parse(full).map_err(|source| Error::Name {
             what: "topic",
-            name: full.clone(),
+            name: full.to_string(),
             source,
         })?;
-        let qos = qos(topic);
-        let t = self
-            .node
-            .create_topic(
-                &name,
-                MessageTypeName::new(M::TYPE.package, M::TYPE.name),
-                &qos,
-            )
+        self.node
+            .create_topic(&name, MessageTypeName::new(ty.package, ty.name), qos)
             .map_err(|source| Error::Create {
                 what: format!("topic {full}"),
                 source,
-            })?;
-        Ok((t, qos, full))
+            })
     }
 
     /// A writer of a contract topic, in the node's namespace, with the contract's type
@@ -299,18 +304,7 @@ impl SuiteNode {
         qos: &QosProfile,
     ) -> Result<(DdsTopic, String)> {
         let full = resolve(&self.namespace, name, &self.remaps);
-        let parsed = Name::parse(&full).map_err(|source| Error::Name {
-            what: "topic",
-            name: full.clone(),
-            source,
-        })?;
-        let t = self
-            .node
-            .create_topic(&parsed, MessageTypeName::new(ty.package, ty.name), qos)
-            .map_err(|source| Error::Create {
-                what: format!("topic {full}"),
-                source,
-            })?;
+        let t = self.dds_topic(&full, ty, qos)?;
         Ok((t, full))
     }
 
@@ -540,6 +534,14 @@ fn secure(
 #[cfg(not(feature = "security"))]
 fn secure(_: DomainParticipantBuilder, _: &std::path::Path) -> Result<DomainParticipantBuilder> {
     Err(security::SecurityError::NotBuilt.into())
+}
+
+/// The wall clock as ROS stamps carry it (the suite's nodes run on wall time).
+pub fn now() -> rc_msgs::standard::builtin_interfaces::Time {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos().min(i64::MAX as u128) as i64);
+    rc_msgs::standard::builtin_interfaces::Time::from_nanos(nanos)
 }
 
 /// The contract's QoS for a topic, as ros2-client takes it.

@@ -9,7 +9,7 @@
 
 use std::pin::pin;
 use std::sync::Arc;
-use std::time::{Duration, Instant, SystemTime};
+use std::time::{Duration, Instant};
 
 use anyhow::Result;
 use futures::StreamExt;
@@ -17,7 +17,7 @@ use rc_episode::planner::PlannerSettings;
 use rc_maps::tf::TfBuffer;
 use rc_maps::{MapFrame, MapPlan, SettledGoal};
 use rc_msgs::contract::Topic;
-use rc_msgs::standard::builtin_interfaces::{Duration as RosDuration, Time};
+use rc_msgs::standard::builtin_interfaces::Duration as RosDuration;
 use rc_msgs::standard::geometry_msgs::{Pose, PoseStamped};
 use rc_msgs::standard::map_msgs::OccupancyGridUpdate;
 use rc_msgs::standard::nav_msgs::{OccupancyGrid, Path};
@@ -28,7 +28,7 @@ use rc_msgs::standard::nav2_msgs::{
 use rc_msgs::standard::tf2_msgs::{TF, TF_STATIC, TFMessage};
 use rc_ros::action::{Server, Wire};
 use rc_ros::error::received;
-use rc_ros::node::SuiteNode;
+use rc_ros::node::{SuiteNode, now};
 use rc_ros::ros2_client::action::GoalEndStatus;
 use rc_ros::ros2_client::ros2::LogLevel;
 use rc_ros::ros2_client::{Publisher, Subscription};
@@ -119,13 +119,6 @@ const INACTIVE: &str =
 
 /// How long a finished action goal waits for its client to ask for the result.
 const RESULT_WAIT: Duration = Duration::from_secs(10);
-
-fn now() -> Time {
-    let nanos = SystemTime::now()
-        .duration_since(SystemTime::UNIX_EPOCH)
-        .map_or(0, |d| d.as_nanos().min(i64::MAX as u128) as i64);
-    Time::from_nanos(nanos)
-}
 
 /// Why a request was not planned: nav2's code and the reason.
 struct Refusal(u16, String);
