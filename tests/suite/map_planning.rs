@@ -82,6 +82,15 @@ struct Session {
     node: SuiteNode,
 }
 
+/// A planner's arguments for two plugins, nav2's `GridBased` the shunting field and
+/// `Wavefront` the wavefront.
+const TWO_PLANNERS: &[&str] = &[
+    "-p",
+    "planner_plugins:=[GridBased, Wavefront]",
+    "-p",
+    "Wavefront.plugin:=rc_planner::Wavefront",
+];
+
 fn session(label: &str, domain: u16, ns: &str, planner_args: &[&str]) -> Session {
     let mut p = Procs::new(label, domain);
     let mut planner = p.command("planner_node");
@@ -173,7 +182,7 @@ async fn map_taken(p: &Procs) {
 
 #[test]
 fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
-    let mut s = session("map-planning", 87, NS, &[]);
+    let mut s = session("map-planning", 87, NS, TWO_PLANNERS);
     let node = &mut s.node;
     s.runtime.block_on(async {
         let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
@@ -293,9 +302,8 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
             use_start,
         };
         for (planner_id, kind) in [
-            ("", PlannerKind::Shunting),
             ("GridBased", PlannerKind::Shunting),
-            ("wavefront", PlannerKind::Wavefront),
+            ("Wavefront", PlannerKind::Wavefront),
         ] {
             let o = call(goal_of(start, goal, planner_id, true)).await;
             assert_eq!((o.error_code, o.error_msg.as_str()), (Outcome::NONE, ""));
@@ -317,7 +325,7 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
         );
         // use_start false: the robot's pose from planner/start (here: the same start).
         let elsewhere = free(30, 3);
-        let o = call(goal_of(elsewhere, goal, "wavefront", false)).await;
+        let o = call(goal_of(elsewhere, goal, "Wavefront", false)).await;
         assert_eq!(
             unstamped(o.path),
             planned(PlannerKind::Wavefront, &start, &goal).unwrap()
@@ -341,20 +349,39 @@ fn the_planner_plans_on_a_map_over_topics_and_nav2s_action() {
                 goal_of(start, goal, "astar", true),
                 Outcome::INVALID_PLANNER,
             ),
-            (goal_of(outside, goal, "", true), Outcome::START_OUTSIDE_MAP),
-            (goal_of(start, outside, "", true), Outcome::GOAL_OUTSIDE_MAP),
-            (goal_of(wall, goal, "", true), Outcome::START_OCCUPIED),
-            (goal_of(start, wall, "", true), Outcome::GOAL_OCCUPIED),
+            // Two planners: as in nav2, an empty id names neither.
+            (goal_of(start, goal, "", true), Outcome::INVALID_PLANNER),
+            (
+                goal_of(outside, goal, "GridBased", true),
+                Outcome::START_OUTSIDE_MAP,
+            ),
+            (
+                goal_of(start, outside, "GridBased", true),
+                Outcome::GOAL_OUTSIDE_MAP,
+            ),
+            (
+                goal_of(wall, goal, "GridBased", true),
+                Outcome::START_OCCUPIED,
+            ),
+            (
+                goal_of(start, wall, "GridBased", true),
+                Outcome::GOAL_OCCUPIED,
+            ),
         ] {
             let o = call(g).await;
             assert_eq!(o.error_code, code, "{}", o.error_msg);
             assert!(o.path.poses.is_empty());
             assert!(!o.error_msg.is_empty());
         }
-        let o = call(goal_of(start, wall, "", true)).await;
+        let o = call(goal_of(start, wall, "GridBased", true)).await;
         assert_eq!(
             o.error_msg,
             format!("the goal cell {blocked} is an obstacle")
+        );
+        let o = call(goal_of(start, goal, "", true)).await;
+        assert_eq!(
+            o.error_msg,
+            "planner_id \"\" is not a planner of this server; its planners are: GridBased, Wavefront (an empty id chooses only where there is one)"
         );
     });
 }
@@ -369,7 +396,7 @@ fn a_1024_map_goes_over_the_wire_and_is_planned() {
     let (big, start, goal) = corner_to_corner_1024();
     let want = planned_on(&big, PlannerKind::Wavefront, &start, &goal).unwrap();
     assert_eq!(want.poses.len(), 1169);
-    let got = plan_over_topics(88, &big, start, goal, "wavefront");
+    let got = plan_over_topics(88, &big, start, goal, "Wavefront");
     assert_eq!(unstamped(got), want);
 }
 
@@ -385,7 +412,7 @@ fn the_rc_task_is_answered_while_a_large_map_settles() {
     let s = test_node(p, "/");
     let (mut p, runtime, mut node) = (s.p, s.runtime, s.node);
     let (big, start, goal) = corner_to_corner_1024();
-    let settling = "INFO rc_ros::node: settling: the shunting field on the 1024 x 1024 map";
+    let settling = "INFO rc_ros::node: settling: GridBased's shunting field on the 1024 x 1024 map";
     let planned = "INFO rc_ros::node: plan: ";
     let _client = runtime.block_on(async {
         let client = ask_for_a_plan(&mut node, &p, big, start, goal).await;
@@ -612,20 +639,20 @@ async fn ask_for_a_plan(
     }
 }
 
-/// Starts a planner of `method` on `domain`, gives it `map`, a start and a goal over
-/// topics, and returns the path it publishes on `plan`.
+/// Starts a planner whose `GridBased` is the `rc_planner::{plugin}` on `domain`, gives
+/// it `map`, a start and a goal over topics, and returns the path it publishes on `plan`.
 fn plan_over_topics(
     domain: u16,
     map: &OccupancyGrid,
     start: Pose,
     goal: Pose,
-    method: &str,
+    plugin: &str,
 ) -> Path {
     let mut s = session(
-        &format!("map-planning-{method}"),
+        &format!("map-planning-{plugin}"),
         domain,
-        &format!("{NS}_{method}"),
-        &["-p", &format!("method:={method}")],
+        &format!("{NS}_{plugin}"),
+        &["-p", &format!("GridBased.plugin:=rc_planner::{plugin}")],
     );
     let (p, node) = (&s.p, &mut s.node);
     s.runtime.block_on(async {
@@ -648,7 +675,7 @@ fn an_action_result_above_64_kib_arrives() {
         frame.pose_of(rc_lattice::Cell::new(0, 0)),
         frame.pose_of(rc_lattice::Cell::new(899, 899)),
     );
-    let mut s = session("map-planning-64k", 89, &format!("{NS}_64k"), &[]);
+    let mut s = session("map-planning-64k", 89, &format!("{NS}_64k"), TWO_PLANNERS);
     let (p, node) = (&s.p, &mut s.node);
     s.runtime.block_on(async {
         let maps = node.publisher::<OccupancyGrid>(Topic::Map).unwrap();
@@ -658,7 +685,7 @@ fn an_action_result_above_64_kib_arrives() {
         let g = Goal {
             goal: stamped(goal),
             start: stamped(start),
-            planner_id: "wavefront".into(),
+            planner_id: "Wavefront".into(),
             use_start: true,
         };
         let (id, _) = timeout("goal response", client.async_send_goal(Wire(g)))
@@ -841,7 +868,9 @@ fn rclpy_serves_maps_and_calls_nav2s_action() {
     let mut p = Procs::new("map-planning-rclpy", 91);
     let ns = format!("{NS}_rclpy");
     let mut planner = p.command("planner_node");
-    planner.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
+    planner
+        .args(["--ros-args", "-r", &format!("__ns:={ns}")])
+        .args(TWO_PLANNERS);
     p.spawn("planner", planner);
     let small = random_map(60, 60, &[(1, 1), (58, 57)]);
     let big = random_map(900, 900, &[(0, 0), (899, 899)]);
@@ -851,12 +880,12 @@ fn rclpy_serves_maps_and_calls_nav2s_action() {
     let request = serde_json::json!({ "maps": [
         map_json(
             &small,
-            serde_json::json!([{ "start": xy(&s0), "goal": xy(&g0), "planner_id": "" }]),
+            serde_json::json!([{ "start": xy(&s0), "goal": xy(&g0), "planner_id": "GridBased" }]),
             serde_json::json!([xy(&s0), xy(&g0)]),
         ),
         map_json(
             &big,
-            serde_json::json!([{ "start": xy(&s1), "goal": xy(&g1), "planner_id": "wavefront" }]),
+            serde_json::json!([{ "start": xy(&s1), "goal": xy(&g1), "planner_id": "Wavefront" }]),
             serde_json::Value::Null,
         ),
     ]});

@@ -3,7 +3,11 @@
 
 use std::time::Duration;
 
-use rc_suite_tests::Procs;
+use rc_maps::{MapFrame, OccupancyRules};
+use rc_msgs::standard::geometry_msgs::{Point, Pose};
+use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid};
+use rc_shunting::{PlannerKind, ShuntingParams};
+use rc_suite_tests::{Procs, ROOT};
 use serde_json::{Value, json};
 
 /// The node under nav2's name, in a namespace of the test's own.
@@ -17,6 +21,17 @@ fn report(p: &mut Procs, script: &str, target: &str, request: Value) -> Value {
     client.arg(target).arg(&request_path).arg(&report_path);
     p.run_ok(script, client, Duration::from_secs(180));
     serde_json::from_str(&std::fs::read_to_string(&report_path).unwrap()).unwrap()
+}
+
+/// nav2's example params file for the planner (`launch_scripts/nav2_params.yaml`) with
+/// its section moved under `ns`, as nav2's launch files rewrite theirs for a namespace.
+fn namespaced(p: &Procs, ns: &str) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(format!("{ROOT}/launch_scripts/nav2_params.yaml")).unwrap();
+    assert!(text.contains("\nplanner_server:\n"));
+    let moved = text.replace("\nplanner_server:\n", &format!("\n{ns}/planner_server:\n"));
+    let path = p.dir.join("nav2_params.yaml");
+    std::fs::write(&path, moved).unwrap();
+    path
 }
 
 /// nav2's lifecycle_manager's part, from rclpy: `-p managed:=true` makes the planner a
@@ -36,9 +51,10 @@ fn a_managed_planner_answers_as_ros_2s_lifecycle_node_and_plans_only_when_active
         &format!("__ns:={NS}"),
         "-r",
         "__node:=planner_server",
-        "-p",
-        "managed:=true",
     ]);
+    // The example file, in the namespace (managed from it): as nav2's launch files
+    // rewrite theirs, its section is put under the namespace.
+    planner.arg("--params-file").arg(namespaced(&p, NS));
     p.spawn("planner", planner);
     let request = json!({
         "map": { "width": 20, "height": 20, "resolution": 0.5, "data": vec![0; 400] },
@@ -161,5 +177,140 @@ fn use_start_false_plans_from_the_robots_pose_on_tf_and_refuses_a_stale_one() {
         why.starts_with("the robot's pose: the transform odom -> base_link is ")
             && why.ends_with(" s old, more than transform_tolerance (0.300 s)"),
         "{why}"
+    );
+}
+
+/// A 20 x 10 map at 0.5 m: free, but for a wall at column 10 whose cell in row 5 is
+/// unknown (-1).
+fn walled() -> OccupancyGrid {
+    let (w, h) = (20usize, 10usize);
+    let mut data = vec![0i8; w * h];
+    for y in 0..h {
+        data[y * w + 10] = if y == 5 { -1 } else { 100 };
+    }
+    OccupancyGrid {
+        info: MapMetaData {
+            resolution: 0.5,
+            width: w as u32,
+            height: h as u32,
+            ..Default::default()
+        },
+        data,
+        ..Default::default()
+    }
+}
+
+fn centre(x: u16, y: u16) -> [f64; 2] {
+    [(x as f64 + 0.5) * 0.5, (y as f64 + 0.5) * 0.5]
+}
+
+/// The path the library plans in process on [`walled`] with the shunting field, unknown
+/// cells crossed or not, with the tolerance of the example file: as the report gives
+/// paths, `[x, y, z, qx, qy, qz, qw]` a pose.
+fn in_process(allow_unknown: bool, start: [f64; 2], goal: [f64; 2], tolerance: f64) -> Value {
+    let frame = MapFrame::from_msg(&walled(), &OccupancyRules::default())
+        .unwrap()
+        .with_unknown(allow_unknown);
+    let at = |[x, y]: [f64; 2]| Pose {
+        position: Point { x, y, z: 0.0 },
+        ..Default::default()
+    };
+    let (start, goal) = (at(start), at(goal));
+    let goal = frame.goal_within(&start, &goal, tolerance).unwrap();
+    let (_, plan) = frame
+        .plan(
+            PlannerKind::Shunting,
+            &ShuntingParams::default(),
+            &start,
+            &goal,
+            Default::default(),
+        )
+        .unwrap();
+    plan.path
+        .poses
+        .iter()
+        .map(|p| {
+            let (q, o) = (p.pose.position, p.pose.orientation);
+            json!([q.x, q.y, q.z, o.x, o.y, o.z, o.w])
+        })
+        .collect()
+}
+
+/// nav2's planner_server parameters, from the example params file with a second plugin
+/// added on the command line: `planner_id` chooses the plugin; the example's `GridBased`
+/// crosses the unknown gap in a wall and, with its 0.5 m tolerance, ends a plan for a
+/// goal on the wall at the nearest free cell; `Strict` (`allow_unknown: false`, no
+/// tolerance) finds no way through and refuses the goal on the wall, with nav2's codes;
+/// and a plan slower than `expected_planner_frequency` is warned about, as nav2 does.
+#[test]
+fn the_example_params_file_configures_the_plugins_their_tolerance_and_unknown_cells() {
+    let mut p = Procs::new("nav2-params", 152);
+    let ns = format!("{NS}_params");
+    let mut planner = p.command("planner_node");
+    planner
+        .args([
+            "--ros-args",
+            "-r",
+            &format!("__ns:={ns}"),
+            "-r",
+            "__node:=planner_server",
+        ])
+        .arg("--params-file")
+        .arg(namespaced(&p, &ns))
+        .args([
+            "-p",
+            "managed:=false",
+            "-p",
+            "planner_plugins:=[GridBased, Strict]",
+            "-p",
+            "Strict.allow_unknown:=false",
+            "-p",
+            "expected_planner_frequency:=1000000.0",
+        ]);
+    p.spawn("planner", planner);
+    let m = walled();
+    let (start, across, on_wall) = (centre(2, 5), centre(17, 5), centre(10, 2));
+    let goals = [
+        ("GridBased", across),
+        ("Strict", across),
+        ("GridBased", on_wall),
+        ("Strict", on_wall),
+    ];
+    let request = json!({ "maps": [{
+        "width": m.info.width, "height": m.info.height, "resolution": m.info.resolution,
+        "data": m.data,
+        "goals": goals.iter().map(|(id, goal)| json!({ "start": start, "goal": goal, "planner_id": id })).collect::<Vec<_>>(),
+        "topic_goal": null,
+    }]});
+    let r = report(&mut p, "rclpy_nav2_client.py", &ns, request);
+    assert_eq!(r["errors"], json!([]), "{r}");
+    let a = r["action"].as_array().unwrap();
+    assert_eq!(a.len(), 4);
+    // Through the unknown cell (10, 5).
+    assert_eq!(
+        (&a[0]["error_code"], &a[0]["error_msg"]),
+        (&json!(0), &json!(""))
+    );
+    assert_eq!(a[0]["path"], in_process(true, start, across, 0.5));
+    assert!(
+        a[0]["path"]
+            .as_array()
+            .unwrap()
+            .contains(&json!([5.25, 2.75, 0.0, 0.0, 0.0, 0.0, 1.0]))
+    );
+    // The gap is a wall to Strict.
+    assert_eq!(a[1]["error_code"], 208, "{}", a[1]);
+    assert_eq!(a[1]["error_msg"], "no path from (2, 5) to (17, 5)");
+    // On the wall: (9, 2) and (11, 2) are both 0.5 m away; the lower column wins.
+    assert_eq!(a[2]["error_code"], 0, "{}", a[2]);
+    assert_eq!(a[2]["path"], in_process(true, start, on_wall, 0.5));
+    let last = a[2]["path"].as_array().unwrap().last().unwrap().clone();
+    assert_eq!(last, json!([4.75, 1.25, 0.0, 0.0, 0.0, 0.0, 1.0]));
+    assert_eq!(a[3]["error_code"], 206, "{}", a[3]);
+    assert_eq!(a[3]["error_msg"], "the goal cell (10, 2) is an obstacle");
+    let log = p.log("planner");
+    assert!(
+        log.contains("compute_path_to_pose: planner loop missed its desired rate of 1000000.0000 Hz; current loop rate is "),
+        "{log}"
     );
 }

@@ -11,15 +11,18 @@ use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCel
 use rc_ros::error::Inbound;
 use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 
+/// The node's name, unless `-r __node:=` renames it.
+const NODE_NAME: &str = "planner";
+
 fn main() -> std::process::ExitCode {
     run_main("serve_planner", run)
 }
 
 async fn run() -> anyhow::Result<()> {
     // `--ros-args` (names, remaps, `-p` parameters) as every node of the suite takes them.
-    let (_own, ros, settings) = start::<PlannerSettings>()?;
+    let (_own, ros, settings) = start::<PlannerSettings>(NODE_NAME)?;
     let mut planner = PlannerNode::new(settings.clone())?; // the pure state machine
-    let mut node = SuiteNode::new("planner", &ros, &settings)?; // the DDS side
+    let mut node = SuiteNode::new(NODE_NAME, &ros, &settings)?; // the DDS side
     let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
     let grids = node.subscription::<ObjectGrid>(Topic::Objects)?;
     let decisions = node.subscription::<Decision>(Topic::Decision)?;

@@ -12,7 +12,9 @@ use rc_lattice::Cell;
 use rc_core::Grid;
 use rc_core::{ClassIota, Iota};
 use rc_msgs::lockstep::{DropCounts, DropReason, Dropped, EpisodeGate, EpisodeOrder, Waiting};
-use rc_msgs::parameters::{Described, leaves, nested, under};
+use std::collections::BTreeMap;
+
+use rc_msgs::parameters::{Described, Sections, leaves, nested, under};
 use rc_msgs::rc::{ActivityLandscape, AnimatState, Decision, EpisodeSpec, NextCell, ObjectGrid};
 use rc_msgs::standard::geometry_msgs::Pose;
 use rc_msgs::standard::nav_msgs::{MapMetaData, OccupancyGrid};
@@ -23,12 +25,14 @@ use rc_shunting::{ParamError, ShuntingParams};
 use rc_shunting::{Planner, PlannerKind};
 use rc_shunting::{next_cell, tie_draw};
 
-/// The planner node's settings (its ROS parameters).
+/// The planner node's settings (its ROS parameters). Unknown parameters are refused
+/// when they are assigned ([`rc_ros`]'s settings), not here: the plugins' sections are
+/// open names.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct PlannerSettings {
-    /// Which planner answers: `-p method:=wavefront` makes this node the wavefront
-    /// planner.
+    /// Which planner answers the RC task's moves: `-p method:=wavefront` makes this
+    /// node the wavefront planner there. Plans on a map use `planner_plugins`.
     pub method: PlannerKind,
     /// Eq. 1's parameters and the ascent's rules.
     pub shunting: ShuntingParams,
@@ -56,6 +60,121 @@ pub struct PlannerSettings {
     /// How old, in seconds, a moving transform may be for the robot's pose (nav2's
     /// costmap default).
     pub transform_tolerance: f64,
+    /// nav2's planner_server parameter: a plan that takes longer than one period of
+    /// this rate (Hz) is warned about; 0 or less, never. nav2's default, 1.0.
+    pub expected_planner_frequency: f64,
+    /// The planners that plan on maps, by the names `planner_id` gives (nav2's layout:
+    /// each name is a section of parameters, `GridBased.plugin`, ...). A `goal_pose`
+    /// plans with the first.
+    pub planner_plugins: Vec<String>,
+    /// The sections `planner_plugins` names.
+    #[serde(flatten)]
+    pub plugins: BTreeMap<String, PlannerPlugin>,
+}
+
+/// A planner plugin's section, as nav2's planner_server configures each of its
+/// plugins.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerPlugin {
+    /// Which planner: `rc_planner::Shunting` (the paper's field) or
+    /// `rc_planner::Wavefront` (exact path lengths).
+    pub plugin: PluginKind,
+    /// NavFn's goal tolerance (m): a goal that cannot be reached is replaced by the
+    /// reachable free cell nearest it within this distance ([`MapFrame::goal_within`]).
+    /// 0 here, where NavFn's default is 0.5: a goal on an obstacle is refused unless a
+    /// tolerance is asked for.
+    ///
+    /// [`MapFrame::goal_within`]: rc_maps::MapFrame::goal_within
+    pub tolerance: f64,
+    /// Whether unknown cells (-1) may be crossed (NavFn's parameter and default).
+    pub allow_unknown: bool,
+}
+
+impl Default for PlannerPlugin {
+    fn default() -> Self {
+        PlannerPlugin {
+            plugin: PluginKind::Shunting,
+            tolerance: 0.0,
+            allow_unknown: true,
+        }
+    }
+}
+
+/// A planner plugin's `plugin` value: nav2 names plugins `package::Class` (or, in older
+/// files, `package/Class`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PluginKind {
+    /// The shunting field.
+    #[default]
+    #[serde(rename = "rc_planner::Shunting", alias = "rc_planner/Shunting")]
+    Shunting,
+    /// The wavefront.
+    #[serde(rename = "rc_planner::Wavefront", alias = "rc_planner/Wavefront")]
+    Wavefront,
+}
+
+impl PluginKind {
+    /// The planner the plugin is.
+    pub fn planner(self) -> PlannerKind {
+        match self {
+            PluginKind::Shunting => PlannerKind::Shunting,
+            PluginKind::Wavefront => PlannerKind::Wavefront,
+        }
+    }
+}
+
+impl Described for PlannerPlugin {
+    fn descriptions() -> Vec<(String, &'static str)> {
+        leaves(&[
+            (
+                "plugin",
+                "The planner: rc_planner::Shunting (the paper's field) or rc_planner::Wavefront (exact path lengths).",
+            ),
+            (
+                "tolerance",
+                "How far (m) a plan may end from a goal it cannot reach: at the nearest reachable free cell within it (0: the goal or nothing).",
+            ),
+            (
+                "allow_unknown",
+                "Whether unknown map cells (-1) may be crossed.",
+            ),
+        ])
+        .collect()
+    }
+}
+
+impl PlannerSettings {
+    /// The plugin a `planner_id` names, as nav2's planner_server chooses: the plugin of
+    /// that name, or with an empty id the only one; refused with the reason else.
+    pub fn plugin(&self, id: &str) -> Result<(&str, &PlannerPlugin), String> {
+        let named = |name: &str| {
+            self.plugins
+                .get_key_value(name)
+                .map(|(n, p)| (n.as_str(), p))
+        };
+        match (named(id), self.planner_plugins.as_slice()) {
+            (Some(found), _) => Ok(found),
+            (None, [only]) if id.is_empty() => named(only).ok_or_else(|| only.clone()),
+            (None, all) => Err(format!(
+                "planner_id {id:?} is not a planner of this server; its planners are: {}{}",
+                all.join(", "),
+                if id.is_empty() && all.len() > 1 {
+                    " (an empty id chooses only where there is one)"
+                } else {
+                    ""
+                }
+            )),
+        }
+    }
+
+    /// The plugin that plans for `goal_pose`: the first.
+    pub fn first_plugin(&self) -> Option<(&str, &PlannerPlugin)> {
+        let first = self.planner_plugins.first()?;
+        self.plugins
+            .get_key_value(first)
+            .map(|(n, p)| (n.as_str(), p))
+    }
 }
 
 impl Default for PlannerSettings {
@@ -71,6 +190,9 @@ impl Default for PlannerSettings {
             global_frame: "map".into(),
             robot_base_frame: "base_link".into(),
             transform_tolerance: 0.3,
+            expected_planner_frequency: 1.0,
+            planner_plugins: vec!["GridBased".into()],
+            plugins: [("GridBased".into(), PlannerPlugin::default())].into(),
         }
     }
 }
@@ -109,8 +231,20 @@ impl Described for PlannerSettings {
                 "transform_tolerance",
                 "How old (s) a moving transform may be for the robot's pose.",
             ),
+            (
+                "expected_planner_frequency",
+                "Warn about a map plan that takes longer than one period of this rate (Hz; 0: never), as nav2's planner_server does.",
+            ),
+            (
+                "planner_plugins",
+                "The planners for map plans, by the names planner_id gives; each name is a section of parameters (NAME.plugin, ...). goal_pose plans with the first.",
+            ),
         ]))
         .collect()
+    }
+
+    fn sections() -> Option<Sections> {
+        Some(Sections::of::<PlannerPlugin>("planner_plugins"))
     }
 }
 

@@ -39,6 +39,9 @@ pub struct OccupancyRules {
     /// default `occupied_thresh` of 0.65.
     pub occupied: i8,
     /// Whether unknown cells (-1) may be crossed (nav2's `allow_unknown`, default true).
+    /// Not one of `grid.*`: as in nav2 each planner plugin has its own
+    /// ([`MapFrame::with_unknown`]).
+    #[serde(skip)]
     pub allow_unknown: bool,
     /// Whether a diagonal step may pass an obstacle's corner. False (the default), as
     /// for nav2's grid planners and the Moving AI benchmarks: a robot a cell wide cannot
@@ -100,10 +103,6 @@ impl Described for OccupancyRules {
             (
                 "occupied",
                 "Map cells at or above this occupancy (percent) are obstacles.",
-            ),
-            (
-                "allow_unknown",
-                "Whether unknown map cells (-1) may be crossed.",
             ),
             (
                 "cut_corners",
@@ -239,6 +238,9 @@ impl PlanError {
 pub struct MapFrame {
     /// The map's cells, blocked where the occupancy rules say.
     pub grid: GridMap,
+    /// The occupancy of each cell, as the message gave it.
+    values: Vec<i8>,
+    rules: OccupancyRules,
     header: Header,
     info: MapMetaData,
     /// The origin's position and yaw.
@@ -300,6 +302,8 @@ impl MapFrame {
                 height: height as u16,
                 blocked,
             },
+            values: msg.data.clone(),
+            rules: *rules,
             header: msg.header.clone(),
             info,
             origin: (p.x, p.y, yaw_of(&q)),
@@ -309,14 +313,30 @@ impl MapFrame {
         })
     }
 
+    /// Whether unknown cells are crossed on this map.
+    pub fn allows_unknown(&self) -> bool {
+        self.rules.allow_unknown
+    }
+
+    /// This map with unknown cells crossed or not, as a planner plugin's `allow_unknown`
+    /// says.
+    pub fn with_unknown(&self, allow: bool) -> MapFrame {
+        let rules = OccupancyRules {
+            allow_unknown: allow,
+            ..self.rules
+        };
+        let mut next = self.clone();
+        for (cell, &v) in next.grid.blocked.iter_mut().zip(&self.values) {
+            *cell = rules.blocks(v);
+        }
+        next.rules = rules;
+        next
+    }
+
     /// This map with the rectangle of `update` (nav2's costmap updates) written over it,
-    /// its values read by `rules` as the map's were. An update that does not lie on the
-    /// map, or whose values are not one per cell or out of range, is refused.
-    pub fn with_update(
-        &self,
-        update: &OccupancyGridUpdate,
-        rules: &OccupancyRules,
-    ) -> Result<MapFrame, OccupancyError> {
+    /// its values read as the map's were. An update that does not lie on the map, or
+    /// whose values are not one per cell or out of range, is refused.
+    pub fn with_update(&self, update: &OccupancyGridUpdate) -> Result<MapFrame, OccupancyError> {
         let (mw, mh) = (self.grid.width, self.grid.height);
         let outside = OccupancyError::UpdateOutside {
             x: update.x,
@@ -350,8 +370,9 @@ impl MapFrame {
         let (x0, y0) = (update.x as usize, update.y as usize);
         for (row, values) in update.data.chunks(w.max(1)).enumerate().take(h) {
             let start = (y0 + row) * mw as usize + x0;
+            next.values[start..start + w].copy_from_slice(values);
             for (cell, &v) in next.grid.blocked[start..start + w].iter_mut().zip(values) {
-                *cell = rules.blocks(v);
+                *cell = self.rules.blocks(v);
             }
         }
         Ok(next)
@@ -443,6 +464,97 @@ impl MapFrame {
                 .map_err(PlanError::Params)
                 .map(|field| self.settled(previous.kind, to, field, stamp)),
         )
+    }
+
+    /// Where a plan to `goal` from `start` ends, with nav2's goal `tolerance` (metres):
+    /// `goal` itself where its cell is free and reachable or `tolerance` is 0; else, as
+    /// NavFn does, the centre of the reachable free cell nearest the goal within
+    /// `tolerance` (ties: the lower row, then column), with the goal's orientation. A
+    /// goal off the map is refused whatever the tolerance, as in nav2.
+    pub fn goal_within(
+        &self,
+        start: &Pose,
+        goal: &Pose,
+        tolerance: f64,
+    ) -> Result<Pose, PlanError> {
+        let own = self
+            .cell_of(goal)
+            .ok_or(PlanError::GoalOutside(goal.position.x, goal.position.y))?;
+        if tolerance.is_nan() || tolerance <= 0.0 {
+            return Ok(*goal);
+        }
+        let from = self.start_cell(start)?;
+        let reached = self.reachable(from);
+        let w = self.grid.width as usize;
+        let at = |c: Cell| c.y as usize * w + c.x as usize;
+        if reached[at(own)] {
+            return Ok(*goal);
+        }
+        let r = self.resolution();
+        let span = (tolerance / r).ceil().min(u16::MAX as f64) as i64 + 1;
+        let (gx, gy) = (goal.position.x, goal.position.y);
+        let mut best: Option<(f64, Cell)> = None;
+        for y in
+            (own.y as i64 - span).max(0)..=(own.y as i64 + span).min(self.grid.height as i64 - 1)
+        {
+            for x in (own.x as i64 - span).max(0)..=(own.x as i64 + span).min(w as i64 - 1) {
+                let c = Cell::new(x as u16, y as u16);
+                if !reached[at(c)] {
+                    continue;
+                }
+                let p = self.pose_of(c).position;
+                let d = (p.x - gx).hypot(p.y - gy);
+                // Rows then columns ascend, so the first at a distance wins a tie.
+                if d <= tolerance && best.is_none_or(|(b, _)| d < b) {
+                    best = Some((d, c));
+                }
+            }
+        }
+        match best {
+            Some((_, c)) => Ok(Pose {
+                position: self.pose_of(c).position,
+                orientation: goal.orientation,
+            }),
+            None if self.grid.is_blocked(own) => Err(PlanError::GoalOccupied(own)),
+            None => Err(PlanError::NoPath(from, own)),
+        }
+    }
+
+    /// The cells a path from `from` can reach under the map's corner rule (row-major):
+    /// 8-connected where corners may be cut, 4-connected where not (a diagonal step is
+    /// then allowed only beside two free cells, which connect the same two cells).
+    fn reachable(&self, from: Cell) -> Vec<bool> {
+        let (w, h) = (self.grid.width as i64, self.grid.height as i64);
+        let steps: &[(i64, i64)] = match self.corners {
+            Corners::Cut => &[
+                (0, -1),
+                (1, -1),
+                (1, 0),
+                (1, 1),
+                (0, 1),
+                (-1, 1),
+                (-1, 0),
+                (-1, -1),
+            ],
+            Corners::Avoid => &[(0, -1), (1, 0), (0, 1), (-1, 0)],
+        };
+        let mut seen = vec![false; self.grid.blocked.len()];
+        let mut todo = vec![(from.x as i64, from.y as i64)];
+        seen[(from.y as i64 * w + from.x as i64) as usize] = true;
+        while let Some((x, y)) = todo.pop() {
+            for (dx, dy) in steps {
+                let (nx, ny) = (x + dx, y + dy);
+                if nx < 0 || ny < 0 || nx >= w || ny >= h {
+                    continue;
+                }
+                let i = (ny * w + nx) as usize;
+                if !seen[i] && !self.grid.blocked[i] {
+                    seen[i] = true;
+                    todo.push((nx, ny));
+                }
+            }
+        }
+        seen
     }
 
     /// The cell of a goal pose, if a plan can end there.

@@ -2,7 +2,8 @@
 //!
 //! `--ros-args` opens a block that runs to `--` or the end; there may be several.
 //! Inside: `-r`/`--remap FROM:=TO` (with the special `__ns` and `__node`),
-//! `-p`/`--param NAME:=VALUE`, `--log-level LEVEL`, `-e`/`--enclave ENCLAVE` (SROS2's
+//! `-p`/`--param NAME:=VALUE`, `--params-file FILE` ([`crate::params_file`]),
+//! `--log-level LEVEL`, `-e`/`--enclave ENCLAVE` (SROS2's
 //! credentials, [`crate::security`]), and the flags `--enable-rosout-logs`,
 //! `--disable-rosout-logs`, `--enable-stdout-logs`, `--disable-stdout-logs` (accepted;
 //! the suite always logs to both). Anything else inside a block is an error, so a
@@ -21,6 +22,11 @@ pub struct RosArgs {
     pub node_name: Option<String>,
     /// `-p` assignments, in order (a later one overrides an earlier one).
     pub params: Vec<(String, String)>,
+    /// `--params-file` paths, in order. Their sections for the node apply before every
+    /// `-p`, whatever the order on the command line: one rule that says which value a
+    /// node runs with (rcl files `-p` under `/**`, so there a file's section for the
+    /// node by name would override it).
+    pub params_files: Vec<String>,
     /// `--log-level LEVEL`.
     pub log_level: Option<String>,
     /// The SROS2 enclave whose credentials the node joins with.
@@ -39,7 +45,7 @@ pub enum ArgsError {
     NotAssignment { flag: String, value: String },
     /// An argument the suite's nodes do not take.
     #[error(
-        "--ros-args: unsupported argument {0:?} (supported: -r/--remap, -p/--param, --log-level, -e/--enclave)"
+        "--ros-args: unsupported argument {0:?} (supported: -r/--remap, -p/--param, --params-file, --log-level, -e/--enclave)"
     )]
     Unsupported(String),
     /// A namespace that does not start with `/`.
@@ -101,6 +107,7 @@ impl RosArgs {
                     let v = value(&a)?;
                     ros.params.push(assignment(&a, &v)?);
                 }
+                "--params-file" => ros.params_files.push(value(&a)?),
                 "--log-level" => {
                     let v = value(&a)?;
                     let level = v.rsplit(':').next().unwrap_or(&v).to_ascii_lowercase();
@@ -159,6 +166,9 @@ mod tests {
         );
         assert_eq!(ros.log_level.as_deref(), Some("warn"));
         assert_eq!(ros.enclave, None);
+        let (_, ros) =
+            split("n --ros-args --params-file a.yaml -p x:=1 --params-file b.yaml").unwrap();
+        assert_eq!(ros.params_files, ["a.yaml", "b.yaml"]);
     }
 
     #[test]
@@ -189,8 +199,14 @@ mod tests {
             ArgsError::Missing { flag: "-r".into() }
         );
         assert_eq!(
-            split("n --ros-args --params-file p.yaml").unwrap_err(),
-            ArgsError::Unsupported("--params-file".into())
+            split("n --ros-args --remap-file r.yaml").unwrap_err(),
+            ArgsError::Unsupported("--remap-file".into())
+        );
+        assert_eq!(
+            split("n --ros-args --params-file").unwrap_err(),
+            ArgsError::Missing {
+                flag: "--params-file".into()
+            }
         );
         assert_eq!(
             split("n --ros-args -r __ns:=rel").unwrap_err(),

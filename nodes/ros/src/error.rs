@@ -29,6 +29,9 @@ pub enum Error {
     /// SROS2 settings or credentials that do not work.
     #[error(transparent)]
     Security(#[from] SecurityError),
+    /// A `--params-file` that cannot be read or does not parse.
+    #[error("--params-file {path}: {reason}")]
+    ParamsFile { path: String, reason: String },
     /// Settings that do not turn into parameters.
     #[error("the settings as parameters: {0}")]
     SettingsValue(#[from] serde_json::Error),

@@ -40,6 +40,7 @@ pub mod lifecycle;
 pub mod names;
 pub mod network;
 pub mod node;
+pub mod params_file;
 pub mod raw;
 pub mod security;
 pub mod settings;

@@ -2,7 +2,7 @@
 
 use rc_msgs::Message;
 use rc_msgs::contract::{Durability, Reliability, Topic};
-use rc_msgs::parameters::Described;
+use rc_msgs::parameters::{Described, all_descriptions};
 use ros2_client::dds::rustdds::{DomainParticipantBuilder, Topic as DdsTopic};
 use ros2_client::qos::{self as rqos, History, WhenFull};
 use ros2_client::ros2::LogLevel;
@@ -63,7 +63,8 @@ impl SuiteNode {
             .enable_rosout(true)
             .start_parameter_services(true);
         // Every parameter is read at start-up, so `ros2 param describe` says read only.
-        let leaves = described(&serde_json::to_value(settings)?, &T::descriptions())?;
+        let value = serde_json::to_value(settings)?;
+        let leaves = described(&value, &all_descriptions::<T>(&value))?;
         for (path, _, description) in &leaves {
             options = options.describe_parameter(path, description, true);
         }
@@ -575,15 +576,18 @@ fn parameter_value(v: &Value) -> ParameterValue {
 pub const NODE_ARGS_HELP: &str = "\
 Node arguments (every node of the suite):
       --print-parameters  Print every parameter with its value and what it means (YAML), then exit
-      --ros-args ...      ROS 2's arguments: -p NAME:=VALUE, -r FROM:=TO, -r __ns:=/NS,
-                          -r __node:=NAME, --log-level LEVEL, --enclave /NAME (docs/nodes.md)";
+      --ros-args ...      ROS 2's arguments: -p NAME:=VALUE, --params-file FILE, -r FROM:=TO,
+                          -r __ns:=/NS, -r __node:=NAME, --log-level LEVEL, --enclave /NAME
+                          (docs/nodes.md)";
 
 /// Reads the command line: the node's own arguments and its settings (defaults with
-/// every `-p` applied). Also starts terminal logging at `--log-level` (default info,
-/// or `RUST_LOG`). With `--print-parameters` among its own arguments the node prints
-/// its parameters with their values as YAML and exits.
-pub fn start<T: Serialize + DeserializeOwned + Default + Described>()
--> Result<(Vec<String>, RosArgs, T)> {
+/// the sections of every `--params-file` for the node named `default_name` or
+/// `-r __node:=`, then every `-p`, applied). Also starts terminal logging at
+/// `--log-level` (default info, or `RUST_LOG`). With `--print-parameters` among its own
+/// arguments the node prints its parameters with their values as YAML and exits.
+pub fn start<T: Serialize + DeserializeOwned + Default + Described>(
+    default_name: &str,
+) -> Result<(Vec<String>, RosArgs, T)> {
     let (own, ros) = RosArgs::split(std::env::args())?;
     let filter = match (&ros.log_level, std::env::var("RUST_LOG")) {
         (Some(l), _) => l.replace("fatal", "error"),
@@ -600,10 +604,33 @@ pub fn start<T: Serialize + DeserializeOwned + Default + Described>()
         .with_writer(std::io::stderr)
         .with_ansi(std::io::stderr().is_terminal())
         .init();
-    let settings = apply::<T>(&ros.params)?;
+    let fqn = format!(
+        "{}/{}",
+        ros.namespace.as_deref().unwrap_or("").trim_end_matches('/'),
+        ros.node_name.as_deref().unwrap_or(default_name)
+    );
+    let mut assignments = Vec::new();
+    for path in &ros.params_files {
+        let failed = |reason: String| Error::ParamsFile {
+            path: path.clone(),
+            reason,
+        };
+        let text = std::fs::read_to_string(path).map_err(|e| failed(e.to_string()))?;
+        let found =
+            crate::params_file::assignments(&text, &fqn).map_err(|e| failed(e.to_string()))?;
+        if found.is_empty() {
+            tracing::warn!("--params-file {path}: no section for node {fqn}");
+        }
+        assignments.extend(found);
+    }
+    assignments.extend(ros.params.iter().cloned());
+    let settings = apply::<T>(&assignments)?;
     if own.iter().any(|a| a == "--print-parameters") {
         let value = serde_json::to_value(&settings)?;
-        print!("{}", crate::settings::yaml(&value, &T::descriptions())?);
+        print!(
+            "{}",
+            crate::settings::yaml(&value, &all_descriptions::<T>(&value))?
+        );
         std::process::exit(0);
     }
     Ok((own, ros, settings))

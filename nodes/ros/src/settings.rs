@@ -5,6 +5,7 @@
 //! the node's parameters: `-p` assigns them (the value parsed to the leaf's type), and
 //! the node declares them so that `ros2 param list/get` shows what it runs with.
 
+use rc_msgs::parameters::{Described, Sections};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use serde_json::{Map, Value};
@@ -120,8 +121,11 @@ fn coerce(name: &str, raw: &str, current: &Value) -> Result<Value, SettingsError
     };
     Ok(match current {
         Value::Bool(_) => match raw {
-            "true" | "True" | "1" => Value::Bool(true),
-            "false" | "False" | "0" => Value::Bool(false),
+            // rcl's YAML booleans, and 1 and 0.
+            "true" | "True" | "TRUE" | "yes" | "Yes" | "YES" | "on" | "On" | "ON" | "y" | "Y"
+            | "1" => Value::Bool(true),
+            "false" | "False" | "FALSE" | "no" | "No" | "NO" | "off" | "Off" | "OFF" | "n"
+            | "N" | "0" => Value::Bool(false),
             _ => return Err(bad("a boolean (true or false)")),
         },
         Value::Number(n) if n.is_f64() => {
@@ -172,29 +176,87 @@ fn flow_list(raw: &str) -> Option<Value> {
     Some(Value::Array(items))
 }
 
-/// The defaults with every `-p` applied; each assignment must name a leaf.
-pub fn apply<T: Serialize + DeserializeOwned + Default>(
+/// The defaults with every assignment (`-p`, a parameter file's) applied, in order;
+/// each must name a leaf. Assignments to `T`'s sections apply after all the others, so
+/// that the list naming the sections is read first, wherever it stands.
+pub fn apply<T: Serialize + DeserializeOwned + Default + Described>(
     params: &[(String, String)],
 ) -> Result<T, SettingsError> {
-    let mut root =
-        serde_json::to_value(T::default()).map_err(|e| SettingsError::Invalid(e.to_string()))?;
-    let known = || {
-        leaves(&root_defaults::<T>())
-            .into_iter()
-            .map(|(k, _)| k)
-            .collect::<Vec<_>>()
-            .join(", ")
+    let defaults = root_defaults::<T>();
+    let mut root = defaults.clone();
+    let sections = T::sections();
+    // The names that are `T`'s own fields, not sections.
+    let fields: Vec<String> = match (&defaults, &sections) {
+        (Value::Object(m), s) => {
+            let opened = s.as_ref().map(|s| s.names(&defaults)).unwrap_or_default();
+            m.keys().filter(|k| !opened.contains(k)).cloned().collect()
+        }
+        _ => Vec::new(),
     };
-    for (name, raw) in params {
-        let Some(current) = slot(&mut root, name).filter(|v| !v.is_object()) else {
-            return Err(SettingsError::Unknown {
-                name: name.clone(),
-                known: known(),
-            });
-        };
-        *current = coerce(name, raw, current)?;
+    let own = |name: &str| {
+        fields
+            .iter()
+            .any(|f| f == name.split('.').next().unwrap_or(""))
+    };
+    let (first, then): (Vec<_>, Vec<_>) = params.iter().partition(|(name, _)| own(name));
+    for (name, raw) in first {
+        assign(&mut root, name, raw)?;
+    }
+    if let Some(sections) = &sections {
+        open_sections(&mut root, &fields, sections)?;
+    }
+    for (name, raw) in then {
+        assign(&mut root, name, raw)?;
     }
     serde_json::from_value(root).map_err(|e| SettingsError::Invalid(e.to_string()))
+}
+
+fn assign(root: &mut Value, name: &str, raw: &str) -> Result<(), SettingsError> {
+    let known = leaves(root)
+        .into_iter()
+        .map(|(k, _)| k)
+        .collect::<Vec<_>>()
+        .join(", ");
+    let Some(current) = slot(root, name).filter(|v| !v.is_object()) else {
+        return Err(SettingsError::Unknown {
+            name: name.into(),
+            known,
+        });
+    };
+    *current = coerce(name, raw, current)?;
+    Ok(())
+}
+
+/// The sections the list names, each from the defaults where it was not there; the
+/// sections of names no longer listed go.
+fn open_sections(
+    root: &mut Value,
+    fields: &[String],
+    sections: &Sections,
+) -> Result<(), SettingsError> {
+    let names = sections.names(root);
+    let Value::Object(m) = root else {
+        return Ok(());
+    };
+    for (i, name) in names.iter().enumerate() {
+        if fields.contains(name) || name.is_empty() || name.contains('.') {
+            return Err(SettingsError::Invalid(format!(
+                "{}: {name:?} cannot name a section (it is empty, dotted, or another parameter's name)",
+                sections.list
+            )));
+        }
+        if names[..i].contains(name) {
+            return Err(SettingsError::Invalid(format!(
+                "{}: {name:?} is listed twice",
+                sections.list
+            )));
+        }
+    }
+    m.retain(|k, _| fields.contains(k) || names.contains(k));
+    for name in names {
+        m.entry(name).or_insert_with(|| sections.defaults.clone());
+    }
+    Ok(())
 }
 
 fn root_defaults<T: Serialize + Default>() -> Value {
@@ -240,6 +302,103 @@ mod tests {
     #[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
     struct Lists {
         names: Vec<String>,
+    }
+
+    impl Described for S {
+        fn descriptions() -> Vec<(String, &'static str)> {
+            Vec::new()
+        }
+    }
+
+    impl Described for Lists {
+        fn descriptions() -> Vec<(String, &'static str)> {
+            Vec::new()
+        }
+    }
+
+    /// nav2's layout: a list naming sections of one type.
+    #[derive(Debug, PartialEq, Serialize, Deserialize)]
+    #[serde(default)]
+    struct Plugins {
+        rate: f64,
+        plugins: Vec<String>,
+        #[serde(flatten)]
+        each: std::collections::BTreeMap<String, Inner>,
+    }
+
+    impl Default for Plugins {
+        fn default() -> Self {
+            Plugins {
+                rate: 1.0,
+                plugins: vec!["A".into()],
+                each: [("A".to_string(), Inner::default())].into(),
+            }
+        }
+    }
+
+    impl Described for Plugins {
+        fn descriptions() -> Vec<(String, &'static str)> {
+            rc_msgs::parameters::leaves(&[("rate", "r"), ("plugins", "p")]).collect()
+        }
+        fn sections() -> Option<Sections> {
+            Some(Sections::of::<Inner>("plugins"))
+        }
+    }
+
+    impl Described for Inner {
+        fn descriptions() -> Vec<(String, &'static str)> {
+            rc_msgs::parameters::leaves(&[("a", "a"), ("n", "n")]).collect()
+        }
+    }
+
+    #[test]
+    fn a_list_opens_the_sections_it_names_wherever_it_stands() {
+        let inner = |a, n| Inner { a, n };
+        let s: Plugins = apply(&p(&[("B.a", "2"), ("plugins", "[B, C]"), ("C.n", "4")])).unwrap();
+        assert_eq!(
+            s,
+            Plugins {
+                rate: 1.0,
+                plugins: vec!["B".into(), "C".into()],
+                each: [("B".into(), inner(2.0, 0)), ("C".into(), inner(0.0, 4))].into(),
+            }
+        );
+        // The default section A is gone with its name.
+        assert_eq!(
+            apply::<Plugins>(&p(&[("plugins", "[B]"), ("A.a", "1")])).unwrap_err(),
+            SettingsError::Unknown {
+                name: "A.a".into(),
+                known: "rate, plugins, B.a, B.n".into()
+            }
+        );
+        let d: Vec<String> =
+            rc_msgs::parameters::all_descriptions::<Plugins>(&serde_json::to_value(&s).unwrap())
+                .into_iter()
+                .map(|(k, _)| k)
+                .collect();
+        assert_eq!(d, ["rate", "plugins", "B.a", "B.n", "C.a", "C.n"]);
+        for (list, why) in [
+            ("[rate]", "cannot name a section"),
+            ("[a.b]", "cannot name a section"),
+            ("[B, B]", "listed twice"),
+        ] {
+            let e = apply::<Plugins>(&p(&[("plugins", list)])).unwrap_err();
+            assert!(e.to_string().contains(why), "{list}: {e}");
+        }
+    }
+
+    #[test]
+    fn booleans_are_rcls() {
+        for (raw, want) in [
+            ("yes", true),
+            ("On", true),
+            ("Y", true),
+            ("off", false),
+            ("NO", false),
+        ] {
+            let s: S = apply(&p(&[("on", raw)])).unwrap();
+            assert_eq!(s.on, want, "{raw}");
+        }
     }
 
     #[test]
@@ -344,7 +503,7 @@ mod tests {
             }
         );
         assert!(matches!(
-            apply::<S>(&p(&[("on", "yes")])),
+            apply::<S>(&p(&[("on", "maybe")])),
             Err(SettingsError::Type { .. })
         ));
         assert!(matches!(

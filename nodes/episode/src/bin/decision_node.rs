@@ -56,15 +56,18 @@ fn load(spec: &str) -> Result<Option<Genome>> {
     }
 }
 
+/// The node's name, unless `-r __node:=` renames it.
+const NODE_NAME: &str = "decision";
+
 fn main() -> std::process::ExitCode {
     run_main("decision_node", run)
 }
 
 async fn run() -> Result<()> {
-    let (own, ros, settings) = start::<Settings>()?;
+    let (own, ros, settings) = start::<Settings>(NODE_NAME)?;
     Cli::parse_from(own);
     let genome = load(&settings.genome)?;
-    let mut node = SuiteNode::new("decision", &ros, &settings)?;
+    let mut node = SuiteNode::new(NODE_NAME, &ros, &settings)?;
     let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
     let states = node.subscription::<AnimatState>(Topic::State)?;
     let out = node.publisher::<Decision>(Topic::Decision)?;

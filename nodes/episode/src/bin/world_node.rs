@@ -81,15 +81,18 @@ impl Pubs {
     }
 }
 
+/// The node's name, unless `-r __node:=` renames it.
+const NODE_NAME: &str = "world";
+
 fn main() -> std::process::ExitCode {
     run_main("world_node", run)
 }
 
 async fn run() -> Result<()> {
-    let (own, ros, settings) = start::<WorldSettings>()?;
+    let (own, ros, settings) = start::<WorldSettings>(NODE_NAME)?;
     Cli::parse_from(own);
     settings.map.validate()?;
-    let mut node = SuiteNode::new("world", &ros, &settings)?;
+    let mut node = SuiteNode::new(NODE_NAME, &ros, &settings)?;
     let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
     let decisions = node.subscription::<Decision>(Topic::Decision)?;
     let next_cells = node.subscription::<NextCell>(Topic::NextCell)?;

@@ -200,7 +200,7 @@ fn an_update_writes_its_rectangle_and_a_bad_one_is_refused() {
     };
     // Close the gap at (2, 3) and open (2, 0): a 1 x 4 column at x = 2.
     let u = m
-        .with_update(&update(2, 0, 1, 4, vec![0, 100, 100, 100]), &rules)
+        .with_update(&update(2, 0, 1, 4, vec![0, 100, 100, 100]))
         .unwrap();
     let column: Vec<bool> = (0..4).map(|y| u.grid.is_blocked(Cell::new(2, y))).collect();
     assert_eq!(column, [false, true, true, true]);
@@ -214,7 +214,7 @@ fn an_update_writes_its_rectangle_and_a_bad_one_is_refused() {
     assert_eq!(others(&u), others(&m));
     // A 2 x 2 rectangle in the corner, row-major.
     let u = m
-        .with_update(&update(4, 2, 2, 2, vec![100, 0, 0, 100]), &rules)
+        .with_update(&update(4, 2, 2, 2, vec![100, 0, 0, 100]))
         .unwrap();
     let corner: Vec<bool> = [(4, 2), (5, 2), (4, 3), (5, 3)]
         .iter()
@@ -222,17 +222,17 @@ fn an_update_writes_its_rectangle_and_a_bad_one_is_refused() {
         .collect();
     assert_eq!(corner, [true, false, false, true]);
     assert_eq!(
-        m.with_update(&update(5, 0, 2, 1, vec![0, 0]), &rules)
+        m.with_update(&update(5, 0, 2, 1, vec![0, 0]))
             .unwrap_err()
             .to_string(),
         "the update's 2 x 1 cells from (5, 0) do not lie on the 6 x 4 map"
     );
     assert!(matches!(
-        m.with_update(&update(-1, 0, 1, 1, vec![0]), &rules),
+        m.with_update(&update(-1, 0, 1, 1, vec![0])),
         Err(OccupancyError::UpdateOutside { .. })
     ));
     assert_eq!(
-        m.with_update(&update(0, 0, 2, 2, vec![0, 0, 0]), &rules),
+        m.with_update(&update(0, 0, 2, 2, vec![0, 0, 0])),
         Err(OccupancyError::UpdateLength {
             len: 3,
             width: 2,
@@ -240,7 +240,7 @@ fn an_update_writes_its_rectangle_and_a_bad_one_is_refused() {
         })
     );
     assert_eq!(
-        m.with_update(&update(0, 0, 1, 1, vec![-2]), &rules),
+        m.with_update(&update(0, 0, 1, 1, vec![-2])),
         Err(OccupancyError::Value {
             index: 0,
             value: -2
@@ -376,6 +376,11 @@ fn both_planners_go_round_the_wall_and_report_nav2_codes() {
         ..rules
     };
     let s = MapFrame::from_msg(&map(), &strict).unwrap();
+    // A plugin's allow_unknown reads the same map again.
+    let m0 = MapFrame::from_msg(&map(), &rules).unwrap();
+    assert_eq!(m0.with_unknown(false), s);
+    assert_eq!(s.with_unknown(true), m0);
+    assert!(!s.allows_unknown());
     assert_eq!(
         s.plan(w, &p, &start, &goal, Time::default())
             .err()
@@ -383,4 +388,57 @@ fn both_planners_go_round_the_wall_and_report_nav2_codes() {
             .code(),
         Codes::GOAL_OCCUPIED
     );
+}
+
+#[test]
+fn a_goal_tolerance_ends_at_the_nearest_reachable_free_cell() {
+    let rules = OccupancyRules::default();
+    let m = MapFrame::from_msg(&map(), &rules).unwrap();
+    let start = at(10.25, 20.25);
+    let wall = at(11.25, 20.75); // cell (2, 1)
+    let within = |m: &MapFrame, goal: Pose, t: f64| m.goal_within(&start, &goal, t);
+    // No tolerance, or a goal that can be reached: the goal itself.
+    assert_eq!(within(&m, wall, 0.0), Ok(wall));
+    let free = at(12.1, 20.6);
+    assert_eq!(within(&m, free, 0.5), Ok(free));
+    // On the wall: (1, 1) and (3, 1) are both 0.5 m away; the lower column wins.
+    assert_eq!(
+        within(&m, wall, 0.5).unwrap().position,
+        at(10.75, 20.75).position
+    );
+    assert_eq!(
+        within(&m, wall, 0.4),
+        Err(PlanError::GoalOccupied(Cell::new(2, 1)))
+    );
+    assert_eq!(
+        within(&m, at(99.0, 20.0), 5.0),
+        Err(PlanError::GoalOutside(99.0, 20.0))
+    );
+    // The gap closed: the right side cannot be reached; within 1.6 m of (4, 1)'s centre
+    // the nearest cell on the left is (1, 1), 1.5 m away.
+    let mut closed = map();
+    closed.data[3 * 6 + 2] = 100;
+    let c = MapFrame::from_msg(&closed, &rules).unwrap();
+    let right = at(12.25, 20.75);
+    assert_eq!(
+        within(&c, right, 1.0),
+        Err(PlanError::NoPath(Cell::new(0, 0), Cell::new(4, 1)))
+    );
+    let mut oriented = right;
+    oriented.orientation.z = 1.0;
+    oriented.orientation.w = 0.0;
+    let got = within(&c, oriented, 1.6).unwrap();
+    assert_eq!(got.position, at(10.75, 20.75).position);
+    assert_eq!(got.orientation, oriented.orientation);
+    // The plan there ends at the substitute, reached.
+    let (_, plan) = c
+        .plan(
+            PlannerKind::Wavefront,
+            &ShuntingParams::default(),
+            &start,
+            &got,
+            Time::default(),
+        )
+        .unwrap();
+    assert_eq!(plan.cells.last(), Some(&Cell::new(1, 1)));
 }

@@ -91,6 +91,9 @@ struct Received {
     payload: RawCdr,
 }
 
+/// The node's name, unless `-r __node:=` renames it.
+const NODE_NAME: &str = "recorder";
+
 fn main() -> std::process::ExitCode {
     run_main("recorder_node", run)
 }
@@ -127,9 +130,9 @@ fn offered_qos(name: &str) -> Qos {
 }
 
 async fn run() -> Result<()> {
-    let (own, ros, settings) = start::<Settings>()?;
+    let (own, ros, settings) = start::<Settings>(NODE_NAME)?;
     Cli::parse_from(own);
-    let node = SuiteNode::new("recorder", &ros, &settings)?;
+    let node = SuiteNode::new(NODE_NAME, &ros, &settings)?;
     let dir = if settings.out.is_empty() {
         PathBuf::from("bags").join(chrono::Utc::now().format("%Y%m%d-%H%M%S").to_string())
     } else {

@@ -68,15 +68,18 @@ fn on_transition(id: u8, active: &watch::Sender<bool>) -> CallbackReturn {
     CallbackReturn::Success
 }
 
+/// The node's name, unless `-r __node:=` renames it.
+const NODE_NAME: &str = "planner";
+
 fn main() -> std::process::ExitCode {
     run_main("planner_node", run)
 }
 
 async fn run() -> Result<()> {
-    let (own, ros, settings) = start::<PlannerSettings>()?;
+    let (own, ros, settings) = start::<PlannerSettings>(NODE_NAME)?;
     Cli::parse_from(own);
     let mut planner = PlannerNode::new(settings.clone())?;
-    let mut node = SuiteNode::new("planner", &ros, &settings)?;
+    let mut node = SuiteNode::new(NODE_NAME, &ros, &settings)?;
     let specs = node.subscription::<EpisodeSpec>(Topic::Spec)?;
     let grids = node.subscription::<ObjectGrid>(Topic::Objects)?;
     let decisions = node.subscription::<Decision>(Topic::Decision)?;

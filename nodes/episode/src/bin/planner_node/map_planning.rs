@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::Result;
 use futures::StreamExt;
-use rc_episode::planner::PlannerSettings;
+use rc_episode::planner::{PlannerPlugin, PlannerSettings};
 use rc_maps::tf::TfBuffer;
 use rc_maps::{MapFrame, MapPlan, SettledGoal};
 use rc_msgs::contract::Topic;
@@ -32,7 +32,6 @@ use rc_ros::node::{SuiteNode, now};
 use rc_ros::ros2_client::action::GoalEndStatus;
 use rc_ros::ros2_client::ros2::LogLevel;
 use rc_ros::ros2_client::{Publisher, Subscription};
-use rc_shunting::PlannerKind;
 use tokio::sync::mpsc::UnboundedSender;
 use tokio::sync::watch;
 
@@ -55,14 +54,19 @@ struct State {
     plans: Publisher<Path>,
     landscapes: Publisher<OccupancyGrid>,
     action: Server<Goal, Outcome, Feedback>,
+    /// The map as taken, unknown cells crossed.
     map: Option<Arc<MapFrame>>,
+    /// The same map with unknown cells blocked, for plugins that do not allow them;
+    /// made on their first plan.
+    strict_map: Option<Arc<MapFrame>>,
     /// Counts the maps taken: a kept field belongs to one of them.
     map_version: u64,
-    /// The last field settled and the map version it was settled on. A request for a
-    /// goal in the same cell, with the same planner, follows it again on the same map
-    /// (the field depends on the map and the goal, not on the start), and starts the
-    /// settle from it on a changed one.
-    kept: Option<(u64, Arc<SettledGoal>)>,
+    /// The last field settled, the map version it was settled on, and whether unknown
+    /// cells were crossed. A request for a goal in the same cell, with the same planner
+    /// and reading of the map, follows it again on the same map (the field depends on
+    /// the map and the goal, not on the start), and starts the settle from it on a
+    /// changed one.
+    kept: Option<(u64, bool, Arc<SettledGoal>)>,
     start: Option<Pose>,
     /// The robot's transforms.
     tf: TfBuffer,
@@ -88,13 +92,11 @@ struct Planned {
     field: Field,
     settle_time: Duration,
     follow_time: Duration,
+    /// All the plan took, the goal's search and the path included.
+    took: Duration,
 }
 
 impl Planned {
-    fn total(&self) -> Duration {
-        self.settle_time + self.follow_time
-    }
-
     /// The log line: the path, how the field was had, and the times.
     fn describe(&self) -> String {
         let (settle, path) = (self.settle_time, self.follow_time);
@@ -130,6 +132,17 @@ impl MapPlanning {
         active: watch::Receiver<bool>,
         log: UnboundedSender<Line>,
     ) -> Result<MapPlanning> {
+        if settings.planner_plugins.is_empty() {
+            anyhow::bail!("planner_plugins is empty: name at least one planner");
+        }
+        for (name, plugin) in &settings.plugins {
+            if !(plugin.tolerance.is_finite() && plugin.tolerance >= 0.0) {
+                anyhow::bail!(
+                    "{name}.tolerance {} is not a distance (0 or more metres)",
+                    plugin.tolerance
+                );
+            }
+        }
         // tf2's listeners': reliable, the last 100; the fixed ones transient local.
         let tf_qos = rc_ros::ros2_client::QosProfile::publisher_default()
             .history(rc_ros::ros2_client::qos::History::KeepLast { depth: 100 });
@@ -155,6 +168,7 @@ impl MapPlanning {
                 landscapes: node.publisher(Topic::MapLandscape)?,
                 action: node.action_server(COMPUTE_PATH_TO_POSE_NAME, COMPUTE_PATH_TO_POSE)?,
                 map: None,
+                strict_map: None,
                 map_version: 0,
                 kept: None,
                 start: None,
@@ -279,6 +293,7 @@ impl State {
                     m.info.width, m.info.height, m.info.resolution
                 ));
                 self.map = Some(Arc::new(frame));
+                self.strict_map = None;
                 // The kept field stays: for its goal on the new map it is a warm start.
                 self.map_version += 1;
             }
@@ -290,29 +305,43 @@ impl State {
         let Some(map) = &self.map else {
             return self.warn("map update refused: no map has been received to update".into());
         };
-        match map.with_update(u, &self.settings.grid) {
+        match map.with_update(u) {
             Ok(frame) => {
                 self.info(format!(
                     "map update: {} x {} cells from ({}, {})",
                     u.width, u.height, u.x, u.y
                 ));
                 self.map = Some(Arc::new(frame));
+                self.strict_map = None;
                 self.map_version += 1;
             }
             Err(e) => self.warn(format!("map update refused (the map stays as it was): {e}")),
         }
     }
 
-    /// Plans from `start` to `goal` with `kind`, on blocking threads: on the kept field
-    /// when it is this map's and this goal's; else on a field settled now (warm from the
-    /// kept one when only the map changed) and kept.
+    /// The map as `plugin` reads it.
+    fn map_for(&mut self, plugin: &PlannerPlugin) -> Option<Arc<MapFrame>> {
+        let map = self.map.clone()?;
+        if plugin.allow_unknown {
+            return Some(map);
+        }
+        Some(
+            self.strict_map
+                .get_or_insert_with(|| Arc::new(map.with_unknown(false)))
+                .clone(),
+        )
+    }
+
+    /// Plans from `start` to `goal` with the plugin `name`, on blocking threads: on the
+    /// kept field when it is this map's and this goal's; else on a field settled now
+    /// (warm from the kept one when only the map changed) and kept.
     async fn plan(
         &mut self,
-        kind: PlannerKind,
+        (name, plugin): (&str, PlannerPlugin),
         start: Pose,
         goal: Pose,
     ) -> Result<Planned, Refusal> {
-        let Some(map) = self.map.clone() else {
+        let Some(map) = self.map_for(&plugin) else {
             return Err(Refusal(
                 Outcome::UNKNOWN,
                 "no map has been received on the map topic".into(),
@@ -321,19 +350,29 @@ impl State {
         let failed =
             |e: tokio::task::JoinError| Refusal(Outcome::UNKNOWN, format!("planning failed: {e}"));
         let refused = |e: rc_maps::PlanError| Refusal(e.code(), e.to_string());
-        let same_goal = self.kept.as_ref().filter(|(_, settled)| {
-            settled.kind == kind && map.cell_of(&goal) == Some(settled.goal)
+        let (kind, began) = (plugin.plugin.planner(), Instant::now());
+        // The goal as the plugin's tolerance has it (a search of the map: off the task).
+        let m = map.clone();
+        let goal =
+            tokio::task::spawn_blocking(move || m.goal_within(&start, &goal, plugin.tolerance))
+                .await
+                .map_err(failed)?
+                .map_err(refused)?;
+        let same_goal = self.kept.as_ref().filter(|(_, unknown, settled)| {
+            settled.kind == kind
+                && *unknown == plugin.allow_unknown
+                && map.cell_of(&goal) == Some(settled.goal)
         });
         let (field, how, settle_time) = match same_goal {
-            Some((version, settled)) if *version == self.map_version => {
+            Some((version, _, settled)) if *version == self.map_version => {
                 (settled.clone(), Field::Kept, Duration::ZERO)
             }
             previous => {
-                let previous = previous.map(|(_, settled)| settled.clone());
+                let previous = previous.map(|(_, _, settled)| settled.clone());
                 // Said before it starts: a cold settle of a large map takes seconds to
                 // minutes, and the line after it says how it went.
                 self.info(format!(
-                    "settling: the {} field on the {} x {} map for the goal at ({:.2}, {:.2})",
+                    "settling: {name}'s {} field on the {} x {} map for the goal at ({:.2}, {:.2})",
                     super::method_name(kind),
                     map.grid.width,
                     map.grid.height,
@@ -355,7 +394,7 @@ impl State {
                 .map_err(failed)?
                 .map_err(refused)?;
                 let field = Arc::new(field);
-                self.kept = Some((self.map_version, field.clone()));
+                self.kept = Some((self.map_version, plugin.allow_unknown, field.clone()));
                 // Every field settled goes out once, for goal_pose and the action alike;
                 // a kept field's is already there (the topic is latched).
                 if let Err(e) = self.landscapes.publish(field.landscape.clone()) {
@@ -374,6 +413,7 @@ impl State {
             field: how,
             settle_time,
             follow_time: t.elapsed(),
+            took: began.elapsed(),
         })
     }
 
@@ -387,7 +427,14 @@ impl State {
         };
         // As nav2's planner server: only a plan is published, on the latched `plan`
         // topic, so a failure never replaces a viewer's last good path.
-        let planned = match self.plan(self.settings.method, start, goal.pose).await {
+        let Some((name, plugin)) = self
+            .settings
+            .first_plugin()
+            .map(|(n, p)| (n.to_string(), *p))
+        else {
+            return self.warn("goal_pose: no planner: planner_plugins is empty".into());
+        };
+        let planned = match self.plan((&name, plugin), start, goal.pose).await {
             Ok(planned) => planned,
             Err(Refusal(code, why)) => {
                 self.warn(format!("goal_pose: no plan (code {code}): {why}"));
@@ -395,17 +442,22 @@ impl State {
             }
         };
         self.info(planned.describe());
+        self.check_rate("goal_pose", &planned);
         if let Err(e) = self.plans.publish(planned.plan.path) {
             self.warn(format!("plan: publish failed: {e:?}"));
         }
     }
 
-    /// The planner a goal's `planner_id` names: empty or nav2's usual `GridBased` for
-    /// this node's method, or `shunting` / `wavefront`.
-    fn planner_for(&self, id: &str) -> Option<PlannerKind> {
-        match id {
-            "" | "GridBased" => Some(self.settings.method),
-            other => serde_json::from_value(serde_json::Value::String(other.to_string())).ok(),
+    /// As nav2's planner_server: a warning when a plan took longer than a period of
+    /// `expected_planner_frequency`.
+    fn check_rate(&self, what: &str, planned: &Planned) {
+        let rate = self.settings.expected_planner_frequency;
+        let took = planned.took.as_secs_f64();
+        if rate > 0.0 && took > 1.0 / rate {
+            self.warn(format!(
+                "{what}: planner loop missed its desired rate of {rate:.4} Hz; current loop rate is {:.4} Hz",
+                1.0 / took
+            ));
         }
     }
 
@@ -415,14 +467,9 @@ impl State {
             error_msg,
             ..Default::default()
         };
-        let Some(kind) = self.planner_for(&goal.planner_id) else {
-            return refused(Refusal(
-                Outcome::INVALID_PLANNER,
-                format!(
-                    "planner_id {:?}: this server has \"shunting\", \"wavefront\" (and \"\" or \"GridBased\" for its default)",
-                    goal.planner_id
-                ),
-            ));
+        let (name, plugin) = match self.settings.plugin(&goal.planner_id) {
+            Ok((name, plugin)) => (name.to_string(), *plugin),
+            Err(why) => return refused(Refusal(Outcome::INVALID_PLANNER, why)),
         };
         let start = if goal.use_start {
             goal.start.pose
@@ -432,13 +479,14 @@ impl State {
                 Err(r) => return refused(r),
             }
         };
-        match self.plan(kind, start, goal.goal.pose).await {
+        match self.plan((&name, plugin), start, goal.goal.pose).await {
             Ok(planned) => {
                 self.info(format!(
                     "{COMPUTE_PATH_TO_POSE_NAME}: {}",
                     planned.describe()
                 ));
-                let took = planned.total();
+                self.check_rate(COMPUTE_PATH_TO_POSE_NAME, &planned);
+                let took = planned.took;
                 Outcome {
                     path: planned.plan.path,
                     planning_time: RosDuration {

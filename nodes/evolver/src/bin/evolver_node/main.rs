@@ -175,12 +175,15 @@ enum Command {
     },
 }
 
+/// The node's name, unless `-r __node:=` renames it.
+const NODE_NAME: &str = "evolver";
+
 fn main() -> std::process::ExitCode {
     run_main("evolver_node", run)
 }
 
 async fn run() -> Result<()> {
-    let (own, ros, mut settings) = start::<Settings>()?;
+    let (own, ros, mut settings) = start::<Settings>(NODE_NAME)?;
     let cli = Cli::parse_from(own);
     if let Command::Evolve {
         eval,
@@ -206,7 +209,7 @@ async fn run() -> Result<()> {
         } => Some(files::read_checkpoint(path)?),
         _ => None,
     };
-    let mut node = SuiteNode::new("evolver", &ros, &settings)?;
+    let mut node = SuiteNode::new(NODE_NAME, &ros, &settings)?;
     let windows = node.publisher::<WindowStats>(Topic::Window)?;
     let wanted = Wanted::parse(node.namespace(), &settings.groups)?;
     let first_id = match settings.first_episode_id {
