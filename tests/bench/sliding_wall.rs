@@ -70,7 +70,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         map = map_at(step as u16, robot);
         let t = Instant::now();
         field = field
-            .resettle(&map, goal, &p, Corners::Avoid)
+            .resettle(&map, &[], goal, &p, Corners::Avoid)
             .ok_or("no warm form")??;
         warm_time += t.elapsed();
         let t = Instant::now();

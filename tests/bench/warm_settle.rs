@@ -57,7 +57,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let cold_time = t.elapsed();
         let t = std::time::Instant::now();
         let (warm, ws) = previous
-            .resettle(&p, &signs, Corners::Avoid)
+            .resettle(&p, &signs, &[], Corners::Avoid)
             .ok_or("no warm form")??;
         let warm_time = t.elapsed();
         let (mut worst, mut moves, mut changed) = (0f64, 0, 0);

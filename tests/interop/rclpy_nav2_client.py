@@ -6,7 +6,7 @@ topics (planner/start and goal_pose in, plan and planner/map_landscape out).
 Usage: rclpy_nav2_client.py NAMESPACE REQUEST_JSON REPORT_JSON ; ROS_DOMAIN_ID selects the
 domain. REQUEST_JSON: {"maps": [{"width", "height", "resolution", "origin": [x, y, qz, qw],
 "data", "goals": [{"start": [x, y], "goal": [x, y], "planner_id"}], "topic_goal": [[x, y],
-[x, y]] or null}]}. Each map is published (latched, as map_server does), then each goal
+[x, y]] or null}], "map_topic": the map's topic under NAMESPACE (default "map")}. Each map is published (latched, as map_server does), then each goal
 asked by the action and, if given, the topic goal. Every wait is bounded (60 s); REPORT_JSON
 lists every path as [[x, y, z, qx, qy, qz, qw], ...] with its error code, and with each
 topic goal's plan the landscape grid that came with it.
@@ -41,7 +41,7 @@ def main():
     rclpy.init()
     node = rclpy.create_node("rclpy_nav2_client")
     latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-    maps = node.create_publisher(OccupancyGrid, f"{ns}/map", latched)
+    maps = node.create_publisher(OccupancyGrid, f"{ns}/{request.get('map_topic', 'map')}", latched)
     starts = node.create_publisher(PoseStamped, f"{ns}/planner/start", latched)
     goals = node.create_publisher(PoseStamped, f"{ns}/goal_pose", QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
     plans = []

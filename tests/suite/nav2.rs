@@ -314,3 +314,115 @@ fn the_example_params_file_configures_the_plugins_their_tolerance_and_unknown_ce
         "{log}"
     );
 }
+
+/// nav2's global costmap, from rclpy on its own topic: the planner remapped to
+/// `global_costmap/costmap` and reading it as costs (`grid.costmap`) plans, with both
+/// plugins, exactly the paths the library plans in process on that costmap, and they
+/// cross cheaper cells than the same costmap read as obstacles only gives.
+#[test]
+fn an_inflated_costmap_on_nav2s_topic_keeps_both_planners_off_the_pillars() {
+    use rand::SeedableRng;
+    use rc_maps::inflation::{Inflation, inflate, path_clearance};
+    let mut p = Procs::new("nav2-costmap", 153);
+    let ns = format!("{NS}_costmap");
+    let mut planner = p.command("planner_node");
+    planner.args([
+        "--ros-args",
+        "-r",
+        &format!("__ns:={ns}"),
+        "-r",
+        "map:=global_costmap/costmap",
+        "-p",
+        "grid.costmap:=true",
+        "-p",
+        "planner_plugins:=[GridBased, Wave]",
+        "-p",
+        "Wave.plugin:=rc_planner::Wavefront",
+    ]);
+    p.spawn("planner", planner);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
+    let grid = rc_maps::GridMap::random(80, 60, 0.004, &mut rng);
+    let m = OccupancyGrid {
+        info: MapMetaData {
+            resolution: 0.05,
+            width: 80,
+            height: 60,
+            ..Default::default()
+        },
+        data: inflate(&grid, &Inflation::default()),
+        ..Default::default()
+    };
+    let rules = OccupancyRules {
+        costmap: true,
+        ..OccupancyRules::default()
+    };
+    let costs = MapFrame::from_msg(&m, &rules).unwrap();
+    let binary = MapFrame::from_msg(
+        &m,
+        &OccupancyRules {
+            occupied: rc_maps::INSCRIBED,
+            ..OccupancyRules::default()
+        },
+    )
+    .unwrap();
+    // The free cells nearest two corners.
+    let free_near = |x: i32, y: i32| {
+        let c = (0..60u16)
+            .flat_map(|y| (0..80u16).map(move |x| rc_lattice::Cell::new(x, y)))
+            .filter(|c| m.data[c.y as usize * 80 + c.x as usize] == 0)
+            .min_by_key(|c| (c.x as i32 - x).pow(2) + (c.y as i32 - y).pow(2))
+            .unwrap();
+        let q = costs.pose_of(c).position;
+        [q.x, q.y]
+    };
+    let (start, goal) = (free_near(2, 2), free_near(77, 57));
+    let goals: Vec<Value> = ["GridBased", "Wave"]
+        .iter()
+        .map(|id| json!({ "start": start, "goal": goal, "planner_id": id }))
+        .collect();
+    let request = json!({ "map_topic": "global_costmap/costmap", "maps": [{
+        "width": 80, "height": 60, "resolution": 0.05, "data": m.data,
+        "goals": goals, "topic_goal": null,
+    }]});
+    let r = report(&mut p, "rclpy_nav2_client.py", &ns, request);
+    assert_eq!(r["errors"], json!([]), "{r}");
+    let a = r["action"].as_array().unwrap();
+    assert_eq!(a.len(), 2);
+    let at = |[x, y]: [f64; 2]| Pose {
+        position: Point { x, y, z: 0.0 },
+        ..Default::default()
+    };
+    for (got, kind) in a
+        .iter()
+        .zip([PlannerKind::Shunting, PlannerKind::Wavefront])
+    {
+        assert_eq!(got["error_code"], 0, "{got}");
+        let plan = |frame: &MapFrame| {
+            frame
+                .plan(
+                    kind,
+                    &ShuntingParams::default(),
+                    &at(start),
+                    &at(goal),
+                    Default::default(),
+                )
+                .unwrap()
+                .1
+        };
+        let want = plan(&costs);
+        let poses: Vec<Value> = want
+            .path
+            .poses
+            .iter()
+            .map(|q| {
+                let (v, o) = (q.pose.position, q.pose.orientation);
+                json!([v.x, v.y, v.z, o.x, o.y, o.z, o.w])
+            })
+            .collect();
+        assert_eq!(got["path"], json!(poses), "{kind:?}");
+        let (near, mean) = path_clearance(&m.data, 80, 0.05, 1.0, &want.cells);
+        let (near_b, mean_b) = path_clearance(&m.data, 80, 0.05, 1.0, &plan(&binary).cells);
+        assert!(near > 0.22 && near >= near_b, "{kind:?}: {near} {near_b}");
+        assert!(mean < mean_b, "{kind:?}: mean cost {mean} against {mean_b}");
+    }
+}

@@ -9,6 +9,7 @@
 //! - [`MapFrame`]: planning on a ROS map (`nav_msgs/OccupancyGrid`) between two poses, for
 //!   the planner node's topics and nav2's `ComputePathToPose` action.
 //! - [`tf`]: the robot's pose from TF's transforms, as nav2 finds the start.
+//! - [`inflation`]: a map's obstacles inflated as nav2's costmaps inflate them.
 //!
 //! ```
 //! use rc_lattice::Cell;
@@ -29,6 +30,7 @@
 
 #![warn(missing_docs)]
 
+pub mod inflation;
 mod movingai;
 mod occupancy;
 mod route;

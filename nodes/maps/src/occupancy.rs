@@ -32,12 +32,21 @@ pub const MAX_CELLS: u64 = 1 << 24;
 
 /// The planner node's `grid.*` parameters: how occupancy values become obstacles, and how
 /// a map is planned on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct OccupancyRules {
     /// Cells at or above this occupancy (percent) are obstacles: nav2 map_server's
-    /// default `occupied_thresh` of 0.65.
+    /// default `occupied_thresh` of 0.65. Not read for a costmap.
     pub occupied: i8,
+    /// Whether the map is a nav2 costmap (`global_costmap/costmap`: 100 lethal, 99
+    /// inscribed, 1-98 inflation, 0 free, -1 unknown): lethal and inscribed cells are
+    /// obstacles and the inflation costs shape the paths ([`cost_of`]). False (the
+    /// default): a map, whose cells are obstacles or free by `occupied`.
+    pub costmap: bool,
+    /// On a costmap, how much more than a free cell the costliest inflated cell (98;
+    /// 252 on costmap_2d's own scale) costs to cross: 4.03 as NavFn weighs costs (a cell
+    /// of cost `c` is `50 + 0.8 c` to its 50 for a free one).
+    pub cost_weight: f64,
     /// Whether unknown cells (-1) may be crossed (nav2's `allow_unknown`, default true).
     /// Not one of `grid.*`: as in nav2 each planner plugin has its own
     /// ([`MapFrame::with_unknown`]).
@@ -61,6 +70,8 @@ impl Default for OccupancyRules {
     fn default() -> Self {
         OccupancyRules {
             occupied: 65,
+            costmap: false,
+            cost_weight: 0.8 * 252.0 / 50.0,
             allow_unknown: true,
             cut_corners: false,
             threads: 0,
@@ -74,8 +85,20 @@ impl OccupancyRules {
     pub fn blocks(&self, v: i8) -> bool {
         if v < 0 {
             !self.allow_unknown
+        } else if self.costmap {
+            v >= INSCRIBED
         } else {
             v >= self.occupied
+        }
+    }
+
+    /// What crossing a passable cell of occupancy `v` costs beyond a free cell, in free
+    /// cells: 0 on a map; on a costmap, [`cost_of`].
+    pub fn cost(&self, v: i8) -> f64 {
+        if self.costmap {
+            cost_of(v, self.cost_weight)
+        } else {
+            0.0
         }
     }
 
@@ -97,12 +120,41 @@ impl OccupancyRules {
     }
 }
 
+/// The first of nav2's costmap values that are obstacles: a cell the robot's inscribed
+/// circle would overlap an obstacle from (`INSCRIBED_INFLATED_OBSTACLE`, 253 in
+/// costmap_2d, 99 in its `OccupancyGrid`).
+pub const INSCRIBED: i8 = 99;
+
+/// The cost beyond a free cell of crossing a cell whose costmap value is `v`, with
+/// `weight` that of the costliest inflated cell: costmap_2d's publisher maps its costs
+/// 1-252 to 1-98 (`1 + 97 (c - 1) / 251`), so `v` is taken back to
+/// `c = 1 + 251 (v - 1) / 97` and costs `weight c / 252`; 0 for a free cell, and an
+/// unknown one (-1, where crossed) costs as the costliest, as NavFn has it.
+pub fn cost_of(v: i8, weight: f64) -> f64 {
+    match v {
+        ..0 => weight,
+        0 => 0.0,
+        v => {
+            let c = 1.0 + 251.0 * (v.min(98) as f64 - 1.0) / 97.0;
+            weight * c / 252.0
+        }
+    }
+}
+
 impl Described for OccupancyRules {
     fn descriptions() -> Vec<(String, &'static str)> {
         leaves(&[
             (
                 "occupied",
                 "Map cells at or above this occupancy (percent) are obstacles.",
+            ),
+            (
+                "costmap",
+                "Read the map as a nav2 costmap: 99 (inscribed) and 100 (lethal) are obstacles, 1-98 inflation costs that keep paths off walls (false: a map, obstacles by grid.occupied).",
+            ),
+            (
+                "cost_weight",
+                "On a costmap, how many free cells' worth more the costliest inflated cell (98) costs to cross (NavFn's weighting: 4.03).",
             ),
             (
                 "cut_corners",
@@ -240,6 +292,9 @@ pub struct MapFrame {
     pub grid: GridMap,
     /// The occupancy of each cell, as the message gave it.
     values: Vec<i8>,
+    /// What crossing each cell costs beyond a free one ([`OccupancyRules::cost`]);
+    /// empty on a map that is not a costmap.
+    costs: Vec<f64>,
     rules: OccupancyRules,
     header: Header,
     info: MapMetaData,
@@ -248,6 +303,15 @@ pub struct MapFrame {
     corners: Corners,
     threads: usize,
     shortcut: bool,
+}
+
+/// Each cell's cost under `rules`; empty where the map is not a costmap (no cell costs).
+fn costs_of(values: &[i8], rules: &OccupancyRules) -> Vec<f64> {
+    if rules.costmap {
+        values.iter().map(|&v| rules.cost(v)).collect()
+    } else {
+        Vec::new()
+    }
 }
 
 fn yaw_of(q: &Quaternion) -> f64 {
@@ -303,6 +367,7 @@ impl MapFrame {
                 blocked,
             },
             values: msg.data.clone(),
+            costs: costs_of(&msg.data, rules),
             rules: *rules,
             header: msg.header.clone(),
             info,
@@ -329,6 +394,7 @@ impl MapFrame {
         for (cell, &v) in next.grid.blocked.iter_mut().zip(&self.values) {
             *cell = rules.blocks(v);
         }
+        next.costs = costs_of(&self.values, &rules);
         next.rules = rules;
         next
     }
@@ -373,6 +439,11 @@ impl MapFrame {
             next.values[start..start + w].copy_from_slice(values);
             for (cell, &v) in next.grid.blocked[start..start + w].iter_mut().zip(values) {
                 *cell = self.rules.blocks(v);
+            }
+            if !next.costs.is_empty() {
+                for (cost, &v) in next.costs[start..start + w].iter_mut().zip(values) {
+                    *cost = self.rules.cost(v);
+                }
             }
         }
         Ok(next)
@@ -433,8 +504,16 @@ impl MapFrame {
         stamp: Time,
     ) -> Result<SettledGoal, PlanError> {
         let to = self.goal_cell(goal)?;
-        let field = GoalField::settle(kind, &self.grid, to, params, self.corners, self.threads)
-            .map_err(PlanError::Params)?;
+        let field = GoalField::settle_costed(
+            kind,
+            &self.grid,
+            &self.costs,
+            to,
+            params,
+            self.corners,
+            self.threads,
+        )
+        .map_err(PlanError::Params)?;
         Ok(self.settled(kind, to, field, stamp))
     }
 
@@ -458,7 +537,7 @@ impl MapFrame {
         };
         let field = previous
             .field
-            .resettle(&self.grid, to, params, self.corners)?;
+            .resettle(&self.grid, &self.costs, to, params, self.corners)?;
         Some(
             field
                 .map_err(PlanError::Params)

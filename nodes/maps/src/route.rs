@@ -5,7 +5,7 @@ use rc_lattice::{Cell, NEIGHBOURS};
 
 use crate::movingai::GridMap;
 use rc_shunting::{
-    Corners, LogField, ParamError, PlannerKind, ShuntingParams, octile_distances_from,
+    Corners, LogField, ParamError, PlannerKind, ShuntingParams, costed_distances_from,
 };
 
 /// A planned path.
@@ -73,7 +73,20 @@ pub enum GoalField {
         dist: Vec<f64>,
         /// The steps the corner rule removed ([`rc_shunting::removed_steps`]).
         removed: Option<Vec<u8>>,
+        /// Each cell's cost ([`GoalField::settle_costed`]; empty for none).
+        costs: Vec<f64>,
     },
+}
+
+/// Each cell's attenuation of the shunting field for its cost: `cost` times the
+/// log-decay of one orthogonal step of a single path (`ln A - ln w`, 2.30 at the
+/// defaults), so that on the path that pulls hardest a cell of cost `c` weakens the pull
+/// as `1 + c` free cells do, as NavFn weighs a cell. (Across open floor the field falls
+/// only about half as fast a cell, since the other paths add to it, so on such floor
+/// it keeps off costly cells more than the wavefront does: decision record 0011.)
+pub fn attenuation(costs: &[f64], params: &ShuntingParams) -> Vec<f64> {
+    let step = params.a.ln() - params.weights().0.ln();
+    costs.iter().map(|&c| c * step).collect()
 }
 
 impl GoalField {
@@ -88,12 +101,36 @@ impl GoalField {
         corners: Corners,
         threads: usize,
     ) -> Result<GoalField, ParamError> {
+        Self::settle_costed(kind, map, &[], goal, params, corners, threads)
+    }
+
+    /// [`Self::settle`] where crossing cell `i` costs `1 + costs[i]` times what a free
+    /// cell costs (a costmap's inflation; empty: all free, the same field to the bit):
+    /// the wavefront's distances are those path costs, and the shunting field is
+    /// attenuated by them ([`attenuation`]).
+    #[allow(clippy::too_many_arguments)] // the map, its costs, the goal and the rules
+    pub fn settle_costed(
+        kind: PlannerKind,
+        map: &GridMap,
+        costs: &[f64],
+        goal: Cell,
+        params: &ShuntingParams,
+        corners: Corners,
+        threads: usize,
+    ) -> Result<GoalField, ParamError> {
         let w = map.width as usize;
         Ok(match kind {
             PlannerKind::Shunting => {
                 let signs = map.goal_signs(goal);
-                let (field, _) =
-                    LogField::settle_on(params, map.width, map.height, &signs, corners, threads)?;
+                let (field, _) = LogField::settle_costed(
+                    params,
+                    map.width,
+                    map.height,
+                    &signs,
+                    &attenuation(costs, params),
+                    corners,
+                    threads,
+                )?;
                 GoalField::Shunting {
                     field,
                     params: *params,
@@ -105,13 +142,15 @@ impl GoalField {
                     width: map.width,
                     height: map.height,
                     blocked: map.blocked.clone(),
-                    dist: octile_distances_from(
+                    dist: costed_distances_from(
                         map.width,
                         map.height,
                         &map.blocked,
+                        costs,
                         corners,
                         [goal],
                     ),
+                    costs: costs.to_vec(),
                     removed: rc_shunting::removed_steps(corners, w, map.height as usize, |i| {
                         map.blocked[i]
                     }),
@@ -120,12 +159,14 @@ impl GoalField {
         })
     }
 
-    /// The field towards the same `goal` on a changed `map` of the same size, settled
-    /// from this one ([`LogField::resettle`]); `None` where there is no warm form (the
-    /// wavefront's distance map is one Dijkstra) or the size differs.
+    /// The field towards the same `goal` on a changed `map` (and `costs`, as in
+    /// [`Self::settle_costed`]) of the same size, settled from this one
+    /// ([`LogField::resettle`]); `None` where there is no warm form (the wavefront's
+    /// distance map is one Dijkstra) or the size differs.
     pub fn resettle(
         &self,
         map: &GridMap,
+        costs: &[f64],
         goal: Cell,
         params: &ShuntingParams,
         corners: Corners,
@@ -133,7 +174,12 @@ impl GoalField {
         let GoalField::Shunting { field, .. } = self else {
             return None;
         };
-        let resettled = field.resettle(params, &map.goal_signs(goal), corners)?;
+        let resettled = field.resettle(
+            params,
+            &map.goal_signs(goal),
+            &attenuation(costs, params),
+            corners,
+        )?;
         Some(resettled.map(|(field, _)| GoalField::Shunting {
             field,
             params: *params,
@@ -166,9 +212,11 @@ impl GoalField {
                 blocked,
                 dist,
                 removed,
+                costs,
             } => {
                 let w = *width as usize;
                 let here = at.y as usize * w + at.x as usize;
+                let leave = 1.0 + costs.get(here).copied().unwrap_or(0.0);
                 // The neighbour nearest the goal; ties to the first clockwise from north.
                 let mut best = (at, f64::INFINITY);
                 for (k, &(dx, dy)) in NEIGHBOURS.iter().enumerate() {
@@ -183,7 +231,7 @@ impl GoalField {
                     }
                     let c = Cell::new(x as u16, y as u16);
                     let i = y as usize * w + x as usize;
-                    let d = dist[i] + step_length(at, c);
+                    let d = dist[i] + step_length(at, c) * leave;
                     if d < best.1 - 1e-9 && !blocked[i] {
                         best = (c, d);
                     }
@@ -279,7 +327,10 @@ mod tests {
                 robot = next;
                 step += 1;
                 map = map_at(step, robot);
-                field = field.resettle(&map, goal, &p, corners).unwrap().unwrap();
+                field = field
+                    .resettle(&map, &[], goal, &p, corners)
+                    .unwrap()
+                    .unwrap();
             }
             // The wall was in the way: it stood in the robot's row ahead of it for a
             // while, and the robot went down round its lower end, by the bottom row, in

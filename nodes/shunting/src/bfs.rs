@@ -75,9 +75,27 @@ pub fn octile_distances_from(
     corners: Corners,
     targets: impl IntoIterator<Item = Cell>,
 ) -> Vec<f64> {
+    costed_distances_from(width, height, blocked, &[], corners, targets)
+}
+
+/// [`octile_distances_from`] where leaving cell `i` costs `1 + costs[i]` times the
+/// step's length (`costs` empty: all 0, the same distances to the bit): the cost-aware
+/// wavefront on a costmap, as NavFn charges each cell it crosses by its cost.
+pub fn costed_distances_from(
+    width: u16,
+    height: u16,
+    blocked: &[bool],
+    costs: &[f64],
+    corners: Corners,
+    targets: impl IntoIterator<Item = Cell>,
+) -> Vec<f64> {
     use std::cmp::Reverse;
     let (w, h) = (width as i32, height as i32);
     assert_eq!(blocked.len(), (w * h) as usize, "one flag per cell");
+    assert!(
+        costs.is_empty() || costs.len() == blocked.len(),
+        "one cost per cell, or none"
+    );
     let removed = removed_steps(corners, w as usize, h as usize, |i| blocked[i]);
     let mut dist = vec![f64::INFINITY; blocked.len()];
     let mut heap = std::collections::BinaryHeap::new();
@@ -102,11 +120,13 @@ pub fn octile_distances_from(
             if blocked[j] {
                 continue;
             }
-            let step = if dx != 0 && dy != 0 {
+            let length = if dx != 0 && dy != 0 {
                 std::f64::consts::SQRT_2
             } else {
                 1.0
             };
+            // The step from j towards the targets leaves j.
+            let step = length * (1.0 + costs.get(j).copied().unwrap_or(0.0));
             if d + step < dist[j] {
                 dist[j] = d + step;
                 heap.push(Reverse(((d + step).to_bits(), j)));

@@ -98,6 +98,8 @@ pub struct LogField {
     removed: Option<Vec<u8>>,
     /// What it was settled for: a warm re-settle compares the new signs with these.
     signs: Vec<Sign>,
+    /// And the cells' attenuations ([`Self::settle_costed`]; empty for none).
+    attenuation: Vec<f64>,
 }
 
 /// How a log-space settle went.
@@ -174,7 +176,7 @@ impl LogField {
         height: u16,
         signs: &[Sign],
     ) -> Result<(LogField, LogSettle), ParamError> {
-        Self::settle_with(params, width, height, signs, Corners::Cut, true, 1)
+        Self::settle_with(params, width, height, signs, &[], Corners::Cut, true, 1)
     }
 
     /// [`Self::settle`] under a corner rule, on `threads` threads: with
@@ -191,21 +193,53 @@ impl LogField {
         corners: Corners,
         threads: usize,
     ) -> Result<(LogField, LogSettle), ParamError> {
+        Self::settle_costed(params, width, height, signs, &[], corners, threads)
+    }
+
+    /// [`Self::settle_on`] where cells cost more to cross than others (a costmap's
+    /// inflation): each free or target cell's activity decays by `A e^(a_i)` instead of
+    /// `A`, `a_i = attenuation[i]` (at least 0; empty: all 0, the field of
+    /// [`Self::settle_on`] to the bit). In log space a path through the cell loses `a_i`
+    /// more, so the field's pull runs round costly cells as a path cost would, and it
+    /// is still a contraction (no decay is below A). Decision record 0011.
+    #[allow(clippy::too_many_arguments)] // Eq. 1's grid, its inputs and the settle's rules
+    pub fn settle_costed(
+        params: &ShuntingParams,
+        width: u16,
+        height: u16,
+        signs: &[Sign],
+        attenuation: &[f64],
+        corners: Corners,
+        threads: usize,
+    ) -> Result<(LogField, LogSettle), ParamError> {
         let cells = width as usize * height as usize;
+        check_attenuation(attenuation, cells)?;
         let threads = if cells >= MIN_PARALLEL_CELLS {
             threads
         } else {
             1
         };
-        Self::settle_with(params, width, height, signs, corners, true, threads)
+        Self::settle_with(
+            params,
+            width,
+            height,
+            signs,
+            attenuation,
+            corners,
+            true,
+            threads,
+        )
     }
-    /// [`Self::settle_on`] with or without the linear sweeps: the tests' handle on the
-    /// accelerator.
+
+    /// [`Self::settle_costed`] with or without the linear sweeps: the tests' handle on
+    /// the accelerator.
+    #[allow(clippy::too_many_arguments)]
     fn settle_with(
         params: &ShuntingParams,
         width: u16,
         height: u16,
         signs: &[Sign],
+        attenuation: &[f64],
         corners: Corners,
         accelerate: bool,
         threads: usize,
@@ -214,7 +248,7 @@ impl LogField {
         let (w, h) = (width as usize, height as usize);
         assert_eq!(signs.len(), w * h, "one sign per cell");
         let removed = corners::removed_steps(corners, w, h, |i| !signs[i].conducts());
-        let rule = LogRule::new(params, w, h);
+        let rule = LogRule::new(params, w, h, attenuation);
         let mut log = vec![f64::NEG_INFINITY; w * h];
         let mut negative = vec![0.0; w * h];
 
@@ -234,6 +268,7 @@ impl LogField {
                 params,
                 (w, h),
                 signs,
+                attenuation,
                 removed.as_deref(),
                 &order[..reached],
                 &mut log,
@@ -268,6 +303,7 @@ impl LogField {
                 negative,
                 removed,
                 signs: signs.to_vec(),
+                attenuation: attenuation.to_vec(),
             },
             settle,
         ))
@@ -335,10 +371,31 @@ impl LogField {
     }
 }
 
+/// Refuses attenuations that are not one finite, non-negative number per cell (or none).
+fn check_attenuation(attenuation: &[f64], cells: usize) -> Result<(), ParamError> {
+    if !attenuation.is_empty() && attenuation.len() != cells {
+        return Err(ParamError::Attenuation {
+            index: attenuation.len(),
+            value: f64::NAN,
+        });
+    }
+    match attenuation
+        .iter()
+        .enumerate()
+        .find(|(_, a)| !(a.is_finite() && **a >= 0.0))
+    {
+        Some((index, &value)) => Err(ParamError::Attenuation { index, value }),
+        None => Ok(()),
+    }
+}
+
 /// The log-space form of Eq. 1's steady state at one cell (the module docs' equations).
 struct LogRule {
     w: usize,
     h: usize,
+    /// Each cell's attenuation, by which its log-activity falls below the equations'
+    /// (empty: none).
+    attenuation: Vec<f64>,
     /// Neighbour offsets with their log-weights, in [`NEIGHBOURS`] order.
     steps: [(i32, i32, f64); 8],
     ln_a: f64,
@@ -348,11 +405,12 @@ struct LogRule {
 }
 
 impl LogRule {
-    fn new(params: &ShuntingParams, w: usize, h: usize) -> LogRule {
+    fn new(params: &ShuntingParams, w: usize, h: usize, attenuation: &[f64]) -> LogRule {
         let (wo, wd) = params.weights();
         LogRule {
             w,
             h,
+            attenuation: attenuation.to_vec(),
             steps: NEIGHBOURS.map(|(dx, dy)| {
                 let diagonal = dx != 0 && dy != 0;
                 (
@@ -366,6 +424,12 @@ impl LogRule {
             e: params.e,
             a: params.a,
         }
+    }
+
+    /// Cell `i`'s attenuation (0 without any: subtracting it is then exact).
+    #[inline(always)]
+    fn attenuation(&self, i: usize) -> f64 {
+        self.attenuation.get(i).copied().unwrap_or(0.0)
     }
 
     /// Cell `i`'s connections: (neighbour index in [`NEIGHBOURS`] order, its cell, the
@@ -420,7 +484,7 @@ impl LogRule {
         };
         let old = log[i];
         let new = match s {
-            Sign::Positive => log_add(ln_e, sum) - ln_a,
+            Sign::Positive => log_add(ln_e, sum) - ln_a - self.attenuation(i),
             Sign::Negative => {
                 if sum > ln_e {
                     negative[i] = 0.0;
@@ -430,7 +494,7 @@ impl LogRule {
                     f64::NEG_INFINITY
                 }
             }
-            Sign::Zero | Sign::Held => sum - ln_a,
+            Sign::Zero | Sign::Held => sum - ln_a - self.attenuation(i),
         };
         log[i] = new;
         if new == old {
@@ -444,7 +508,8 @@ impl LogRule {
     }
 }
 
-/// Dijkstra from the targets through conducting cells with step cost `ln A - ln w`:
+/// Dijkstra from the targets through conducting cells with step cost `ln A - ln w`
+/// (and the attenuation of the cell stepped onto):
 /// `log` (all `-inf` but what it sets) raised to each reached cell's largest single-path
 /// contribution, a lower bound of the fixed point. Returns every cell in the order it was
 /// settled (most active first; an obstacle right after its first active neighbour;
@@ -461,7 +526,7 @@ fn single_path_bound(
     let mut heap = BinaryHeap::new();
     for (i, &s) in signs.iter().enumerate() {
         if s == Sign::Positive {
-            log[i] = rule.ln_e - rule.ln_a;
+            log[i] = rule.ln_e - rule.ln_a - rule.attenuation(i);
             heap.push(Entry(log[i], i));
         }
     }
@@ -480,7 +545,7 @@ fn single_path_bound(
                 }
                 continue;
             }
-            let v = y + lw - rule.ln_a;
+            let v = y + lw - rule.ln_a - rule.attenuation(j);
             if v > log[j] {
                 log[j] = v;
                 heap.push(Entry(v, j));

@@ -200,6 +200,17 @@ pub enum ParamError {
         /// The settle's tolerance it must be ten times.
         tolerance: f64,
     },
+    /// A cell's attenuation ([`crate::LogField::settle_costed`]) that is not a finite
+    /// number at or above 0, or a list of them not one per cell.
+    #[error(
+        "the attenuation of cell {index} is {value}: it must be a finite number at or above 0, one per cell"
+    )]
+    Attenuation {
+        /// The cell's index (the list's length when it has the wrong length).
+        index: usize,
+        /// Its value (NaN for a list of the wrong length).
+        value: f64,
+    },
     /// No sweeps allowed at all.
     #[error("max_sweeps must be at least 1")]
     NoSweeps,

@@ -37,6 +37,9 @@ const fn pow2(n: i32) -> f64 {
 /// another scale.
 const GENERAL: u16 = 1;
 const TARGET: u16 = 2;
+/// A cell with an attenuation ([`crate::LogField::settle_costed`]): it takes the general
+/// update, which applies its factor, so the fast one is unchanged.
+const COSTED: u16 = 4;
 /// Bits 4 to 7 of a cell's flags: its diagonal steps NE, SE, SW and NW that
 /// [`crate::Corners::Avoid`] removed (neighbours `NEIGHBOURS[1]`, `[3]`, `[5]`, `[7]`).
 const REMOVED_SHIFT: u32 = 4;
@@ -128,6 +131,8 @@ pub(crate) struct Scaled {
     wo: f64,
     wd: f64,
     e_over_a: f64,
+    /// Each costed cell's factor `e^-a` by bordered index (empty while no cell has one).
+    factor: Vec<f64>,
 }
 
 impl Scaled {
@@ -143,6 +148,7 @@ impl Scaled {
             wo: wo / params.a,
             wd: wd / params.a,
             e_over_a: params.e / params.a,
+            factor: Vec::new(),
         }
     }
 
@@ -239,15 +245,32 @@ impl Scaled {
     }
 
     /// Puts cell `i` (bordered `p`) into the system at log-activity `y`, with its
-    /// target flag and removed diagonals (flags of the neighbours are refreshed later).
-    pub(crate) fn place(&mut self, p: usize, y: f64, target: bool, removed_mask: u8) {
+    /// target flag, removed diagonals and attenuation (flags of the neighbours are
+    /// refreshed later).
+    pub(crate) fn place(
+        &mut self,
+        p: usize,
+        y: f64,
+        target: bool,
+        removed_mask: u8,
+        attenuation: f64,
+    ) {
         let k = (y / STEP).round();
         *self.k[p].get_mut() = k as i32;
         self.values[p].0.get_mut()[0] = (y - k * STEP).exp();
         // Bits 1, 3, 5, 7 of the mask to bits 4 to 7 of the flags.
         let m = u16::from(removed_mask);
         let diagonals = (m >> 1 & 1) | (m >> 3 & 1) << 1 | (m >> 5 & 1) << 2 | (m >> 7 & 1) << 3;
-        *self.flags[p].get_mut() = if target { TARGET } else { 0 } | diagonals << REMOVED_SHIFT;
+        let costed = attenuation != 0.0;
+        if costed {
+            if self.factor.is_empty() {
+                self.factor = vec![1.0; self.values.len()];
+            }
+            self.factor[p] = (-attenuation).exp();
+        }
+        *self.flags[p].get_mut() = if target { TARGET } else { 0 }
+            | if costed { COSTED } else { 0 }
+            | diagonals << REMOVED_SHIFT;
     }
 
     /// The log-activity of bordered cell `p`.
@@ -316,7 +339,7 @@ impl Scaled {
     #[inline(always)]
     pub(crate) fn update<const MASKED: bool>(&self, p: usize, rescaled: &mut Vec<u32>) -> f64 {
         let flags = self.flags(p);
-        if flags & (GENERAL | TARGET) != 0 {
+        if flags & (GENERAL | TARGET | COSTED) != 0 {
             return self.update_general(p, false, rescaled);
         }
         let s = self.stride;
@@ -355,7 +378,7 @@ impl Scaled {
         rescaled: &mut Vec<u32>,
     ) -> f64 {
         let flags = self.flags(p);
-        if flags & (GENERAL | TARGET) != 0 {
+        if flags & (GENERAL | TARGET | COSTED) != 0 {
             return self.update_general(p, true, rescaled);
         }
         let s = self.stride;
@@ -429,8 +452,10 @@ impl Scaled {
         let orth = (term(0) + term(4)) + (term(6) + term(2));
         let diag = (term(7) + term(1)) + (term(5) + term(3));
         let mut sum = self.wo * orth + self.wd * diag;
-        if forward {
-            // As in `update_forward`.
+        // As in `update_forward`, but for a costed cell: predicting across attenuated
+        // cells made the passes oscillate (2,326 pairs where 140 do without, on a 576 x
+        // 576 costmap; decision record 0011).
+        if forward && flags & COSTED == 0 {
             let (mut early, mut early_rise, mut late) = (0.0, 0.0, 0.0);
             for (n, &q) in nb.iter().enumerate() {
                 let t = term(n) * if n % 2 == 0 { self.wo } else { self.wd };
@@ -446,6 +471,9 @@ impl Scaled {
         }
         if flags & TARGET != 0 {
             sum += self.e_over_a * pow2(SPAN.saturating_mul(-top));
+        }
+        if flags & COSTED != 0 {
+            sum *= self.factor[p];
         }
         let change = (sum - rel(p)).abs() / sum;
         if forward {
@@ -563,10 +591,12 @@ pub(crate) struct Linear {
 /// The cells are visited not in `order` itself but by their depth in it
 /// ([`crate::levels`]): the same sweeps to the bit, with the cells of one depth in
 /// memory order, and on `threads` threads.
+#[allow(clippy::too_many_arguments)] // the grid, its inputs and the settle's state
 pub(crate) fn scaled_sweeps(
     params: &ShuntingParams,
     (w, h): (usize, usize),
     signs: &[Sign],
+    attenuation: &[f64],
     removed: Option<&[u8]>,
     order: &[usize],
     log: &mut [f64],
@@ -583,6 +613,7 @@ pub(crate) fn scaled_sweeps(
                 log[i],
                 signs[i] == Sign::Positive,
                 removed.map_or(0, |r| r[i]),
+                attenuation.get(i).copied().unwrap_or(0.0),
             );
             // Neighbours already placed are the ones before p in `order`.
             depth[p] = grid

@@ -442,3 +442,157 @@ fn a_goal_tolerance_ends_at_the_nearest_reachable_free_cell() {
         .unwrap();
     assert_eq!(plan.cells.last(), Some(&Cell::new(1, 1)));
 }
+
+/// A field of pillars at 5 cm, inflated as nav2's costmaps are, read as a costmap and
+/// as a binary map with the same obstacles (lethal and inscribed cells): read as a
+/// costmap, both planners' paths cross cheaper cells and keep farther from the pillars,
+/// and the shunting field's mean cost is within 1.2x of the cost-aware wavefront's.
+#[test]
+fn on_a_costmap_paths_keep_off_the_walls() {
+    use crate::inflation::{Inflation, inflate, path_clearance};
+    use rand::SeedableRng;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+    let grid = GridMap::random(160, 120, 0.004, &mut rng);
+    let inflation = Inflation::default();
+    let msg = OccupancyGrid {
+        info: MapMetaData {
+            resolution: 0.05,
+            width: 160,
+            height: 120,
+            ..Default::default()
+        },
+        data: inflate(&grid, &inflation),
+        ..Default::default()
+    };
+    let costed = MapFrame::from_msg(
+        &msg,
+        &OccupancyRules {
+            costmap: true,
+            ..OccupancyRules::default()
+        },
+    )
+    .unwrap();
+    let binary = MapFrame::from_msg(
+        &msg,
+        &OccupancyRules {
+            occupied: 99,
+            ..OccupancyRules::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(costed.grid, binary.grid);
+    // The free cell (cost 0) nearest (x, y).
+    let free = |x: u16, y: u16| {
+        let d = |c: &Cell| (c.x as i32 - x as i32).pow(2) + (c.y as i32 - y as i32).pow(2);
+        let c = (0..120u16)
+            .flat_map(|y| (0..160u16).map(move |x| Cell::new(x, y)))
+            .filter(|c| msg.data[c.y as usize * 160 + c.x as usize] == 0)
+            .min_by_key(d)
+            .unwrap();
+        costed.pose_of(c)
+    };
+    let p = ShuntingParams::default();
+    let mut means = Vec::new();
+    for (s, g) in [
+        ((2, 2), (157, 117)),
+        ((2, 117), (157, 2)),
+        ((80, 2), (80, 117)),
+    ] {
+        let (start, goal) = (free(s.0, s.1), free(g.0, g.1));
+        let measure = |m: &MapFrame, kind| {
+            let (_, plan) = m.plan(kind, &p, &start, &goal, Time::default()).unwrap();
+            path_clearance(&msg.data, 160, 0.05, 1.0, &plan.cells)
+        };
+        for kind in [PlannerKind::Wavefront, PlannerKind::Shunting] {
+            let (near_c, mean_c) = measure(&costed, kind);
+            let (near_b, mean_b) = measure(&binary, kind);
+            assert!(
+                near_c > inflation.inscribed_radius,
+                "{kind:?} {s:?}: {near_c}"
+            );
+            assert!(near_c >= near_b, "{kind:?} {s:?}: {near_c} < {near_b}");
+            assert!(
+                mean_c < 0.5 * mean_b,
+                "{kind:?} {s:?}: mean cost {mean_c:.2} read as a costmap, {mean_b:.2} as binary"
+            );
+            means.push(mean_c);
+        }
+    }
+    for pair in means.chunks(2) {
+        assert!(
+            pair[1] <= 1.2 * pair[0],
+            "shunting {} against the wavefront's {}",
+            pair[1],
+            pair[0]
+        );
+    }
+}
+
+/// On a costmap, an update (a pillar and its inflation appearing, as costmap_updates
+/// sends it) changes the costs as well as the obstacles, and the warm re-settle from the
+/// kept field plans as a cold settle of the updated costmap does.
+#[test]
+fn a_costmap_update_changes_the_costs_and_resettles_warm() {
+    use crate::inflation::{Inflation, inflate};
+    use rand::SeedableRng;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(22);
+    let mut grid = GridMap::random(80, 60, 0.004, &mut rng);
+    let msg = |grid: &GridMap| OccupancyGrid {
+        info: MapMetaData {
+            resolution: 0.05,
+            width: 80,
+            height: 60,
+            ..Default::default()
+        },
+        data: inflate(grid, &Inflation::default()),
+        ..Default::default()
+    };
+    let rules = OccupancyRules {
+        costmap: true,
+        ..OccupancyRules::default()
+    };
+    let p = ShuntingParams::default();
+    let before = MapFrame::from_msg(&msg(&grid), &rules).unwrap();
+    let goal = before.pose_of(Cell::new(76, 56));
+    let kept = before
+        .settle(PlannerKind::Shunting, &p, &goal, Time::default())
+        .unwrap();
+    grid.blocked[30 * 80 + 40] = true;
+    let whole = msg(&grid);
+    // The rectangle the new pillar's inflation covers, as an update.
+    let (x0, y0, w, h) = (28usize, 18usize, 25usize, 25usize);
+    let data = (y0..y0 + h)
+        .flat_map(|y| (x0..x0 + w).map(move |x| (x, y)))
+        .map(|(x, y)| whole.data[y * 80 + x])
+        .collect();
+    let update = OccupancyGridUpdate {
+        header: whole.header.clone(),
+        x: x0 as i32,
+        y: y0 as i32,
+        width: w as u32,
+        height: h as u32,
+        data,
+    };
+    let after = before.with_update(&update).unwrap();
+    assert_eq!(after, MapFrame::from_msg(&whole, &rules).unwrap());
+    let warm = after
+        .resettle(&kept, &p, &goal, Time::default())
+        .unwrap()
+        .unwrap();
+    let cold = after
+        .settle(PlannerKind::Shunting, &p, &goal, Time::default())
+        .unwrap();
+    let mut planned = 0;
+    for y in (0..60).step_by(4) {
+        for x in (0..80).step_by(4) {
+            let start = after.pose_of(Cell::new(x, y));
+            let (a, b) = (
+                after.follow(&warm, &start, &goal, Time::default()),
+                after.follow(&cold, &start, &goal, Time::default()),
+            );
+            assert_eq!(a, b, "from ({x}, {y})");
+            planned += usize::from(a.is_ok());
+        }
+    }
+    assert!(planned > 150, "{planned}");
+}

@@ -109,10 +109,10 @@ fn the_linear_sweeps_reach_the_log_space_fixed_point_in_every_scale() {
         for corners in [Corners::Cut, Corners::Avoid] {
             let name = &format!("{name}, {corners:?}");
             let (plain, plain_settle) =
-                LogField::settle_with(&p, size, size, &signs, corners, false, 1).unwrap();
+                LogField::settle_with(&p, size, size, &signs, &[], corners, false, 1).unwrap();
             assert!(plain_settle.converged, "{name}: {plain_settle:?}");
             let (fast, settle) =
-                LogField::settle_with(&p, size, size, &signs, corners, true, 1).unwrap();
+                LogField::settle_with(&p, size, size, &signs, &[], corners, true, 1).unwrap();
             assert!(settle.converged, "{name}: {settle:?}");
             // The log-space sweeps find nothing left to do.
             assert_eq!(settle.sweeps, 1, "{name}: {settle:?}");
@@ -162,7 +162,7 @@ fn a_warm_resettle_after_a_map_change_is_the_cold_settle() {
                 let signs = signs_of(after, n + 1);
                 let (cold, cold_settle) =
                     LogField::settle_on(&p, w, h, &signs, corners, 1).unwrap();
-                let (warm, warm_settle) = old.resettle(&p, &signs, corners).unwrap().unwrap();
+                let (warm, warm_settle) = old.resettle(&p, &signs, &[], corners).unwrap().unwrap();
                 assert!(warm_settle.converged, "{label}: {warm_settle:?}");
                 assert_same_field(&cold, &warm, &p, 1e-6, &label);
                 // Where the change is local it does less work than the cold settle
@@ -180,12 +180,12 @@ fn a_warm_resettle_after_a_map_change_is_the_cold_settle() {
     let (small, _) = LogField::settle(&p, 4, 4, &[Sign::Positive; 16]).unwrap();
     assert!(
         small
-            .resettle(&p, &[Sign::Zero; 25], Corners::Cut)
+            .resettle(&p, &[Sign::Zero; 25], &[], Corners::Cut)
             .is_none()
     );
     let mut moved = [Sign::Positive; 16];
     moved[5] = Sign::Zero;
-    assert!(small.resettle(&p, &moved, Corners::Cut).is_none());
+    assert!(small.resettle(&p, &moved, &[], Corners::Cut).is_none());
 }
 
 #[test]
@@ -221,8 +221,17 @@ fn the_field_is_the_same_to_the_bit_on_any_number_of_threads() {
         let signs = signs_of(&map.blocked, n + 1);
         // Below `MIN_PARALLEL_CELLS`: `settle_with` takes the threads it is given.
         let settle = |threads| {
-            LogField::settle_with(&p, map.width, map.height, &signs, corners, true, threads)
-                .unwrap()
+            LogField::settle_with(
+                &p,
+                map.width,
+                map.height,
+                &signs,
+                &[],
+                corners,
+                true,
+                threads,
+            )
+            .unwrap()
         };
         let (one, one_settle) = settle(1);
         assert!(one_settle.converged, "{name}: {one_settle:?}");
@@ -314,11 +323,141 @@ fn thin_and_empty_grids_settle_as_in_log_space() {
         (3, 2, vec![N, P, N, H, Z, N]),
     ];
     for (w, h, signs) in cases {
-        let (plain, _) = LogField::settle_with(&p, w, h, &signs, Corners::Cut, false, 1).unwrap();
+        let (plain, _) =
+            LogField::settle_with(&p, w, h, &signs, &[], Corners::Cut, false, 1).unwrap();
         let (fast, settle) =
-            LogField::settle_with(&p, w, h, &signs, Corners::Cut, true, 1).unwrap();
+            LogField::settle_with(&p, w, h, &signs, &[], Corners::Cut, true, 1).unwrap();
         assert!(settle.converged, "{w}x{h} {signs:?}: {settle:?}");
         // Obstacles next to the target settle up to about 2e-9 apart here.
         assert_same_field(&plain, &fast, &p, 1e-6, &format!("{w}x{h} {signs:?}"));
     }
+}
+
+/// Attenuations like an inflated costmap's: each free cell within 4 cells of an
+/// obstacle attenuated by up to 6 (falling off with the distance), the rest 0.
+fn inflation(signs: &[Sign], size: usize) -> Vec<f64> {
+    let blocked: Vec<bool> = signs.iter().map(|s| *s == Sign::Negative).collect();
+    (0..size * size)
+        .map(|i| {
+            if blocked[i] || signs[i] == Sign::Positive {
+                return 0.0;
+            }
+            let (x, y) = ((i % size) as i64, (i / size) as i64);
+            let mut near = f64::INFINITY;
+            for dy in -4i64..=4 {
+                for dx in -4i64..=4 {
+                    let (u, v) = (x + dx, y + dy);
+                    if u >= 0
+                        && v >= 0
+                        && u < size as i64
+                        && v < size as i64
+                        && blocked[(v * size as i64 + u) as usize]
+                    {
+                        near = near.min(((dx * dx + dy * dy) as f64).sqrt());
+                    }
+                }
+            }
+            if near.is_finite() {
+                6.0 * (-(near - 1.0)).exp()
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// The costed field: no attenuation is the plain field to the bit; with one, the
+/// accelerated settle (costed cells through the linear sweeps' general update) reaches
+/// the plain log-space sweeps' fixed point with the same moves, on any number of
+/// threads to the bit, and each free cell satisfies its equation with the attenuation.
+#[test]
+fn an_attenuated_field_is_settled_to_its_own_fixed_point() {
+    let p = ShuntingParams::default();
+    let size = 96u16;
+    let n = size as usize;
+    let signs = random_signs(size, 5);
+    let zeros = vec![0.0; n * n];
+    for corners in [Corners::Cut, Corners::Avoid] {
+        let (plain, _) = LogField::settle_on(&p, size, size, &signs, corners, 1).unwrap();
+        let (zero, _) =
+            LogField::settle_costed(&p, size, size, &signs, &zeros, corners, 1).unwrap();
+        assert_eq!(plain.log, zero.log, "{corners:?}");
+        assert_eq!(plain.negative, zero.negative);
+    }
+    let att = inflation(&signs, n);
+    assert!(att.iter().filter(|&&a| a > 0.0).count() > n * n / 4);
+    let corners = Corners::Avoid;
+    let (slow, s) = LogField::settle_with(&p, size, size, &signs, &att, corners, false, 1).unwrap();
+    assert!(s.converged, "{s:?}");
+    let (fast, f) = LogField::settle_with(&p, size, size, &signs, &att, corners, true, 1).unwrap();
+    assert!(f.converged, "{f:?}");
+    assert!(f.linear_sweeps > 0 && f.sweeps <= 2, "{f:?}");
+    assert_same_field(&slow, &fast, &p, 1e-9, "attenuated");
+    let (two, _) = LogField::settle_with(&p, size, size, &signs, &att, corners, true, 2).unwrap();
+    assert_eq!(two.log, fast.log);
+    // The equations: y_i = ln(sum_j w_ij x_j) - ln A - a_i at every reached free cell.
+    let rule = LogRule::new(&p, n, n, &att);
+    let mut worst = 0.0f64;
+    for i in 0..n * n {
+        if signs[i] != Sign::Zero || !fast.log[i].is_finite() {
+            continue;
+        }
+        let terms: Vec<f64> = rule
+            .links(i, fast.removed.as_deref())
+            .map(|(_, j, lw)| fast.log[j] + lw)
+            .filter(|t| t.is_finite())
+            .collect();
+        let top = terms.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let sum = top + terms.iter().map(|t| (t - top).exp()).sum::<f64>().ln();
+        worst = worst.max((fast.log[i] - (sum - p.a.ln() - att[i])).abs());
+    }
+    assert!(worst < 1e-6, "worst residual {worst}");
+    // Attenuation keeps the pull off the costly cells: the field is weaker there than
+    // the plain one, relative to the goal, and no weaker anywhere.
+    let (plain, _) = LogField::settle_on(&p, size, size, &signs, corners, 1).unwrap();
+    for i in 0..n * n {
+        if fast.log[i].is_finite() {
+            assert!(fast.log[i] <= plain.log[i] + 1e-9, "cell {i}");
+        }
+    }
+}
+
+/// A warm re-settle after the costs change (an obstacle and its inflation appear) is
+/// the cold settle of the new costs, with the same moves.
+#[test]
+fn a_warm_resettle_after_a_cost_change_is_the_cold_settle() {
+    let p = ShuntingParams::default();
+    let size = 64u16;
+    let n = size as usize;
+    let before = random_signs(size, 8);
+    let mut after = before.clone();
+    for y in 30..34 {
+        for x in 20..26 {
+            if after[y * n + x] == Sign::Zero {
+                after[y * n + x] = Sign::Negative;
+            }
+        }
+    }
+    let corners = Corners::Avoid;
+    let (old, _) =
+        LogField::settle_costed(&p, size, size, &before, &inflation(&before, n), corners, 1)
+            .unwrap();
+    let att = inflation(&after, n);
+    let (cold, _) = LogField::settle_costed(&p, size, size, &after, &att, corners, 1).unwrap();
+    let (warm, s) = old.resettle(&p, &after, &att, corners).unwrap().unwrap();
+    assert!(s.converged, "{s:?}");
+    assert_same_field(&cold, &warm, &p, 1e-9, "costs changed");
+    // Costs alone (the same obstacles) change it too.
+    let halved: Vec<f64> = att.iter().map(|a| a / 2.0).collect();
+    let (cold, _) = LogField::settle_costed(&p, size, size, &after, &halved, corners, 1).unwrap();
+    let (warm, _) = old.resettle(&p, &after, &halved, corners).unwrap().unwrap();
+    assert_same_field(&cold, &warm, &p, 1e-9, "costs halved");
+    assert!(matches!(
+        LogField::settle_costed(&p, size, size, &after, &[-1.0; 4096], corners, 1),
+        Err(ParamError::Attenuation { index: 0, .. })
+    ));
+    assert!(matches!(
+        LogField::settle_costed(&p, size, size, &after, &[0.0; 3], corners, 1),
+        Err(ParamError::Attenuation { index: 3, .. })
+    ));
 }

@@ -13,8 +13,9 @@ const FINDING_PAIRS: u32 = 2;
 const REGION_PAIRS: u32 = 24;
 
 impl LogField {
-    /// Settles Eq. 1 for new `signs` (a changed map: obstacles appeared, vanished or
-    /// moved) starting from this field instead of from the single-path bound: the
+    /// Settles Eq. 1 for new `signs` and `attenuation` (a changed map: obstacles
+    /// appeared, vanished or moved, costs changed; [`LogField::settle_costed`], empty
+    /// for none) starting from this field instead of from the single-path bound: the
     /// same fixed point within the settle's tolerance (the iteration is a contraction
     /// from any start), updating only the cells the change reaches. `None` when the
     /// grid's size or the targets differ: from another goal's field nearly every cell
@@ -24,15 +25,20 @@ impl LogField {
         &self,
         params: &ShuntingParams,
         signs: &[Sign],
+        attenuation: &[f64],
         corners: Corners,
     ) -> Option<Result<(LogField, LogSettle), ParamError>> {
         if signs.len() != self.log.len() {
             return None;
         }
-        if let Err(e) = params.validate() {
+        if let Err(e) = params
+            .validate()
+            .and_then(|()| check_attenuation(attenuation, signs.len()))
+        {
             return Some(Err(e));
         }
-        self.resettle_locally(params, signs, corners).map(Ok)
+        self.resettle_locally(params, signs, attenuation, corners)
+            .map(Ok)
     }
 
     /// [`Self::resettle`] touching only the cells the change can reach
@@ -46,6 +52,7 @@ impl LogField {
         &self,
         params: &ShuntingParams,
         signs: &[Sign],
+        attenuation: &[f64],
         corners: Corners,
     ) -> Option<(LogField, LogSettle)> {
         let (w, h) = (self.width as usize, self.height as usize);
@@ -56,7 +63,8 @@ impl LogField {
         }
         let removed = corners::removed_steps(corners, w, h, |i| !signs[i].conducts());
         let mask = |r: &Option<Vec<u8>>, i: usize| r.as_ref().map_or(0, |m| m[i]);
-        let rule = LogRule::new(params, w, h);
+        let rule = LogRule::new(params, w, h, attenuation);
+        let old = LogRule::new(params, w, h, &self.attenuation);
         // The cells beside cell i (every one of the eight: a removed diagonal's cell
         // only takes an update too many).
         let neighbours = |i: usize| {
@@ -94,6 +102,7 @@ impl LogField {
             .filter(|&i| {
                 log[i].to_bits() != self.log[i].to_bits()
                     || signs[i] != self.signs[i]
+                    || rule.attenuation(i) != old.attenuation(i)
                     || mask(&removed, i) != mask(&self.removed, i)
             })
             .collect();
@@ -103,7 +112,13 @@ impl LogField {
         for i in 0..n {
             if signs[i].conducts() && log[i].is_finite() {
                 let p = grid.at(i, w);
-                grid.place(p, log[i], signs[i] == Sign::Positive, mask(&removed, i));
+                grid.place(
+                    p,
+                    log[i],
+                    signs[i] == Sign::Positive,
+                    mask(&removed, i),
+                    rule.attenuation(i),
+                );
             }
         }
         for i in 0..n {
@@ -257,6 +272,7 @@ impl LogField {
                 negative,
                 removed,
                 signs: signs.to_vec(),
+                attenuation: attenuation.to_vec(),
             },
             LogSettle {
                 linear_sweeps: linear.pairs,

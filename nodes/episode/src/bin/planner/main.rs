@@ -8,6 +8,11 @@
 //!   for the goal), and for N more starts on the field kept for the same goal (what the
 //!   planner node does when only the start moved); with `--changed-map`, also a replan
 //!   after a 10 x 10 block appears on each path (warm for the shunting field).
+//! - `planner clearance --map F.map --scen F.scen [--scale K] [--json OUT]`: the map
+//!   inflated as nav2's costmaps are, each scenario planned on it read as costs and as
+//!   obstacles only: how far the paths keep from the walls ([`clearance`]).
+
+mod clearance;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -107,6 +112,9 @@ enum Command {
         #[arg(long, default_value_t = 0)]
         threads: u16,
     },
+    /// Plan every scenario on the map inflated as nav2's costmaps are, read as costs and
+    /// as obstacles only: clearance and cost along each path.
+    Clearance(clearance::Args),
 }
 
 #[derive(Serialize)]
@@ -176,6 +184,7 @@ fn corners_of(cut_corners: bool) -> Corners {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
+        Command::Clearance(args) => clearance::run(args)?,
         Command::Generate {
             kind,
             size,
@@ -324,13 +333,16 @@ fn main() -> Result<()> {
                         blocked.blocked[c.y as usize * grid.width as usize + c.x as usize] = false;
                     }
                     let t = Instant::now();
-                    let (field, warm) = match field.resettle(&blocked, s.goal, &params, corners) {
-                        Some(f) => (f?, true),
-                        None => (
-                            GoalField::settle(kind, &blocked, s.goal, &params, corners, threads)?,
-                            false,
-                        ),
-                    };
+                    let (field, warm) =
+                        match field.resettle(&blocked, &[], s.goal, &params, corners) {
+                            Some(f) => (f?, true),
+                            None => (
+                                GoalField::settle(
+                                    kind, &blocked, s.goal, &params, corners, threads,
+                                )?,
+                                false,
+                            ),
+                        };
                     let q = field.follow(s.start, s.goal, blocked.blocked.len());
                     Some(Changed {
                         seconds: t.elapsed().as_secs_f64(),
