@@ -282,8 +282,6 @@ pub mod visualization_msgs {
     }
 }
 
-/// nav2's planner interface (Jazzy): the `nav2_msgs/action/ComputePathToPose` action,
-/// defined in `msgs/std/nav2_msgs/action/ComputePathToPose.action`.
 pub mod lifecycle_msgs;
 
 /// `bond` (bond_core): the heartbeats by which nav2's lifecycle_manager watches its
@@ -312,6 +310,8 @@ pub mod bond {
     pub const SERVER_HEARTBEAT_TIMEOUT: f32 = 4.0;
 }
 
+/// nav2's planner interface (Jazzy): the `nav2_msgs/action/ComputePathToPose` and
+/// `ComputePathThroughPoses` actions, defined in `msgs/std/nav2_msgs/action/`.
 pub mod nav2_msgs {
     use serde::{Deserialize, Serialize};
 
@@ -365,6 +365,59 @@ pub mod nav2_msgs {
     pub const COMPUTE_PATH_TO_POSE_ACTION: &str =
         include_str!("../std/nav2_msgs/action/ComputePathToPose.action");
 
+    /// The waypoints action's type name.
+    pub const COMPUTE_PATH_THROUGH_POSES: (&str, &str) = ("nav2_msgs", "ComputePathThroughPoses");
+    /// nav2's planner server's name for it, relative.
+    pub const COMPUTE_PATH_THROUGH_POSES_NAME: &str = "compute_path_through_poses";
+
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct ComputePathThroughPosesGoal {
+        pub goals: Vec<PoseStamped>,
+        pub start: PoseStamped,
+        pub planner_id: String,
+        /// If false, plan from the robot's current pose instead of `start`.
+        pub use_start: bool,
+    }
+
+    /// The fields of [`ComputePathToPoseResult`], under codes of their own (300 up).
+    #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+    pub struct ComputePathThroughPosesResult {
+        pub path: Path,
+        pub planning_time: Duration,
+        pub error_code: u16,
+        pub error_msg: String,
+    }
+
+    impl ComputePathThroughPosesResult {
+        pub const NONE: u16 = 0;
+        pub const UNKNOWN: u16 = 300;
+        pub const INVALID_PLANNER: u16 = 301;
+        pub const TF_ERROR: u16 = 302;
+        pub const START_OUTSIDE_MAP: u16 = 303;
+        pub const GOAL_OUTSIDE_MAP: u16 = 304;
+        pub const START_OCCUPIED: u16 = 305;
+        pub const GOAL_OCCUPIED: u16 = 306;
+        pub const TIMEOUT: u16 = 307;
+        pub const NO_VALID_PATH: u16 = 308;
+        pub const NO_VIAPOINTS_GIVEN: u16 = 309;
+
+        /// This action's code for `ComputePathToPose`'s `code`: the same error 100 up
+        /// (nav2 lists them in the same order).
+        pub fn code_of(code: u16) -> u16 {
+            match code {
+                ComputePathToPoseResult::NONE => Self::NONE,
+                c => c + 100,
+            }
+        }
+    }
+
+    /// No fields, as [`ComputePathToPoseFeedback`].
+    pub type ComputePathThroughPosesFeedback = ComputePathToPoseFeedback;
+
+    /// The waypoints action's definition text.
+    pub const COMPUTE_PATH_THROUGH_POSES_ACTION: &str =
+        include_str!("../std/nav2_msgs/action/ComputePathThroughPoses.action");
+
     #[cfg(test)]
     mod tests {
         use super::*;
@@ -414,6 +467,43 @@ pub mod nav2_msgs {
             ];
             let ours: Vec<(String, u16)> = ours.iter().map(|&(n, v)| (n.to_string(), v)).collect();
             assert_eq!(codes, ours);
+        }
+
+        #[test]
+        fn the_waypoints_mirror_has_its_fields_and_codes() {
+            let parts: Vec<&str> = COMPUTE_PATH_THROUGH_POSES_ACTION.split("---").collect();
+            assert_eq!(parts.len(), 3);
+            assert_eq!(fields(parts[0]), keys::<ComputePathThroughPosesGoal>());
+            assert_eq!(fields(parts[1]), keys::<ComputePathThroughPosesResult>());
+            let codes: Vec<(String, u16)> = parts[1]
+                .lines()
+                .filter_map(|l| l.strip_prefix("uint16 "))
+                .filter_map(|l| l.split_once('='))
+                .map(|(n, v)| (n.to_string(), v.trim().parse().unwrap()))
+                .collect();
+            type T = ComputePathThroughPosesResult;
+            type P = ComputePathToPoseResult;
+            // Each ComputePathToPose code maps to the code of the same name.
+            for (name, to_pose) in [
+                ("NONE", P::NONE),
+                ("UNKNOWN", P::UNKNOWN),
+                ("INVALID_PLANNER", P::INVALID_PLANNER),
+                ("TF_ERROR", P::TF_ERROR),
+                ("START_OUTSIDE_MAP", P::START_OUTSIDE_MAP),
+                ("GOAL_OUTSIDE_MAP", P::GOAL_OUTSIDE_MAP),
+                ("START_OCCUPIED", P::START_OCCUPIED),
+                ("GOAL_OCCUPIED", P::GOAL_OCCUPIED),
+                ("TIMEOUT", P::TIMEOUT),
+                ("NO_VALID_PATH", P::NO_VALID_PATH),
+            ] {
+                let listed = codes.iter().find(|(n, _)| n == name).unwrap().1;
+                assert_eq!(T::code_of(to_pose), listed, "{name}");
+            }
+            assert_eq!(
+                codes.last(),
+                Some(&("NO_VIAPOINTS_GIVEN".to_string(), T::NO_VIAPOINTS_GIVEN))
+            );
+            assert_eq!(codes.len(), 11);
         }
     }
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds msgs/rc_msgs with ROS 2's own rosidl toolchain, from the PyPI wheels in a venv, the
 # way a colcon workspace builds it (CMake: configure, build, install), so that rclpy can use
-# the suite's own types; a minimal nav2_msgs (only ComputePathToPose, from
+# the suite's own types; a minimal nav2_msgs (the planner's two actions, from
 # msgs/std/nav2_msgs), for rclpy's ActionClient; a minimal map_msgs (only
 # OccupancyGridUpdate); bond_core's bond; and a minimal tf2_msgs (only TFMessage).
 # tests/run.sh calls it; the rclpy tests read the result.
@@ -79,9 +79,9 @@ interfaces() {
     package "$name" "$src"
 }
 
-# nav2's ComputePathToPose, for rclpy's ActionClient.
-interfaces nav2_msgs 1.3.0 Apache-2.0 "nav2's ComputePathToPose action alone, for the suite's rclpy tests." \
-    "builtin_interfaces geometry_msgs nav_msgs action_msgs" action/ComputePathToPose.action
+# nav2's planner actions, for rclpy's ActionClient.
+interfaces nav2_msgs 1.3.0 Apache-2.0 "nav2's ComputePathToPose and ComputePathThroughPoses actions, for the suite's rclpy tests." \
+    "builtin_interfaces geometry_msgs nav_msgs action_msgs" action/ComputePathToPose.action action/ComputePathThroughPoses.action
 # What nav2's costmaps publish on costmap_updates (the suite's map_updates).
 interfaces map_msgs 2.4.1 BSD-3-Clause "map_msgs' OccupancyGridUpdate alone, for the suite's rclpy clients." \
     std_msgs msg/OccupancyGridUpdate.msg

@@ -43,6 +43,8 @@ def value_json(v):
         ParameterType.PARAMETER_INTEGER: ("integer", v.integer_value),
         ParameterType.PARAMETER_DOUBLE: ("double", v.double_value),
         ParameterType.PARAMETER_STRING: ("string", v.string_value),
+        ParameterType.PARAMETER_STRING_ARRAY: ("string_array", list(v.string_array_value)),
+        ParameterType.PARAMETER_DOUBLE_ARRAY: ("double_array", list(v.double_array_value)),
     }
     return list(kinds.get(v.type, ("other", v.type)))
 

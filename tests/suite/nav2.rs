@@ -426,3 +426,142 @@ fn an_inflated_costmap_on_nav2s_topic_keeps_both_planners_off_the_pillars() {
         assert!(mean < mean_b, "{kind:?}: mean cost {mean} against {mean_b}");
     }
 }
+
+/// A 40 x 30 map at 0.25 m, a wall across it at row 15 but for its last four columns.
+fn walled_room() -> OccupancyGrid {
+    let (w, h) = (40usize, 30usize);
+    let mut data = vec![0i8; w * h];
+    for x in 0..w - 4 {
+        data[15 * w + x] = 100;
+    }
+    OccupancyGrid {
+        info: MapMetaData {
+            resolution: 0.25,
+            width: w as u32,
+            height: h as u32,
+            ..Default::default()
+        },
+        data,
+        ..Default::default()
+    }
+}
+
+/// nav2's navigator beyond one goal, from rclpy: ComputePathThroughPoses over three
+/// waypoints is the in-process legs joined as nav2 joins them (each leg from the end of
+/// the last, the meeting pose once), and asked again every leg is the kept field; no
+/// waypoints is NO_VIAPOINTS_GIVEN; a goal given in `odom` is brought into the map by
+/// TF, and one in a frame TF does not know is refused with TF_ERROR and the reason; and
+/// a goal on a 1024 x 1024 map cancelled while its field settles is answered and ends
+/// cancelled before the settle could have (the answer's time is printed).
+#[test]
+fn waypoints_frames_and_a_cancel_during_a_large_settle_are_answered_as_nav2s_are() {
+    let mut p = Procs::new("nav2-waypoints", 154);
+    let ns = format!("{NS}_waypoints");
+    let mut planner = p.command("planner_node");
+    planner.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
+    p.spawn("planner", planner);
+    let m = walled_room();
+    let frame = MapFrame::from_msg(&m, &OccupancyRules::default()).unwrap();
+    let xy = |x: f64, y: f64| Pose {
+        position: Point { x, y, z: 0.0 },
+        ..Default::default()
+    };
+    let (start, waypoints) = ([0.6, 0.6], [[8.6, 1.4], [9.4, 6.6], [1.1, 6.9]]);
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let large =
+        json!({ "width": 1024, "height": 1024, "resolution": 0.05, "data": vec![0; 1024 * 1024] });
+    let request = json!({
+        "map": { "width": 40, "height": 30, "resolution": 0.25, "data": m.data },
+        "start": start, "waypoints": waypoints,
+        "odom": [1.0, 0.5, quarter], "odom_goal": [2.0, 1.0],
+        "large": large, "large_start": [0.025, 0.025], "large_goal": [51.175, 51.175],
+        "settling_wait": 1.0,
+    });
+    let r = report(&mut p, "rclpy_nav2_waypoints.py", &ns, request);
+    assert_eq!(r["errors"], json!([]), "{r}");
+    // The legs in process, joined.
+    let params = ShuntingParams::default();
+    let plan = |from: Pose, to: Pose| {
+        frame
+            .plan(
+                PlannerKind::Shunting,
+                &params,
+                &from,
+                &to,
+                Default::default(),
+            )
+            .unwrap()
+            .1
+            .path
+    };
+    let mut joined: Vec<Value> = Vec::new();
+    let mut from = xy(start[0], start[1]);
+    for (i, w) in waypoints.iter().enumerate() {
+        let leg = plan(from, xy(w[0], w[1]));
+        for q in leg.poses.iter().skip(usize::from(i > 0)) {
+            joined.push(json!([q.pose.position.x, q.pose.position.y]));
+        }
+        from = leg.poses.last().unwrap().pose;
+    }
+    let routes = r["routes"].as_array().unwrap();
+    assert_eq!(routes.len(), 2);
+    for route in routes {
+        assert_eq!(
+            (&route["error_code"], &route["error_msg"]),
+            (&json!(0), &json!(""))
+        );
+        assert_eq!(route["path"], json!(joined));
+    }
+    let log = p.log("planner");
+    let legs = |how: &str| {
+        log.lines()
+            .filter(|l| l.contains("compute_path_through_poses: leg ") && l.contains(how))
+            .count()
+    };
+    assert_eq!(
+        (legs("(cold:"), legs("(same map and goal:")),
+        (3, 3),
+        "{log}"
+    );
+    assert_eq!(
+        r["no_waypoints"],
+        json!({ "error_code": 309, "error_msg": "no viapoints given" })
+    );
+    // (2, 1) in odom, turned a quarter and moved by (1, 0.5): (0, 2.5) in the map.
+    let odom = &r["odom_goal"];
+    assert_eq!(odom["error_code"], 0, "{odom}");
+    let mut goal = xy(0.0, 2.5);
+    goal.orientation.z = (quarter / 2.0).sin();
+    goal.orientation.w = (quarter / 2.0).cos();
+    let want: Vec<Value> = plan(xy(start[0], start[1]), goal)
+        .poses
+        .iter()
+        .map(|q| json!([q.pose.position.x, q.pose.position.y]))
+        .collect();
+    assert_eq!(odom["path"], json!(want));
+    let unknown = &r["unknown_frame"];
+    assert_eq!(unknown["error_code"], 202, "{unknown}");
+    let why = unknown["error_msg"].as_str().unwrap();
+    assert!(why.starts_with("the goal in frame \"nowhere\": "), "{why}");
+    // The cancel.
+    let cancel = &r["cancel"];
+    assert_eq!(
+        (&cancel["accepted"], &cancel["canceled"]),
+        (&json!(true), &json!(true)),
+        "{cancel}"
+    );
+    let log = p.log("planner");
+    assert!(
+        log.contains("settling: GridBased's shunting field on the 1024 x 1024 map"),
+        "{log}"
+    );
+    assert!(log.contains("compute_path_to_pose: cancelled"), "{log}");
+    assert!(
+        !log.contains("compute_path_to_pose: plan: 1"),
+        "the settle ended first: {log}"
+    );
+    println!(
+        "cancel answered in {:.1} ms",
+        cancel["latency_s"].as_f64().unwrap() * 1e3
+    );
+}

@@ -42,6 +42,9 @@ fn as_rclpy(v: &Value) -> Value {
         Value::Number(n) if n.is_f64() => serde_json::json!(["double", n]),
         Value::Number(n) => serde_json::json!(["integer", n]),
         Value::String(s) => serde_json::json!(["string", s]),
+        Value::Array(items) if items.iter().all(Value::is_string) => {
+            serde_json::json!(["string_array", items])
+        }
         other => panic!("no parameter is {other}"),
     }
 }
@@ -173,6 +176,7 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
             Value::Bool(_) => 1,
             Value::Number(n) if n.is_f64() => 3,
             Value::Number(_) => 2,
+            Value::Array(_) => 9,
             _ => 4,
         };
         assert_eq!(params["descriptors"][name]["type"], type_code, "{name}");

@@ -247,6 +247,42 @@ impl TfBuffer {
         Ok(compose(&inverse(&target_in_common), &in_common))
     }
 
+    /// `pose`, given in frame `source`, in `target` at `now_ns` (a goal in another frame
+    /// than the map's); itself where the two frames are one.
+    pub fn pose_in(
+        &self,
+        target: &str,
+        source: &str,
+        pose: &Pose,
+        now_ns: i64,
+        tolerance_ns: i64,
+    ) -> Result<Pose, TfError> {
+        if target == source {
+            return Ok(*pose);
+        }
+        let t = self.lookup(target, source, now_ns, tolerance_ns)?;
+        let p = pose.position;
+        let moved = compose(
+            &t,
+            &Transform {
+                translation: Vector3 {
+                    x: p.x,
+                    y: p.y,
+                    z: p.z,
+                },
+                rotation: pose.orientation,
+            },
+        );
+        Ok(Pose {
+            position: Point {
+                x: moved.translation.x,
+                y: moved.translation.y,
+                z: moved.translation.z,
+            },
+            orientation: moved.rotation,
+        })
+    }
+
     /// The pose of `frame`'s origin in `target` at `now_ns` (the robot's pose: `map`,
     /// `base_link`).
     pub fn pose(
@@ -311,6 +347,38 @@ mod tests {
         let there = compose(&tf.lookup("map", "base_link", 10, 0).unwrap(), &back);
         assert!(close(there.translation.x, 0.0) && close(there.translation.y, 0.0));
         assert!(close(there.rotation.w.abs(), 1.0));
+    }
+
+    #[test]
+    fn a_pose_in_another_frame_is_brought_into_the_map() {
+        let mut tf = TfBuffer::default();
+        tf.insert(
+            "map",
+            "odom",
+            yawed(1.0, 0.0, std::f64::consts::FRAC_PI_2),
+            0,
+            true,
+        );
+        // 2 m along odom's x is 2 m along map's y, from odom's origin at (1, 0).
+        let goal = Pose {
+            position: Point {
+                x: 2.0,
+                y: 0.0,
+                z: 0.0,
+            },
+            ..Default::default()
+        };
+        let p = tf.pose_in("map", "odom", &goal, 0, 0).unwrap();
+        assert!(
+            close(p.position.x, 1.0) && close(p.position.y, 2.0),
+            "{p:?}"
+        );
+        assert!(close(p.orientation.z, std::f64::consts::FRAC_1_SQRT_2));
+        assert_eq!(tf.pose_in("map", "map", &goal, 0, 0), Ok(goal));
+        assert!(matches!(
+            tf.pose_in("map", "elsewhere", &goal, 0, 0),
+            Err(TfError::Unconnected { .. })
+        ));
     }
 
     #[test]

@@ -568,6 +568,27 @@ fn parameter_value(v: &Value) -> ParameterValue {
         Value::Number(n) => ParameterValue::Integer(n.as_i64().unwrap_or(i64::MAX)),
         Value::String(s) => ParameterValue::String(s.clone()),
         Value::Null => ParameterValue::String(String::new()),
+        // A list as ROS 2's array of its items' type (nav2's planner_plugins is a string
+        // array); an empty one as strings; a list of mixed items as its JSON text.
+        Value::Array(items) => {
+            let all = |f: fn(&Value) -> bool| items.iter().all(f);
+            if all(Value::is_string) {
+                ParameterValue::StringArray(
+                    items
+                        .iter()
+                        .filter_map(|i| i.as_str().map(String::from))
+                        .collect(),
+                )
+            } else if all(Value::is_boolean) {
+                ParameterValue::BooleanArray(items.iter().filter_map(Value::as_bool).collect())
+            } else if all(|i| i.is_i64()) {
+                ParameterValue::IntegerArray(items.iter().filter_map(Value::as_i64).collect())
+            } else if all(Value::is_number) {
+                ParameterValue::DoubleArray(items.iter().filter_map(Value::as_f64).collect())
+            } else {
+                ParameterValue::String(v.to_string())
+            }
+        }
         other => ParameterValue::String(other.to_string()),
     }
 }

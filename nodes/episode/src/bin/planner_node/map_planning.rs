@@ -1,7 +1,7 @@
 //! The planner node's general-grid side: plans on a ROS map (and its updates on
 //! `map_updates`) for `goal_pose` (answered on `plan`) and for nav2's
-//! `ComputePathToPose` action, and publishes each field it
-//! settles on `planner/map_landscape`.
+//! `ComputePathToPose` and `ComputePathThroughPoses` actions, and publishes each field
+//! it settles on `planner/map_landscape`.
 //! It runs as its own task, so that the RC task's lockstep answers never wait for a
 //! plan on a large map; the planning itself runs on a blocking thread. Its log lines go
 //! to the node's task, which owns the node, and from there to the terminal and
@@ -22,14 +22,16 @@ use rc_msgs::standard::geometry_msgs::{Pose, PoseStamped};
 use rc_msgs::standard::map_msgs::OccupancyGridUpdate;
 use rc_msgs::standard::nav_msgs::{OccupancyGrid, Path};
 use rc_msgs::standard::nav2_msgs::{
-    COMPUTE_PATH_TO_POSE, COMPUTE_PATH_TO_POSE_NAME, ComputePathToPoseFeedback as Feedback,
+    COMPUTE_PATH_THROUGH_POSES, COMPUTE_PATH_THROUGH_POSES_NAME, COMPUTE_PATH_TO_POSE,
+    COMPUTE_PATH_TO_POSE_NAME, ComputePathThroughPosesGoal as WaypointsGoal,
+    ComputePathThroughPosesResult as WaypointsOutcome, ComputePathToPoseFeedback as Feedback,
     ComputePathToPoseGoal as Goal, ComputePathToPoseResult as Outcome,
 };
 use rc_msgs::standard::tf2_msgs::{TF, TF_STATIC, TFMessage};
 use rc_ros::action::{Server, Wire};
 use rc_ros::error::received;
 use rc_ros::node::{SuiteNode, now};
-use rc_ros::ros2_client::action::GoalEndStatus;
+use rc_ros::ros2_client::action::{ExecutingGoalHandle, GoalEndStatus, GoalId, NewGoalHandle};
 use rc_ros::ros2_client::ros2::LogLevel;
 use rc_ros::ros2_client::{Publisher, Subscription};
 use tokio::sync::mpsc::UnboundedSender;
@@ -53,7 +55,8 @@ struct State {
     settings: PlannerSettings,
     plans: Publisher<Path>,
     landscapes: Publisher<OccupancyGrid>,
-    action: Server<Goal, Outcome, Feedback>,
+    action: Arc<Server<Goal, Outcome, Feedback>>,
+    waypoints: Arc<Server<WaypointsGoal, WaypointsOutcome, Feedback>>,
     /// The map as taken, unknown cells crossed.
     map: Option<Arc<MapFrame>>,
     /// The same map with unknown cells blocked, for plugins that do not allow them;
@@ -61,12 +64,12 @@ struct State {
     strict_map: Option<Arc<MapFrame>>,
     /// Counts the maps taken: a kept field belongs to one of them.
     map_version: u64,
-    /// The last field settled, the map version it was settled on, and whether unknown
-    /// cells were crossed. A request for a goal in the same cell, with the same planner
-    /// and reading of the map, follows it again on the same map (the field depends on
-    /// the map and the goal, not on the start), and starts the settle from it on a
-    /// changed one.
-    kept: Option<(u64, bool, Arc<SettledGoal>)>,
+    /// The fields settled last, newest first ([`KEPT_FIELDS`], [`KEPT_CELLS`]). A
+    /// request for a goal in the same cell, with the same planner and reading of the
+    /// map, follows its field again on the same map (the field depends on the map and
+    /// the goal, not on the start), and starts the settle from it on a changed one: so
+    /// each leg of a route through waypoints asked again is warm or kept.
+    kept: Vec<Kept>,
     start: Option<Pose>,
     /// The robot's transforms.
     tf: TfBuffer,
@@ -166,11 +169,19 @@ impl MapPlanning {
                 settings,
                 plans: node.publisher(Topic::Plan)?,
                 landscapes: node.publisher(Topic::MapLandscape)?,
-                action: node.action_server(COMPUTE_PATH_TO_POSE_NAME, COMPUTE_PATH_TO_POSE)?,
+                action: Arc::new(
+                    node.action_server(COMPUTE_PATH_TO_POSE_NAME, COMPUTE_PATH_TO_POSE)?,
+                ),
+                waypoints: Arc::new(
+                    node.action_server(
+                        COMPUTE_PATH_THROUGH_POSES_NAME,
+                        COMPUTE_PATH_THROUGH_POSES,
+                    )?,
+                ),
                 map: None,
                 strict_map: None,
                 map_version: 0,
-                kept: None,
+                kept: Vec::new(),
                 start: None,
                 tf: TfBuffer::default(),
                 active,
@@ -231,6 +242,17 @@ impl MapPlanning {
                     Ok(h) => state.on_action_goal(h).await,
                     Err(e) => state.warn(format!("{COMPUTE_PATH_TO_POSE_NAME}: {e:?}")),
                 },
+                handle = state.waypoints.receive_new_goal() => match handle {
+                    Ok(h) => state.on_waypoints_goal(h).await,
+                    Err(e) => state.warn(format!("{COMPUTE_PATH_THROUGH_POSES_NAME}: {e:?}")),
+                },
+                // Cancel requests between plans: nothing is running to cancel.
+                c = state.action.receive_cancel_request() => {
+                    refuse_cancel(&state.action, c, &state.log).await;
+                }
+                c = state.waypoints.receive_cancel_request() => {
+                    refuse_cancel(&state.waypoints, c, &state.log).await;
+                }
             }
         }
     }
@@ -358,17 +380,22 @@ impl State {
                 .await
                 .map_err(failed)?
                 .map_err(refused)?;
-        let same_goal = self.kept.as_ref().filter(|(_, unknown, settled)| {
-            settled.kind == kind
-                && *unknown == plugin.allow_unknown
-                && map.cell_of(&goal) == Some(settled.goal)
+        let cell = map.cell_of(&goal);
+        let same_goal = self.kept.iter().position(|k| {
+            k.field.kind == kind
+                && k.allow_unknown == plugin.allow_unknown
+                && cell == Some(k.field.goal)
         });
-        let (field, how, settle_time) = match same_goal {
-            Some((version, _, settled)) if *version == self.map_version => {
-                (settled.clone(), Field::Kept, Duration::ZERO)
+        let (field, how, settle_time) = match same_goal.map(|i| &self.kept[i]) {
+            Some(k) if k.map_version == self.map_version => {
+                let k = k.clone();
+                let field = k.field.clone();
+                // Used again: the newest.
+                self.keep(k);
+                (field, Field::Kept, Duration::ZERO)
             }
             previous => {
-                let previous = previous.map(|(_, _, settled)| settled.clone());
+                let previous = previous.map(|k| k.field.clone());
                 // Said before it starts: a cold settle of a large map takes seconds to
                 // minutes, and the line after it says how it went.
                 self.info(format!(
@@ -394,7 +421,12 @@ impl State {
                 .map_err(failed)?
                 .map_err(refused)?;
                 let field = Arc::new(field);
-                self.kept = Some((self.map_version, plugin.allow_unknown, field.clone()));
+                self.keep(Kept {
+                    map_version: self.map_version,
+                    allow_unknown: plugin.allow_unknown,
+                    field: field.clone(),
+                    cells: map.grid.blocked.len(),
+                });
                 // Every field settled goes out once, for goal_pose and the action alike;
                 // a kept field's is already there (the topic is latched).
                 if let Err(e) = self.landscapes.publish(field.landscape.clone()) {
@@ -442,7 +474,7 @@ impl State {
             }
         };
         self.info(planned.describe());
-        self.check_rate("goal_pose", &planned);
+        self.check_rate("goal_pose", planned.took);
         if let Err(e) = self.plans.publish(planned.plan.path) {
             self.warn(format!("plan: publish failed: {e:?}"));
         }
@@ -450,9 +482,9 @@ impl State {
 
     /// As nav2's planner_server: a warning when a plan took longer than a period of
     /// `expected_planner_frequency`.
-    fn check_rate(&self, what: &str, planned: &Planned) {
+    fn check_rate(&self, what: &str, took: Duration) {
         let rate = self.settings.expected_planner_frequency;
-        let took = planned.took.as_secs_f64();
+        let took = took.as_secs_f64();
         if rate > 0.0 && took > 1.0 / rate {
             self.warn(format!(
                 "{what}: planner loop missed its desired rate of {rate:.4} Hz; current loop rate is {:.4} Hz",
@@ -461,103 +493,363 @@ impl State {
         }
     }
 
-    async fn answer(&mut self, goal: &Goal) -> Outcome {
-        let refused = |Refusal(error_code, error_msg)| Outcome {
-            error_code,
-            error_msg,
-            ..Default::default()
-        };
-        let (name, plugin) = match self.settings.plugin(&goal.planner_id) {
-            Ok((name, plugin)) => (name.to_string(), *plugin),
-            Err(why) => return refused(Refusal(Outcome::INVALID_PLANNER, why)),
-        };
-        let start = if goal.use_start {
-            goal.start.pose
+    /// A pose of a request in the map's frame: as it is where its frame is
+    /// `global_frame` (or unnamed), else brought there by TF, or refused with the reason.
+    fn in_global(&self, what: &str, p: &PoseStamped) -> Result<Pose, Refusal> {
+        let frame = p.header.frame_id.trim_start_matches('/');
+        let global = &self.settings.global_frame;
+        if frame.is_empty() || frame == global {
+            return Ok(p.pose);
+        }
+        let tolerance =
+            (self.settings.transform_tolerance.max(0.0) * 1e9).min(i64::MAX as f64) as i64;
+        self.tf
+            .pose_in(global, frame, &p.pose, now().to_nanos(), tolerance)
+            .map_err(|e| {
+                Refusal(
+                    Outcome::TF_ERROR,
+                    format!("the {what} in frame {frame:?}: {e}"),
+                )
+            })
+    }
+
+    /// The plugin a request names and where it starts (its own start, or the robot's).
+    fn plugin_and_start(
+        &self,
+        planner_id: &str,
+        use_start: bool,
+        start: &PoseStamped,
+    ) -> Result<((String, PlannerPlugin), Pose), Refusal> {
+        let (name, plugin) = self
+            .settings
+            .plugin(planner_id)
+            .map(|(n, p)| (n.to_string(), *p))
+            .map_err(|why| Refusal(Outcome::INVALID_PLANNER, why))?;
+        let start = if use_start {
+            self.in_global("start", start)?
         } else {
-            match self.robot_pose() {
-                Ok(s) => s,
-                Err(r) => return refused(r),
-            }
+            self.robot_pose()?
         };
-        match self.plan((&name, plugin), start, goal.goal.pose).await {
+        Ok(((name, plugin), start))
+    }
+
+    async fn answer(&mut self, goal: &Goal) -> Outcome {
+        let planned = async {
+            let ((name, plugin), start) =
+                self.plugin_and_start(&goal.planner_id, goal.use_start, &goal.start)?;
+            let to = self.in_global("goal", &goal.goal)?;
+            self.plan((&name, plugin), start, to).await
+        }
+        .await;
+        match planned {
             Ok(planned) => {
                 self.info(format!(
                     "{COMPUTE_PATH_TO_POSE_NAME}: {}",
                     planned.describe()
                 ));
-                self.check_rate(COMPUTE_PATH_TO_POSE_NAME, &planned);
-                let took = planned.took;
-                Outcome {
-                    path: planned.plan.path,
-                    planning_time: RosDuration {
-                        sec: took.as_secs().min(i32::MAX as u64) as i32,
-                        nanosec: took.subsec_nanos(),
-                    },
-                    error_code: Outcome::NONE,
-                    error_msg: String::new(),
-                }
+                self.check_rate(COMPUTE_PATH_TO_POSE_NAME, planned.took);
+                Outcome::done(planned.plan.path, planned.took)
             }
-            Err(r) => refused(r),
+            Err(Refusal(code, why)) => Outcome::failed(code, why),
         }
     }
 
-    async fn on_action_goal(
-        &mut self,
-        handle: rc_ros::ros2_client::action::NewGoalHandle<Wire<Goal>>,
-    ) {
-        let Some(Wire(goal)) = self.action.get_new_goal(handle.clone()) else {
-            return;
-        };
-        // As nav2's action servers: an inactive server rejects goals.
-        if !*self.active.borrow() {
-            self.warn(format!(
-                "{COMPUTE_PATH_TO_POSE_NAME}: goal rejected: {INACTIVE}"
-            ));
-            if let Err(e) = self.action.reject_goal(handle).await {
-                self.warn(format!("{COMPUTE_PATH_TO_POSE_NAME}: cannot reject: {e:?}"));
+    /// nav2's ComputePathThroughPoses: a leg from the start to the first goal, then from
+    /// the end of each leg to the next goal, concatenated without repeating the pose
+    /// where two legs meet, as nav2's planner_server joins them.
+    async fn answer_waypoints(&mut self, goal: &WaypointsGoal) -> WaypointsOutcome {
+        let began = Instant::now();
+        let planned = async {
+            if goal.goals.is_empty() {
+                return Err((
+                    WaypointsOutcome::NO_VIAPOINTS_GIVEN,
+                    "no viapoints given".to_string(),
+                ));
             }
-            return;
+            let to_pose = |Refusal(code, why)| (WaypointsOutcome::code_of(code), why);
+            let (planner, start) = self
+                .plugin_and_start(&goal.planner_id, goal.use_start, &goal.start)
+                .map_err(to_pose)?;
+            let mut path = Path::default();
+            let mut from = start;
+            for (i, leg) in goal.goals.iter().enumerate() {
+                let leg_failed = |Refusal(code, why)| {
+                    (
+                        WaypointsOutcome::code_of(code),
+                        format!("leg {} of {}: {why}", i + 1, goal.goals.len()),
+                    )
+                };
+                let to = self.in_global("goal", leg).map_err(leg_failed)?;
+                let planned = self
+                    .plan((&planner.0, planner.1), from, to)
+                    .await
+                    .map_err(leg_failed)?;
+                self.info(format!(
+                    "{COMPUTE_PATH_THROUGH_POSES_NAME}: leg {} of {}: {}",
+                    i + 1,
+                    goal.goals.len(),
+                    planned.describe()
+                ));
+                let poses = planned.plan.path.poses;
+                let skip = usize::from(i > 0);
+                path.poses.extend(poses.into_iter().skip(skip));
+                path.header = planned.plan.path.header;
+                if let Some(end) = path.poses.last() {
+                    from = end.pose;
+                }
+            }
+            Ok(path)
         }
-        let accepted = match self.action.accept_goal(handle).await {
-            Ok(a) => a,
-            Err(e) => {
-                return self.warn(format!("{COMPUTE_PATH_TO_POSE_NAME}: cannot accept: {e:?}"));
+        .await;
+        let took = began.elapsed();
+        match planned {
+            Ok(path) => {
+                self.check_rate(COMPUTE_PATH_THROUGH_POSES_NAME, took);
+                WaypointsOutcome::done(path, took)
             }
+            Err((code, why)) => WaypointsOutcome::failed(code, why),
+        }
+    }
+
+    async fn on_action_goal(&mut self, handle: NewGoalHandle<Wire<Goal>>) {
+        let server = self.action.clone();
+        let name = COMPUTE_PATH_TO_POSE_NAME;
+        let Some((goal, executing)) = self.begin(&server, name, handle).await else {
+            return;
         };
-        let executing = match self.action.start_executing_goal(accepted).await {
-            Ok(x) => x,
-            Err(e) => {
-                return self.warn(format!("{COMPUTE_PATH_TO_POSE_NAME}: cannot start: {e:?}"));
-            }
+        let outcome = cancellable(
+            &server,
+            name,
+            executing.goal_id(),
+            &self.log.clone(),
+            self.answer(&goal),
+        )
+        .await;
+        self.finish(&server, name, executing, outcome).await;
+    }
+
+    async fn on_waypoints_goal(&mut self, handle: NewGoalHandle<Wire<WaypointsGoal>>) {
+        let server = self.waypoints.clone();
+        let name = COMPUTE_PATH_THROUGH_POSES_NAME;
+        let Some((goal, executing)) = self.begin(&server, name, handle).await else {
+            return;
         };
-        let outcome = self.answer(&goal).await;
-        let status = if outcome.error_code == Outcome::NONE {
-            // As nav2's planner server does, every plan also goes out on `plan`.
-            if let Err(e) = self.plans.publish(outcome.path.clone()) {
-                self.warn(format!("plan: publish failed: {e:?}"));
+        let log = self.log.clone();
+        let outcome = cancellable(
+            &server,
+            name,
+            executing.goal_id(),
+            &log,
+            self.answer_waypoints(&goal),
+        )
+        .await;
+        self.finish(&server, name, executing, outcome).await;
+    }
+
+    /// A new goal taken on: refused while the node is not active, as nav2's action
+    /// servers refuse one; else accepted and executing.
+    async fn begin<G: Part, R: Part>(
+        &self,
+        server: &Server<G, R, Feedback>,
+        name: &str,
+        handle: NewGoalHandle<Wire<G>>,
+    ) -> Option<(G, ExecutingGoalHandle<Wire<G>>)> {
+        let Wire(goal) = server.get_new_goal(handle.clone())?;
+        if !*self.active.borrow() {
+            self.warn(format!("{name}: goal rejected: {INACTIVE}"));
+            if let Err(e) = server.reject_goal(handle).await {
+                self.warn(format!("{name}: cannot reject: {e:?}"));
             }
-            GoalEndStatus::Succeeded
-        } else {
-            self.warn(format!(
-                "{COMPUTE_PATH_TO_POSE_NAME}: code {}: {}",
-                outcome.error_code, outcome.error_msg
-            ));
-            GoalEndStatus::Aborted
+            return None;
+        }
+        let accepted = server
+            .accept_goal(handle)
+            .await
+            .map_err(|e| self.warn(format!("{name}: cannot accept: {e:?}")))
+            .ok()?;
+        let executing = server
+            .start_executing_goal(accepted)
+            .await
+            .map_err(|e| self.warn(format!("{name}: cannot start: {e:?}")))
+            .ok()?;
+        Some((goal, executing))
+    }
+
+    /// Ends a goal with its outcome (`None`: cancelled), publishing a plan also on
+    /// `plan` as nav2's planner server does.
+    async fn finish<G: Part, R: Part + Answer>(
+        &self,
+        server: &Server<G, R, Feedback>,
+        name: &str,
+        executing: ExecutingGoalHandle<Wire<G>>,
+        outcome: Option<R>,
+    ) {
+        let (status, outcome) = match outcome {
+            None => {
+                self.info(format!("{name}: cancelled"));
+                (GoalEndStatus::Canceled, R::default())
+            }
+            Some(o) if o.code() == Outcome::NONE => {
+                if let Err(e) = self.plans.publish(o.path().clone()) {
+                    self.warn(format!("plan: publish failed: {e:?}"));
+                }
+                (GoalEndStatus::Succeeded, o)
+            }
+            Some(o) => {
+                self.warn(format!("{name}: code {}: {}", o.code(), o.message()));
+                (GoalEndStatus::Aborted, o)
+            }
         };
         let sent = tokio::time::timeout(
             RESULT_WAIT,
-            self.action
-                .send_result_response(executing, status, Wire(outcome)),
+            server.send_result_response(executing, status, Wire(outcome)),
         )
         .await;
         match sent {
             Ok(Ok(())) => {}
-            Ok(Err(e)) => self.warn(format!(
-                "{COMPUTE_PATH_TO_POSE_NAME}: result not sent: {e:?}"
-            )),
+            Ok(Err(e)) => self.warn(format!("{name}: result not sent: {e:?}")),
             Err(_) => self.warn(format!(
-                "{COMPUTE_PATH_TO_POSE_NAME}: no client asked for the result within {RESULT_WAIT:?}"
+                "{name}: no client asked for the result within {RESULT_WAIT:?}"
             )),
         }
+    }
+
+    /// Keeps `k` as the newest field, in place of an older one for its goal; the oldest
+    /// go beyond [`KEPT_FIELDS`] or [`KEPT_CELLS`].
+    fn keep(&mut self, k: Kept) {
+        self.kept.retain(|o| {
+            !(o.field.kind == k.field.kind
+                && o.allow_unknown == k.allow_unknown
+                && o.field.goal == k.field.goal)
+        });
+        self.kept.insert(0, k);
+        let mut cells = 0;
+        let mut n = 0;
+        for o in &self.kept {
+            if n == KEPT_FIELDS || (n > 0 && cells + o.cells > KEPT_CELLS) {
+                break;
+            }
+            cells += o.cells;
+            n += 1;
+        }
+        self.kept.truncate(n);
+    }
+}
+
+/// A field kept for the next request for its goal.
+#[derive(Clone)]
+struct Kept {
+    /// The map it was settled on.
+    map_version: u64,
+    /// Whether unknown cells were crossed.
+    allow_unknown: bool,
+    field: Arc<SettledGoal>,
+    /// The map's cells: what keeping it costs (about 50 bytes a cell).
+    cells: usize,
+}
+
+/// At most this many fields are kept: a route through a few waypoints, asked again,
+/// finds every leg's.
+const KEPT_FIELDS: usize = 8;
+/// And at most this many cells among them (one 4096 x 4096 field, sixteen of 1024 x
+/// 1024; the newest is kept whatever its size).
+const KEPT_CELLS: usize = 1 << 24;
+
+/// A part of an action (its goal, its result), as the action server carries it.
+trait Part: Clone + serde::Serialize + serde::de::DeserializeOwned + 'static {}
+impl<T: Clone + serde::Serialize + serde::de::DeserializeOwned + 'static> Part for T {}
+
+/// A result of nav2's planner actions: a path, or a code and why.
+trait Answer: Default {
+    fn done(path: Path, took: Duration) -> Self;
+    fn failed(code: u16, why: String) -> Self;
+    fn code(&self) -> u16;
+    fn message(&self) -> &str;
+    fn path(&self) -> &Path;
+}
+
+fn ros_duration(d: Duration) -> RosDuration {
+    RosDuration {
+        sec: d.as_secs().min(i32::MAX as u64) as i32,
+        nanosec: d.subsec_nanos(),
+    }
+}
+
+macro_rules! answer {
+    ($t:ty) => {
+        impl Answer for $t {
+            fn done(path: Path, took: Duration) -> Self {
+                Self {
+                    path,
+                    planning_time: ros_duration(took),
+                    error_code: Self::NONE,
+                    error_msg: String::new(),
+                }
+            }
+            fn failed(error_code: u16, error_msg: String) -> Self {
+                Self {
+                    error_code,
+                    error_msg,
+                    ..Default::default()
+                }
+            }
+            fn code(&self) -> u16 {
+                self.error_code
+            }
+            fn message(&self) -> &str {
+                &self.error_msg
+            }
+            fn path(&self) -> &Path {
+                &self.path
+            }
+        }
+    };
+}
+answer!(Outcome);
+answer!(WaypointsOutcome);
+
+/// `work` (a goal's planning), answering cancel requests on `server` meanwhile: its
+/// output, or `None` once the goal `id` is cancelled (the request answered at once; a
+/// settle already running goes on to its end on its blocking thread, and its field is
+/// not kept). Requests for other goals are refused.
+async fn cancellable<G: Part, R: Part, T>(
+    server: &Server<G, R, Feedback>,
+    name: &str,
+    id: GoalId,
+    log: &UnboundedSender<Line>,
+    work: impl std::future::Future<Output = T>,
+) -> Option<T> {
+    let mut work = pin!(work);
+    loop {
+        tokio::select! {
+            out = &mut work => return Some(out),
+            c = server.receive_cancel_request() => match c {
+                Ok(c) if c.contains_goal(&id) => {
+                    if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::once(id)).await {
+                        let _ = log.send((LogLevel::Warn, format!("{name}: cancel not answered: {e:?}")));
+                    }
+                    return None;
+                }
+                c => refuse_cancel(server, c, log).await,
+            },
+        }
+    }
+}
+
+/// Answers a cancel request for no goal that is running: refused.
+async fn refuse_cancel<G: Part, R: Part>(
+    server: &Server<G, R, Feedback>,
+    c: rc_ros::ros2_client::ReadResult<rc_ros::ros2_client::action::CancelHandle>,
+    log: &UnboundedSender<Line>,
+) {
+    let answered = match c {
+        Ok(c) => server
+            .respond_to_cancel_requests(&c, std::iter::empty())
+            .await
+            .map_err(|e| format!("{e:?}")),
+        Err(e) => Err(format!("{e:?}")),
+    };
+    if let Err(e) = answered {
+        let _ = log.send((LogLevel::Warn, format!("cancel request: {e}")));
     }
 }
