@@ -16,6 +16,10 @@ planner_server:
     global_frame: map
     robot_base_frame: base_link
     transform_tolerance: 0.3
+    # The map is nav2's global costmap (the launch file remaps map to
+    # global_costmap/costmap): 99 and 100 obstacles, 1-98 costs that keep paths off walls.
+    grid:
+      costmap: true
     expected_planner_frequency: 20.0
     planner_plugins: ["GridBased"]
     GridBased:

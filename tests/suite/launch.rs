@@ -178,3 +178,51 @@ fn evolver_parameters(ros: &[&str]) -> String {
     );
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
+
+#[test]
+fn the_nav2_launch_file_starts_the_planner_as_planner_server_from_the_example_file() {
+    let cmds = executables("nav2_planner.launch.xml");
+    assert_eq!(cmds.len(), 1);
+    let words: Vec<String> = cmds[0].split_whitespace().map(String::from).collect();
+    assert_eq!(words[0].rsplit('/').next(), Some("planner_node"));
+    let (_, ros) = rc_ros::args::RosArgs::split(words.clone()).unwrap();
+    assert_eq!(ros.node_name.as_deref(), Some("planner_server"));
+    assert_eq!(ros.params_files, ["launch_scripts/nav2_params.yaml"]);
+    assert_eq!(
+        ros.remaps,
+        [
+            ("map".to_string(), "global_costmap/costmap".to_string()),
+            (
+                "map_updates".to_string(),
+                "global_costmap/costmap_updates".to_string()
+            )
+        ]
+    );
+    // The node takes the file under that name (from the repository's root, as the
+    // launch file's default path is).
+    let out = std::process::Command::new(bin("planner_node"))
+        .current_dir(ROOT)
+        .arg("--print-parameters")
+        .args(&words[1..])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed = String::from_utf8(out.stdout).unwrap();
+    for line in [
+        "managed: true",
+        "grid.costmap: true",
+        "expected_planner_frequency: 20.0",
+        "planner_plugins: [\"GridBased\"]",
+        "GridBased.plugin: \"rc_planner::Shunting\"",
+        "GridBased.tolerance: 0.5",
+    ] {
+        assert!(
+            printed.lines().any(|l| l == line),
+            "no {line:?} in\n{printed}"
+        );
+    }
+}

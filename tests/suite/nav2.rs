@@ -204,11 +204,17 @@ fn centre(x: u16, y: u16) -> [f64; 2] {
     [(x as f64 + 0.5) * 0.5, (y as f64 + 0.5) * 0.5]
 }
 
-/// The path the library plans in process on [`walled`] with the shunting field, unknown
-/// cells crossed or not, with the tolerance of the example file: as the report gives
+/// The path the library plans in process on [`walled`] with the shunting field, read as
+/// the example file reads maps (a costmap), unknown cells crossed or not, with the
+/// tolerance of the example file: as the report gives
 /// paths, `[x, y, z, qx, qy, qz, qw]` a pose.
 fn in_process(allow_unknown: bool, start: [f64; 2], goal: [f64; 2], tolerance: f64) -> Value {
-    let frame = MapFrame::from_msg(&walled(), &OccupancyRules::default())
+    // The example file reads maps as costmaps.
+    let rules = OccupancyRules {
+        costmap: true,
+        ..OccupancyRules::default()
+    };
+    let frame = MapFrame::from_msg(&walled(), &rules)
         .unwrap()
         .with_unknown(allow_unknown);
     let at = |[x, y]: [f64; 2]| Pose {
