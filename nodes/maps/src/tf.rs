@@ -1,10 +1,10 @@
-//! A small transform buffer, as nav2 asks TF for the robot's pose: the latest transform
-//! of each frame to its parent, from `/tf` (moving) and `/tf_static` (fixed), chained
-//! up to the frame asked for (`map` <- `odom` <- `base_link`). Only the latest of each
-//! moving transform is kept: nav2's planner asks for the robot's pose now, and a
-//! transform older than `tolerance` is refused, as nav2's `transform_tolerance` does
-//! (TF2 would interpolate between two; for "the pose now" the latest is what it gives
-//! too, or an extrapolation error).
+//! A small transform buffer, as nav2 asks TF for poses: each frame's transform to its
+//! parent, from `/tf` (moving) and `/tf_static` (fixed), chained up to the frame asked
+//! for (`map` <- `odom` <- `base_link`). nav2's planner asks for the robot's pose now
+//! (tf2's time 0: the latest of each transform), refused when a moving one is older
+//! than `transform_tolerance` ([`TfBuffer::lookup`]); and for a goal stamped at a time,
+//! each moving transform at that time, interpolated between the two kept around it as
+//! tf2 does, from the last [`HISTORY_NS`] of each ([`TfBuffer::lookup_at`]).
 //!
 //! ```
 //! use rc_maps::tf::TfBuffer;
@@ -20,7 +20,7 @@
 //! assert!(tf.pose("map", "base_link", 200_001_000, 100_000_000).is_err());
 //! ```
 
-use std::collections::HashMap;
+use std::collections::{HashMap, VecDeque};
 
 use rc_msgs::standard::geometry_msgs::{Point, Pose, Quaternion, Transform, Vector3};
 use thiserror::Error;
@@ -46,14 +46,110 @@ pub enum TfError {
         age_s: f64,
         tolerance_s: f64,
     },
+    /// A time outside what is kept of a moving transform: before the oldest, or after
+    /// the newest by more than the tolerance (tf2 would not extrapolate either).
+    #[error(
+        "the transform {parent} -> {child} is not known at {at_s:.3} s: it is kept from {oldest_s:.3} s to {newest_s:.3} s"
+    )]
+    OutOfRange {
+        parent: String,
+        child: String,
+        at_s: f64,
+        oldest_s: f64,
+        newest_s: f64,
+    },
 }
+
+/// How long each moving transform's history is kept, behind its newest: tf2's default
+/// cache time, 10 s.
+pub const HISTORY_NS: i64 = 10_000_000_000;
 
 #[derive(Clone, Debug)]
 struct Link {
     parent: String,
+    /// The newest transform.
     transform: Transform,
-    /// Nanoseconds; `None` for a static transform, which never ages.
+    /// Its time in nanoseconds; `None` for a static transform, which never ages.
     stamp: Option<i64>,
+    /// A moving transform's last [`HISTORY_NS`], oldest first (the newest last).
+    history: VecDeque<(i64, Transform)>,
+}
+
+/// `a` and `b` mixed by `f` (0: `a`, 1: `b`): the translation along the line, the
+/// rotation along the great circle (slerp), as tf2 interpolates.
+fn interpolate(a: &Transform, b: &Transform, f: f64) -> Transform {
+    let lerp = |x: f64, y: f64| x + (y - x) * f;
+    let (p, mut q) = (a.rotation, b.rotation);
+    let mut dot = p.x * q.x + p.y * q.y + p.z * q.z + p.w * q.w;
+    if dot < 0.0 {
+        // The shorter way round.
+        q = Quaternion {
+            x: -q.x,
+            y: -q.y,
+            z: -q.z,
+            w: -q.w,
+        };
+        dot = -dot;
+    }
+    let (wa, wb) = if dot > 0.9995 {
+        (1.0 - f, f)
+    } else {
+        let theta = dot.min(1.0).acos();
+        (
+            ((1.0 - f) * theta).sin() / theta.sin(),
+            (f * theta).sin() / theta.sin(),
+        )
+    };
+    let r = Quaternion {
+        x: wa * p.x + wb * q.x,
+        y: wa * p.y + wb * q.y,
+        z: wa * p.z + wb * q.z,
+        w: wa * p.w + wb * q.w,
+    };
+    let n = (r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w).sqrt();
+    Transform {
+        translation: Vector3 {
+            x: lerp(a.translation.x, b.translation.x),
+            y: lerp(a.translation.y, b.translation.y),
+            z: lerp(a.translation.z, b.translation.z),
+        },
+        rotation: Quaternion {
+            x: r.x / n,
+            y: r.y / n,
+            z: r.z / n,
+            w: r.w / n,
+        },
+    }
+}
+
+impl Link {
+    /// The transform at `at_ns`: interpolated within the history, the newest up to
+    /// `tolerance_ns` after it, refused beyond; a static one at any time.
+    fn at(&self, child: &str, at_ns: i64, tolerance_ns: i64) -> Result<Transform, TfError> {
+        let (Some(&(oldest, _)), Some(&(newest, _))) = (self.history.front(), self.history.back())
+        else {
+            return Ok(self.transform);
+        };
+        if at_ns >= newest && at_ns - newest <= tolerance_ns {
+            return Ok(self.transform);
+        }
+        if at_ns < oldest || at_ns > newest {
+            return Err(TfError::OutOfRange {
+                parent: self.parent.clone(),
+                child: child.to_string(),
+                at_s: at_ns as f64 * 1e-9,
+                oldest_s: oldest as f64 * 1e-9,
+                newest_s: newest as f64 * 1e-9,
+            });
+        }
+        let after = self.history.partition_point(|(t, _)| *t < at_ns);
+        let (t1, b) = &self.history[after];
+        if *t1 == at_ns || after == 0 {
+            return Ok(*b);
+        }
+        let (t0, a) = &self.history[after - 1];
+        Ok(interpolate(a, b, (at_ns - t0) as f64 / (t1 - t0) as f64))
+    }
 }
 
 /// The latest transform of each frame to its parent.
@@ -126,8 +222,9 @@ fn inverse(t: &Transform) -> Transform {
 
 impl TfBuffer {
     /// Takes the transform of `child` in `parent` stamped `stamp_ns`; a fixed one
-    /// (`/tf_static`) never ages. A moving transform older than the one kept is
-    /// ignored (messages from several publishers arrive in any order).
+    /// (`/tf_static`) never ages. A moving transform older than the newest joins the
+    /// history in its place (messages from several publishers arrive in any order);
+    /// one with another parent starts the frame afresh.
     pub fn insert(
         &mut self,
         parent: &str,
@@ -136,25 +233,39 @@ impl TfBuffer {
         stamp_ns: i64,
         fixed: bool,
     ) {
-        let stamp = (!fixed).then_some(stamp_ns);
-        if let (
-            Some(new),
-            Some(Link {
-                stamp: Some(old), ..
-            }),
-        ) = (stamp, self.links.get(child))
-            && new < *old
-        {
-            return;
-        }
-        self.links.insert(
-            child.to_string(),
-            Link {
-                parent: parent.to_string(),
-                transform,
-                stamp,
+        let fresh = || Link {
+            parent: parent.to_string(),
+            transform,
+            stamp: (!fixed).then_some(stamp_ns),
+            history: if fixed {
+                VecDeque::new()
+            } else {
+                VecDeque::from([(stamp_ns, transform)])
             },
-        );
+        };
+        let link = match self.links.get_mut(child) {
+            Some(l) if !fixed && l.stamp.is_some() && l.parent == parent => l,
+            _ => {
+                self.links.insert(child.to_string(), fresh());
+                return;
+            }
+        };
+        let at = link.history.partition_point(|(t, _)| *t <= stamp_ns);
+        if at > 0 && link.history[at - 1].0 == stamp_ns {
+            link.history[at - 1].1 = transform;
+        } else {
+            link.history.insert(at, (stamp_ns, transform));
+        }
+        if let Some(&(newest, t)) = link.history.back() {
+            (link.stamp, link.transform) = (Some(newest), t);
+            while link
+                .history
+                .front()
+                .is_some_and(|(old, _)| newest - old > HISTORY_NS)
+            {
+                link.history.pop_front();
+            }
+        }
     }
 
     /// Whether any transform names `frame` as its child.
@@ -178,14 +289,47 @@ impl TfBuffer {
         chain
     }
 
-    /// The transform of `source` in `target` at `now_ns`, each moving link on the way
-    /// no older than `tolerance_ns`.
+    /// The transform of `source` in `target` now (`now_ns`): the newest of each link,
+    /// each moving one on the way no older than `tolerance_ns`.
     pub fn lookup(
         &self,
         target: &str,
         source: &str,
         now_ns: i64,
         tolerance_ns: i64,
+    ) -> Result<Transform, TfError> {
+        self.chain(target, source, |child, link| match link.stamp {
+            Some(stamp) if now_ns - stamp > tolerance_ns => Err(TfError::Stale {
+                parent: link.parent.clone(),
+                child: child.to_string(),
+                age_s: (now_ns - stamp) as f64 * 1e-9,
+                tolerance_s: tolerance_ns as f64 * 1e-9,
+            }),
+            _ => Ok(link.transform),
+        })
+    }
+
+    /// The transform of `source` in `target` at `at_ns`: each moving link on the way at
+    /// that time ([`HISTORY_NS`] of each is kept), interpolated between the two around
+    /// it, the newest up to `tolerance_ns` after it, and refused outside.
+    pub fn lookup_at(
+        &self,
+        target: &str,
+        source: &str,
+        at_ns: i64,
+        tolerance_ns: i64,
+    ) -> Result<Transform, TfError> {
+        self.chain(target, source, |child, link| {
+            link.at(child, at_ns, tolerance_ns)
+        })
+    }
+
+    /// The transform of `source` in `target`, each link taken by `at`.
+    fn chain(
+        &self,
+        target: &str,
+        source: &str,
+        at: impl Fn(&str, &Link) -> Result<Transform, TfError>,
     ) -> Result<Transform, TfError> {
         let (from_source, from_target) = (self.up(source), self.up(target));
         // The frames on each side, the frame itself first.
@@ -218,49 +362,39 @@ impl TfBuffer {
             .iter()
             .position(|f| f == &source_frames[i])
             .unwrap_or(0);
-        let used = from_source[..i].iter().chain(&from_target[..j]);
-        for (child, link) in used.clone() {
-            if let Some(stamp) = link.stamp
-                && now_ns - stamp > tolerance_ns
-            {
-                return Err(TfError::Stale {
-                    parent: link.parent.clone(),
-                    child: child.to_string(),
-                    age_s: (now_ns - stamp) as f64 * 1e-9,
-                    tolerance_s: tolerance_ns as f64 * 1e-9,
-                });
-            }
-        }
         // source in the common frame, then the common frame in target.
-        let in_common = from_source[..i]
-            .iter()
-            .rev()
-            .fold(Transform::default(), |acc, (_, l)| {
-                compose(&acc, &l.transform)
-            });
-        let target_in_common = from_target[..j]
-            .iter()
-            .rev()
-            .fold(Transform::default(), |acc, (_, l)| {
-                compose(&acc, &l.transform)
-            });
+        let up = |links: &[(&str, &Link)]| -> Result<Transform, TfError> {
+            links
+                .iter()
+                .rev()
+                .try_fold(Transform::default(), |acc, (child, l)| {
+                    Ok(compose(&acc, &at(child, l)?))
+                })
+        };
+        let in_common = up(&from_source[..i])?;
+        let target_in_common = up(&from_target[..j])?;
         Ok(compose(&inverse(&target_in_common), &in_common))
     }
 
-    /// `pose`, given in frame `source`, in `target` at `now_ns` (a goal in another frame
-    /// than the map's); itself where the two frames are one.
+    /// `pose`, given in frame `source` at `stamp_ns`, in `target` (a goal in another
+    /// frame than the map's): at its stamp as tf2 transforms a stamped pose, or now
+    /// (`now_ns`) for a stamp of 0, tf2's "latest"; itself where the two frames are one.
     pub fn pose_in(
         &self,
         target: &str,
         source: &str,
-        pose: &Pose,
+        (pose, stamp_ns): (&Pose, i64),
         now_ns: i64,
         tolerance_ns: i64,
     ) -> Result<Pose, TfError> {
         if target == source {
             return Ok(*pose);
         }
-        let t = self.lookup(target, source, now_ns, tolerance_ns)?;
+        let t = if stamp_ns == 0 {
+            self.lookup(target, source, now_ns, tolerance_ns)?
+        } else {
+            self.lookup_at(target, source, stamp_ns, tolerance_ns)?
+        };
         let p = pose.position;
         let moved = compose(
             &t,
@@ -368,17 +502,62 @@ mod tests {
             },
             ..Default::default()
         };
-        let p = tf.pose_in("map", "odom", &goal, 0, 0).unwrap();
+        let p = tf.pose_in("map", "odom", (&goal, 0), 0, 0).unwrap();
         assert!(
             close(p.position.x, 1.0) && close(p.position.y, 2.0),
             "{p:?}"
         );
         assert!(close(p.orientation.z, std::f64::consts::FRAC_1_SQRT_2));
-        assert_eq!(tf.pose_in("map", "map", &goal, 0, 0), Ok(goal));
+        assert_eq!(tf.pose_in("map", "map", (&goal, 0), 0, 0), Ok(goal));
         assert!(matches!(
-            tf.pose_in("map", "elsewhere", &goal, 0, 0),
+            tf.pose_in("map", "elsewhere", (&goal, 0), 0, 0),
             Err(TfError::Unconnected { .. })
         ));
+    }
+
+    #[test]
+    fn a_stamped_lookup_interpolates_between_the_transforms_around_it() {
+        let s = 1_000_000_000i64;
+        let mut tf = TfBuffer::default();
+        tf.insert("map", "odom", yawed(1.0, 0.0, 0.0), 0, true);
+        tf.insert(
+            "odom",
+            "base_link",
+            yawed(2.0, 0.0, std::f64::consts::FRAC_PI_2),
+            s,
+            false,
+        );
+        tf.insert("odom", "base_link", yawed(0.0, 0.0, 0.0), 0, false);
+        // Half way: x 1 (in odom), turned an eighth; then map's offset.
+        let t = tf.lookup_at("map", "base_link", s / 2, 0).unwrap();
+        assert!(
+            close(t.translation.x, 2.0) && close(t.translation.y, 0.0),
+            "{t:?}"
+        );
+        assert!(
+            close(t.rotation.z, (std::f64::consts::FRAC_PI_8).sin()),
+            "{t:?}"
+        );
+        // The newest up to the tolerance after it; the latest for a lookup now.
+        let newest = tf
+            .lookup_at("map", "base_link", s + s / 20, s / 10)
+            .unwrap();
+        assert!(close(newest.translation.x, 3.0));
+        assert_eq!(tf.lookup("map", "base_link", s, 0).unwrap(), newest);
+        for at in [s + s / 5, -1] {
+            assert!(
+                matches!(
+                    tf.lookup_at("map", "base_link", at, s / 10),
+                    Err(TfError::OutOfRange { .. })
+                ),
+                "{at}"
+            );
+        }
+        // 10 s behind the newest are kept, no more.
+        tf.insert("odom", "base_link", yawed(5.0, 0.0, 0.0), 11 * s, false);
+        assert!(tf.lookup_at("map", "base_link", s / 2, 0).is_err());
+        let t = tf.lookup_at("map", "base_link", 6 * s, 0).unwrap();
+        assert!(close(t.translation.x, 1.0 + 2.0 + 1.5), "{t:?}");
     }
 
     #[test]

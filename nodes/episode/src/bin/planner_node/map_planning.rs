@@ -504,7 +504,13 @@ impl State {
         let tolerance =
             (self.settings.transform_tolerance.max(0.0) * 1e9).min(i64::MAX as f64) as i64;
         self.tf
-            .pose_in(global, frame, &p.pose, now().to_nanos(), tolerance)
+            .pose_in(
+                global,
+                frame,
+                (&p.pose, p.header.stamp.to_nanos()),
+                now().to_nanos(),
+                tolerance,
+            )
             .map_err(|e| {
                 Refusal(
                     Outcome::TF_ERROR,
