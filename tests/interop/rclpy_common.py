@@ -1,11 +1,12 @@
 """What the rclpy scripts share: a bounded spin and a report the test can wait for."""
 
 import json
+import math
 import os
 import time
 
 import rclpy
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, TransformStamped
 from nav_msgs.msg import OccupancyGrid
 
 
@@ -61,3 +62,13 @@ def pose(xy, frame="map"):
     p.pose.position.x, p.pose.position.y = float(xy[0]), float(xy[1])
     p.pose.orientation.w = 1.0
     return p
+
+
+def transform(node, parent, child, x, y, yaw):
+    """A TransformStamped of `child` in `parent` now: at (x, y), turned by `yaw`."""
+    t = TransformStamped()
+    t.header.stamp = node.get_clock().now().to_msg()
+    t.header.frame_id, t.child_frame_id = parent, child
+    t.transform.translation.x, t.transform.translation.y = float(x), float(y)
+    t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+    return t

@@ -13,7 +13,6 @@ status. Every wait is bounded.
 """
 
 import json
-import math
 import sys
 import time
 
@@ -23,8 +22,7 @@ from action_msgs.srv import CancelGoal
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy_common import compute_path, grid, pose, spin_until, write_report
-from geometry_msgs.msg import TransformStamped
+from rclpy_common import compute_path, grid, pose, spin_until, transform, write_report
 from nav_msgs.msg import OccupancyGrid
 from nav2_msgs.action import ComputePathThroughPoses, ComputePathToPose
 from tf2_msgs.msg import TFMessage
@@ -53,13 +51,7 @@ def main():
             errors.append(f"no {name} server")
     if not spin_until(node, lambda: maps.get_subscription_count() > 0 and static.get_subscription_count() > 0, LIMIT):
         errors.append("the planner never subscribed to map and /tf_static")
-    x, y, yaw = request["odom"]
-    t = TransformStamped()
-    t.header.stamp = node.get_clock().now().to_msg()
-    t.header.frame_id, t.child_frame_id = "map", "odom"
-    t.transform.translation.x, t.transform.translation.y = float(x), float(y)
-    t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
-    static.publish(TFMessage(transforms=[t]))
+    static.publish(TFMessage(transforms=[transform(node, "map", "odom", *request["odom"])]))
     maps.publish(grid(request["map"]))
     for p in (maps, static):
         if not p.wait_for_all_acked(Duration(seconds=LIMIT)):

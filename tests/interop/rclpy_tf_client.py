@@ -13,7 +13,6 @@ then the same for the plan asked after the transforms stopped. Every wait is bou
 """
 
 import json
-import math
 import sys
 import threading
 import time
@@ -22,22 +21,12 @@ import rclpy
 from rclpy.action import ActionClient
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy_common import compute_path, grid, pose, spin_until, write_report
-from geometry_msgs.msg import TransformStamped
+from rclpy_common import compute_path, grid, pose, spin_until, transform, write_report
 from nav_msgs.msg import OccupancyGrid
 from nav2_msgs.action import ComputePathToPose
 from tf2_msgs.msg import TFMessage
 
 LIMIT = 30.0
-
-
-def transform(node, parent, child, x, y, yaw):
-    t = TransformStamped()
-    t.header.stamp = node.get_clock().now().to_msg()
-    t.header.frame_id, t.child_frame_id = parent, child
-    t.transform.translation.x, t.transform.translation.y = float(x), float(y)
-    t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
-    return t
 
 
 def main():

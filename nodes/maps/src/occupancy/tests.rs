@@ -48,6 +48,29 @@ fn map_of(grid: &GridMap) -> OccupancyGrid {
     }
 }
 
+/// Asserts that two fields settled on `map` for `goal` give the same plan from every
+/// `step`-th cell each way; returns how many of those plans reached the goal.
+fn same_plans(
+    map: &MapFrame,
+    (a, b): (&SettledGoal, &SettledGoal),
+    goal: &Pose,
+    step: usize,
+) -> usize {
+    let mut planned = 0;
+    for y in (0..map.grid.height).step_by(step) {
+        for x in (0..map.grid.width).step_by(step) {
+            let start = map.pose_of(Cell::new(x, y));
+            let (p, q) = (
+                map.follow(a, &start, goal, Time::default()),
+                map.follow(b, &start, goal, Time::default()),
+            );
+            assert_eq!(p, q, "from ({x}, {y})");
+            planned += usize::from(p.is_ok());
+        }
+    }
+    planned
+}
+
 fn at(x: f64, y: f64) -> Pose {
     Pose {
         position: Point { x, y, z: 0.0 },
@@ -164,19 +187,7 @@ fn after_a_map_change_the_warm_field_plans_as_a_cold_one() {
         .settle(PlannerKind::Shunting, &p, &goal, Time::default())
         .unwrap();
     assert_eq!(warm.landscape.info, cold.landscape.info);
-    let mut planned = 0;
-    for y in (0..40).step_by(3) {
-        for x in (0..48).step_by(3) {
-            let start = after.pose_of(Cell::new(x, y));
-            let (a, b) = (
-                after.follow(&warm, &start, &goal, Time::default()),
-                after.follow(&cold, &start, &goal, Time::default()),
-            );
-            assert_eq!(a, b, "from ({x}, {y})");
-            planned += usize::from(a.is_ok());
-        }
-    }
-    assert!(planned > 150, "{planned}");
+    assert!(same_plans(&after, (&warm, &cold), &goal, 3) > 150);
     // Not for another goal, nor for the wavefront.
     let other = after.pose_of(Cell::new(40, 30));
     assert!(after.resettle(&kept, &p, &other, Time::default()).is_none());
@@ -582,17 +593,5 @@ fn a_costmap_update_changes_the_costs_and_resettles_warm() {
     let cold = after
         .settle(PlannerKind::Shunting, &p, &goal, Time::default())
         .unwrap();
-    let mut planned = 0;
-    for y in (0..60).step_by(4) {
-        for x in (0..80).step_by(4) {
-            let start = after.pose_of(Cell::new(x, y));
-            let (a, b) = (
-                after.follow(&warm, &start, &goal, Time::default()),
-                after.follow(&cold, &start, &goal, Time::default()),
-            );
-            assert_eq!(a, b, "from ({x}, {y})");
-            planned += usize::from(a.is_ok());
-        }
-    }
-    assert!(planned > 150, "{planned}");
+    assert!(same_plans(&after, (&warm, &cold), &goal, 4) > 150);
 }
