@@ -155,7 +155,9 @@ impl PlannerSettings {
         };
         match (named(id), self.planner_plugins.as_slice()) {
             (Some(found), _) => Ok(found),
-            (None, [only]) if id.is_empty() => named(only).ok_or_else(|| only.clone()),
+            (None, [only]) if id.is_empty() => {
+                named(only).ok_or_else(|| format!("planner {only:?} has no parameters"))
+            }
             (None, all) => Err(format!(
                 "planner_id {id:?} is not a planner of this server; its planners are: {}{}",
                 all.join(", "),

@@ -280,12 +280,17 @@ impl State {
         }
     }
 
+    /// `transform_tolerance` in nanoseconds.
+    fn tolerance_ns(&self) -> i64 {
+        (self.settings.transform_tolerance.max(0.0) * 1e9).min(i64::MAX as f64) as i64
+    }
+
     /// Where a plan without a start begins: the robot's pose from TF when TF has its
     /// frame, else the latest pose on `planner/start`.
     fn robot_pose(&self) -> Result<Pose, Refusal> {
         let s = &self.settings;
         if self.tf.knows(&s.robot_base_frame) {
-            let tolerance = (s.transform_tolerance.max(0.0) * 1e9).min(i64::MAX as f64) as i64;
+            let tolerance = self.tolerance_ns();
             return self
                 .tf
                 .pose(
@@ -316,7 +321,8 @@ impl State {
                 ));
                 self.map = Some(Arc::new(frame));
                 self.strict_map = None;
-                // The kept field stays: for its goal on the new map it is a warm start.
+                // The kept fields stay: for their goals on the new map they are warm
+                // starts.
                 self.map_version += 1;
             }
             Err(e) => self.warn(format!("map refused (the previous one stays): {e}")),
@@ -501,8 +507,7 @@ impl State {
         if frame.is_empty() || frame == global {
             return Ok(p.pose);
         }
-        let tolerance =
-            (self.settings.transform_tolerance.max(0.0) * 1e9).min(i64::MAX as f64) as i64;
+        let tolerance = self.tolerance_ns();
         self.tf
             .pose_in(
                 global,
