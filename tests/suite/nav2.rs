@@ -323,8 +323,9 @@ fn the_example_params_file_configures_the_plugins_their_tolerance_and_unknown_ce
 
 /// nav2's global costmap, from rclpy on its own topic: the planner remapped to
 /// `global_costmap/costmap` and reading it as costs (`grid.costmap`) plans, with both
-/// plugins, exactly the paths the library plans in process on that costmap, and they
-/// cross cheaper cells than the same costmap read as obstacles only gives.
+/// plugins, exactly the paths the library plans in process on that costmap; they cross
+/// cheaper cells than the same costmap read as obstacles only gives, and the field's
+/// mean cost is within 1.2x of the cost-aware wavefront's.
 #[test]
 fn an_inflated_costmap_on_nav2s_topic_keeps_both_planners_off_the_pillars() {
     use rand::SeedableRng;
@@ -398,6 +399,7 @@ fn an_inflated_costmap_on_nav2s_topic_keeps_both_planners_off_the_pillars() {
         position: Point { x, y, z: 0.0 },
         ..Default::default()
     };
+    let mut means = Vec::new();
     for (got, kind) in a
         .iter()
         .zip([PlannerKind::Shunting, PlannerKind::Wavefront])
@@ -430,7 +432,10 @@ fn an_inflated_costmap_on_nav2s_topic_keeps_both_planners_off_the_pillars() {
         let (near_b, mean_b) = path_clearance(&m.data, 80, 0.05, 1.0, &plan(&binary).cells);
         assert!(near > 0.22 && near >= near_b, "{kind:?}: {near} {near_b}");
         assert!(mean < mean_b, "{kind:?}: mean cost {mean} against {mean_b}");
+        means.push(mean);
     }
+    // And against each other: the field's mean cost within 1.2x of the wavefront's.
+    assert!(means[0] <= 1.2 * means[1], "{means:?}");
 }
 
 /// A 40 x 30 map at 0.25 m, a wall across it at row 15 but for its last four columns.
