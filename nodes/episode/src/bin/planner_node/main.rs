@@ -23,6 +23,7 @@ use rc_ros::node::{SuiteNode, run_main, shutdown_signal, start};
 use rc_ros::ros2_client::ros2::LogLevel;
 use tokio::sync::watch;
 
+mod actions;
 mod map_planning;
 
 /// Yang & Meng's shunting planner as a ROS 2 node. Settings are ROS parameters:

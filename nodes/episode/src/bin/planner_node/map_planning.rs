@@ -17,7 +17,6 @@ use rc_episode::planner::{PlannerPlugin, PlannerSettings};
 use rc_maps::tf::TfBuffer;
 use rc_maps::{MapFrame, MapPlan, SettledGoal};
 use rc_msgs::contract::Topic;
-use rc_msgs::standard::builtin_interfaces::Duration as RosDuration;
 use rc_msgs::standard::geometry_msgs::{Pose, PoseStamped};
 use rc_msgs::standard::map_msgs::OccupancyGridUpdate;
 use rc_msgs::standard::nav_msgs::{OccupancyGrid, Path};
@@ -31,8 +30,10 @@ use rc_msgs::standard::tf2_msgs::{TF, TF_STATIC, TFMessage};
 use rc_ros::action::{Server, Wire};
 use rc_ros::error::received;
 use rc_ros::node::{SuiteNode, now};
-use rc_ros::ros2_client::action::{ExecutingGoalHandle, GoalEndStatus, GoalId, NewGoalHandle};
+use rc_ros::ros2_client::action::{ExecutingGoalHandle, GoalEndStatus, NewGoalHandle};
 use rc_ros::ros2_client::ros2::LogLevel;
+
+use crate::actions::{Part, PlannerResult, cancellable, refuse_cancel};
 use rc_ros::ros2_client::{Publisher, Subscription};
 use tokio::sync::mpsc::UnboundedSender;
 use tokio::sync::watch;
@@ -688,7 +689,7 @@ impl State {
 
     /// Ends a goal with its outcome (`None`: cancelled), publishing a plan also on
     /// `plan` as nav2's planner server does.
-    async fn finish<G: Part, R: Part + Answer>(
+    async fn finish<G: Part, R: Part + PlannerResult>(
         &self,
         server: &Server<G, R, Feedback>,
         name: &str,
@@ -765,102 +766,3 @@ const KEPT_FIELDS: usize = 8;
 /// And at most this many cells among them (one 4096 x 4096 field, sixteen of 1024 x
 /// 1024; the newest is kept whatever its size).
 const KEPT_CELLS: usize = 1 << 24;
-
-/// A part of an action (its goal, its result), as the action server carries it.
-trait Part: Clone + serde::Serialize + serde::de::DeserializeOwned + 'static {}
-impl<T: Clone + serde::Serialize + serde::de::DeserializeOwned + 'static> Part for T {}
-
-/// A result of nav2's planner actions: a path, or a code and why.
-trait Answer: Default {
-    fn done(path: Path, took: Duration) -> Self;
-    fn failed(code: u16, why: String) -> Self;
-    fn code(&self) -> u16;
-    fn message(&self) -> &str;
-    fn path(&self) -> &Path;
-}
-
-fn ros_duration(d: Duration) -> RosDuration {
-    RosDuration {
-        sec: d.as_secs().min(i32::MAX as u64) as i32,
-        nanosec: d.subsec_nanos(),
-    }
-}
-
-macro_rules! answer {
-    ($t:ty) => {
-        impl Answer for $t {
-            fn done(path: Path, took: Duration) -> Self {
-                Self {
-                    path,
-                    planning_time: ros_duration(took),
-                    error_code: Self::NONE,
-                    error_msg: String::new(),
-                }
-            }
-            fn failed(error_code: u16, error_msg: String) -> Self {
-                Self {
-                    error_code,
-                    error_msg,
-                    ..Default::default()
-                }
-            }
-            fn code(&self) -> u16 {
-                self.error_code
-            }
-            fn message(&self) -> &str {
-                &self.error_msg
-            }
-            fn path(&self) -> &Path {
-                &self.path
-            }
-        }
-    };
-}
-answer!(Outcome);
-answer!(WaypointsOutcome);
-
-/// `work` (a goal's planning), answering cancel requests on `server` meanwhile: its
-/// output, or `None` once the goal `id` is cancelled (the request answered at once; a
-/// settle already running goes on to its end on its blocking thread, and its field is
-/// not kept). Requests for other goals are refused.
-async fn cancellable<G: Part, R: Part, T>(
-    server: &Server<G, R, Feedback>,
-    name: &str,
-    id: GoalId,
-    log: &UnboundedSender<Line>,
-    work: impl std::future::Future<Output = T>,
-) -> Option<T> {
-    let mut work = pin!(work);
-    loop {
-        tokio::select! {
-            out = &mut work => return Some(out),
-            c = server.receive_cancel_request() => match c {
-                Ok(c) if c.contains_goal(&id) => {
-                    if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::once(id)).await {
-                        let _ = log.send((LogLevel::Warn, format!("{name}: cancel not answered: {e:?}")));
-                    }
-                    return None;
-                }
-                c => refuse_cancel(server, c, log).await,
-            },
-        }
-    }
-}
-
-/// Answers a cancel request for no goal that is running: refused.
-async fn refuse_cancel<G: Part, R: Part>(
-    server: &Server<G, R, Feedback>,
-    c: rc_ros::ros2_client::ReadResult<rc_ros::ros2_client::action::CancelHandle>,
-    log: &UnboundedSender<Line>,
-) {
-    let answered = match c {
-        Ok(c) => server
-            .respond_to_cancel_requests(&c, std::iter::empty())
-            .await
-            .map_err(|e| format!("{e:?}")),
-        Err(e) => Err(format!("{e:?}")),
-    };
-    if let Err(e) = answered {
-        let _ = log.send((LogLevel::Warn, format!("cancel request: {e}")));
-    }
-}
