@@ -1,10 +1,9 @@
 //! The planner node: answers the world's move requests with gradient ascent on the
 //! settled shunting landscape (or, with `-p method:=wavefront`, the wavefront's), and
-//! publishes the landscape it climbed.
+//! publishes the landscape it climbed; and plans on maps ([`map_planning`]) with the
+//! planners `planner_plugins` names, as nav2's planner_server does.
 //!
-//! Parameters: `method` (`shunting` | `wavefront`), and the fields of `ShuntingParams`
-//! under `shunting.` (`shunting.a`, `shunting.e`, `shunting.mu`, `shunting.weights`,
-//! `shunting.plateau`, ...).
+//! Parameters: `PlannerSettings` (`planner_node --print-parameters` lists them all).
 
 use std::pin::pin;
 
