@@ -153,7 +153,11 @@ fn with_credentials_the_suite_works_and_without_nothing_is_read_or_written() {
             .as_u64()
             .unwrap_or_default(),
     );
-    assert_eq!(specs, 4 + resent, "{}\n{demo_log}", b["metadata"]);
+    // The recorder's own handshake with the evolver can end after the first specs went
+    // out (the evolver waits for the graph to show the readers, not for the handshake,
+    // and nothing re-sends a spec the recorder alone missed): those it has not. The
+    // results, sent at the episodes' end, it has.
+    assert!(specs <= 4 + resent, "{}\n{demo_log}", b["metadata"]);
     assert!(
         (4..=4 + resent).contains(&results),
         "{results} results: {}\n{demo_log}",
