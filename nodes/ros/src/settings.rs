@@ -212,18 +212,19 @@ pub fn apply<T: Serialize + DeserializeOwned + Default + Described>(
 }
 
 fn assign(root: &mut Value, name: &str, raw: &str) -> Result<(), SettingsError> {
-    let known = leaves(root)
-        .into_iter()
-        .map(|(k, _)| k)
-        .collect::<Vec<_>>()
-        .join(", ");
-    let Some(current) = slot(root, name).filter(|v| !v.is_object()) else {
+    if slot(root, name).is_none_or(|v| v.is_object()) {
         return Err(SettingsError::Unknown {
             name: name.into(),
-            known,
+            known: leaves(root)
+                .into_iter()
+                .map(|(k, _)| k)
+                .collect::<Vec<_>>()
+                .join(", "),
         });
-    };
-    *current = coerce(name, raw, current)?;
+    }
+    if let Some(current) = slot(root, name) {
+        *current = coerce(name, raw, current)?;
+    }
     Ok(())
 }
 

@@ -71,6 +71,8 @@ struct State {
     /// the goal, not on the start), and starts the settle from it on a changed one: so
     /// each leg of a route through waypoints asked again is warm or kept.
     kept: Vec<Kept>,
+    /// The field whose landscape went out last on `planner/map_landscape`.
+    shown: Option<Arc<SettledGoal>>,
     start: Option<Pose>,
     /// The robot's transforms.
     tf: TfBuffer,
@@ -183,6 +185,7 @@ impl MapPlanning {
                 strict_map: None,
                 map_version: 0,
                 kept: Vec::new(),
+                shown: None,
                 start: None,
                 tf: TfBuffer::default(),
                 active,
@@ -380,13 +383,17 @@ impl State {
             |e: tokio::task::JoinError| Refusal(Outcome::UNKNOWN, format!("planning failed: {e}"));
         let refused = |e: rc_maps::PlanError| Refusal(e.code(), e.to_string());
         let (kind, began) = (plugin.plugin.planner(), Instant::now());
-        // The goal as the plugin's tolerance has it (a search of the map: off the task).
-        let m = map.clone();
-        let goal =
+        // The goal as the plugin's tolerance has it (with one, a search of the map: off
+        // the task).
+        let goal = if plugin.tolerance > 0.0 {
+            let m = map.clone();
             tokio::task::spawn_blocking(move || m.goal_within(&start, &goal, plugin.tolerance))
                 .await
                 .map_err(failed)?
-                .map_err(refused)?;
+        } else {
+            map.goal_within(&start, &goal, plugin.tolerance)
+        }
+        .map_err(refused)?;
         let cell = map.cell_of(&goal);
         let same_goal = self.kept.iter().position(|k| {
             k.field.kind == kind
@@ -399,6 +406,7 @@ impl State {
                 let field = k.field.clone();
                 // Used again: the newest.
                 self.keep(k);
+                self.show(&field);
                 (field, Field::Kept, Duration::ZERO)
             }
             previous => {
@@ -434,11 +442,7 @@ impl State {
                     field: field.clone(),
                     cells: map.grid.blocked.len(),
                 });
-                // Every field settled goes out once, for goal_pose and the action alike;
-                // a kept field's is already there (the topic is latched).
-                if let Err(e) = self.landscapes.publish(field.landscape.clone()) {
-                    self.warn(format!("planner/map_landscape: publish failed: {e:?}"));
-                }
+                self.show(&field);
                 (field, how, t.elapsed())
             }
         };
@@ -723,6 +727,19 @@ impl State {
             Err(_) => self.warn(format!(
                 "{name}: no client asked for the result within {RESULT_WAIT:?}"
             )),
+        }
+    }
+
+    /// Publishes `field`'s landscape unless it is the one last published: every field
+    /// settled goes out once, for goal_pose and the action alike, and a kept one again
+    /// when another went out since (the topic is latched, so it holds the last one).
+    fn show(&mut self, field: &Arc<SettledGoal>) {
+        if self.shown.as_ref().is_some_and(|s| Arc::ptr_eq(s, field)) {
+            return;
+        }
+        self.shown = Some(field.clone());
+        if let Err(e) = self.landscapes.publish(field.landscape.clone()) {
+            self.warn(format!("planner/map_landscape: publish failed: {e:?}"));
         }
     }
 
