@@ -231,16 +231,10 @@ fn matches(pattern: &str, fqn: &str) -> bool {
             _ => false,
         }
     }
-    let split = |s: &str| -> Vec<String> {
-        s.split('/')
-            .filter(|t| !t.is_empty())
-            .map(String::from)
-            .collect()
-    };
-    let (p, n) = (split(pattern), split(fqn));
-    let p: Vec<&str> = p.iter().map(String::as_str).collect();
-    let n: Vec<&str> = n.iter().map(String::as_str).collect();
-    go(&p, &n)
+    fn names(s: &str) -> Vec<&str> {
+        s.split('/').filter(|t| !t.is_empty()).collect()
+    }
+    go(&names(pattern), &names(fqn))
 }
 
 #[cfg(test)]

@@ -64,7 +64,7 @@ impl LogField {
         let removed = corners::removed_steps(corners, w, h, |i| !signs[i].conducts());
         let mask = |r: &Option<Vec<u8>>, i: usize| r.as_ref().map_or(0, |m| m[i]);
         let rule = LogRule::new(params, w, h, attenuation);
-        let old = LogRule::new(params, w, h, &self.attenuation);
+        let old_attenuation = |i: usize| self.attenuation.get(i).copied().unwrap_or(0.0);
         // The cells beside cell i (every one of the eight: a removed diagonal's cell
         // only takes an update too many).
         let neighbours = |i: usize| {
@@ -102,7 +102,7 @@ impl LogField {
             .filter(|&i| {
                 log[i].to_bits() != self.log[i].to_bits()
                     || signs[i] != self.signs[i]
-                    || rule.attenuation(i) != old.attenuation(i)
+                    || rule.attenuation(i) != old_attenuation(i)
                     || mask(&removed, i) != mask(&self.removed, i)
             })
             .collect();
