@@ -562,13 +562,13 @@ fn waypoints_frames_and_a_cancel_during_a_large_settle_are_answered_as_nav2s_are
         "{cancel}"
     );
     let log = p.log("planner");
+    // After the large map's settle began: the cancel, and no plan.
+    let (_, after) = log
+        .split_once("settling: GridBased's shunting field on the 1024 x 1024 map")
+        .unwrap_or_else(|| panic!("no settle of the large map: {log}"));
+    assert!(after.contains("compute_path_to_pose: cancelled"), "{log}");
     assert!(
-        log.contains("settling: GridBased's shunting field on the 1024 x 1024 map"),
-        "{log}"
-    );
-    assert!(log.contains("compute_path_to_pose: cancelled"), "{log}");
-    assert!(
-        !log.contains("compute_path_to_pose: plan: 1"),
+        !after.contains("compute_path_to_pose: plan:"),
         "the settle ended first: {log}"
     );
     println!(
