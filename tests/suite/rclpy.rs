@@ -7,33 +7,10 @@ use std::collections::BTreeMap;
 use std::time::Duration;
 
 use rc_msgs::contract::Contract;
-use rc_suite_tests::Procs;
+use rc_suite_tests::{Procs, printed_parameters};
 use serde_json::Value;
 
 const MINUTE: Duration = Duration::from_secs(60);
-
-/// The parameters a node prints with `--print-parameters`, by name, as JSON values.
-fn printed_parameters(binary: &str) -> BTreeMap<String, (Value, String)> {
-    let out = std::process::Command::new(rc_suite_tests::bin(binary))
-        .arg("--print-parameters")
-        .output()
-        .expect("the node runs");
-    assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
-    let mut params = BTreeMap::new();
-    let mut description = String::new();
-    for line in text.lines() {
-        if let Some(d) = line.strip_prefix("# ") {
-            description = d.to_string();
-        } else if let Some((k, v)) = line.split_once(": ") {
-            params.insert(
-                k.to_string(),
-                (serde_json::from_str(v).unwrap(), description.clone()),
-            );
-        }
-    }
-    params
-}
 
 /// rclpy's `[kind, value]` for a parameter value as `--print-parameters` prints it.
 fn as_rclpy(v: &Value) -> Value {
@@ -156,7 +133,6 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
         .unwrap()
         .iter()
         .map(|n| n.as_str().unwrap())
-        .filter(|n| *n != "use_sim_time")
         .collect();
     let mut want: Vec<&str> = printed.keys().map(String::as_str).collect();
     let mut sorted = listed.clone();

@@ -6,6 +6,9 @@
 pub mod hostile;
 #[path = "support/maps.rs"]
 pub mod maps;
+#[path = "support/ros.rs"]
+mod ros;
+pub use ros::{rclpy, ros2};
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -26,6 +29,32 @@ pub fn bin(name: &str) -> PathBuf {
         path.display()
     );
     path
+}
+
+/// The parameters a node prints with `--print-parameters`, by name: each value (JSON)
+/// and its description.
+pub fn printed_parameters(
+    binary: &str,
+) -> std::collections::BTreeMap<String, (serde_json::Value, String)> {
+    let out = Command::new(bin(binary))
+        .arg("--print-parameters")
+        .output()
+        .expect("the node runs");
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut params = std::collections::BTreeMap::new();
+    let mut description = String::new();
+    for line in text.lines() {
+        if let Some(d) = line.strip_prefix("# ") {
+            description = d.to_string();
+        } else if let Some((k, v)) = line.split_once(": ") {
+            params.insert(
+                k.to_string(),
+                (serde_json::from_str(v).unwrap(), description.clone()),
+            );
+        }
+    }
+    params
 }
 
 /// A scratch directory for one test's logs and outputs.
@@ -546,46 +575,6 @@ pub fn table_json(genome: &rc_decision::Genome) -> String {
         ]);
     }
     serde_json::Value::Array(rows).to_string()
-}
-
-/// An rclpy (ROS 2 Jazzy, rmw_fastrtps_cpp) process running `tests/interop/<script>` on
-/// `domain`, loopback only, able to import the `rc_msgs` and `nav2_msgs` that
-/// tests/run.sh builds with rosidl (`RC_ROS_MSGS`) and the wheels of its venv
-/// (`RC_PYTHON`).
-pub fn rclpy(script: &str, domain: u16) -> Command {
-    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
-    let install = PathBuf::from(std::env::var("RC_ROS_MSGS").unwrap_or_else(|_| {
-        panic!(
-            "RC_ROS_MSGS is not set: tests/run.sh builds rc_msgs and nav2_msgs with rosidl \
-             (tests/interop/build_ros_msgs.sh) and sets it"
-        )
-    }));
-    let site = std::fs::read_dir(install.join("lib"))
-        .unwrap_or_else(|e| panic!("{}: {e}", install.display()))
-        .filter_map(|e| e.ok().map(|e| e.path().join("site-packages")))
-        .find(|p| p.join("rc_msgs").is_dir())
-        .unwrap_or_else(|| panic!("no rc_msgs Python package under {}", install.display()));
-    let venv = Path::new(&python)
-        .parent()
-        .and_then(Path::parent)
-        .expect("RC_PYTHON is VENV/bin/python")
-        .to_path_buf();
-    let mut cmd = Command::new(&python);
-    cmd.arg(
-        Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("interop")
-            .join(script),
-    )
-    .env("PYTHONPATH", site)
-    .env("LD_LIBRARY_PATH", install.join("lib"))
-    .env(
-        "AMENT_PREFIX_PATH",
-        format!("{}:{}", install.display(), venv.display()),
-    )
-    .env("ROS_DOMAIN_ID", domain.to_string())
-    .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
-    .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST");
-    cmd
 }
 
 /// Seconds since midnight of a log line's RFC 3339 time (`2026-12-22T05:56:46.872564Z`).

@@ -31,6 +31,9 @@ pub struct RosArgs {
     pub log_level: Option<String>,
     /// The SROS2 enclave whose credentials the node joins with.
     pub enclave: Option<String>,
+    /// ROS 2's `use_sim_time`, which [`crate::node::start`] takes out of the `-p`
+    /// assignments and the params files: the node's time is `/clock`'s.
+    pub use_sim_time: bool,
 }
 
 /// `--ros-args` that do not parse.

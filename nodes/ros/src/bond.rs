@@ -16,12 +16,13 @@ use ros2_client::qos::{Durability, History};
 use ros2_client::{Publisher, QosProfile};
 
 use crate::error::Result;
-use crate::node::{SuiteNode, now};
+use crate::node::{NodeTime, SuiteNode};
 
 /// The heartbeat of one node.
 pub struct Heartbeat {
     publisher: Publisher<Status>,
     status: Status,
+    clock: NodeTime,
     period: Duration,
     /// Bonds formed so far: each gets an instance id of its own.
     bonds: u64,
@@ -51,6 +52,7 @@ impl SuiteNode {
                 heartbeat_timeout: SERVER_HEARTBEAT_TIMEOUT,
                 heartbeat_period: period_s as f32,
             },
+            clock: self.clock(),
             period: Duration::from_secs_f64(period_s),
             bonds: 0,
         }))
@@ -93,7 +95,7 @@ impl Heartbeat {
     }
 
     fn send(&mut self) -> std::result::Result<(), String> {
-        self.status.header.stamp = now();
+        self.status.header.stamp = self.clock.now();
         self.publisher
             .publish(self.status.clone())
             .map_err(|e| format!("bond: {e:?}"))

@@ -75,6 +75,18 @@ impl SuiteNode {
         for (path, value) in &declared {
             options = options.declare_parameter(path, value.clone());
         }
+        // ROS 2's own; ros2-client reads /clock for the node's time when it is true
+        // at the start, and refuses a later change.
+        options = options
+            .describe_parameter(
+                crate::settings::USE_SIM_TIME,
+                crate::settings::USE_SIM_TIME_ABOUT,
+                true,
+            )
+            .declare_parameter(
+                crate::settings::USE_SIM_TIME,
+                ParameterValue::Boolean(ros.use_sim_time),
+            );
         // Settings are read once, at start-up: refuse a change (it would have no effect)
         // instead of accepting it silently. The declared values themselves pass.
         let options = options.parameter_validator(Box::new(move |name, value| {
@@ -120,6 +132,11 @@ impl SuiteNode {
             throttle: std::cell::RefCell::new(Throttle::new(WARN_INTERVAL)),
             context,
         })
+    }
+
+    /// The node's time: `/clock`'s with `use_sim_time`, else the system clock's.
+    pub fn clock(&self) -> NodeTime {
+        NodeTime(self.node.clock())
     }
 
     /// The ros2-client node, for what the suite's wrapper does not offer.
@@ -537,12 +554,17 @@ fn secure(_: DomainParticipantBuilder, _: &std::path::Path) -> Result<DomainPart
     Err(security::SecurityError::NotBuilt.into())
 }
 
-/// The wall clock as ROS stamps carry it (the suite's nodes run on wall time).
-pub fn now() -> rc_msgs::standard::builtin_interfaces::Time {
-    let nanos = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_nanos().min(i64::MAX as u128) as i64);
-    rc_msgs::standard::builtin_interfaces::Time::from_nanos(nanos)
+/// A node's time ([`SuiteNode::clock`]): `/clock`'s with `use_sim_time`, else the
+/// system clock's; cheap to clone into a task or a blocking thread.
+#[derive(Clone)]
+pub struct NodeTime(ros2_client::NodeClock);
+
+impl NodeTime {
+    /// Now, as ROS stamps carry it.
+    pub fn now(&self) -> rc_msgs::standard::builtin_interfaces::Time {
+        let nanos = self.0.now().to_nanos();
+        rc_msgs::standard::builtin_interfaces::Time::from_nanos(nanos)
+    }
 }
 
 /// The contract's QoS for a topic, as ros2-client takes it.
@@ -645,11 +667,16 @@ pub fn start<T: Serialize + DeserializeOwned + Default + Described>(
         assignments.extend(found);
     }
     assignments.extend(ros.params.iter().cloned());
+    let mut ros = ros;
+    ros.use_sim_time = crate::settings::take_use_sim_time(&mut assignments)?;
     let settings = apply::<T>(&assignments)?;
     if own.iter().any(|a| a == "--print-parameters") {
         let value = serde_json::to_value(&settings)?;
         print!(
-            "{}",
+            "# {}\n{}: {}\n{}",
+            crate::settings::USE_SIM_TIME_ABOUT,
+            crate::settings::USE_SIM_TIME,
+            ros.use_sim_time,
             crate::settings::yaml(&value, &all_descriptions::<T>(&value))?
         );
         std::process::exit(0);

@@ -112,6 +112,25 @@ fn slot<'a>(root: &'a mut Value, path: &str) -> Option<&'a mut Value> {
     })
 }
 
+/// ROS 2's own parameter, which every node has: its time from `/clock` (a simulator's)
+/// instead of the system clock.
+pub const USE_SIM_TIME: &str = "use_sim_time";
+
+/// What `use_sim_time` does in the suite's nodes (`--print-parameters`, `ros2 param
+/// describe`).
+pub const USE_SIM_TIME_ABOUT: &str = "ROS 2's: the node's time is /clock's (the world's simulated time, or a simulator's), not the system clock's: the stamps it writes and the time it looks transforms up at. The world stamps on its own simulated time either way. Read at start-up.";
+
+/// Takes every `use_sim_time` assignment out of `assignments` (ROS 2's own parameter, not
+/// one of the node's settings); the last one's value, `false` without one.
+pub fn take_use_sim_time(assignments: &mut Vec<(String, String)>) -> Result<bool, SettingsError> {
+    let mut value = false;
+    for (_, raw) in assignments.iter().filter(|(n, _)| n == USE_SIM_TIME) {
+        value = coerce(USE_SIM_TIME, raw, &Value::Bool(false))? == Value::Bool(true);
+    }
+    assignments.retain(|(n, _)| n != USE_SIM_TIME);
+    Ok(value)
+}
+
 /// `raw` parsed as the type of `current`.
 fn coerce(name: &str, raw: &str, current: &Value) -> Result<Value, SettingsError> {
     let bad = |expected| SettingsError::Type {

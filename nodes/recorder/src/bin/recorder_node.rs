@@ -232,11 +232,16 @@ async fn run() -> Result<()> {
                         .create_simple_datareader_no_key::<RawCdr, RawAdapter>(&topic, Some(dds_qos))
                         .map_err(|e| anyhow::anyhow!("cannot read {topic_name}: {e:?}"))?;
                     let tx = tx.clone();
+                    // As rosbag2 records with --use-sim-time: the log time is /clock's.
+                    let clock = ros.use_sim_time.then(|| node.clock());
                     tokio::spawn(async move {
                         let stream = reader.as_async_stream();
                         let mut stream = pin!(stream);
                         while let Some(Ok(change)) = stream.next().await {
-                            let log_ns = rtps_nanos(change.receive_instant.to_ticks());
+                            let log_ns = match &clock {
+                                Some(clock) => clock.now().to_nanos().max(0) as u64,
+                                None => rtps_nanos(change.receive_instant.to_ticks()),
+                            };
                             let publish_ns = change.source_timestamp().map_or(log_ns, |s| rtps_nanos(s.to_ticks()));
                             let m = Received { topic: id, log_ns, publish_ns, payload: change.into_value() };
                             if tx.send(m).is_err() {

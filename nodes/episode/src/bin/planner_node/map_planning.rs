@@ -29,7 +29,7 @@ use rc_msgs::standard::nav2_msgs::{
 use rc_msgs::standard::tf2_msgs::{TF, TF_STATIC, TFMessage};
 use rc_ros::action::{Server, Wire};
 use rc_ros::error::received;
-use rc_ros::node::{SuiteNode, now};
+use rc_ros::node::{NodeTime, SuiteNode};
 use rc_ros::ros2_client::action::{ExecutingGoalHandle, GoalEndStatus, NewGoalHandle};
 use rc_ros::ros2_client::ros2::LogLevel;
 
@@ -79,6 +79,8 @@ struct State {
     /// Whether the node serves: a managed node only while it is active.
     active: watch::Receiver<bool>,
     log: UnboundedSender<Line>,
+    /// The node's time (`use_sim_time`): plans' stamps, and when transforms are looked up.
+    clock: NodeTime,
 }
 
 /// How a plan's field was had.
@@ -190,6 +192,7 @@ impl MapPlanning {
                 tf: TfBuffer::default(),
                 active,
                 log,
+                clock: node.clock(),
             },
         })
     }
@@ -300,7 +303,7 @@ impl State {
                 .pose(
                     &s.global_frame,
                     &s.robot_base_frame,
-                    now().to_nanos(),
+                    self.clock.now().to_nanos(),
                     tolerance,
                 )
                 .map_err(|e| Refusal(Outcome::TF_ERROR, format!("the robot's pose: {e}")));
@@ -422,13 +425,13 @@ impl State {
                     goal.position.y
                 ));
                 let params = self.settings.shunting;
-                let (m, t) = (map.clone(), Instant::now());
+                let (m, t, clock) = (map.clone(), Instant::now(), self.clock.clone());
                 let (field, how) = tokio::task::spawn_blocking(move || {
-                    let warm = previous.and_then(|p| m.resettle(&p, &params, &goal, now()));
+                    let warm = previous.and_then(|p| m.resettle(&p, &params, &goal, clock.now()));
                     match warm {
                         Some(field) => field.map(|f| (f, Field::Warm)),
                         None => m
-                            .settle(kind, &params, &goal, now())
+                            .settle(kind, &params, &goal, clock.now())
                             .map(|f| (f, Field::Cold)),
                     }
                 })
@@ -447,10 +450,12 @@ impl State {
             }
         };
         let t = Instant::now();
-        let plan = tokio::task::spawn_blocking(move || map.follow(&field, &start, &goal, now()))
-            .await
-            .map_err(failed)?
-            .map_err(refused)?;
+        let clock = self.clock.clone();
+        let plan =
+            tokio::task::spawn_blocking(move || map.follow(&field, &start, &goal, clock.now()))
+                .await
+                .map_err(failed)?
+                .map_err(refused)?;
         Ok(Planned {
             plan,
             field: how,
@@ -518,7 +523,7 @@ impl State {
                 global,
                 frame,
                 (&p.pose, p.header.stamp.to_nanos()),
-                now().to_nanos(),
+                self.clock.now().to_nanos(),
                 tolerance,
             )
             .map_err(|e| {

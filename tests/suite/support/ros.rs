@@ -1,0 +1,73 @@
+//! ROS 2's Python side for the tests: rclpy scripts and the `ros2` command, from the venv
+//! and the rosidl-built messages that tests/run.sh makes.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// An rclpy (ROS 2 Jazzy, rmw_fastrtps_cpp) process running `tests/interop/<script>` on
+/// `domain`, loopback only, able to import the `rc_msgs` and `nav2_msgs` that
+/// tests/run.sh builds with rosidl (`RC_ROS_MSGS`) and the wheels of its venv
+/// (`RC_PYTHON`).
+pub fn rclpy(script: &str, domain: u16) -> Command {
+    let (python, _) = ros_python();
+    let mut cmd = Command::new(&python);
+    cmd.arg(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("interop")
+            .join(script),
+    );
+    ros_environment(&mut cmd, domain);
+    cmd
+}
+
+/// ROS 2's own `ros2` command (ros2cli and ros2launch from tests/interop/ros2_tools,
+/// installed into tests/run.sh's venv) on `domain`, in the environment of [`rclpy`].
+pub fn ros2(domain: u16) -> Command {
+    let (_, venv) = ros_python();
+    let ros2 = venv.join("bin").join("ros2");
+    assert!(
+        ros2.exists(),
+        "{} is missing: tests/run.sh installs ROS 2's tools (tests/interop/ros2_tools) into its venv",
+        ros2.display()
+    );
+    let mut cmd = Command::new(ros2);
+    ros_environment(&mut cmd, domain);
+    cmd
+}
+
+/// The venv's Python (`RC_PYTHON`) and the venv.
+fn ros_python() -> (PathBuf, PathBuf) {
+    let python = PathBuf::from(std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into()));
+    let venv = python
+        .parent()
+        .and_then(Path::parent)
+        .expect("RC_PYTHON is VENV/bin/python")
+        .to_path_buf();
+    (python, venv)
+}
+
+/// What a ROS 2 Python process of the tests needs: the rosidl-built messages, the venv's
+/// packages on the ament index, the test's domain, Fast DDS, loopback only.
+fn ros_environment(cmd: &mut Command, domain: u16) {
+    let (_, venv) = ros_python();
+    let install = PathBuf::from(std::env::var("RC_ROS_MSGS").unwrap_or_else(|_| {
+        panic!(
+            "RC_ROS_MSGS is not set: tests/run.sh builds rc_msgs and nav2_msgs with rosidl \
+             (tests/interop/build_ros_msgs.sh) and sets it"
+        )
+    }));
+    let site = std::fs::read_dir(install.join("lib"))
+        .unwrap_or_else(|e| panic!("{}: {e}", install.display()))
+        .filter_map(|e| e.ok().map(|e| e.path().join("site-packages")))
+        .find(|p| p.join("rc_msgs").is_dir())
+        .unwrap_or_else(|| panic!("no rc_msgs Python package under {}", install.display()));
+    cmd.env("PYTHONPATH", site)
+        .env("LD_LIBRARY_PATH", install.join("lib"))
+        .env(
+            "AMENT_PREFIX_PATH",
+            format!("{}:{}", install.display(), venv.display()),
+        )
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST");
+}
