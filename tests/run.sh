@@ -64,9 +64,22 @@ python_clients() {
         "$py/bin/pip" install --quiet --disable-pip-version-check -r tests/requirements.txt
         cp tests/requirements.txt "$stamp"
     fi
+    # ROS 2's own tools (ros2cli, launch, launch_ros), from the sources the repository
+    # carries: built from a copy, as setuptools writes its build files beside the sources.
+    want=$(cd tests/interop/ros2_tools && find . -type f -print0 | sort -z | xargs -0 sha256sum |
+        cat - ../../requirements.txt | sha256sum)
+    if [ "$(cat "$py/.ros2_tools" 2> /dev/null)" != "$want" ]; then
+        stage "installing ROS 2's tools (tests/interop/ros2_tools) into $py"
+        rm -rf target/ros2_tools
+        cp -r tests/interop/ros2_tools target/ros2_tools
+        "$py/bin/pip" install --quiet --disable-pip-version-check --no-deps --no-build-isolation \
+            target/ros2_tools/rosidl_runtime_py target/ros2_tools/ros2cli/*/ \
+            target/ros2_tools/launch/*/ target/ros2_tools/launch_ros/*/
+        echo "$want" > "$py/.ros2_tools"
+    fi
     want=$(cat msgs/rc_msgs/package.xml msgs/rc_msgs/CMakeLists.txt msgs/rc_msgs/msg/*.msg \
         msgs/std/nav2_msgs/action/*.action msgs/std/map_msgs/msg/*.msg msgs/std/bond/msg/*.msg \
-        msgs/std/tf2_msgs/msg/*.msg \
+        msgs/std/tf2_msgs/msg/*.msg tests/interop/ros2_tools/rcl_interfaces/*/srv/*.srv \
         tests/requirements.txt \
         tests/interop/build_ros_msgs.sh |
         sha256sum)

@@ -3,7 +3,8 @@
 # way a colcon workspace builds it (CMake: configure, build, install), so that rclpy can use
 # the suite's own types; a minimal nav2_msgs (the planner's two actions, from
 # msgs/std/nav2_msgs), for rclpy's ActionClient; a minimal map_msgs (only
-# OccupancyGridUpdate); bond_core's bond; and a minimal tf2_msgs (only TFMessage).
+# OccupancyGridUpdate); bond_core's bond; a minimal tf2_msgs (only TFMessage); and
+# composition_interfaces, which launch_ros imports.
 # tests/run.sh calls it; the rclpy tests read the result.
 #
 #   tests/interop/build_ros_msgs.sh VENV BUILD_DIR INSTALL_DIR
@@ -46,15 +47,18 @@ package() {
 package rc_msgs "$root/msgs/rc_msgs"
 
 # A package of standard interfaces made of the suite's copies of their definitions
-# (msgs/std/NAME/...), under the standard package's name and dependencies:
+# (msgs/std/NAME/..., or those of the ROS 2 tools' sources in tests/interop/ros2_tools),
+# under the standard package's name and dependencies:
 #   interfaces NAME VERSION LICENSE DESCRIPTION "DEPENDENCIES" FILE...
 interfaces() {
-    local name=$1 version=$2 license=$3 description=$4 deps=$5 src="$build/$1_src" d f
+    local name=$1 version=$2 license=$3 description=$4 deps=$5 src="$build/$1_src" d f from
     shift 5
+    from=$root/msgs/std/$name
+    [ -d "$from" ] || from=$(echo "$root"/tests/interop/ros2_tools/*/"$name")
     rm -rf "$src"
     for f in "$@"; do
         mkdir -p "$src/$(dirname "$f")"
-        cp "$root/msgs/std/$name/$f" "$src/$f"
+        cp "$from/$f" "$src/$f"
     done
     {
         printf '<?xml version="1.0"?>\n<package format="3">\n  <name>%s</name>\n' "$name"
@@ -92,3 +96,6 @@ interfaces bond 4.0.0 BSD-3-Clause "bond_core's messages, for the suite's rclpy 
 # What /tf and /tf_static carry, for the rclpy TF broadcaster.
 interfaces tf2_msgs 0.36.4 BSD-3-Clause "tf2_msgs' TFMessage alone, for the suite's rclpy TF broadcaster." \
     geometry_msgs msg/TFMessage.msg
+# What launch_ros imports (for its composable-node actions), for `ros2 launch`.
+interfaces composition_interfaces 2.0.2 Apache-2.0 "rcl_interfaces' composition_interfaces, for ros2launch." \
+    rcl_interfaces srv/ListNodes.srv srv/LoadNode.srv srv/UnloadNode.srv
