@@ -2,7 +2,7 @@
   The shunting planner in the place of nav2's planner_server (docs/nav2.md), for machines
   with ROS 2 and nav2:
 
-    ros2 launch launch_scripts/nav2_planner.launch.xml bin:=$PWD/target/release
+    ros2 launch launch_scripts/nav2_planner.launch.xml
 
   It starts planner_node under planner_server's name with launch_scripts/nav2_params.yaml
   (a managed node, for nav2's lifecycle_manager; list planner_server among the manager's
@@ -13,7 +13,7 @@
   Build the binaries first (cargo build, release profile).
 -->
 <launch>
-  <arg name="bin" default="target/release" description="directory of the node binaries"/>
-  <arg name="params_file" default="launch_scripts/nav2_params.yaml" description="the planner_server section, nav2's layout"/>
+  <arg name="bin" default="$(dirname)/../target/release" description="directory of the node binaries"/>
+  <arg name="params_file" default="$(dirname)/nav2_params.yaml" description="the planner_server section, nav2's layout"/>
   <executable cmd="$(var bin)/planner_node --ros-args -r __node:=planner_server --params-file $(var params_file) -r map:=global_costmap/costmap -r map_updates:=global_costmap/costmap_updates" name="planner_server" output="screen"/>
 </launch>

@@ -1,28 +1,44 @@
 <!--
-  The river-crossing suite for machines with ROS 2 (Jazzy or later):
+  The river-crossing suite for machines with ROS 2 (Jazzy or later); build the binaries
+  first (cargo build, the release profile, every binary):
 
-    ros2 launch launch_scripts/suite.launch.xml bin:=$PWD/target/release
-    ros2 launch launch_scripts/suite.launch.xml bin:=$PWD/target/release namespace:=/rc1 evolver:=evolve
-    ros2 launch launch_scripts/suite.launch.xml bin:=$PWD/target/release method:=wavefront
+    ros2 launch launch_scripts/suite.launch.xml
+    ros2 launch launch_scripts/suite.launch.xml evolver:=evolve seed:=3
+    ros2 launch launch_scripts/suite.launch.xml evolver:=evolve eval:=topics method:=wavefront namespace:=/rc1
+
+  The demo plays the genome on maps 1, 2, 3 and the Fig. 5 map and the launch ends when it
+  is done; an evolution ends at its criterion or at max_tournaments. Either writes its
+  JSON (the demo's episodes, one a line; the run's result) to `json`, by default in the
+  launch's log directory. `ros2 launch -s FILE` lists the arguments.
 
   More worker groups: launch_scripts/group.launch.xml once per group, and groups:= here
-  (the evolver's `groups` parameter, e.g. [/groups/*]).
+  (the evolver's `groups` parameter, e.g. [/groups/*]), with evolver:=evolve eval:=topics.
 
-  Build the binaries first (cargo build, release profile, all bins). They are plain
-  executables on ros2-client (no rclcpp), so they are started with executable actions,
-  each with its ROS arguments. Domain: ROS_DOMAIN_ID as usual. They stay on loopback
-  unless ROS_AUTOMATIC_DISCOVERY_RANGE is SUBNET or SYSTEM_DEFAULT (see the README).
+  The nodes are plain executables on ros2-client (no rclcpp), started with executable
+  actions, each with its ROS arguments. Domain: ROS_DOMAIN_ID as usual. They stay on
+  loopback unless ROS_AUTOMATIC_DISCOVERY_RANGE is SUBNET or SYSTEM_DEFAULT (see the
+  README). The defaults of seed, eval and max_tournaments are the evolver node's own
+  (tests/suite/ros2_launch.rs compares them).
 -->
 <launch>
-  <arg name="bin" default="target/release" description="directory of the node binaries"/>
+  <arg name="bin" default="$(dirname)/../target/release" description="directory of the node binaries"/>
   <arg name="namespace" default="/" description="namespace of every node"/>
   <arg name="planner" default="$(var bin)/planner_node" description="planner executable (any that honours msgs/topics.json)"/>
   <arg name="method" default="shunting" description="shunting or wavefront: the planner node's method and the evolver's own episodes"/>
-  <arg name="evolver" default="demo --genome launch_scripts/champion.json" description="evolver_node subcommand and its options"/>
+  <arg name="evolver" default="demo" description="demo (play the genome through the nodes) or evolve"/>
+  <arg name="genome" default="$(dirname)/champion.json" description="demo: the genome to play (JSON)"/>
+  <arg name="seed" default="1" description="demo: the maps' instances; evolve: the run's seed"/>
+  <arg name="eval" default="local" description="evolve: local (episodes in process, champions through the nodes) or topics (every episode through the nodes)"/>
+  <arg name="max_tournaments" default="500000" description="evolve: stop after this many tournaments (or at the criterion)"/>
+  <arg name="json" default="$(log_dir)/evolver-$(var evolver).json" description="where the evolver writes its JSON"/>
   <arg name="groups" default="[]" description="the evolver's worker groups: namespaces, or NS/* for every group under NS ([]: its own namespace)"/>
+
+  <log unless="$(or $(equals $(var evolver) demo) $(equals $(var evolver) evolve))" message="evolver:=$(var evolver): it is demo or evolve"/>
+  <shutdown unless="$(or $(equals $(var evolver) demo) $(equals $(var evolver) evolve))" reason="unknown evolver subcommand"/>
 
   <executable cmd="$(var bin)/world_node --ros-args -r __ns:=$(var namespace)" name="world" output="screen"/>
   <executable cmd="$(var bin)/decision_node --ros-args -r __ns:=$(var namespace)" name="decision" output="screen"/>
   <executable cmd="$(var planner) --ros-args -r __ns:=$(var namespace) -p method:=$(var method)" name="planner" output="screen"/>
-  <executable cmd="$(var bin)/evolver_node $(var evolver) --ros-args -r __ns:=$(var namespace) -p config.planner:=$(var method) -p groups:=$(var groups)" name="evolver" output="screen"/>
+  <executable if="$(equals $(var evolver) demo)" cmd="$(var bin)/evolver_node demo --genome $(var genome) --seed $(var seed) --json $(var json) --ros-args -r __ns:=$(var namespace) -p config.planner:=$(var method) -p groups:=$(var groups)" name="evolver" output="screen" on_exit="shutdown"/>
+  <executable if="$(equals $(var evolver) evolve)" cmd="$(var bin)/evolver_node evolve --json $(var json) --ros-args -r __ns:=$(var namespace) -p seed:=$(var seed) -p eval:=$(var eval) -p max_tournaments:=$(var max_tournaments) -p config.planner:=$(var method) -p groups:=$(var groups)" name="evolver" output="screen" on_exit="shutdown"/>
 </launch>

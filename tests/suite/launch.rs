@@ -1,11 +1,14 @@
 //! The launch scripts: `suite.sh demo` runs the committed champion through the nodes
-//! (here steered by the wavefront planner) and exits 0; the ROS 2 launch file starts binaries this workspace builds, with ROS
-//! arguments the nodes accept.
+//! (here steered by the wavefront planner) and exits 0; ROS 2's own `ros2 launch`
+//! (launch 3.4.3, launch_ros 0.26.6, from tests/interop/ros2_tools) runs each launch file
+//! of `launch_scripts/` with its defaults and with each argument it documents.
 
+use std::path::{Path, PathBuf};
+use std::process::Command;
 use std::time::Duration;
 
 use rc_shunting::PlannerKind;
-use rc_suite_tests::{Procs, bin, champion, demo_in_process, path_json, read_bag};
+use rc_suite_tests::{Procs, bin, champion, demo_in_process, path_json, read_bag, ros2};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
@@ -59,170 +62,378 @@ fn suite_sh_demo_plays_the_champion_and_exits_0() {
     assert_ne!(recorded, paths(PlannerKind::Shunting));
 }
 
-/// `$(var name)` substituted with the launch file's defaults.
-fn substitute(s: &str, args: &[(String, String)]) -> String {
-    let mut out = s.to_string();
-    for _ in 0..4 {
-        for (k, v) in args {
-            out = out.replace(&format!("$(var {k})"), v);
+/// `ros2 launch` of a launch file. Dropped, it kills (by their ids, from its log) every
+/// process the launch started that is still running, so that a failed test leaves no
+/// node behind (Procs kills the launch itself).
+struct Launch {
+    label: String,
+    log: PathBuf,
+}
+
+impl Drop for Launch {
+    fn drop(&mut self) {
+        let log = std::fs::read_to_string(&self.log).unwrap_or_default();
+        for pid in started(&log) {
+            Command::new("kill")
+                .args(["-KILL", &pid.to_string()])
+                .status()
+                .ok();
         }
     }
-    out
 }
 
-fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
-    let start = tag.find(&format!("{name}=\""))? + name.len() + 2;
-    let len = tag[start..].find('"')?;
-    Some(&tag[start..start + len])
-}
-
-/// A launch file's executables, `$(var ...)` replaced by the arguments' defaults.
-fn executables(file: &str) -> Vec<String> {
-    let xml = std::fs::read_to_string(format!("{ROOT}/launch_scripts/{file}")).unwrap();
-    let tags: Vec<&str> = xml
-        .split('<')
-        .skip(1)
-        .map(|t| t.split('>').next().unwrap())
-        .collect();
-    let args: Vec<(String, String)> = tags
-        .iter()
-        .filter(|t| t.starts_with("arg "))
-        .map(|t| {
-            (
-                attr(t, "name").unwrap().to_string(),
-                attr(t, "default").unwrap().to_string(),
-            )
-        })
-        .collect();
-    tags.iter()
-        .filter(|t| t.starts_with("executable "))
-        .map(|t| substitute(attr(t, "cmd").unwrap(), &args))
+/// The ids of the processes a launch says it started.
+fn started(log: &str) -> Vec<u32> {
+    log.lines()
+        .filter_map(|l| l.split("process started with pid [").nth(1))
+        .filter_map(|rest| rest.split(']').next()?.parse().ok())
         .collect()
 }
 
-/// The binaries of `cmds`, each checked to be built by this workspace and to run in
-/// namespace `ns`.
-fn binaries(cmds: &[String], ns: &str) -> Vec<String> {
-    cmds.iter()
-        .map(|cmd| {
-            let words: Vec<String> = cmd.split_whitespace().map(String::from).collect();
-            let name = words[0].rsplit('/').next().unwrap().to_string();
-            bin(&name); // built by this workspace
-            let (own, ros) = rc_ros::args::RosArgs::split(words.clone()).unwrap();
-            assert_eq!(ros.namespace.as_deref(), Some(ns), "{cmd}");
-            assert_eq!(own[0], words[0]);
-            name
-        })
-        .collect()
-}
-
-fn params(cmd: &str) -> Vec<(String, String)> {
-    let words = cmd.split_whitespace().map(String::from);
-    rc_ros::args::RosArgs::split(words).unwrap().1.params
-}
-
-#[test]
-fn the_launch_file_starts_our_binaries_with_arguments_they_accept() {
-    let cmds = executables("suite.launch.xml");
-    assert_eq!(
-        binaries(&cmds, "/"),
-        [
-            "world_node",
-            "decision_node",
-            "planner_node",
-            "evolver_node"
-        ]
-    );
-    assert!(cmds[3].contains("demo --genome launch_scripts/champion.json"));
-    // One argument chooses the planner for the planner node and the evolver alike.
-    let method = ("method".to_string(), "shunting".to_string());
-    assert_eq!(params(&cmds[2]), [method]);
-    let planner = ("config.planner".to_string(), "shunting".to_string());
-    let groups = ("groups".to_string(), "[]".to_string());
-    assert_eq!(params(&cmds[3]), [planner, groups]);
-    // The evolver takes the defaults as given.
-    let words: Vec<&str> = cmds[3].split_whitespace().collect();
-    let ros = &words[words.iter().position(|w| *w == "--ros-args").unwrap()..];
-    assert!(evolver_parameters(ros).contains("\ngroups: []\n"));
-    assert!(std::path::Path::new(&format!("{ROOT}/launch_scripts/champion.json")).exists());
-}
-
-#[test]
-fn the_group_launch_file_starts_one_worker_group_in_its_namespace() {
-    let cmds = executables("group.launch.xml");
-    assert_eq!(
-        binaries(&cmds, "/groups/g1"),
-        ["world_node", "decision_node", "planner_node"]
-    );
-    let method = ("method".to_string(), "shunting".to_string());
-    assert_eq!(params(&cmds[2]), [method]);
-    // A group's list as a launch file hands it over (its double quotes split off).
-    let printed = evolver_parameters(&["--ros-args", "-p", "groups:=[/groups/*, /g9]"]);
-    assert!(
-        printed.contains("\ngroups: [\"/groups/*\",\"/g9\"]\n"),
-        "{printed}"
-    );
-}
-
-/// What `evolver_node --print-parameters ROS_ARGS` prints.
-fn evolver_parameters(ros: &[&str]) -> String {
-    let out = std::process::Command::new(bin("evolver_node"))
-        .arg("--print-parameters")
-        .args(ros)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-#[test]
-fn the_nav2_launch_file_starts_the_planner_as_planner_server_from_the_example_file() {
-    let cmds = executables("nav2_planner.launch.xml");
-    assert_eq!(cmds.len(), 1);
-    let words: Vec<String> = cmds[0].split_whitespace().map(String::from).collect();
-    assert_eq!(words[0].rsplit('/').next(), Some("planner_node"));
-    let (_, ros) = rc_ros::args::RosArgs::split(words.clone()).unwrap();
-    assert_eq!(ros.node_name.as_deref(), Some("planner_server"));
-    assert_eq!(ros.params_files, ["launch_scripts/nav2_params.yaml"]);
-    assert_eq!(
-        ros.remaps,
-        [
-            ("map".to_string(), "global_costmap/costmap".to_string()),
-            (
-                "map_updates".to_string(),
-                "global_costmap/costmap_updates".to_string()
-            )
-        ]
-    );
-    // The node takes the file under that name (from the repository's root, as the
-    // launch file's default path is).
-    let out = std::process::Command::new(bin("planner_node"))
-        .current_dir(ROOT)
-        .arg("--print-parameters")
-        .args(&words[1..])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let printed = String::from_utf8(out.stdout).unwrap();
-    for line in [
-        "managed: true",
-        "grid.costmap: true",
-        "expected_planner_frequency: 20.0",
-        "planner_plugins: [\"GridBased\"]",
-        "GridBased.plugin: \"rc_planner::Shunting\"",
-        "GridBased.tolerance: 0.5",
+/// A copy of `launch_scripts/` in the test's directory beside `target/release`, a link
+/// to the node binaries this test run built: there the launch files' defaults (`bin`,
+/// `genome`, `params_file`, each relative to the file) find everything as they do in the
+/// repository after `cargo build --release`.
+fn launch_scripts(p: &Procs) -> PathBuf {
+    let root = p.dir.join("repo");
+    let scripts = root.join("launch_scripts");
+    std::fs::create_dir_all(&scripts).unwrap();
+    for file in [
+        "suite.launch.xml",
+        "group.launch.xml",
+        "nav2_planner.launch.xml",
+        "nav2_params.yaml",
+        "champion.json",
     ] {
+        std::fs::copy(format!("{ROOT}/launch_scripts/{file}"), scripts.join(file)).unwrap();
+    }
+    std::fs::create_dir_all(root.join("target")).unwrap();
+    let built = bin("world_node").parent().unwrap().to_path_buf();
+    std::os::unix::fs::symlink(built, root.join("target/release")).unwrap();
+    scripts
+}
+
+/// Starts `ros2 launch FILE ARGS` in the background as `label`, its log directory
+/// `<dir>/<label>-log`.
+fn launch(p: &mut Procs, label: &str, file: &Path, args: &[&str]) -> Launch {
+    let mut cmd = ros2(p.domain);
+    cmd.arg("launch")
+        .arg(file)
+        .args(args)
+        .env("ROS_LOG_DIR", p.dir.join(format!("{label}-log")));
+    p.spawn(label, cmd);
+    Launch {
+        label: label.to_string(),
+        log: p.dir.join(format!("{label}.log")),
+    }
+}
+
+/// Waits (bounded) for a launch to end by itself; its exit status, and fails unless
+/// every process it started has ended too.
+fn ended(p: &mut Procs, launch: &Launch, limit: Duration) -> std::process::ExitStatus {
+    let status = p.finished(&launch.label, limit);
+    let log = p.log(&launch.label);
+    let started = started(&log);
+    assert!(!started.is_empty(), "the launch started nothing:\n{log}");
+    let left: Vec<&u32> = started
+        .iter()
+        .filter(|pid| Path::new(&format!("/proc/{pid}")).exists())
+        .collect();
+    assert!(
+        left.is_empty(),
+        "processes {left:?} outlived the launch:\n{log}"
+    );
+    status
+}
+
+/// The one file directly or below `dir` named `name`.
+fn found(dir: &Path, name: &str) -> PathBuf {
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap_or_else(|e| panic!("{}: {e}", d.display())) {
+            let path = e.unwrap().path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if path.file_name().is_some_and(|n| n == name) {
+                return path;
+            }
+        }
+    }
+    panic!("no {name} under {}", dir.display())
+}
+
+/// With every default, `ros2 launch launch_scripts/suite.launch.xml` plays the committed
+/// champion on maps 1, 2, 3 and the Fig. 5 map through the nodes, writes the episodes
+/// as the in-process demo plays them into the launch's log directory, and ends by itself
+/// (exit 0) with every node it started.
+#[test]
+fn ros2_launch_of_the_suite_with_its_defaults_plays_the_demo_and_ends() {
+    let mut p = Procs::new("ros2-launch-defaults", 161);
+    let scripts = launch_scripts(&p);
+    let l = launch(&mut p, "launch", &scripts.join("suite.launch.xml"), &[]);
+    let status = ended(&mut p, &l, Duration::from_secs(180));
+    let log = p.log("launch");
+    assert!(status.success(), "{status}\n{log}");
+    for map in ["map1", "map2", "map3", "fig5"] {
         assert!(
-            printed.lines().any(|l| l == line),
-            "no {line:?} in\n{printed}"
+            log.contains(&format!("{map}: ")),
+            "no {map} episode in:\n{log}"
         );
     }
+    let written = found(&p.dir.join("launch-log"), "evolver-demo.json");
+    assert_eq!(
+        rc_suite_tests::json_lines(&written),
+        rc_suite_tests::demo_lines(&champion(), 1)
+    );
+}
+
+/// The arguments for an evolution: `evolver:=evolve` over topics with `seed`,
+/// `max_tournaments`, `json`, `method` (the wavefront, for the planner node and the
+/// evolver alike), `namespace`, `bin`, `planner` and `groups`: the run's result is the
+/// in-process one's.
+#[test]
+fn ros2_launch_of_the_suite_runs_an_evolution_with_the_documented_arguments() {
+    let mut p = Procs::new("ros2-launch-evolve", 162);
+    let scripts = launch_scripts(&p);
+    let built = bin("world_node").parent().unwrap().to_path_buf();
+    let out = p.dir.join("run.json");
+    let args = [
+        "evolver:=evolve".to_string(),
+        "eval:=topics".into(),
+        "seed:=5".into(),
+        "max_tournaments:=4".into(),
+        format!("json:={}", out.display()),
+        "method:=wavefront".into(),
+        "namespace:=/rc1".into(),
+        format!("bin:={}", built.display()),
+        format!("planner:={}", built.join("planner_node").display()),
+        "groups:=[]".into(),
+    ];
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let l = launch(&mut p, "launch", &scripts.join("suite.launch.xml"), &args);
+    let status = ended(&mut p, &l, Duration::from_secs(300));
+    assert!(status.success(), "{status}\n{}", p.log("launch"));
+    let got: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let config = rc_evolver::config::Config {
+        planner: PlannerKind::Wavefront,
+        ..Default::default()
+    };
+    let mut e = rc_evolver::evolution::Evolution::new(5, &config).unwrap();
+    let mut want = e.run(4, &mut |_| {}).unwrap();
+    (want.settles, want.settle_sweeps) = (0, 0);
+    assert_eq!(got, serde_json::to_value(&want).unwrap());
+    assert!(
+        p.log("launch").contains("node /rc1/world"),
+        "{}",
+        p.log("launch")
+    );
+}
+
+/// `genome` and `seed` for the demo; an unknown `evolver` is refused with the reason.
+#[test]
+fn ros2_launch_plays_a_given_genome_and_refuses_an_unknown_subcommand() {
+    let mut p = Procs::new("ros2-launch-genome", 163);
+    let scripts = launch_scripts(&p);
+    let genome = rc_decision::Genome::bridge_builder();
+    let file = p.dir.join("bridge_builder.json");
+    std::fs::write(&file, serde_json::to_string(&genome).unwrap()).unwrap();
+    let out = p.dir.join("demo.jsonl");
+    let args = [
+        format!("genome:={}", file.display()),
+        "seed:=7".into(),
+        format!("json:={}", out.display()),
+    ];
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let l = launch(&mut p, "launch", &scripts.join("suite.launch.xml"), &args);
+    let status = ended(&mut p, &l, Duration::from_secs(180));
+    assert!(status.success(), "{status}\n{}", p.log("launch"));
+    assert_eq!(
+        rc_suite_tests::json_lines(&out),
+        rc_suite_tests::demo_lines(&genome, 7)
+    );
+
+    let mut cmd = ros2(p.domain);
+    cmd.arg("launch")
+        .arg(scripts.join("suite.launch.xml"))
+        .arg("evolver:=run")
+        .env("ROS_LOG_DIR", p.dir.join("refused-log"));
+    let out = p.run("ros2 launch evolver:=run", cmd, Duration::from_secs(60));
+    let text =
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
+    assert!(
+        text.contains("evolver:=run: it is demo or evolve"),
+        "{text}"
+    );
+    assert!(!text.contains("evolver_node"), "{text}");
+}
+
+/// `ros2 launch -s` lists each file's arguments with their descriptions, and the
+/// defaults the suite file gives the evolver are the evolver node's own.
+#[test]
+fn the_launch_files_arguments_are_listed_and_their_evolver_defaults_are_the_nodes() {
+    let mut p = Procs::new("ros2-launch-args", 164);
+    for (file, names) in [
+        (
+            "suite.launch.xml",
+            &[
+                "bin",
+                "namespace",
+                "planner",
+                "method",
+                "evolver",
+                "genome",
+                "seed",
+                "eval",
+                "max_tournaments",
+                "json",
+                "groups",
+            ][..],
+        ),
+        (
+            "group.launch.xml",
+            &["bin", "namespace", "planner", "method"][..],
+        ),
+        ("nav2_planner.launch.xml", &["bin", "params_file"][..]),
+    ] {
+        let mut cmd = ros2(p.domain);
+        cmd.args(["launch", "-s"])
+            .arg(format!("{ROOT}/launch_scripts/{file}"));
+        let out = p.run_ok(
+            &format!("ros2 launch -s {file}"),
+            cmd,
+            Duration::from_secs(60),
+        );
+        let text = String::from_utf8_lossy(&out.stdout);
+        let listed: Vec<&str> = text
+            .lines()
+            .filter_map(|l| l.strip_prefix("    '")?.split('\'').next())
+            .collect();
+        assert_eq!(listed, names, "{file}:\n{text}");
+    }
+    let printed = rc_suite_tests::printed_parameters("evolver_node");
+    let xml = std::fs::read_to_string(format!("{ROOT}/launch_scripts/suite.launch.xml")).unwrap();
+    for name in ["seed", "eval", "max_tournaments"] {
+        let default = xml
+            .split(&format!("<arg name=\"{name}\" default=\""))
+            .nth(1)
+            .and_then(|rest| rest.split('"').next())
+            .unwrap_or_else(|| panic!("no argument {name}"));
+        let node = match &printed[name].0 {
+            serde_json::Value::String(s) => s.clone(),
+            v => v.to_string(),
+        };
+        assert_eq!(default, node, "{name}");
+    }
+}
+
+/// One worker group from `group.launch.xml` in `/groups/g1` and the suite file's
+/// evolver playing every episode on it (`groups:=[/groups/*]`): the in-process result.
+#[test]
+fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
+    let mut p = Procs::new("ros2-launch-group", 165);
+    let scripts = launch_scripts(&p);
+    let group = launch(
+        &mut p,
+        "group",
+        &scripts.join("group.launch.xml"),
+        &["namespace:=/groups/g1"],
+    );
+    let out = p.dir.join("run.json");
+    let args = [
+        "evolver:=evolve".to_string(),
+        "eval:=topics".into(),
+        "seed:=2".into(),
+        "max_tournaments:=4".into(),
+        format!("json:={}", out.display()),
+        "groups:=[/groups/*]".into(),
+        "namespace:=/solo".into(),
+    ];
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let suite = launch(&mut p, "suite", &scripts.join("suite.launch.xml"), &args);
+    let status = ended(&mut p, &suite, Duration::from_secs(300));
+    assert!(status.success(), "{status}\n{}", p.log("suite"));
+    let got: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let mut e =
+        rc_evolver::evolution::Evolution::new(2, &rc_evolver::config::Config::default()).unwrap();
+    let mut want = e.run(4, &mut |_| {}).unwrap();
+    (want.settles, want.settle_sweeps) = (0, 0);
+    assert_eq!(got, serde_json::to_value(&want).unwrap());
+    // The group's launch ends on Ctrl-C (SIGINT), with its nodes. (On SIGTERM launch
+    // leaves them running, and says so.)
+    let pid = p.pid("group").unwrap();
+    Command::new("kill")
+        .args(["-INT", &pid.to_string()])
+        .status()
+        .unwrap();
+    let status = ended(&mut p, &group, Duration::from_secs(60));
+    assert_eq!(status.code(), Some(0), "{}", p.log("group"));
+}
+
+/// `nav2_planner.launch.xml` with its defaults: the planner under planner_server's
+/// name, configured from the example params file, a managed node that ROS 2's own
+/// `ros2 lifecycle` brings up as nav2's lifecycle manager would.
+#[test]
+fn ros2_launch_of_the_nav2_planner_is_brought_up_by_ros2_lifecycle() {
+    let mut p = Procs::new("ros2-launch-nav2", 166);
+    let scripts = launch_scripts(&p);
+    let l = launch(
+        &mut p,
+        "launch",
+        &scripts.join("nav2_planner.launch.xml"),
+        &[],
+    );
+    let ros2_ok = |p: &mut Procs, args: &[&str]| {
+        let mut cmd = ros2(p.domain);
+        cmd.args(args);
+        let out = p.run_ok(
+            &format!("ros2 {}", args.join(" ")),
+            cmd,
+            Duration::from_secs(60),
+        );
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let start = std::time::Instant::now();
+    while !ros2_ok(&mut p, &["node", "list", "--no-daemon"]).contains("/planner_server") {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "{}",
+            p.log("launch")
+        );
+    }
+    assert_eq!(
+        ros2_ok(
+            &mut p,
+            &[
+                "param",
+                "get",
+                "/planner_server",
+                "GridBased.tolerance",
+                "--no-daemon"
+            ]
+        ),
+        "Double value is: 0.5\n"
+    );
+    assert_eq!(
+        ros2_ok(&mut p, &["lifecycle", "get", "/planner_server"]),
+        "unconfigured [1]\n"
+    );
+    for (transition, state) in [("configure", "inactive [2]"), ("activate", "active [3]")] {
+        assert_eq!(
+            ros2_ok(&mut p, &["lifecycle", "set", "/planner_server", transition]),
+            "Transitioning successful\n"
+        );
+        assert_eq!(
+            ros2_ok(&mut p, &["lifecycle", "get", "/planner_server"]),
+            format!("{state}\n")
+        );
+    }
+    let pid = p.pid("launch").unwrap();
+    Command::new("kill")
+        .args(["-INT", &pid.to_string()])
+        .status()
+        .unwrap();
+    let status = ended(&mut p, &l, Duration::from_secs(60));
+    assert_eq!(status.code(), Some(0), "{}", p.log("launch"));
 }
