@@ -146,12 +146,22 @@ build_tests() {
     cargo metadata --format-version 1 --locked --no-deps > "$reuse/cargo-metadata.json"
 }
 
-# Runs nextest with profile $1, in a private network namespace when one can be made.
+# The release build of the planner node, which the nav2 tests drive (tests/suite/nav2.rs):
+# nav2 users run that one. At a lower priority when beside the tests, which come first.
+release_planner() {
+    stage "cargo build --release --bin planner_node"
+    nice -n 10 cargo build --release --locked --quiet --bin planner_node
+}
+# The nav2 tests, which need it; the others run without waiting for it.
+nav2_tests='binary_id(rc-suite-tests::nav2)'
+
+# Runs nextest with profile $1 (and a filter expression $2, if given), in a private
+# network namespace when one can be made.
 tests() {
     local profile=$1
-    stage "cargo nextest ($profile)"
+    stage "cargo nextest ($profile${2:+: $2})"
     local run=(cargo nextest run --binaries-metadata "$reuse/binaries.json"
-        --cargo-metadata "$reuse/cargo-metadata.json" --profile "$profile")
+        --cargo-metadata "$reuse/cargo-metadata.json" --profile "$profile" ${2:+-E "$2"})
     if [ "$profile" = quick ]; then
         "${run[@]}"
         return
@@ -181,6 +191,7 @@ dds)
     # The vendored crates' registry releases, for tests/suite/vendor.rs (run offline).
     bash vendor/vendor.sh fetch
     build_tests
+    release_planner
     tests dds
     ;;
 net)
@@ -197,7 +208,10 @@ full)
     build_tests
     awaited python
     beside lints lints
-    tests default
+    beside release release_planner
+    tests default "not $nav2_tests"
+    awaited release
+    tests default "$nav2_tests"
     doctests
     awaited lints
     ;;

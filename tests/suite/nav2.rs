@@ -1,5 +1,6 @@
-//! The planner node where nav2's `planner_server` stands, driven as nav2 drives it, from
-//! rclpy on Fast DDS (ROS 2's default middleware): `tests/interop/`.
+//! The release build of the planner node (the one a robot runs) where nav2's
+//! `planner_server` stands, driven as nav2 drives it, from rclpy on Fast DDS (ROS 2's
+//! default middleware): `tests/interop/`.
 
 use std::time::Duration;
 
@@ -44,7 +45,7 @@ fn namespaced(p: &Procs, ns: &str) -> std::path::PathBuf {
 #[test]
 fn a_managed_planner_answers_as_ros_2s_lifecycle_node_and_plans_only_when_active() {
     let mut p = Procs::new("nav2-lifecycle", 150);
-    let mut planner = p.command("planner_node");
+    let mut planner = p.release_command("planner_node");
     planner.args([
         "--ros-args",
         "-r",
@@ -148,7 +149,7 @@ fn a_managed_planner_answers_as_ros_2s_lifecycle_node_and_plans_only_when_active
 fn use_start_false_plans_from_the_robots_pose_on_tf_and_refuses_a_stale_one() {
     let mut p = Procs::new("nav2-tf", 151);
     let ns = format!("{NS}_tf");
-    let mut planner = p.command("planner_node");
+    let mut planner = p.release_command("planner_node");
     planner.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
     p.spawn("planner", planner);
     let quarter = std::f64::consts::FRAC_PI_2;
@@ -252,7 +253,7 @@ fn in_process(allow_unknown: bool, start: [f64; 2], goal: [f64; 2], tolerance: f
 fn the_example_params_file_configures_the_plugins_their_tolerance_and_unknown_cells() {
     let mut p = Procs::new("nav2-params", 152);
     let ns = format!("{NS}_params");
-    let mut planner = p.command("planner_node");
+    let mut planner = p.release_command("planner_node");
     planner
         .args([
             "--ros-args",
@@ -332,7 +333,7 @@ fn an_inflated_costmap_on_nav2s_topic_keeps_both_planners_off_the_pillars() {
     use rc_maps::inflation::{Inflation, inflate, path_clearance};
     let mut p = Procs::new("nav2-costmap", 153);
     let ns = format!("{NS}_costmap");
-    let mut planner = p.command("planner_node");
+    let mut planner = p.release_command("planner_node");
     planner.args([
         "--ros-args",
         "-r",
@@ -468,7 +469,7 @@ fn walled_room() -> OccupancyGrid {
 fn waypoints_frames_and_a_cancel_during_a_large_settle_are_answered_as_nav2s_are() {
     let mut p = Procs::new("nav2-waypoints", 154);
     let ns = format!("{NS}_waypoints");
-    let mut planner = p.command("planner_node");
+    let mut planner = p.release_command("planner_node");
     planner.args(["--ros-args", "-r", &format!("__ns:={ns}")]);
     p.spawn("planner", planner);
     let m = walled_room();

@@ -57,6 +57,29 @@ pub fn printed_parameters(
     params
 }
 
+/// The release build of a node binary of this workspace: `target/release/`, beside the
+/// test build's `target/<profile>/`. It must be at least as new as the test build's (a
+/// release build older than it would test code the sources no longer have).
+pub fn release_bin(name: &str) -> PathBuf {
+    let test_build = bin(name);
+    let path = test_build
+        .parent()
+        .and_then(Path::parent)
+        .expect("target/<profile>/NAME")
+        .join("release")
+        .join(name);
+    let built = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let hint = format!("cargo build --release --bin {name} (tests/run.sh does)");
+    let release = built(&path).unwrap_or_else(|| panic!("{} is missing: {hint}", path.display()));
+    assert!(
+        built(&test_build).is_none_or(|t| release >= t),
+        "{} is older than the test build's {}: {hint}",
+        path.display(),
+        test_build.display()
+    );
+    path
+}
+
 /// A scratch directory for one test's logs and outputs.
 pub fn scratch(test: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("rc-suite-{test}-{}", std::process::id()));
@@ -116,7 +139,17 @@ impl Procs {
     }
 
     pub fn command(&self, binary: &str) -> Command {
-        let mut c = Command::new(bin(binary));
+        self.command_at(&bin(binary))
+    }
+
+    /// [`Procs::command`] for the release build of `binary`, the one a robot runs
+    /// (`target/release/`, which tests/run.sh builds beside the tests).
+    pub fn release_command(&self, binary: &str) -> Command {
+        self.command_at(&release_bin(binary))
+    }
+
+    fn command_at(&self, path: &Path) -> Command {
+        let mut c = Command::new(path);
         c.env("ROS_DOMAIN_ID", self.domain.to_string())
             .env_remove("ROS_AUTOMATIC_DISCOVERY_RANGE")
             .env_remove("ROS_LOCALHOST_ONLY")
