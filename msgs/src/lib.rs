@@ -17,6 +17,7 @@
 //! - [`lockstep`]: the episode-id and request-number rules every node applies.
 //! - [`lifecycle`]: ROS 2's managed-node state machine, as `rcl_lifecycle` has it.
 //! - [`parameters`]: what each of a node's parameters means.
+//! - [`type_hash`]: ROS 2's type hashes (RIHS01), from the `.msg` texts.
 //!
 //! ```
 //! use rc_msgs::contract::Topic;
@@ -51,6 +52,7 @@ pub mod parameters;
 pub mod rc;
 #[allow(missing_docs)]
 pub mod standard;
+pub mod type_hash;
 
 /// A Rust type that mirrors one ROS 2 message definition.
 pub trait Message: serde::Serialize + serde::de::DeserializeOwned + Clone + Send + 'static {

@@ -299,3 +299,41 @@ fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
         r["received"]["/world/state"].as_u64().unwrap()
     );
 }
+
+/// Every type's RIHS01 hash (`rc_msgs::type_hash`) is the one ROS 2's rosidl wrote for
+/// it: the Jazzy wheels' `.json` for ROS 2's own packages, and rosidl's build of the
+/// suite's definitions (tests/interop/build_ros_msgs.sh) for rc_msgs and the copies of
+/// map_msgs, tf2_msgs and bond.
+#[test]
+fn every_type_hash_is_the_one_rosidl_writes() {
+    let python = std::path::PathBuf::from(
+        std::env::var("RC_PYTHON").expect("RC_PYTHON (tests/run.sh sets it)"),
+    );
+    let venv = python
+        .parent()
+        .and_then(std::path::Path::parent)
+        .unwrap()
+        .to_path_buf();
+    let built = std::path::PathBuf::from(
+        std::env::var("RC_ROS_MSGS").expect("RC_ROS_MSGS (tests/run.sh sets it)"),
+    );
+    let mut compared = 0;
+    for (ty, _) in rc_msgs::definitions::DEFINITIONS {
+        let file = [&venv, &built]
+            .iter()
+            .map(|root| root.join(format!("share/{}/msg/{}.json", ty.package, ty.name)))
+            .find(|f| f.exists())
+            .unwrap_or_else(|| panic!("no rosidl description of {ty}"));
+        let json: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        let want = &json["type_hashes"][0];
+        assert_eq!(want["type_name"], ty.to_string(), "{}", file.display());
+        assert_eq!(
+            rc_msgs::type_hash::type_hash(*ty).unwrap(),
+            want["hash_string"].as_str().unwrap(),
+            "{ty} ({})",
+            file.display()
+        );
+        compared += 1;
+    }
+    assert_eq!(compared, rc_msgs::definitions::DEFINITIONS.len());
+}
