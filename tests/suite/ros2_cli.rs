@@ -212,6 +212,38 @@ fn ros2_node_topic_and_service_commands_see_the_suite_as_the_contract_says() {
         );
     }
 
+    // `ros2 topic info -v` of every topic: each endpoint, the suite's and ROS 2's own,
+    // announces its type's RIHS01 hash (rc_msgs::type_hash, the one rosidl computes).
+    // All at once: one ros2 process a topic.
+    let infos: Vec<(String, String, std::process::Child)> = listed
+        .iter()
+        .map(|(topic, ty)| {
+            let child = ros2(p.domain)
+                .args(["topic", "info", "-v", topic, "--no-daemon"])
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::null())
+                .spawn()
+                .expect("ros2 runs");
+            (topic.clone(), ty.clone(), child)
+        })
+        .collect();
+    for (topic, ty, child) in infos {
+        let out = child.wait_with_output().expect("ros2 topic info ends");
+        let text = String::from_utf8_lossy(&out.stdout);
+        let want = rc_msgs::definitions::MessageType::parse(&ty)
+            .and_then(|t| rc_msgs::type_hash::type_hash(t).ok())
+            .unwrap_or_else(|| panic!("{ty} is not a type of msgs/"));
+        let hashes: Vec<&str> = text
+            .lines()
+            .filter_map(|l| l.strip_prefix("Topic type hash: "))
+            .collect();
+        assert!(!hashes.is_empty(), "{topic}:\n{text}");
+        assert!(
+            hashes.iter().all(|h| *h == want),
+            "{topic}: not {want}:\n{text}"
+        );
+    }
+
     // `ros2 service list -t` has the parameter services of the three nodes (and
     // the planner's actions' services, which it hides).
     let services = ros2_ok(&mut p, &["service", "list", "-t", "--no-daemon"]);

@@ -508,7 +508,7 @@ pub fn context_on(domain: Option<u16>, enclave: Option<&str>) -> Result<(Context
     } else {
         Range::Subnet
     };
-    let mut builder = DomainParticipantBuilder::new(domain);
+    let mut builder = DomainParticipantBuilder::new(domain).with_type_user_data(type_user_data());
     if let Some(nets) = network::only_networks(range) {
         builder = builder.with_only_networks(nets);
     }
@@ -535,6 +535,18 @@ pub fn context_on(domain: Option<u16>, enclave: Option<&str>) -> Result<(Context
             source,
         })?;
     Ok((context, domain, range))
+}
+
+/// Each message type's RIHS01 hash as rmw announces it in an endpoint's USER_DATA
+/// (`typehash=RIHS01_...;`), by DDS type name: `ros2 topic info -v` shows it.
+fn type_user_data() -> std::collections::HashMap<String, Vec<u8>> {
+    rc_msgs::definitions::DEFINITIONS
+        .iter()
+        .filter_map(|(ty, _)| {
+            let hash = rc_msgs::type_hash::type_hash(*ty).ok()?;
+            Some((ty.dds_name(), format!("typehash={hash};").into_bytes()))
+        })
+        .collect()
 }
 
 /// `builder` with the credentials in `dir` (SROS2 keys are not encrypted: no password).
