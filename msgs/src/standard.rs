@@ -283,6 +283,7 @@ pub mod visualization_msgs {
 }
 
 pub mod lifecycle_msgs;
+pub mod type_description_interfaces;
 
 /// `bond` (bond_core): the heartbeats by which nav2's lifecycle_manager watches its
 /// servers.

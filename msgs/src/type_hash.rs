@@ -11,6 +11,9 @@ use sha2::{Digest, Sha256};
 use thiserror::Error;
 
 use crate::definitions::MessageType;
+use crate::standard::type_description_interfaces::{
+    Field, FieldType, IndividualTypeDescription, TypeDescription, TypeSource,
+};
 
 /// A definition the hash cannot be computed from.
 #[derive(Debug, Error, PartialEq, Eq)]
@@ -26,16 +29,6 @@ pub enum TypeHashError {
     /// A line that is neither a field nor a constant.
     #[error("{ty}: cannot read the line {line:?}")]
     Line { ty: String, line: String },
-}
-
-/// One field as the type description carries it.
-#[derive(Clone, Debug, PartialEq, Eq)]
-struct Field {
-    name: String,
-    type_id: u8,
-    capacity: u64,
-    string_capacity: u64,
-    nested_type_name: String,
 }
 
 /// `FieldType` ids of `type_description_interfaces` for a value type (before the array
@@ -60,6 +53,19 @@ fn value_type_id(base: &str) -> Option<u8> {
     })
 }
 
+/// A default value as rosidl writes it into a description: Python's `str` of the value.
+fn default_text(base: &str, raw: &str) -> String {
+    match base {
+        "bool" => match raw {
+            "true" | "True" | "1" => "True".into(),
+            _ => "False".into(),
+        },
+        "float32" | "float64" => raw.parse::<f64>().map_or(raw.into(), |v| format!("{v:?}")),
+        "string" | "wstring" => raw.trim_matches(['"', '\'']).into(),
+        _ => raw.parse::<i64>().map_or(raw.into(), |v| v.to_string()),
+    }
+}
+
 /// The fields of `ty`'s definition (constants left out, as the description has them).
 fn fields(ty: MessageType) -> Result<Vec<Field>, TypeHashError> {
     let mut out = Vec::new();
@@ -75,7 +81,8 @@ fn fields(ty: MessageType) -> Result<Vec<Field>, TypeHashError> {
                 line: raw.into(),
             });
         };
-        if name.contains('=') || words.clone().next().is_some_and(|w| w.starts_with('=')) {
+        let rest: Vec<&str> = words.collect();
+        if name.contains('=') || rest.first().is_some_and(|w| w.starts_with('=')) {
             continue; // a constant
         }
         // `T`, `T[]`, `T[N]`, `T[<=N]`; `T` may be `string<=N`.
@@ -113,22 +120,31 @@ fn fields(ty: MessageType) -> Result<Vec<Field>, TypeHashError> {
                 (1, nested.to_string())
             }
         };
+        let default_value = if rest.is_empty() || offset != 0 {
+            String::new()
+        } else {
+            default_text(base, &rest.join(" "))
+        };
         out.push(Field {
             name: name.into(),
-            type_id: id + offset,
-            capacity,
-            string_capacity,
-            nested_type_name,
+            field_type: FieldType {
+                type_id: id + offset,
+                capacity,
+                string_capacity,
+                nested_type_name,
+            },
+            default_value,
         });
     }
     if out.is_empty() {
         // rosidl gives an empty structure this one member.
         out.push(Field {
             name: "structure_needs_at_least_one_member".into(),
-            type_id: 3,
-            capacity: 0,
-            string_capacity: 0,
-            nested_type_name: String::new(),
+            field_type: FieldType {
+                type_id: FieldType::FIELD_TYPE_UINT8,
+                ..FieldType::default()
+            },
+            default_value: String::new(),
         });
     }
     Ok(out)
@@ -136,9 +152,9 @@ fn fields(ty: MessageType) -> Result<Vec<Field>, TypeHashError> {
 
 /// One individual type description, as `json.dumps(..., separators=(', ', ': '))`
 /// writes it without default values.
-fn describe(out: &mut String, name: &str, fields: &[Field]) {
-    write!(out, "{{\"type_name\": \"{name}\", \"fields\": [").unwrap();
-    for (i, f) in fields.iter().enumerate() {
+fn describe(out: &mut String, d: &IndividualTypeDescription) {
+    write!(out, "{{\"type_name\": \"{}\", \"fields\": [", d.type_name).unwrap();
+    for (i, f) in d.fields.iter().enumerate() {
         if i > 0 {
             out.push_str(", ");
         }
@@ -146,36 +162,75 @@ fn describe(out: &mut String, name: &str, fields: &[Field]) {
             out,
             "{{\"name\": \"{}\", \"type\": {{\"type_id\": {}, \"capacity\": {}, \
              \"string_capacity\": {}, \"nested_type_name\": \"{}\"}}}}",
-            f.name, f.type_id, f.capacity, f.string_capacity, f.nested_type_name
+            f.name,
+            f.field_type.type_id,
+            f.field_type.capacity,
+            f.field_type.string_capacity,
+            f.field_type.nested_type_name
         )
         .unwrap();
     }
     out.push_str("]}");
 }
 
-/// The RIHS01 hash of `ty`: `RIHS01_` and 64 hex digits.
-pub fn type_hash(ty: MessageType) -> Result<String, TypeHashError> {
+/// `ty`'s description: its fields and those of every type it refers to, directly or
+/// not, sorted by name (as `rosidl_generator_type_description` makes it).
+pub fn type_description(ty: MessageType) -> Result<TypeDescription, TypeHashError> {
     let own = fields(ty)?;
-    // Every type it refers to, directly or not, sorted by name.
     let mut referenced: BTreeMap<String, Vec<Field>> = BTreeMap::new();
-    let mut queue: Vec<String> = own.iter().map(|f| f.nested_type_name.clone()).collect();
+    let mut queue: Vec<String> = own
+        .iter()
+        .map(|f| f.field_type.nested_type_name.clone())
+        .collect();
     while let Some(name) = queue.pop() {
         if name.is_empty() || referenced.contains_key(&name) {
             continue;
         }
         let t = MessageType::parse(&name).expect("a nested type of msgs/ (checked in fields)");
         let f = fields(t)?;
-        queue.extend(f.iter().map(|f| f.nested_type_name.clone()));
+        queue.extend(f.iter().map(|f| f.field_type.nested_type_name.clone()));
         referenced.insert(name, f);
     }
+    Ok(TypeDescription {
+        type_description: IndividualTypeDescription {
+            type_name: ty.to_string(),
+            fields: own,
+        },
+        referenced_type_descriptions: referenced
+            .into_iter()
+            .map(|(type_name, fields)| IndividualTypeDescription { type_name, fields })
+            .collect(),
+    })
+}
+
+/// The `.msg` texts of `ty` and of every type its description refers to, in the
+/// description's order, as `GetTypeDescription` returns them.
+pub fn type_sources(ty: MessageType) -> Result<Vec<TypeSource>, TypeHashError> {
+    let d = type_description(ty)?;
+    Ok(std::iter::once(&d.type_description)
+        .chain(&d.referenced_type_descriptions)
+        .filter_map(|t| {
+            let ty = MessageType::parse(&t.type_name)?;
+            Some(TypeSource {
+                type_name: t.type_name.clone(),
+                encoding: "msg".into(),
+                raw_file_contents: ty.definition()?.into(),
+            })
+        })
+        .collect())
+}
+
+/// The RIHS01 hash of `ty`: `RIHS01_` and 64 hex digits.
+pub fn type_hash(ty: MessageType) -> Result<String, TypeHashError> {
+    let d = type_description(ty)?;
     let mut text = String::from("{\"type_description\": ");
-    describe(&mut text, &ty.to_string(), &own);
+    describe(&mut text, &d.type_description);
     text.push_str(", \"referenced_type_descriptions\": [");
-    for (i, (name, f)) in referenced.iter().enumerate() {
+    for (i, r) in d.referenced_type_descriptions.iter().enumerate() {
         if i > 0 {
             text.push_str(", ");
         }
-        describe(&mut text, name, f);
+        describe(&mut text, r);
     }
     text.push_str("]}");
     let digest = Sha256::digest(text.as_bytes());

@@ -298,6 +298,19 @@ fn samples() -> Samples {
         start_state: inactive,
         goal_state: activating,
     });
+    // A type's description, as get_type_description answers (bounded strings, nested
+    // sequences, u64 capacities).
+    let next_cell = rc_msgs::definitions::MessageType::parse("rc_msgs/msg/NextCell").unwrap();
+    s.add(rc_msgs::type_hash::type_description(next_cell).unwrap());
+    s.add(rc_msgs::standard::type_description_interfaces::TypeSource {
+        type_name: "rc_msgs/msg/NextCell".into(),
+        encoding: "msg".into(),
+        raw_file_contents: next_cell.definition().unwrap().into(),
+    });
+    s.add(rc_msgs::standard::type_description_interfaces::KeyValue {
+        key: "k".into(),
+        value: "v".into(),
+    });
     s
 }
 

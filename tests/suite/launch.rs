@@ -327,17 +327,26 @@ fn the_launch_files_arguments_are_listed_and_their_evolver_defaults_are_the_node
     }
 }
 
-/// One worker group from `group.launch.xml` in `/groups/g1` and the suite file's
-/// evolver playing every episode on it (`groups:=[/groups/*]`): the in-process result.
+/// One worker group from `group.launch.xml` in `/groups/g1` (every argument given:
+/// the wavefront planner) and the suite file's evolver playing every episode on it
+/// (`groups:=[/groups/*]`, `method:=wavefront`): the in-process result.
 #[test]
 fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
     let mut p = Procs::new("ros2-launch-group", 165);
     let scripts = launch_scripts(&p);
+    let built = bin("world_node").parent().unwrap().to_path_buf();
+    let group_args = [
+        "namespace:=/groups/g1".to_string(),
+        format!("bin:={}", built.display()),
+        format!("planner:={}", built.join("planner_node").display()),
+        "method:=wavefront".into(),
+    ];
+    let group_args: Vec<&str> = group_args.iter().map(String::as_str).collect();
     let group = launch(
         &mut p,
         "group",
         &scripts.join("group.launch.xml"),
-        &["namespace:=/groups/g1"],
+        &group_args,
     );
     let out = p.dir.join("run.json");
     let args = [
@@ -348,6 +357,7 @@ fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
         format!("json:={}", out.display()),
         "groups:=[/groups/*]".into(),
         "namespace:=/solo".into(),
+        "method:=wavefront".into(),
     ];
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let suite = launch(&mut p, "suite", &scripts.join("suite.launch.xml"), &args);
@@ -355,8 +365,11 @@ fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
     assert!(status.success(), "{status}\n{}", p.log("suite"));
     let got: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    let mut e =
-        rc_evolver::evolution::Evolution::new(2, &rc_evolver::config::Config::default()).unwrap();
+    let config = rc_evolver::config::Config {
+        planner: PlannerKind::Wavefront,
+        ..Default::default()
+    };
+    let mut e = rc_evolver::evolution::Evolution::new(2, &config).unwrap();
     let mut want = e.run(4, &mut |_| {}).unwrap();
     (want.settles, want.settle_sweeps) = (0, 0);
     assert_eq!(got, serde_json::to_value(&want).unwrap());
@@ -371,69 +384,74 @@ fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
     assert_eq!(status.code(), Some(0), "{}", p.log("group"));
 }
 
-/// `nav2_planner.launch.xml` with its defaults: the planner under planner_server's
-/// name, configured from the example params file, a managed node that ROS 2's own
-/// `ros2 lifecycle` brings up as nav2's lifecycle manager would.
+/// `nav2_planner.launch.xml`, with its defaults and then with its arguments given: the
+/// planner under planner_server's name, configured from the example params file, a
+/// managed node that ROS 2's own `ros2 lifecycle` brings up as nav2's lifecycle manager
+/// would.
 #[test]
 fn ros2_launch_of_the_nav2_planner_is_brought_up_by_ros2_lifecycle() {
     let mut p = Procs::new("ros2-launch-nav2", 166);
     let scripts = launch_scripts(&p);
-    let l = launch(
-        &mut p,
-        "launch",
-        &scripts.join("nav2_planner.launch.xml"),
-        &[],
+    let file = scripts.join("nav2_planner.launch.xml");
+    let defaults = launch(&mut p, "defaults", &file, &[]);
+    brought_up(&mut p, defaults);
+    let built = bin("planner_node").parent().unwrap().to_path_buf();
+    let params = p.dir.join("my_params.yaml");
+    std::fs::copy(scripts.join("nav2_params.yaml"), &params).unwrap();
+    let args = [
+        format!("bin:={}", built.display()),
+        format!("params_file:={}", params.display()),
+    ];
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let given = launch(&mut p, "given", &file, &args);
+    brought_up(&mut p, given);
+}
+
+/// `ros2 ARGS`, which must exit 0; what it printed.
+fn ros2_ok(p: &mut Procs, args: &[&str]) -> String {
+    let mut cmd = ros2(p.domain);
+    cmd.args(args);
+    let out = p.run_ok(
+        &format!("ros2 {}", args.join(" ")),
+        cmd,
+        Duration::from_secs(60),
     );
-    let ros2_ok = |p: &mut Procs, args: &[&str]| {
-        let mut cmd = ros2(p.domain);
-        cmd.args(args);
-        let out = p.run_ok(
-            &format!("ros2 {}", args.join(" ")),
-            cmd,
-            Duration::from_secs(60),
-        );
-        String::from_utf8_lossy(&out.stdout).into_owned()
-    };
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Configures and activates the launch's planner_server with `ros2 lifecycle`, then
+/// ends the launch with Ctrl-C (exit 0, its node with it).
+fn brought_up(p: &mut Procs, l: Launch) {
     let start = std::time::Instant::now();
-    while !ros2_ok(&mut p, &["node", "list", "--no-daemon"]).contains("/planner_server") {
+    while !ros2_ok(p, &["node", "list", "--no-daemon"]).contains("/planner_server") {
         assert!(
             start.elapsed() < Duration::from_secs(60),
             "{}",
-            p.log("launch")
+            p.log(&l.label)
         );
     }
-    assert_eq!(
-        ros2_ok(
-            &mut p,
-            &[
-                "param",
-                "get",
-                "/planner_server",
-                "GridBased.tolerance",
-                "--no-daemon"
-            ]
-        ),
-        "Double value is: 0.5\n"
-    );
-    assert_eq!(
-        ros2_ok(&mut p, &["lifecycle", "get", "/planner_server"]),
-        "unconfigured [1]\n"
-    );
+    let tolerance = [
+        "param",
+        "get",
+        "/planner_server",
+        "GridBased.tolerance",
+        "--no-daemon",
+    ];
+    assert_eq!(ros2_ok(p, &tolerance), "Double value is: 0.5\n");
+    let get = ["lifecycle", "get", "/planner_server"];
+    assert_eq!(ros2_ok(p, &get), "unconfigured [1]\n");
     for (transition, state) in [("configure", "inactive [2]"), ("activate", "active [3]")] {
         assert_eq!(
-            ros2_ok(&mut p, &["lifecycle", "set", "/planner_server", transition]),
+            ros2_ok(p, &["lifecycle", "set", "/planner_server", transition]),
             "Transitioning successful\n"
         );
-        assert_eq!(
-            ros2_ok(&mut p, &["lifecycle", "get", "/planner_server"]),
-            format!("{state}\n")
-        );
+        assert_eq!(ros2_ok(p, &get), format!("{state}\n"));
     }
-    let pid = p.pid("launch").unwrap();
+    let pid = p.pid(&l.label).unwrap();
     Command::new("kill")
         .args(["-INT", &pid.to_string()])
         .status()
         .unwrap();
-    let status = ended(&mut p, &l, Duration::from_secs(60));
-    assert_eq!(status.code(), Some(0), "{}", p.log("launch"));
+    let status = ended(p, &l, Duration::from_secs(60));
+    assert_eq!(status.code(), Some(0), "{}", p.log(&l.label));
 }

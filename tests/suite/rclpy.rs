@@ -300,8 +300,8 @@ fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
     );
 }
 
-/// Every type's RIHS01 hash (`rc_msgs::type_hash`) is the one ROS 2's rosidl wrote for
-/// it: the Jazzy wheels' `.json` for ROS 2's own packages, and rosidl's build of the
+/// Every type's description and RIHS01 hash (`rc_msgs::type_hash`) are the ones ROS 2's
+/// rosidl wrote for it: the Jazzy wheels' `.json` for ROS 2's own packages, and rosidl's build of the
 /// suite's definitions (tests/interop/build_ros_msgs.sh) for rc_msgs and the copies of
 /// map_msgs, tf2_msgs and bond.
 #[test]
@@ -330,6 +330,13 @@ fn every_type_hash_is_the_one_rosidl_writes() {
         assert_eq!(
             rc_msgs::type_hash::type_hash(*ty).unwrap(),
             want["hash_string"].as_str().unwrap(),
+            "{ty} ({})",
+            file.display()
+        );
+        // The description itself, default values too (what get_type_description serves).
+        assert_eq!(
+            serde_json::to_value(rc_msgs::type_hash::type_description(*ty).unwrap()).unwrap(),
+            json["type_description_msg"],
             "{ty} ({})",
             file.display()
         );

@@ -108,6 +108,53 @@ fn contract_topics(node: &str, publishes: bool) -> BTreeMap<String, String> {
     want
 }
 
+/// What `ros2 node info` must show of `node`, by section.
+fn expected_info(node: &str) -> BTreeMap<String, BTreeMap<String, String>> {
+    let mut services: BTreeMap<String, String> = [
+        ("describe_parameters", "DescribeParameters"),
+        ("get_parameter_types", "GetParameterTypes"),
+        ("get_parameters", "GetParameters"),
+        ("list_parameters", "ListParameters"),
+        ("set_parameters", "SetParameters"),
+        ("set_parameters_atomically", "SetParametersAtomically"),
+    ]
+    .iter()
+    .map(|(s, t)| (format!("/{node}/{s}"), format!("rcl_interfaces/srv/{t}")))
+    .collect();
+    services.insert(
+        format!("/{node}/get_type_description"),
+        "type_description_interfaces/srv/GetTypeDescription".into(),
+    );
+    let actions: BTreeMap<String, String> = if node == "planner" {
+        [
+            ("/compute_path_through_poses", "ComputePathThroughPoses"),
+            ("/compute_path_to_pose", "ComputePathToPose"),
+        ]
+        .iter()
+        .map(|(a, t)| (a.to_string(), format!("nav2_msgs/action/{t}")))
+        .collect()
+    } else {
+        BTreeMap::new()
+    };
+    BTreeMap::from([
+        ("Publishers".to_string(), contract_topics(node, true)),
+        ("Subscribers".to_string(), contract_topics(node, false)),
+        ("Service Servers".to_string(), services),
+        ("Action Servers".to_string(), actions),
+    ])
+}
+
+/// How many of the three nodes publish and subscribe `topic`.
+fn endpoints(topic: &str) -> (usize, usize) {
+    let count = |publishes| {
+        ["world", "decision", "planner"]
+            .iter()
+            .filter(|n| contract_topics(n, publishes).contains_key(topic))
+            .count()
+    };
+    (count(true), count(false))
+}
+
 #[test]
 fn ros2_node_topic_and_service_commands_see_the_suite_as_the_contract_says() {
     let mut p = Procs::new("ros2-cli-graph", 155);
@@ -121,82 +168,61 @@ fn ros2_node_topic_and_service_commands_see_the_suite_as_the_contract_says() {
     assert_eq!(nodes, "/decision\n/planner\n/world\n");
 
     // `ros2 node info`: each node's topics are the contract's, with their types; the
-    // parameter services of every node; nav2's two actions on the planner.
+    // parameter services of every node; nav2's two actions on the planner. (Again until
+    // the fresh process has discovered all of them.)
     for node in ["world", "decision", "planner"] {
+        let want = expected_info(node);
         let text = ros2_until(
             &mut p,
             &["node", "info", &format!("/{node}"), "--no-daemon"],
-            |t| node_info(t)["Publishers"].len() == contract_topics(node, true).len(),
+            |t| {
+                let info = node_info(t);
+                want.iter()
+                    .all(|(section, entries)| info.get(section) == Some(entries))
+            },
             MINUTE,
         );
         let info = node_info(&text);
-        assert_eq!(
-            info["Publishers"],
-            contract_topics(node, true),
-            "{node}:\n{text}"
-        );
-        assert_eq!(
-            info["Subscribers"],
-            contract_topics(node, false),
-            "{node}:\n{text}"
-        );
-        let services: BTreeMap<String, String> = [
-            ("describe_parameters", "DescribeParameters"),
-            ("get_parameter_types", "GetParameterTypes"),
-            ("get_parameters", "GetParameters"),
-            ("list_parameters", "ListParameters"),
-            ("set_parameters", "SetParameters"),
-            ("set_parameters_atomically", "SetParametersAtomically"),
-        ]
-        .iter()
-        .map(|(s, t)| (format!("/{node}/{s}"), format!("rcl_interfaces/srv/{t}")))
-        .collect();
-        assert_eq!(info["Service Servers"], services, "{node}:\n{text}");
-        let actions: BTreeMap<String, String> = if node == "planner" {
-            [
-                ("/compute_path_through_poses", "ComputePathThroughPoses"),
-                ("/compute_path_to_pose", "ComputePathToPose"),
-            ]
-            .iter()
-            .map(|(a, t)| (a.to_string(), format!("nav2_msgs/action/{t}")))
-            .collect()
-        } else {
-            BTreeMap::new()
-        };
-        assert_eq!(info["Action Servers"], actions, "{node}:\n{text}");
+        for (section, entries) in &want {
+            assert_eq!(&info[section], entries, "{node} {section}:\n{text}");
+        }
     }
 
     // `ros2 topic list -t`: the union of the above, one type a topic.
-    let listed: BTreeMap<String, String> = ros2_ok(&mut p, &["topic", "list", "-t", "--no-daemon"])
-        .lines()
-        .map(|l| {
-            let (name, ty) = l.split_once(' ').expect("NAME [TYPE]");
-            (name.to_string(), ty.trim_matches(['[', ']']).to_string())
-        })
-        .collect();
     let mut want = BTreeMap::new();
     for node in ["world", "decision", "planner"] {
         want.extend(contract_topics(node, true));
         want.extend(contract_topics(node, false));
     }
+    let topic_list = |t: &str| -> BTreeMap<String, String> {
+        t.lines()
+            .filter_map(|l| {
+                let (name, ty) = l.split_once(' ')?;
+                Some((name.to_string(), ty.trim_matches(['[', ']']).to_string()))
+            })
+            .collect()
+    };
+    let text = ros2_until(
+        &mut p,
+        &["topic", "list", "-t", "--no-daemon"],
+        |t| topic_list(t) == want,
+        MINUTE,
+    );
+    let listed = topic_list(&text);
     assert_eq!(listed, want);
 
     // `ros2 topic info -v`: each writer's QoS as the contract gives it.
     let contract = Contract::get();
     for key in ["occupancy", "objects", "next_cell", "plan"] {
         let t = contract.topics.iter().find(|t| t.key == key).unwrap();
-        let text = ros2_ok(
+        let topic = format!("/{}", t.name);
+        let text = ros2_until(
             &mut p,
-            &[
-                "topic",
-                "info",
-                "-v",
-                &format!("/{}", t.name),
-                "--no-daemon",
-            ],
+            &["topic", "info", "-v", &topic, "--no-daemon"],
+            |text| text.contains("Publisher count: 1\n"),
+            MINUTE,
         );
         assert!(text.contains(&format!("Type: {}\n", t.type_name)), "{text}");
-        assert!(text.contains("Publisher count: 1\n"), "{text}");
         let reliability = format!("{:?}", t.qos.reliability).to_uppercase();
         let durability = match format!("{:?}", t.qos.durability).as_str() {
             "TransientLocal" => "TRANSIENT_LOCAL".to_string(),
@@ -214,7 +240,23 @@ fn ros2_node_topic_and_service_commands_see_the_suite_as_the_contract_says() {
 
     // `ros2 topic info -v` of every topic: each endpoint, the suite's and ROS 2's own,
     // announces its type's RIHS01 hash (rc_msgs::type_hash, the one rosidl computes).
-    // All at once: one ros2 process a topic.
+    // All at once, one ros2 process a topic; again, one by one, where a process had not
+    // yet discovered every endpoint of the three nodes.
+    let complete = |topic: &str, text: &str| {
+        let count = |label: &str| {
+            text.lines()
+                .find_map(|l| l.strip_prefix(label)?.trim().parse::<usize>().ok())
+                .unwrap_or(0)
+        };
+        let (publishers, subscribers) = endpoints(topic);
+        let hashes = text
+            .lines()
+            .filter(|l| l.starts_with("Topic type hash: "))
+            .count();
+        count("Publisher count:") >= publishers
+            && count("Subscription count:") >= subscribers
+            && hashes == count("Publisher count:") + count("Subscription count:")
+    };
     let infos: Vec<(String, String, std::process::Child)> = listed
         .iter()
         .map(|(topic, ty)| {
@@ -229,7 +271,15 @@ fn ros2_node_topic_and_service_commands_see_the_suite_as_the_contract_says() {
         .collect();
     for (topic, ty, child) in infos {
         let out = child.wait_with_output().expect("ros2 topic info ends");
-        let text = String::from_utf8_lossy(&out.stdout);
+        let mut text = String::from_utf8_lossy(&out.stdout).into_owned();
+        if !complete(&topic, &text) {
+            text = ros2_until(
+                &mut p,
+                &["topic", "info", "-v", &topic, "--no-daemon"],
+                |t| complete(&topic, t),
+                MINUTE,
+            );
+        }
         let want = rc_msgs::definitions::MessageType::parse(&ty)
             .and_then(|t| rc_msgs::type_hash::type_hash(t).ok())
             .unwrap_or_else(|| panic!("{ty} is not a type of msgs/"));
@@ -237,12 +287,36 @@ fn ros2_node_topic_and_service_commands_see_the_suite_as_the_contract_says() {
             .lines()
             .filter_map(|l| l.strip_prefix("Topic type hash: "))
             .collect();
-        assert!(!hashes.is_empty(), "{topic}:\n{text}");
         assert!(
             hashes.iter().all(|h| *h == want),
             "{topic}: not {want}:\n{text}"
         );
     }
+
+    // `<node>/get_type_description` (REP 2011), asked with `ros2 service call`: the
+    // planner describes the type of its answers by its hash, with the sources.
+    let next_cell = rc_msgs::definitions::MessageType::parse("rc_msgs/msg/NextCell").unwrap();
+    let hash = rc_msgs::type_hash::type_hash(next_cell).unwrap();
+    let request = format!("{{type_hash: {hash}, include_type_sources: true}}");
+    let answer = ros2_ok(
+        &mut p,
+        &[
+            "service",
+            "call",
+            "/planner/get_type_description",
+            "type_description_interfaces/srv/GetTypeDescription",
+            &request,
+        ],
+    );
+    assert!(answer.contains("successful=True"), "{answer}");
+    assert!(
+        answer.contains("type_name='rc_msgs/msg/NextCell', fields=["),
+        "{answer}"
+    );
+    assert!(
+        answer.contains("encoding='msg'") && answer.contains("uint32 seq"),
+        "{answer}"
+    );
 
     // `ros2 service list -t` has the parameter services of the three nodes (and
     // the planner's actions' services, which it hides).

@@ -40,8 +40,8 @@ fn replace_in(path: &Path, from: &str, to: &str) {
 }
 
 const SILENT_AFTER: &str = "std::time::Duration::from_secs(2);";
-/// A line that the series' last patch adds (a patch before it is context for the ones
-/// after: spoiling it would stop the series applying, a failure of another kind).
+/// A line that patch 0007 adds and no later patch touches (a line a later patch has as
+/// context would stop the series applying when spoiled, a failure of another kind).
 const HOLD_TIME: &str =
     "UNMATCHED_HOLD_TIME: std::time::Duration = std::time::Duration::from_secs(5);";
 
@@ -54,10 +54,19 @@ fn the_vendored_trees_are_the_releases_plus_their_patches() {
         "vendor.sh check failed:\n{stdout}\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    let patches = |krate: &str| {
+        std::fs::read_dir(format!("{ROOT}/vendor/patches/{krate}"))
+            .expect("the series")
+            .count()
+    };
     assert_eq!(
         stdout,
-        "vendor/rustdds: rustdds 0.15.1 plus 7 patches, exactly\n\
-         vendor/ros2-client: ros2-client 0.12.1 plus 4 patches, exactly\n"
+        format!(
+            "vendor/rustdds: rustdds 0.15.1 plus {} patches, exactly\n\
+             vendor/ros2-client: ros2-client 0.12.1 plus {} patches, exactly\n",
+            patches("rustdds"),
+            patches("ros2-client")
+        )
     );
 }
 

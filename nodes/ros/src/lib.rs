@@ -12,7 +12,8 @@
 //! [`lifecycle`] the services of a managed node, [`bond`] its heartbeat to nav2's manager,
 //! [`raw`] subscriptions that keep the bytes (for recording), [`security`] finds SROS2
 //! credentials, [`throttle`] keeps a flood of
-//! refused messages from flooding the logs, and [`error`] says what went wrong.
+//! refused messages from flooding the logs, [`type_description`] serves each node's
+//! `get_type_description`, and [`error`] says what went wrong.
 //!
 //! ```
 //! use rc_ros::args::RosArgs;
@@ -45,3 +46,4 @@ pub mod raw;
 pub mod security;
 pub mod settings;
 pub mod throttle;
+pub mod type_description;

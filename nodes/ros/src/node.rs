@@ -125,13 +125,15 @@ impl SuiteNode {
                     "all networks (ROS_AUTOMATIC_DISCOVERY_RANGE / ROS_LOCALHOST_ONLY)",
             }
         );
-        Ok(SuiteNode {
+        let mut suite_node = SuiteNode {
             node,
             namespace,
             remaps: ros.remaps.clone(),
             throttle: std::cell::RefCell::new(Throttle::new(WARN_INTERVAL)),
             context,
-        })
+        };
+        suite_node.serve_type_descriptions()?;
+        Ok(suite_node)
     }
 
     /// The node's time: `/clock`'s with `use_sim_time`, else the system clock's.
