@@ -162,6 +162,26 @@ fn found(dir: &Path, name: &str) -> PathBuf {
     panic!("no {name} under {}", dir.display())
 }
 
+/// The run result an evolver wrote to `path` (JSON).
+fn written_run(path: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap()
+}
+
+/// The in-process evolution of `seed` for `tournaments` with the wavefront planner and
+/// the default configuration, as the evolver writes it (settle counters zeroed: the
+/// nodes' settles are not the evolver's to count).
+fn wavefront_run(seed: u64, tournaments: u64) -> serde_json::Value {
+    let config = rc_evolver::config::Config {
+        planner: PlannerKind::Wavefront,
+        ..Default::default()
+    };
+    let mut e = rc_evolver::evolution::Evolution::new(seed, &config).unwrap();
+    let mut run = e.run(tournaments, &mut |_| {}).unwrap();
+    (run.settles, run.settle_sweeps) = (0, 0);
+    serde_json::to_value(&run).unwrap()
+}
+
 /// With every default, `ros2 launch launch_scripts/suite.launch.xml` plays the committed
 /// champion on maps 1, 2, 3 and the Fig. 5 map through the nodes, writes the episodes
 /// as the in-process demo plays them into the launch's log directory, and ends by itself
@@ -213,16 +233,7 @@ fn ros2_launch_of_the_suite_runs_an_evolution_with_the_documented_arguments() {
     let l = launch(&mut p, "launch", &scripts.join("suite.launch.xml"), &args);
     let status = ended(&mut p, &l, Duration::from_secs(300));
     assert!(status.success(), "{status}\n{}", p.log("launch"));
-    let got: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    let config = rc_evolver::config::Config {
-        planner: PlannerKind::Wavefront,
-        ..Default::default()
-    };
-    let mut e = rc_evolver::evolution::Evolution::new(5, &config).unwrap();
-    let mut want = e.run(4, &mut |_| {}).unwrap();
-    (want.settles, want.settle_sweeps) = (0, 0);
-    assert_eq!(got, serde_json::to_value(&want).unwrap());
+    assert_eq!(written_run(&out), wavefront_run(5, 4));
     assert!(
         p.log("launch").contains("node /rc1/world"),
         "{}",
@@ -363,16 +374,7 @@ fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
     let suite = launch(&mut p, "suite", &scripts.join("suite.launch.xml"), &args);
     let status = ended(&mut p, &suite, Duration::from_secs(300));
     assert!(status.success(), "{status}\n{}", p.log("suite"));
-    let got: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    let config = rc_evolver::config::Config {
-        planner: PlannerKind::Wavefront,
-        ..Default::default()
-    };
-    let mut e = rc_evolver::evolution::Evolution::new(2, &config).unwrap();
-    let mut want = e.run(4, &mut |_| {}).unwrap();
-    (want.settles, want.settle_sweeps) = (0, 0);
-    assert_eq!(got, serde_json::to_value(&want).unwrap());
+    assert_eq!(written_run(&out), wavefront_run(2, 4));
     // The group's launch ends on Ctrl-C (SIGINT), with its nodes. (On SIGTERM launch
     // leaves them running, and says so.)
     let pid = p.pid("group").unwrap();

@@ -495,6 +495,20 @@ fn pub_once(topic: &str, ty: &str, yaml: &str, reliable: bool, durability: &str)
     .to_vec()
 }
 
+/// The map and the start for [`MAP_YAML`], as `ros2 topic pub --once` sends them:
+/// reliable and transient local, as the planner reads them.
+fn map_and_start() -> [Vec<String>; 2] {
+    let latched = |topic, ty, yaml| pub_once(topic, ty, yaml, true, "transient_local");
+    [
+        latched("/map", "nav_msgs/msg/OccupancyGrid", MAP_YAML),
+        latched(
+            "/planner/start",
+            "geometry_msgs/msg/PoseStamped",
+            START_YAML,
+        ),
+    ]
+}
+
 /// One plan asked of a fresh planner by `ros2 topic pub --once` alone: the map and the
 /// start (reliable, transient local, as the planner reads them), then the goal, best
 /// effort or reliable. Whether the planner planned, or what it said instead.
@@ -502,22 +516,7 @@ fn one_shot_plan(p: &mut Procs, trial: usize, reliable_goal: bool) -> Result<(),
     let label = format!("planner-{trial}");
     let planner = p.command("planner_node");
     p.spawn(&label, planner);
-    let sends = [
-        pub_once(
-            "/map",
-            "nav_msgs/msg/OccupancyGrid",
-            MAP_YAML,
-            true,
-            "transient_local",
-        ),
-        pub_once(
-            "/planner/start",
-            "geometry_msgs/msg/PoseStamped",
-            START_YAML,
-            true,
-            "transient_local",
-        ),
-    ];
+    let sends = map_and_start();
     // The map and the start at once, each from its own process.
     let mut children: Vec<std::process::Child> = sends
         .iter()
@@ -642,22 +641,7 @@ fn with_use_sim_time_the_planner_stamps_its_plan_with_clock_time() {
         MINUTE,
     );
     assert_eq!(got, "Boolean value is: True\n");
-    for args in [
-        pub_once(
-            "/map",
-            "nav_msgs/msg/OccupancyGrid",
-            MAP_YAML,
-            true,
-            "transient_local",
-        ),
-        pub_once(
-            "/planner/start",
-            "geometry_msgs/msg/PoseStamped",
-            START_YAML,
-            true,
-            "transient_local",
-        ),
-    ] {
+    for args in map_and_start() {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         ros2_ok(&mut p, &args);
     }

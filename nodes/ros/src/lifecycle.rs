@@ -23,7 +23,8 @@ use crate::action::{Wire, service_qos};
 use crate::error::{Error, Result};
 use crate::node::SuiteNode;
 
-type Service<Req, Resp> = Server<Wire<Req>, Wire<Resp>>;
+/// A service on typed parts.
+pub(crate) type Service<Req, Resp> = Server<Wire<Req>, Wire<Resp>>;
 
 /// A request to one of the services, taken but not answered yet: [`Lifecycle::next`]
 /// takes it (cancel-safe, for a `select!`), [`Lifecycle::answer`] answers it.
@@ -57,29 +58,28 @@ impl SuiteNode {
         format!("{}/{leaf}", self.node().fully_qualified_name())
     }
 
-    fn private_name(&self, leaf: &str) -> Result<Name> {
-        let full = self.private(leaf);
-        Name::parse(&full).map_err(|source| Error::Name {
-            what: "lifecycle service",
-            name: full.clone(),
-            source,
-        })
-    }
-
-    fn lifecycle_server<Req, Resp>(
+    /// A service of the node's own, `<node>/<leaf>`, of type `<package>/srv/<ty>`, with
+    /// rcl's QoS.
+    pub(crate) fn private_server<Req, Resp>(
         &mut self,
+        package: &str,
         (ty, leaf): (&str, &str),
     ) -> Result<Service<Req, Resp>>
     where
         Req: Serialize + DeserializeOwned + Clone + 'static,
         Resp: Serialize + DeserializeOwned + 'static,
     {
-        let name = self.private_name(leaf)?;
+        let full = self.private(leaf);
+        let name = Name::parse(&full).map_err(|source| Error::Name {
+            what: "service",
+            name: full.clone(),
+            source,
+        })?;
         self.node_mut()
             .create_server(
                 ServiceMapping::Enhanced,
                 &name,
-                &ServiceTypeName::new("lifecycle_msgs", ty),
+                &ServiceTypeName::new(package, ty),
                 service_qos(),
                 service_qos(),
             )
@@ -87,6 +87,14 @@ impl SuiteNode {
                 what: format!("the service {leaf}"),
                 source,
             })
+    }
+
+    fn lifecycle_server<Req, Resp>(&mut self, service: (&str, &str)) -> Result<Service<Req, Resp>>
+    where
+        Req: Serialize + DeserializeOwned + Clone + 'static,
+        Resp: Serialize + DeserializeOwned + 'static,
+    {
+        self.private_server("lifecycle_msgs", service)
     }
 
     /// Makes the node a managed one: it starts unconfigured.

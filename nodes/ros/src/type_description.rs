@@ -3,18 +3,15 @@
 //! from [`rc_msgs::type_hash`]. rcl answers for the types the node uses; this answers
 //! for every type of `msgs/` (a superset: the suite's nodes share one set of types).
 
+use crate::action::Wire;
+use crate::error::Result;
+use crate::lifecycle::Service;
+use crate::node::SuiteNode;
 use rc_msgs::definitions::{DEFINITIONS, MessageType};
 use rc_msgs::standard::type_description_interfaces::srv::{
     GET_TYPE_DESCRIPTION, GetTypeDescriptionRequest, GetTypeDescriptionResponse,
 };
 use rc_msgs::type_hash::{type_description, type_hash, type_sources};
-use ros2_client::{Name, Server, ServiceMapping, ServiceTypeName};
-
-use crate::action::{Wire, service_qos};
-use crate::error::{Error, Result};
-use crate::node::SuiteNode;
-
-type Service = Server<Wire<GetTypeDescriptionRequest>, Wire<GetTypeDescriptionResponse>>;
 
 /// rcl's answer to a request, for the types of `msgs/`.
 pub fn answer(request: &GetTypeDescriptionRequest) -> GetTypeDescriptionResponse {
@@ -51,26 +48,8 @@ pub fn answer(request: &GetTypeDescriptionRequest) -> GetTypeDescriptionResponse
 impl SuiteNode {
     /// Serves `<node>/get_type_description` from a task of its own, for the node's life.
     pub(crate) fn serve_type_descriptions(&mut self) -> Result<()> {
-        let (ty, leaf) = GET_TYPE_DESCRIPTION;
-        let full = format!("{}/{leaf}", self.node().fully_qualified_name());
-        let name = Name::parse(&full).map_err(|source| Error::Name {
-            what: "service",
-            name: full.clone(),
-            source,
-        })?;
-        let server: Service = self
-            .node_mut()
-            .create_server(
-                ServiceMapping::Enhanced,
-                &name,
-                &ServiceTypeName::new("type_description_interfaces", ty),
-                service_qos(),
-                service_qos(),
-            )
-            .map_err(|source| Error::Create {
-                what: format!("the service {leaf}"),
-                source,
-            })?;
+        let server: Service<GetTypeDescriptionRequest, GetTypeDescriptionResponse> =
+            self.private_server("type_description_interfaces", GET_TYPE_DESCRIPTION)?;
         tokio::spawn(async move {
             loop {
                 match server.async_receive_request().await {
@@ -80,7 +59,11 @@ impl SuiteNode {
                             tracing::warn!("get_type_description: no answer sent: {e:?}");
                         }
                     }
-                    Err(e) => tracing::warn!("get_type_description: {e:?}"),
+                    Err(e) => {
+                        // A malformed request; pause, so that a stream of them cannot spin.
+                        tracing::warn!("get_type_description: {e:?}");
+                        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+                    }
                 }
             }
         });
