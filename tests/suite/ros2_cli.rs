@@ -40,18 +40,34 @@ fn ros2_until(
     }
 }
 
-/// `ros2 ARGS` once: it must exit 0; what it printed.
+/// `ros2 ARGS`, which must exit 0; what it printed.
 fn ros2_ok(p: &mut Procs, args: &[&str]) -> String {
     ros2_printed(p, args).0
 }
 
-/// `ros2 ARGS` once: it must exit 0; what it printed on stdout and on stderr.
+/// `ros2 ARGS`, again until it exits 0 (a fresh process that has not discovered the node
+/// yet says "Node not found" and exits 1), within a minute; what it printed on stdout
+/// and on stderr.
 fn ros2_printed(p: &mut Procs, args: &[&str]) -> (String, String) {
-    let mut cmd = ros2(p.domain);
-    cmd.args(args);
-    let out = p.run_ok(&format!("ros2 {}", args.join(" ")), cmd, MINUTE);
-    let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
-    (text(&out.stdout), text(&out.stderr))
+    let label = format!("ros2 {}", args.join(" "));
+    let start = Instant::now();
+    loop {
+        let mut cmd = ros2(p.domain);
+        cmd.args(args);
+        let out = p.run(&label, cmd, MINUTE);
+        let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+        if out.status.success() {
+            return (text(&out.stdout), text(&out.stderr));
+        }
+        assert!(
+            start.elapsed() < MINUTE,
+            "`{label}` failed ({}) for a minute; it printed:\n{}\n{}",
+            out.status,
+            text(&out.stdout),
+            text(&out.stderr)
+        );
+        std::thread::sleep(Duration::from_millis(250));
+    }
 }
 
 /// The sections of `ros2 node info` (`Subscribers`, `Publishers`, `Service Servers`,
