@@ -409,26 +409,9 @@ fn ros2_launch_of_the_nav2_planner_is_brought_up_by_ros2_lifecycle() {
     brought_up(&mut p, given);
 }
 
-/// `ros2 ARGS`, again until it exits 0 (a fresh process that has not discovered the node
-/// yet says "Node not found"), within a minute; what it printed.
+/// `ros2 ARGS`, again until it exits 0, within a minute; what it printed.
 fn ros2_ok(p: &mut Procs, args: &[&str]) -> String {
-    let label = format!("ros2 {}", args.join(" "));
-    let start = std::time::Instant::now();
-    loop {
-        let mut cmd = ros2(p.domain);
-        cmd.args(args);
-        let out = p.run(&label, cmd, Duration::from_secs(60));
-        if out.status.success() {
-            return String::from_utf8_lossy(&out.stdout).into_owned();
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "`{label}` failed ({}) for a minute:\n{}",
-            out.status,
-            String::from_utf8_lossy(&out.stderr)
-        );
-        std::thread::sleep(Duration::from_millis(250));
-    }
+    p.ros2_until(args, |_| true, Duration::from_secs(60)).0
 }
 
 /// Configures and activates the launch's planner_server with `ros2 lifecycle`, then

@@ -306,17 +306,7 @@ fn an_rclpy_decision_node_on_rosidl_generated_rc_msgs_plays_as_in_process() {
 /// map_msgs, tf2_msgs and bond.
 #[test]
 fn every_type_hash_is_the_one_rosidl_writes() {
-    let python = std::path::PathBuf::from(
-        std::env::var("RC_PYTHON").expect("RC_PYTHON (tests/run.sh sets it)"),
-    );
-    let venv = python
-        .parent()
-        .and_then(std::path::Path::parent)
-        .unwrap()
-        .to_path_buf();
-    let built = std::path::PathBuf::from(
-        std::env::var("RC_ROS_MSGS").expect("RC_ROS_MSGS (tests/run.sh sets it)"),
-    );
+    let (venv, built) = (rc_suite_tests::ros_venv(), rc_suite_tests::ros_msgs());
     let mut compared = 0;
     for (ty, _) in rc_msgs::definitions::DEFINITIONS {
         let file = [&venv, &built]

@@ -12,62 +12,26 @@ use rc_suite_tests::{Procs, bin, printed_parameters, ros2};
 
 const MINUTE: Duration = Duration::from_secs(60);
 
-/// `ros2 ARGS`, again until it exits 0 and its output satisfies `done` (discovery takes
-/// its time), within `limit`; its output.
+/// `ros2 ARGS`, again until it exits 0 and its output satisfies `done`, within `limit`;
+/// its output.
 fn ros2_until(
     p: &mut Procs,
     args: &[&str],
     done: impl Fn(&str) -> bool,
     limit: Duration,
 ) -> String {
-    let start = Instant::now();
-    loop {
-        let mut cmd = ros2(p.domain);
-        cmd.args(args);
-        let label = format!("ros2 {}", args.join(" "));
-        let out = p.run(&label, cmd, MINUTE);
-        let text = String::from_utf8_lossy(&out.stdout).into_owned();
-        if out.status.success() && done(&text) {
-            return text;
-        }
-        assert!(
-            start.elapsed() < limit,
-            "`{label}` did not give what the test waits for within {limit:?} ({}); it printed:\n{text}\n{}",
-            out.status,
-            String::from_utf8_lossy(&out.stderr)
-        );
-        std::thread::sleep(Duration::from_millis(250));
-    }
+    p.ros2_until(args, done, limit).0
 }
 
-/// `ros2 ARGS`, which must exit 0; what it printed.
+/// `ros2 ARGS`, again until it exits 0, within a minute; what it printed.
 fn ros2_ok(p: &mut Procs, args: &[&str]) -> String {
     ros2_printed(p, args).0
 }
 
-/// `ros2 ARGS`, again until it exits 0 (a fresh process that has not discovered the node
-/// yet says "Node not found" and exits 1), within a minute; what it printed on stdout
-/// and on stderr.
+/// `ros2 ARGS`, again until it exits 0, within a minute; what it printed on stdout and
+/// on stderr.
 fn ros2_printed(p: &mut Procs, args: &[&str]) -> (String, String) {
-    let label = format!("ros2 {}", args.join(" "));
-    let start = Instant::now();
-    loop {
-        let mut cmd = ros2(p.domain);
-        cmd.args(args);
-        let out = p.run(&label, cmd, MINUTE);
-        let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
-        if out.status.success() {
-            return (text(&out.stdout), text(&out.stderr));
-        }
-        assert!(
-            start.elapsed() < MINUTE,
-            "`{label}` failed ({}) for a minute; it printed:\n{}\n{}",
-            out.status,
-            text(&out.stdout),
-            text(&out.stderr)
-        );
-        std::thread::sleep(Duration::from_millis(250));
-    }
+    p.ros2_until(args, |_| true, MINUTE)
 }
 
 /// The sections of `ros2 node info` (`Subscribers`, `Publishers`, `Service Servers`,

@@ -8,7 +8,7 @@ pub mod hostile;
 pub mod maps;
 #[path = "support/ros.rs"]
 mod ros;
-pub use ros::{rclpy, ros2};
+pub use ros::{rclpy, ros_msgs, ros_venv, ros2};
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};

@@ -3,6 +3,9 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::time::{Duration, Instant};
+
+use crate::Procs;
 
 /// An rclpy (ROS 2 Jazzy, rmw_fastrtps_cpp) process running `tests/interop/<script>` on
 /// `domain`, loopback only, able to import the `rc_msgs` and `nav2_msgs` that
@@ -35,6 +38,53 @@ pub fn ros2(domain: u16) -> Command {
     cmd
 }
 
+impl Procs {
+    /// `ros2 ARGS` on the test's domain, again until it exits 0 and what it prints
+    /// satisfies `done`, within `limit`: a fresh ros2 process sees the graph only once
+    /// its discovery has (until then it says "Node not found", or lists less). What it
+    /// printed on stdout and on stderr.
+    pub fn ros2_until(
+        &mut self,
+        args: &[&str],
+        done: impl Fn(&str) -> bool,
+        limit: Duration,
+    ) -> (String, String) {
+        let label = format!("ros2 {}", args.join(" "));
+        let start = Instant::now();
+        loop {
+            let mut cmd = ros2(self.domain);
+            cmd.args(args);
+            let out = self.run(&label, cmd, Duration::from_secs(60));
+            let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+            let (stdout, stderr) = (text(&out.stdout), text(&out.stderr));
+            if out.status.success() && done(&stdout) {
+                return (stdout, stderr);
+            }
+            assert!(
+                start.elapsed() < limit,
+                "`{label}` did not give what the test waits for within {limit:?} ({}); it printed:\n{stdout}\n{stderr}",
+                out.status
+            );
+            std::thread::sleep(Duration::from_millis(250));
+        }
+    }
+}
+
+/// The venv tests/run.sh makes (`RC_PYTHON` is its Python).
+pub fn ros_venv() -> PathBuf {
+    ros_python().1
+}
+
+/// Where tests/run.sh installs the rosidl-built messages (`RC_ROS_MSGS`).
+pub fn ros_msgs() -> PathBuf {
+    PathBuf::from(std::env::var("RC_ROS_MSGS").unwrap_or_else(|_| {
+        panic!(
+            "RC_ROS_MSGS is not set: tests/run.sh builds rc_msgs and nav2_msgs with rosidl \
+             (tests/interop/build_ros_msgs.sh) and sets it"
+        )
+    }))
+}
+
 /// The venv's Python (`RC_PYTHON`) and the venv.
 fn ros_python() -> (PathBuf, PathBuf) {
     let python = PathBuf::from(std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into()));
@@ -49,13 +99,8 @@ fn ros_python() -> (PathBuf, PathBuf) {
 /// What a ROS 2 Python process of the tests needs: the rosidl-built messages, the venv's
 /// packages on the ament index, the test's domain, Fast DDS, loopback only.
 fn ros_environment(cmd: &mut Command, domain: u16) {
-    let (_, venv) = ros_python();
-    let install = PathBuf::from(std::env::var("RC_ROS_MSGS").unwrap_or_else(|_| {
-        panic!(
-            "RC_ROS_MSGS is not set: tests/run.sh builds rc_msgs and nav2_msgs with rosidl \
-             (tests/interop/build_ros_msgs.sh) and sets it"
-        )
-    }));
+    let venv = ros_venv();
+    let install = ros_msgs();
     let site = std::fs::read_dir(install.join("lib"))
         .unwrap_or_else(|e| panic!("{}: {e}", install.display()))
         .filter_map(|e| e.ok().map(|e| e.path().join("site-packages")))
