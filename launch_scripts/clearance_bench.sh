@@ -10,7 +10,7 @@
 #   launch_scripts/clearance_bench.sh [--no-build]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-[ "${1:-}" = --no-build ] || (cd "$root" && cargo build --release --quiet -p rc-episode --bin planner)
+[ "${1:-}" = --no-build ] || (cd "$root" && cargo build --release --quiet -p rc_suite --bin planner)
 p="$root/target/release/planner"
 out="$root/target/clearance-bench"
 mkdir -p "$out"

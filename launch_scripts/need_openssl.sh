@@ -1,4 +1,4 @@
-# Sourced by launch_scripts/suite.sh and tests/run.sh: DDS Security (rc-ros's default
+# Sourced by launch_scripts/suite.sh and tests/run.sh: DDS Security (rc_ros's default
 # `security` feature) builds against the system's OpenSSL (libssl-dev, found by
 # pkg-config), and launch_scripts/keystore.sh runs the openssl command. Installs them
 # with apt-get when missing (as root), else says what to install.

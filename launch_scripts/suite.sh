@@ -85,7 +85,7 @@ if [ "$build" = 1 ]; then
     flag=""
     [ "$profile" = release ] && flag="--release"
     echo "== building the node binaries ($profile)"
-    (cd "$root" && cargo build $flag --quiet --bins -p rc-episode -p rc-evolver -p rc-recorder)
+    (cd "$root" && cargo build $flag --quiet --bins -p rc_suite)
 fi
 bin="$root/target/$profile"
 for b in world_node decision_node planner_node evolver_node recorder_node; do

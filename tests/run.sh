@@ -146,14 +146,28 @@ build_tests() {
     cargo metadata --format-version 1 --locked --no-deps > "$reuse/cargo-metadata.json"
 }
 
-# The release build of the planner node, which the nav2 tests drive (tests/suite/nav2.rs):
-# nav2 users run that one. At a lower priority when beside the tests, which come first.
-release_planner() {
-    stage "cargo build --release --bin planner_node"
-    nice -n 10 cargo build --release --locked --quiet --bin planner_node
+# colcon (docs/colcon.md): rc_msgs and rc_suite built and installed into target/colcon as a
+# ROS 2 user builds them (`colcon build --cargo-args --release`), with rc_suite's build
+# directory linked to target/, so that its cargo build is target/release's: the release
+# planner node the nav2 tests drive (nav2 users run that one) is this build's. At a lower
+# priority when beside the tests, which come first. Then the tests that use the install.
+colcon_ws=target/colcon
+export RC_COLCON_INSTALL="$PWD/$colcon_ws/install"
+colcon_build() {
+    stage "colcon build --cargo-args --release (rc_msgs and rc_suite into $colcon_ws/install)"
+    local venv=$PWD/$py
+    mkdir -p "$colcon_ws/build"
+    ln -sfn "$PWD/target" "$colcon_ws/build/rc_suite"
+    # Each package's output goes to its log; on a failure, the end of it.
+    (cd "$colcon_ws" && PATH="$venv/bin:$PATH" AMENT_PREFIX_PATH="$venv" CMAKE_PREFIX_PATH="$venv" \
+        nice -n 10 colcon --log-base log build --base-paths ../.. --event-handlers console_direct- \
+        --cargo-args --release --locked \
+        --cmake-args -DPython3_EXECUTABLE="$venv/bin/python" -DBUILD_TESTING=OFF) || {
+        tail -n 40 "$colcon_ws"/log/latest_build/*/stdout_stderr.log >&2
+        return 1
+    }
 }
-# The nav2 tests, which need it; the others run without waiting for it.
-nav2_tests='binary_id(rc-suite-tests::nav2)'
+after_colcon='binary_id(rc_suite_tests::nav2) | binary_id(rc_suite_tests::colcon) | binary_id(rc_suite_tests::launch)'
 
 # Runs nextest with profile $1 (and a filter expression $2, if given), in a private
 # network namespace when one can be made.
@@ -191,7 +205,7 @@ dds)
     # The vendored crates' registry releases, for tests/suite/vendor.rs (run offline).
     bash vendor/vendor.sh fetch
     build_tests
-    release_planner
+    colcon_build
     tests dds
     ;;
 net)
@@ -208,10 +222,10 @@ full)
     build_tests
     awaited python
     beside lints lints
-    beside release release_planner
-    tests default "not $nav2_tests"
-    awaited release
-    tests default "$nav2_tests"
+    beside colcon colcon_build
+    tests default "not ($after_colcon)"
+    awaited colcon
+    tests default "$after_colcon"
     doctests
     awaited lints
     ;;

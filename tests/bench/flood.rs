@@ -7,7 +7,7 @@
 //! prints what was written and what each node refused, by reason, with its resident memory
 //! before the flood, at its peak and at the end.
 //!
-//! `cargo run --release -p rc-suite-tests --bin flood [-- --rate 10000 --tournaments 20]`
+//! `cargo run --release -p rc_suite_tests --bin flood [-- --rate 10000 --tournaments 20]`
 //! (build the node binaries first: `cargo build --release --workspace --bins`; `RC_PYTHON`
 //! is the venv with `cyclonedds` that tests/run.sh makes). It starts its own processes on
 //! domain 92 (override with ROS_DOMAIN_ID), on loopback, and stops them by id.

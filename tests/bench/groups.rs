@@ -3,7 +3,7 @@
 //! move), each run's episodes a second against the one-group run of its kind, measured
 //! in the same run on the same machine.
 //!
-//! `cargo run --release -p rc-suite-tests --bin groups_bench [-- TOURNAMENTS SLOW_TOURNAMENTS]`
+//! `cargo run --release -p rc_suite_tests --bin groups_bench [-- TOURNAMENTS SLOW_TOURNAMENTS]`
 //! (it builds nothing itself: run `cargo build --release --workspace --bins` first).
 //! It starts its own processes on domain 93 (override with ROS_DOMAIN_ID), in
 //! namespaces /bench/g1 ... /bench/gN, and stops them by id.

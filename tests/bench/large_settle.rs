@@ -3,7 +3,7 @@
 //! (map planning's default) on one thread and on every core (checking the fields are the
 //! same to the bit), each against a breadth-first distance map of the same map timed
 //! right after them in the same process:
-//! `cargo run --release -p rc-suite-tests --bin large_settle -- [SIZE...]`.
+//! `cargo run --release -p rc_suite_tests --bin large_settle -- [SIZE...]`.
 //! With `--once`, only the settle map planning makes (corners avoided, every core) and
 //! the BFS, then the process's peak resident memory: the 4096 x 4096 figure.
 

@@ -5,7 +5,7 @@
 //! host goes for good. Each scenario must end with the in-process result, or, with no
 //! group left, stop with an error that says so; a run that outlasts its bound is a hang.
 //!
-//! `cargo run --release -p rc-suite-tests --bin links` (build the node binaries first:
+//! `cargo run --release -p rc_suite_tests --bin links` (build the node binaries first:
 //! `cargo build --release --workspace --bins`; it needs root for its namespaces, as
 //! tests/run.sh has). It starts its own processes on domains 120 on (the first from
 //! ROS_DOMAIN_ID), and stops them by id.

@@ -2,7 +2,7 @@
 //! request (world -> decision or planner -> world) and whole episodes, measured in the
 //! same run on the same machine.
 //!
-//! `cargo run --release -p rc-suite-tests --bin lockstep_bench` (it builds nothing
+//! `cargo run --release -p rc_suite_tests --bin lockstep_bench` (it builds nothing
 //! itself: run `cargo build --release --workspace --bins` first). It starts its own
 //! processes on domain 90 (override with ROS_DOMAIN_ID) and stops them by id.
 

@@ -8,7 +8,7 @@
 //! a BFS distance map of the same map timed in this process. Prints each request's time
 //! at the client and the planner's own account from its log.
 //!
-//! `cargo run --release -p rc-suite-tests --bin nav2_bench -- [SIZE]` (1024 by default),
+//! `cargo run --release -p rc_suite_tests --bin nav2_bench -- [SIZE]` (1024 by default),
 //! after `cargo build --release --workspace --bins` and with `RC_PYTHON` and `RC_ROS_MSGS`
 //! set as `tests/run.sh` sets them (it builds both); on domain 88 (override with
 //! ROS_DOMAIN_ID). Processes it starts are stopped by their id.

@@ -2,7 +2,7 @@
 //! of CDR) as fast as it can on one topic; `recorder_node` records them with zstd
 //! chunks; the count in the bag is compared with the count published.
 //!
-//! `cargo build --release --workspace --bins && cargo run --release -p rc-suite-tests --bin recorder_bench -- [N] [--rate=R] [--best-effort]`
+//! `cargo build --release --workspace --bins && cargo run --release -p rc_suite_tests --bin recorder_bench -- [N] [--rate=R] [--best-effort]`
 //! (200,000 messages at 50,000/s by default; domain 92 unless ROS_DOMAIN_ID is set).
 //! The publisher is reliable with the suite's keep-last history; the recorder's reader
 //! reliable unless `--best-effort`. Prints the publish rate and the count recorded.

@@ -1,7 +1,7 @@
 //! Settling the shunting field on the 20x20 RC maps, against a breadth-first distance
 //! map on the same grid (same targets, same obstacles) in the same run.
 //!
-//! `cargo bench -p rc-suite-tests --bench settle` prints criterion's timings for both and,
+//! `cargo bench -p rc_suite_tests --bench settle` prints criterion's timings for both and,
 //! at the end, the ratio settle / BFS measured back to back over the same instances.
 
 use std::hint::black_box;

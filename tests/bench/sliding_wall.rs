@@ -4,7 +4,7 @@
 //! each step's field is settled warm from the last one (what the planner node does when
 //! `map_updates` move an obstacle) and, for comparison, cold, in the same run. Prints
 //! the mean time of each and their ratio, and checks the two agree on every move:
-//! `cargo run --release -p rc-suite-tests --bin sliding_wall -- [SIZE] [STEPS]`
+//! `cargo run --release -p rc_suite_tests --bin sliding_wall -- [SIZE] [STEPS]`
 //! (256 and 30 by default).
 
 use std::time::{Duration, Instant};

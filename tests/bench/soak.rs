@@ -5,7 +5,7 @@
 //! 5,000 episodes or more, no node's resident set grew by 10% or more from the end of
 //! the warm-up (the first tenth) to the end.
 //!
-//! `cargo run --release -p rc-suite-tests --bin soak [-- --episodes N --seed S]` (build
+//! `cargo run --release -p rc_suite_tests --bin soak [-- --episodes N --seed S]` (build
 //! the node binaries first: `cargo build --release --workspace --bins`). It starts its
 //! own processes on domain 91 (override with ROS_DOMAIN_ID) and stops them by id.
 

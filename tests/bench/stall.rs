@@ -6,7 +6,7 @@
 //! evolver's progress lines, every 250 ms) and whether the result equals the in-process
 //! one, and fails when a gap exceeds `--bound-ms` or a result differs.
 //!
-//! `cargo run --release -p rc-suite-tests --bin stall [-- --tournaments 40]` (build the
+//! `cargo run --release -p rc_suite_tests --bin stall [-- --tournaments 40]` (build the
 //! node binaries first: `cargo build --release --workspace --bins`; the viewer needs
 //! `RC_PYTHON` and `RC_ROS_MSGS` as tests/run.sh sets them). It starts its own processes on
 //! domains 93 to 97 (the first of them from ROS_DOMAIN_ID), on loopback, and stops them by

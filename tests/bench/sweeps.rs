@@ -1,5 +1,5 @@
 //! Prints the sweeps and time a settle takes on RC maps, per relaxation factor: how the
-//! default `relaxation` was chosen. `cargo run --release -p rc-suite-tests --bin sweeps`
+//! default `relaxation` was chosen. `cargo run --release -p rc_suite_tests --bin sweeps`
 use std::time::Instant;
 
 use rand::SeedableRng;

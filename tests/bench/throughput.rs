@@ -1,6 +1,6 @@
 //! Episode and tournament throughput, in process, on one core.
 //!
-//! `cargo bench -p rc-suite-tests --bench throughput` prints criterion's timings, then a
+//! `cargo bench -p rc_suite_tests --bench throughput` prints criterion's timings, then a
 //! summary: tournaments per second for a random initial population and for a population
 //! of hand-written bridge builders, each also as a multiple of a breadth-first distance
 //! map on a 20x20 RC grid timed in the same run (a machine-independent unit).

@@ -1,6 +1,6 @@
 //! How the settle tolerance affects trajectories and cost: runs the same episodes under
 //! a very tight reference tolerance and under looser ones, and counts episodes whose
-//! trajectory differs. `cargo run --release -p rc-suite-tests --bin tolerance [episodes]`
+//! trajectory differs. `cargo run --release -p rc_suite_tests --bin tolerance [episodes]`
 use std::time::Instant;
 
 use rc_decision::{DecisionTable, Genome};

@@ -5,7 +5,7 @@
 //! pairs and cell updates (a warm re-settle updates only the cells the change reaches),
 //! the largest difference of the two fields in log-activity, the cells from which
 //! the move differs, and the share of cells the change moved by more than 1e-8 in log:
-//! `cargo run --release -p rc-suite-tests --bin warm_settle -- [SIZE]` (256 by default).
+//! `cargo run --release -p rc_suite_tests --bin warm_settle -- [SIZE]` (256 by default).
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;

@@ -4,7 +4,7 @@
 //! requests, applies the planner's answers, and checks them.
 //!
 //! ```text
-//! cargo run --release -p rc-suite-tests --bin planner_conformance -- -- PLANNER [ARGS...]
+//! cargo run --release -p rc_suite_tests --bin planner_conformance -- -- PLANNER [ARGS...]
 //! ```
 //!
 //! The kit starts the planner itself (ROS arguments appended: `--ros-args -r

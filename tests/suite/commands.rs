@@ -284,7 +284,7 @@ fn a_command_that_does_not_parse_is_refused() {
         assert_eq!(refusal(&q, &mut cache), None, "`{text}`");
     }
     assert_eq!(
-        command("cargo run --release -p rc-suite-tests --bin large_settle"),
+        command("cargo run --release -p rc_suite_tests --bin large_settle"),
         None
     );
     assert_eq!(command("tests/run.sh"), None);

@@ -1,11 +1,12 @@
-//! The planner conformance kit (`planner_conformance`) run on both of our planners,
-//! which must pass every scenario, and on two planners that must not: a naive one on
-//! an independent DDS implementation (`tests/interop/naive_planner.py`, Cyclone DDS),
-//! and a process that is no planner at all.
+//! The planner conformance kit (`planner_conformance`) run on both of our planners and
+//! on the Python template (`examples/rclpy_planner.py`, rclpy on Fast DDS), which must
+//! pass every scenario, and on two planners that must not: a naive one on an
+//! independent DDS implementation (`tests/interop/naive_planner.py`, Cyclone DDS), and a
+//! process that is no planner at all.
 
 use std::time::Duration;
 
-use rc_suite_tests::{Procs, bin};
+use rc_suite_tests::{Procs, bin, ros_env};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
@@ -13,6 +14,7 @@ const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 fn kit(label: &str, domain: u16, planner: &[&str], extra: &[&str]) -> (bool, String) {
     let mut p = Procs::new(label, domain);
     let mut cmd = p.command("planner_conformance");
+    ros_env(&mut cmd, domain); // for an rclpy planner; the others ignore it
     cmd.args(extra).arg("--").args(planner);
     let out = p.run(label, cmd, Duration::from_secs(120));
     let text = format!(
@@ -54,6 +56,15 @@ fn the_wavefront_planner_passes_the_conformance_kit() {
         "method:=wavefront",
     ];
     let (ok, text) = kit("conformance-wavefront", 146, &command, &[]);
+    assert!(ok, "{text}");
+    assert_eq!(text, ALL_PASS);
+}
+
+#[test]
+fn the_rclpy_planner_template_passes_the_conformance_kit() {
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let script = format!("{ROOT}/examples/rclpy_planner.py");
+    let (ok, text) = kit("conformance-rclpy", 168, &[&python, &script], &[]);
     assert!(ok, "{text}");
     assert_eq!(text, ALL_PASS);
 }
@@ -102,4 +113,84 @@ fn a_process_that_is_no_planner_is_named_as_such() {
         "{text}"
     );
     assert!(text.contains("/episode/spec"), "{text}");
+}
+
+/// The template's plan is the wavefront's, bit for bit: on 200 random grids (obstacles,
+/// a few targets, and grids with symmetric targets, where neighbours tie), its landscape
+/// and its next cell under the episode's tie stream are `rc_shunting`'s.
+#[test]
+fn the_rclpy_planner_template_plans_as_the_wavefront_bit_for_bit() {
+    use rand::{Rng, SeedableRng};
+    use rc_shunting::{Inputs, Landscape, ShuntingParams, Sign, Wavefront, next_cell, tie_draw};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let params = ShuntingParams::default();
+    let mut cases = Vec::new();
+    let mut want = Vec::new();
+    for k in 0..200 {
+        let (w, h) = (rng.random_range(3..14u16), rng.random_range(3..11u16));
+        let n = usize::from(w) * usize::from(h);
+        let mut signs: Vec<i8> = (0..n)
+            .map(|_| match rng.random_range(0..10) {
+                0 | 1 => -1,
+                _ => 0,
+            })
+            .collect();
+        if k % 4 == 0 {
+            // Targets in the four corners: from the middle, tied ways to each.
+            for i in [0, usize::from(w) - 1, n - usize::from(w), n - 1] {
+                signs[i] = 1;
+            }
+        } else {
+            for _ in 0..rng.random_range(1..4) {
+                signs[rng.random_range(0..n)] = 1;
+            }
+        }
+        let at = (w / 2, h / 2);
+        let (seed, step) = (rng.random::<u64>(), rng.random_range(0..500u32));
+        let of = |s: i8| match s {
+            1 => Sign::Positive,
+            -1 => Sign::Negative,
+            _ => Sign::Zero,
+        };
+        let mut inputs = Inputs::zeros(w, h);
+        inputs.fill_from_signs(&signs.iter().map(|&s| of(s)).collect::<Vec<_>>(), params.e);
+        let mut land = Landscape::zeros(w, h);
+        Wavefront::new(w, h, params)
+            .unwrap()
+            .settle(&inputs, &mut land);
+        let to = next_cell(
+            &land,
+            rc_lattice::Cell::new(at.0, at.1),
+            &params,
+            tie_draw(seed, step),
+        );
+        cases.push(serde_json::json!({"w": w, "h": h, "signs": signs, "at": [at.0, at.1], "seed": seed, "step": step}));
+        want.push(serde_json::json!({"land": land.to_vec(), "next": [to.x, to.y]}));
+    }
+    let program = "import json, sys\n\
+        sys.path.insert(0, sys.argv[1])\n\
+        import rclpy_planner as p\n\
+        out = []\n\
+        for c in json.load(sys.stdin):\n\
+        \x20   land = p.landscape(c['w'], c['h'], c['signs'])\n\
+        \x20   x, y = p.next_cell(land, c['w'], c['h'], c['at'][0], c['at'][1], p.tie_draw(c['seed'], c['step']))\n\
+        \x20   out.append({'land': land, 'next': [x, y]})\n\
+        print(json.dumps(out))\n";
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let mut cmd = std::process::Command::new(python);
+    ros_env(&mut cmd, 0);
+    let mut child = cmd
+        .args(["-c", program, &format!("{ROOT}/examples")])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    serde_json::to_writer(child.stdin.take().unwrap(), &cases).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    let got: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+        assert_eq!(g, w, "case {i}: {}", cases[i]);
+    }
+    assert_eq!(got.len(), want.len());
 }

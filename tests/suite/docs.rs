@@ -163,21 +163,26 @@ fn the_link_reader_finds_links_and_slugs_headings() {
 /// Each node's README, the heading of its section there ("" for a README of one node),
 /// its binary and its name in the contract.
 const NODES: &[(&str, &str, &str, Option<&str>)] = &[
-    ("episode", "## `world_node`", "world_node", Some("world")),
+    ("suite", "## `world_node`", "world_node", Some("world")),
     (
-        "episode",
+        "suite",
         "## `decision_node`",
         "decision_node",
         Some("decision"),
     ),
     (
-        "episode",
+        "suite",
         "## `planner_node`",
         "planner_node",
         Some("planner"),
     ),
-    ("evolver", "", "evolver_node", Some("evolver")),
-    ("recorder", "", "recorder_node", None),
+    (
+        "suite",
+        "## `evolver_node`",
+        "evolver_node",
+        Some("evolver"),
+    ),
+    ("suite", "## `recorder_node`", "recorder_node", None),
 ];
 
 /// The lines of the first fenced block of `lang` after the heading `section`.
@@ -579,6 +584,8 @@ const OTHER_TOOLS: &[(&str, &[&str])] = &[
         &["--zero-commit", "--no-signature", "--no-numbered"],
     ),
     ("valgrind", &["--tool"]),
+    ("colcon build", &["--cargo-args"]),
+    ("cargo-ament-build", &["--features"]),
 ];
 
 /// Every option the docs quote is one that some binary or script of ours prints in its

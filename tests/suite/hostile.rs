@@ -1,7 +1,7 @@
 //! Hostile traffic over the wire: a foreign participant (Cyclone DDS) on the suite's
 //! domain writes damaged samples under the suite's own topic and type names while the
 //! demo and an evolution over topics run (the `flood` binary, at CI size here; the full
-//! run is `cargo run --release -p rc-suite-tests --bin flood`).
+//! run is `cargo run --release -p rc_suite_tests --bin flood`).
 
 use std::time::Duration;
 

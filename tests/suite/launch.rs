@@ -1,14 +1,17 @@
 //! The launch scripts: `suite.sh demo` runs the committed champion through the nodes
 //! (here steered by the wavefront planner) and exits 0; ROS 2's own `ros2 launch`
 //! (launch 3.4.3, launch_ros 0.26.6, from tests/interop/ros2_tools) runs each launch file
-//! of `launch_scripts/` with its defaults and with each argument it documents.
+//! of `launch_scripts/`, as colcon installed it (docs/colcon.md), with its defaults and
+//! with each argument it documents.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
 use rc_shunting::PlannerKind;
-use rc_suite_tests::{Procs, bin, champion, demo_in_process, path_json, read_bag, ros2};
+use rc_suite_tests::{
+    Procs, bin, champion, demo_in_process, path_json, read_bag, ros2, ros2_installed,
+};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
@@ -62,6 +65,67 @@ fn suite_sh_demo_plays_the_champion_and_exits_0() {
     assert_ne!(recorded, paths(PlannerKind::Shunting));
 }
 
+/// `suite.sh MODE --planner "python3 examples/rclpy_planner.py" ARGS`, the template
+/// planner (rclpy on Fast DDS) steering every episode; what it printed.
+fn suite_sh_with_the_rclpy_planner(p: &mut Procs, mode: &str, args: &[&str]) -> String {
+    let python = std::env::var("RC_PYTHON").unwrap_or_else(|_| "python3".into());
+    let mut cmd = std::process::Command::new(format!("{ROOT}/launch_scripts/suite.sh"));
+    rc_suite_tests::ros_env(&mut cmd, p.domain);
+    cmd.args([mode, "--debug", "--no-build", "--no-record", "--domain"])
+        .arg(p.domain.to_string())
+        .args(["--ns", "/rclpy_planner", "--planner"])
+        .arg(format!("{python} {ROOT}/examples/rclpy_planner.py"))
+        .arg("--")
+        .args(args);
+    let run = p.run_ok(&format!("suite.sh {mode}"), cmd, Duration::from_secs(300));
+    let text = String::from_utf8_lossy(&run.stdout).into_owned();
+    assert!(text.contains("planner /"), "{text}");
+    assert!(text.contains("/examples/rclpy_planner.py"), "{text}");
+    text
+}
+
+/// The demo steered by the Python template: every episode, path and all, the one the
+/// in-process wavefront plays (whose rules the template follows), not the shunting
+/// field's.
+#[test]
+fn suite_sh_demo_with_the_rclpy_planner_plays_the_wavefronts_episodes() {
+    let mut p = Procs::new("suite-sh-rclpy-demo", 170);
+    let text = suite_sh_with_the_rclpy_planner(&mut p, "demo", &[]);
+    let file = text
+        .lines()
+        .find_map(|l| l.strip_prefix("== episodes: "))
+        .unwrap_or_else(|| panic!("no episodes file named in:\n{text}"));
+    let played = rc_suite_tests::json_lines(Path::new(file));
+    let on = |planner| rc_suite_tests::demo_lines_on(&champion(), 1, planner);
+    assert_eq!(played, on(PlannerKind::Wavefront));
+    assert_ne!(played, on(PlannerKind::Shunting));
+}
+
+/// An evolution over topics with the Python template planning every episode: the run is
+/// the in-process one with the wavefront. (Four tournaments' result depends little on
+/// the paths; the demo above checks them.)
+#[test]
+fn suite_sh_evolves_with_the_rclpy_planner_as_in_process_with_the_wavefront() {
+    let mut p = Procs::new("suite-sh-rclpy", 169);
+    let out = p.dir.join("run.json");
+    let out_arg = out.display().to_string();
+    let args = [
+        "--eval",
+        "topics",
+        "--seed",
+        "5",
+        "--max-tournaments",
+        "4",
+        "--json",
+        &out_arg,
+        "--ros-args",
+        "-p",
+        "config.planner:=wavefront",
+    ];
+    suite_sh_with_the_rclpy_planner(&mut p, "evolve", &args);
+    assert_eq!(written_run(&out), wavefront_run(5, 4));
+}
+
 /// `ros2 launch` of a launch file. Dropped, it kills (by their ids, from its log) every
 /// process the launch started that is still running, so that a failed test leaves no
 /// node behind (Procs kills the launch itself).
@@ -90,35 +154,12 @@ fn started(log: &str) -> Vec<u32> {
         .collect()
 }
 
-/// A copy of `launch_scripts/` in the test's directory beside `target/release`, a link
-/// to the node binaries this test run built: there the launch files' defaults (`bin`,
-/// `genome`, `params_file`, each relative to the file) find everything as they do in the
-/// repository after `cargo build --release`.
-fn launch_scripts(p: &Procs) -> PathBuf {
-    let root = p.dir.join("repo");
-    let scripts = root.join("launch_scripts");
-    std::fs::create_dir_all(&scripts).unwrap();
-    for file in [
-        "suite.launch.xml",
-        "group.launch.xml",
-        "nav2_planner.launch.xml",
-        "nav2_params.yaml",
-        "champion.json",
-    ] {
-        std::fs::copy(format!("{ROOT}/launch_scripts/{file}"), scripts.join(file)).unwrap();
-    }
-    std::fs::create_dir_all(root.join("target")).unwrap();
-    let built = bin("world_node").parent().unwrap().to_path_buf();
-    std::os::unix::fs::symlink(built, root.join("target/release")).unwrap();
-    scripts
-}
-
-/// Starts `ros2 launch FILE ARGS` in the background as `label`, its log directory
-/// `<dir>/<label>-log`.
-fn launch(p: &mut Procs, label: &str, file: &Path, args: &[&str]) -> Launch {
-    let mut cmd = ros2(p.domain);
+/// Starts `ros2 launch ARGS` (a package and a file of it, or a file, then the launch
+/// arguments) in the background as `label`, in a shell that has sourced the colcon
+/// install, its log directory `<dir>/<label>-log`.
+fn launch(p: &mut Procs, label: &str, args: &[&str]) -> Launch {
+    let mut cmd = ros2_installed(p.domain);
     cmd.arg("launch")
-        .arg(file)
         .args(args)
         .env("ROS_LOG_DIR", p.dir.join(format!("{label}-log")));
     p.spawn(label, cmd);
@@ -182,15 +223,14 @@ fn wavefront_run(seed: u64, tournaments: u64) -> serde_json::Value {
     serde_json::to_value(&run).unwrap()
 }
 
-/// With every default, `ros2 launch launch_scripts/suite.launch.xml` plays the committed
+/// With every default, `ros2 launch rc_suite suite.launch.xml` plays the committed
 /// champion on maps 1, 2, 3 and the Fig. 5 map through the nodes, writes the episodes
 /// as the in-process demo plays them into the launch's log directory, and ends by itself
 /// (exit 0) with every node it started.
 #[test]
 fn ros2_launch_of_the_suite_with_its_defaults_plays_the_demo_and_ends() {
     let mut p = Procs::new("ros2-launch-defaults", 161);
-    let scripts = launch_scripts(&p);
-    let l = launch(&mut p, "launch", &scripts.join("suite.launch.xml"), &[]);
+    let l = launch(&mut p, "launch", &["rc_suite", "suite.launch.xml"]);
     let status = ended(&mut p, &l, Duration::from_secs(180));
     let log = p.log("launch");
     assert!(status.success(), "{status}\n{log}");
@@ -209,28 +249,27 @@ fn ros2_launch_of_the_suite_with_its_defaults_plays_the_demo_and_ends() {
 
 /// The arguments for an evolution: `evolver:=evolve` over topics with `seed`,
 /// `max_tournaments`, `json`, `method` (the wavefront, for the planner node and the
-/// evolver alike), `namespace`, `bin`, `planner` and `groups`: the run's result is the
-/// in-process one's.
+/// evolver alike), `namespace`, `planner` (the debug build's planner node, as any
+/// command) and `groups`: the run's result is the in-process one's.
 #[test]
 fn ros2_launch_of_the_suite_runs_an_evolution_with_the_documented_arguments() {
     let mut p = Procs::new("ros2-launch-evolve", 162);
-    let scripts = launch_scripts(&p);
-    let built = bin("world_node").parent().unwrap().to_path_buf();
     let out = p.dir.join("run.json");
     let args = [
-        "evolver:=evolve".to_string(),
+        "rc_suite".to_string(),
+        "suite.launch.xml".into(),
+        "evolver:=evolve".into(),
         "eval:=topics".into(),
         "seed:=5".into(),
         "max_tournaments:=4".into(),
         format!("json:={}", out.display()),
         "method:=wavefront".into(),
         "namespace:=/rc1".into(),
-        format!("bin:={}", built.display()),
-        format!("planner:={}", built.join("planner_node").display()),
+        format!("planner:={}", bin("planner_node").display()),
         "groups:=[]".into(),
     ];
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let l = launch(&mut p, "launch", &scripts.join("suite.launch.xml"), &args);
+    let l = launch(&mut p, "launch", &args);
     let status = ended(&mut p, &l, Duration::from_secs(300));
     assert!(status.success(), "{status}\n{}", p.log("launch"));
     assert_eq!(written_run(&out), wavefront_run(5, 4));
@@ -241,22 +280,24 @@ fn ros2_launch_of_the_suite_runs_an_evolution_with_the_documented_arguments() {
     );
 }
 
-/// `genome` and `seed` for the demo; an unknown `evolver` is refused with the reason.
+/// `genome` and `seed` for the demo; an unknown `evolver` is refused with the reason (by
+/// the repository's copy of the file, which is the installed one).
 #[test]
 fn ros2_launch_plays_a_given_genome_and_refuses_an_unknown_subcommand() {
     let mut p = Procs::new("ros2-launch-genome", 163);
-    let scripts = launch_scripts(&p);
     let genome = rc_decision::Genome::bridge_builder();
     let file = p.dir.join("bridge_builder.json");
     std::fs::write(&file, serde_json::to_string(&genome).unwrap()).unwrap();
     let out = p.dir.join("demo.jsonl");
     let args = [
+        "rc_suite".to_string(),
+        "suite.launch.xml".into(),
         format!("genome:={}", file.display()),
         "seed:=7".into(),
         format!("json:={}", out.display()),
     ];
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let l = launch(&mut p, "launch", &scripts.join("suite.launch.xml"), &args);
+    let l = launch(&mut p, "launch", &args);
     let status = ended(&mut p, &l, Duration::from_secs(180));
     assert!(status.success(), "{status}\n{}", p.log("launch"));
     assert_eq!(
@@ -264,9 +305,9 @@ fn ros2_launch_plays_a_given_genome_and_refuses_an_unknown_subcommand() {
         rc_suite_tests::demo_lines(&genome, 7)
     );
 
-    let mut cmd = ros2(p.domain);
+    let mut cmd = ros2_installed(p.domain);
     cmd.arg("launch")
-        .arg(scripts.join("suite.launch.xml"))
+        .arg(format!("{ROOT}/launch_scripts/suite.launch.xml"))
         .arg("evolver:=run")
         .env("ROS_LOG_DIR", p.dir.join("refused-log"));
     let out = p.run("ros2 launch evolver:=run", cmd, Duration::from_secs(60));
@@ -288,7 +329,6 @@ fn the_launch_files_arguments_are_listed_and_their_evolver_defaults_are_the_node
         (
             "suite.launch.xml",
             &[
-                "bin",
                 "namespace",
                 "planner",
                 "method",
@@ -301,11 +341,8 @@ fn the_launch_files_arguments_are_listed_and_their_evolver_defaults_are_the_node
                 "groups",
             ][..],
         ),
-        (
-            "group.launch.xml",
-            &["bin", "namespace", "planner", "method"][..],
-        ),
-        ("nav2_planner.launch.xml", &["bin", "params_file"][..]),
+        ("group.launch.xml", &["namespace", "planner", "method"][..]),
+        ("nav2_planner.launch.xml", &["params_file"][..]),
     ] {
         let mut cmd = ros2(p.domain);
         cmd.args(["launch", "-s"])
@@ -344,24 +381,20 @@ fn the_launch_files_arguments_are_listed_and_their_evolver_defaults_are_the_node
 #[test]
 fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
     let mut p = Procs::new("ros2-launch-group", 165);
-    let scripts = launch_scripts(&p);
-    let built = bin("world_node").parent().unwrap().to_path_buf();
     let group_args = [
-        "namespace:=/groups/g1".to_string(),
-        format!("bin:={}", built.display()),
-        format!("planner:={}", built.join("planner_node").display()),
+        "rc_suite".to_string(),
+        "group.launch.xml".into(),
+        "namespace:=/groups/g1".into(),
+        format!("planner:={}", bin("planner_node").display()),
         "method:=wavefront".into(),
     ];
     let group_args: Vec<&str> = group_args.iter().map(String::as_str).collect();
-    let group = launch(
-        &mut p,
-        "group",
-        &scripts.join("group.launch.xml"),
-        &group_args,
-    );
+    let group = launch(&mut p, "group", &group_args);
     let out = p.dir.join("run.json");
     let args = [
-        "evolver:=evolve".to_string(),
+        "rc_suite".to_string(),
+        "suite.launch.xml".into(),
+        "evolver:=evolve".into(),
         "eval:=topics".into(),
         "seed:=2".into(),
         "max_tournaments:=4".into(),
@@ -371,7 +404,7 @@ fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
         "method:=wavefront".into(),
     ];
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let suite = launch(&mut p, "suite", &scripts.join("suite.launch.xml"), &args);
+    let suite = launch(&mut p, "suite", &args);
     let status = ended(&mut p, &suite, Duration::from_secs(300));
     assert!(status.success(), "{status}\n{}", p.log("suite"));
     assert_eq!(written_run(&out), wavefront_run(2, 4));
@@ -393,19 +426,13 @@ fn ros2_launch_of_a_group_serves_an_evolver_launched_beside_it() {
 #[test]
 fn ros2_launch_of_the_nav2_planner_is_brought_up_by_ros2_lifecycle() {
     let mut p = Procs::new("ros2-launch-nav2", 166);
-    let scripts = launch_scripts(&p);
-    let file = scripts.join("nav2_planner.launch.xml");
-    let defaults = launch(&mut p, "defaults", &file, &[]);
+    let file = ["rc_suite", "nav2_planner.launch.xml"];
+    let defaults = launch(&mut p, "defaults", &file);
     brought_up(&mut p, defaults);
-    let built = bin("planner_node").parent().unwrap().to_path_buf();
     let params = p.dir.join("my_params.yaml");
-    std::fs::copy(scripts.join("nav2_params.yaml"), &params).unwrap();
-    let args = [
-        format!("bin:={}", built.display()),
-        format!("params_file:={}", params.display()),
-    ];
-    let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let given = launch(&mut p, "given", &file, &args);
+    std::fs::copy(format!("{ROOT}/launch_scripts/nav2_params.yaml"), &params).unwrap();
+    let params = format!("params_file:={}", params.display());
+    let given = launch(&mut p, "given", &[file[0], file[1], &params]);
     brought_up(&mut p, given);
 }
 

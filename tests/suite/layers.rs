@@ -28,35 +28,36 @@ fn workspace() -> BTreeMap<String, Deps> {
 
 /// Every crate of the workspace on its layer (docs/architecture.md): a crate imports
 /// only crates on layers below its own, never one beside it, so that world, decision and
-/// planner are siblings that meet only in rc-episode. A new crate fails the test until
+/// planner are siblings that meet only in rc_episode. A new crate fails the test until
 /// it is given a layer here and on that page.
 const LAYERS: &[(&str, u8)] = &[
-    ("rc-msgs", 0),
-    ("rc-lattice", 0),
-    ("rc-core", 1),
-    ("rc-shunting", 1),
-    ("rc-ros", 1),
-    ("rc-world", 2),
-    ("rc-decision", 2),
-    ("rc-planner", 2),
-    ("rc-maps", 2),
-    ("rc-draw", 2),
-    ("rc-episode", 3),
-    ("rc-evolver", 4),
-    ("rc-recorder", 4),
-    ("rc-suite-tests", 5),
+    ("rc_msgs", 0),
+    ("rc_lattice", 0),
+    ("rc_core", 1),
+    ("rc_shunting", 1),
+    ("rc_ros", 1),
+    ("rc_world", 2),
+    ("rc_decision", 2),
+    ("rc_planner", 2),
+    ("rc_maps", 2),
+    ("rc_draw", 2),
+    ("rc_episode", 3),
+    ("rc_evolver", 4),
+    ("rc_recorder", 4),
+    ("rc_suite", 5),
+    ("rc_suite_tests", 5),
 ];
 
 /// The crates of the river-crossing task, which the shunting field and map planning
 /// never import (directly or through another crate): they serve any grid.
 const TASK: &[&str] = &[
-    "rc-core",
-    "rc-world",
-    "rc-decision",
-    "rc-planner",
-    "rc-episode",
+    "rc_core",
+    "rc_world",
+    "rc_decision",
+    "rc_planner",
+    "rc_episode",
 ];
-const TASK_FREE: &[&str] = &["rc-lattice", "rc-shunting", "rc-maps"];
+const TASK_FREE: &[&str] = &["rc_lattice", "rc_shunting", "rc_maps"];
 
 /// Every workspace crate `name` depends on, directly or through others (features on).
 fn reach(crates: &BTreeMap<String, Deps>, name: &str) -> Vec<String> {
@@ -107,11 +108,11 @@ fn upward_or_sideways(crates: &BTreeMap<String, Deps>) -> Vec<String> {
 
 /// The crates that may pull these in without a feature: the ones they are for.
 const HEAVY: &[(&str, &[&str])] = &[
-    ("ros2-client", &["rc-ros"]),
-    ("rc-ros", &[]),
-    ("tokio", &["rc-ros"]),
-    ("clap", &[]),
-    ("plotters", &["rc-draw"]),
+    ("ros2-client", &["rc_ros"]),
+    ("rc_ros", &["rc_suite"]),
+    ("tokio", &["rc_ros", "rc_suite"]),
+    ("clap", &["rc_suite"]),
+    ("plotters", &["rc_draw", "rc_suite"]),
 ];
 
 #[test]
@@ -138,7 +139,7 @@ fn libraries_pull_in_ros_tokio_clap_and_plotters_only_behind_a_feature() {
     let crates = workspace();
     let mut bad = Vec::new();
     for (name, deps) in &crates {
-        if name == "rc-suite-tests" {
+        if name == "rc_suite_tests" {
             continue; // the tests' own crate starts nodes: it needs them all
         }
         for (heavy, allowed) in HEAVY {
@@ -155,27 +156,27 @@ fn libraries_pull_in_ros_tokio_clap_and_plotters_only_behind_a_feature() {
 #[test]
 fn the_rules_see_what_they_forbid() {
     let mut crates = BTreeMap::new();
-    crates.insert("rc-core".to_string(), Deps::new());
-    crates.insert("rc-decision".to_string(), Deps::new());
+    crates.insert("rc_core".to_string(), Deps::new());
+    crates.insert("rc_decision".to_string(), Deps::new());
     let mut planner = Deps::new();
-    planner.insert("rc-core".into(), false);
-    crates.insert("rc-planner".to_string(), planner.clone());
+    planner.insert("rc_core".into(), false);
+    crates.insert("rc_planner".to_string(), planner.clone());
     assert!(upward_or_sideways(&crates).is_empty());
-    planner.insert("rc-decision".into(), true);
-    crates.insert("rc-planner".to_string(), planner);
-    assert_eq!(upward_or_sideways(&crates), ["rc-planner -> rc-decision"]);
+    planner.insert("rc_decision".into(), true);
+    crates.insert("rc_planner".to_string(), planner);
+    assert_eq!(upward_or_sideways(&crates), ["rc_planner -> rc_decision"]);
     crates.insert("rc-new".to_string(), Deps::new());
     assert_eq!(upward_or_sideways(&crates)[0], "rc-new has no layer");
     // Map planning reaching the task's vocabulary through the field.
     let mut shunting = Deps::new();
-    shunting.insert("rc-core".into(), false);
-    crates.insert("rc-shunting".to_string(), shunting);
+    shunting.insert("rc_core".into(), false);
+    crates.insert("rc_shunting".to_string(), shunting);
     let mut maps = Deps::new();
-    maps.insert("rc-shunting".into(), false);
-    crates.insert("rc-maps".to_string(), maps);
+    maps.insert("rc_shunting".into(), false);
+    crates.insert("rc_maps".to_string(), maps);
     assert_eq!(
         task_imports(&crates),
-        ["rc-shunting -> rc-core", "rc-maps -> rc-core"]
+        ["rc_shunting -> rc_core", "rc_maps -> rc_core"]
     );
 
     let mut evolver = Deps::new();
@@ -185,9 +186,9 @@ fn the_rules_see_what_they_forbid() {
             .iter()
             .all(|(h, allowed)| deps.get(*h) != Some(&false) || allowed.contains(&name))
     };
-    assert!(!heavy_ok("rc-evolver", &evolver));
+    assert!(!heavy_ok("rc_evolver", &evolver));
     evolver.insert("clap".into(), true);
-    assert!(heavy_ok("rc-evolver", &evolver));
+    assert!(heavy_ok("rc_evolver", &evolver));
 }
 
 /// docs/architecture.md draws the same layers as [`LAYERS`]: each crate on the line of
@@ -209,7 +210,7 @@ fn the_architecture_page_draws_these_layers() {
             words.next();
             layer = words.next().and_then(|n| n.parse::<u8>().ok());
         }
-        if let (Some(name), Some(l)) = (words.next().filter(|w| w.starts_with("rc-")), layer) {
+        if let (Some(name), Some(l)) = (words.next().filter(|w| w.starts_with("rc_")), layer) {
             drawn.push((name.to_string(), l));
         }
     }

@@ -1,5 +1,5 @@
 //! Link faults between hosts (the `links` binary at CI size: the 30 s cut and the
-//! defaults' waits are `cargo run --release -p rc-suite-tests --bin links`), and a run
+//! defaults' waits are `cargo run --release -p rc_suite_tests --bin links`), and a run
 //! whose last worker group leaves: it stops and says so, it never waits for ever.
 
 use std::time::Duration;

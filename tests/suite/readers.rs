@@ -1,7 +1,7 @@
 //! Dead and frozen readers: a recorder or an rclpy viewer SIGKILLed or SIGSTOPped in the
 //! middle of an evolution over topics holds the suite up for less than the bound (the
 //! `stall` binary's four fault scenarios; its baseline and longer runs are
-//! `cargo run --release -p rc-suite-tests --bin stall`), run at once, each its own suite,
+//! `cargo run --release -p rc_suite_tests --bin stall`), run at once, each its own suite,
 //! to be done in the time of one. The test runs alone (.config/nextest.toml), so that no
 //! other test's load adds to the four's.
 

@@ -8,7 +8,7 @@ pub mod hostile;
 pub mod maps;
 #[path = "support/ros.rs"]
 mod ros;
-pub use ros::{rclpy, ros_msgs, ros_venv, ros2};
+pub use ros::{colcon_install, rclpy, ros_env, ros_msgs, ros_venv, ros2, ros2_installed};
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -525,7 +525,16 @@ pub fn in_process_evolution(seed: u64, tournaments: u64) -> rc_evolver::evolutio
 /// [`demo_in_process`] with the shunting planner as `evolver_node demo --json` writes it:
 /// one JSON line per episode.
 pub fn demo_lines(genome: &rc_decision::Genome, seed: u64) -> Vec<serde_json::Value> {
-    demo_in_process(genome, seed, rc_shunting::PlannerKind::Shunting)
+    demo_lines_on(genome, seed, rc_shunting::PlannerKind::Shunting)
+}
+
+/// As [`demo_lines`], the animat steered by `planner`.
+pub fn demo_lines_on(
+    genome: &rc_decision::Genome,
+    seed: u64,
+    planner: rc_shunting::PlannerKind,
+) -> Vec<serde_json::Value> {
+    demo_in_process(genome, seed, planner)
         .into_iter()
         .map(|(kind, report, path)| {
             serde_json::json!({ "map": kind.name(), "seed": seed, "report": report, "path": path })

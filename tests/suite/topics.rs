@@ -402,7 +402,7 @@ fn nodes_exit_cleanly_on_sigterm() {
 #[test]
 fn a_short_soak_loses_no_episode() {
     // The soak binary's own check, at CI size: 50 tournaments over topics equal the
-    // in-process run (`cargo run --release -p rc-suite-tests --bin soak` is the long one).
+    // in-process run (`cargo run --release -p rc_suite_tests --bin soak` is the long one).
     let mut p = Procs::new("soak", 76);
     let mut cmd = std::process::Command::new(rc_suite_tests::bin("soak"));
     cmd.args(["--episodes", "450"]).env("ROS_DOMAIN_ID", "76");

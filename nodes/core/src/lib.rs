@@ -2,9 +2,9 @@
 //! share: object classes and the grids they fill, what the animat
 //! perceives and does, and iota, the sign of a class's input to the shunting field.
 //!
-//! Pure data and its rules, no ROS, no I/O; each of `rc-world`, `rc-decision` and
-//! `rc-planner` builds on it without importing another; cells and the
-//! neighbourhood are `rc-lattice`'s, shared with the field and map planning that know
+//! Pure data and its rules, no ROS, no I/O; each of `rc_world`, `rc_decision` and
+//! `rc_planner` builds on it without importing another; cells and the
+//! neighbourhood are `rc_lattice`'s, shared with the field and map planning that know
 //! nothing of the task (docs/architecture.md).
 //!
 //! ```

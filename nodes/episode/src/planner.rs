@@ -26,7 +26,7 @@ use rc_shunting::{Planner, PlannerKind};
 use rc_shunting::{next_cell, tie_draw};
 
 /// The planner node's settings (its ROS parameters). Unknown parameters are refused
-/// when they are assigned ([`rc_ros`]'s settings), not here: the plugins' sections are
+/// when they are assigned (`rc_ros`'s settings), not here: the plugins' sections are
 /// open names.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]

@@ -1,8 +1,8 @@
 //! A genome's decision table, and how it does on 1,000 (or `instances`) instances of each
 //! map type: a run's champion, or the hand-written bridge builder.
-//! `cargo run --release -p rc-evolver --example champion -- results/replicate.json 3 [instances]`
+//! `cargo run --release -p rc_evolver --example champion -- results/replicate.json 3 [instances]`
 //! (the runs file of `evolver replicate` and a seed in it), or
-//! `cargo run --release -p rc-evolver --example champion -- builder [instances]`.
+//! `cargo run --release -p rc_evolver --example champion -- builder [instances]`.
 use std::collections::BTreeMap;
 
 use rand::Rng;

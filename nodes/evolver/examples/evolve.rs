@@ -1,4 +1,4 @@
-//! One evolution in process, as the paper ran it: `cargo run --release -p rc-evolver
+//! One evolution in process, as the paper ran it: `cargo run --release -p rc_evolver
 //! --example evolve [SEED]`. Prints each closed window of 250 tournaments and where the
 //! run reached the paper's criterion, then plays the champion on a fresh map 3.
 use rand::SeedableRng;

@@ -1,7 +1,7 @@
 //! The square lattice the suite's grids live on: a [`Cell`] and its 8-neighbourhood
 //! ([`NEIGHBOURS`]), in the fixed order that is also gradient ascent's tie-break order.
-//! Below both the river-crossing vocabulary (`rc-core`) and the shunting field
-//! (`rc-shunting`), which share nothing else.
+//! Below both the river-crossing vocabulary (`rc_core`) and the shunting field
+//! (`rc_shunting`), which share nothing else.
 //!
 //! ```
 //! use rc_lattice::{Cell, NEIGHBOURS};

@@ -1,5 +1,5 @@
 //! Plans on a Moving AI map with the shunting field and with the wavefront, and compares
-//! each path with the map's own optimum: `cargo run --release -p rc-maps --example
+//! each path with the map's own optimum: `cargo run --release -p rc_maps --example
 //! plan_on_a_map [FILE.map]` (a random 64 x 64 map when no file is given).
 use rand::SeedableRng;
 use rc_maps::{GridMap, generate_scenarios, plan};

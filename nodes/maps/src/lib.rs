@@ -1,4 +1,4 @@
-//! Planning on maps with the shunting field (`rc-shunting`): what a robot or a
+//! Planning on maps with the shunting field (`rc_shunting`): what a robot or a
 //! path-finding benchmark asks of it, with nothing of the river-crossing task.
 //!
 //! - [`GridMap`]: the Moving AI `.map`/`.scen` formats, and generators of random, rooms

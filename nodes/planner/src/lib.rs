@@ -1,4 +1,4 @@
-//! The river-crossing task's use of the shunting field (`rc-shunting`): the sign each
+//! The river-crossing task's use of the shunting field (`rc_shunting`): the sign each
 //! object class puts into Eq. 1 under the decision network's iota ([`class_signs`]), and
 //! the inputs of a whole grid ([`inputs_from_grid`]). The field itself, gradient ascent
 //! and the wavefront know nothing of classes; the task's tests of them on the world's

@@ -1,6 +1,6 @@
 //! Reads a bag the suite recorded: its topics and the episodes it holds, then the
 //! animat's path in the first episode, decoded from `world/state`. `cargo run --release
-//! -p rc-recorder --example read_a_bag [BAG_DIR]` (the committed sample by default).
+//! -p rc_recorder --example read_a_bag [BAG_DIR]` (the committed sample by default).
 use rc_msgs::cdr::from_cdr;
 use rc_msgs::rc::AnimatState;
 

@@ -119,7 +119,7 @@ fn outcome_name(code: u8) -> &'static str {
 /// The largest record the reader takes (a message, or a chunk's uncompressed content).
 /// Lengths come from the file: a corrupt one must be refused, not allocated. (The mcap
 /// crate's own message stream sets no limit inside chunks, and a flipped byte there made
-/// it try to allocate 2 EB; found by `nodes/recorder/tests/damaged.rs`.)
+/// it try to allocate 2 EB; found by `nodes/suite/tests/damaged_bags.rs`.)
 const RECORD_LIMIT: usize = 1 << 30;
 
 /// A channel as the file declares it.

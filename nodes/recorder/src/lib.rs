@@ -2,7 +2,7 @@
 //!
 //! A bag is a directory `<bag>/` holding `<bag>_0.mcap` and `metadata.yaml`. The MCAP
 //! file has the `ros2` profile, one schema per message type (`pkg/msg/Type`, encoding
-//! `ros2msg`, the full definition text with its dependencies, from `rc-msgs`), one
+//! `ros2msg`, the full definition text with its dependencies, from `rc_msgs`), one
 //! channel per topic (message encoding `cdr`, metadata `offered_qos_profiles`), and at
 //! its end the `rosbag2` metadata record holding the same YAML as `metadata.yaml`
 //! (version 8, QoS as numbers: the newest that Humble reads).

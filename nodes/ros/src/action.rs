@@ -1,4 +1,4 @@
-//! ROS 2 actions on the suite's nodes, for message types that live in `rc-msgs`
+//! ROS 2 actions on the suite's nodes, for message types that live in `rc_msgs`
 //! (which knows nothing of ros2-client): [`Wire`] carries them with the same CDR.
 
 use ros2_client::action::{

@@ -45,7 +45,7 @@ pub enum SecurityError {
     /// Security asked of a build without it.
     #[cfg(not(feature = "security"))]
     #[error(
-        "ROS_SECURITY_ENABLE=true: this build has no DDS Security (built without rc-ros's `security` feature)"
+        "ROS_SECURITY_ENABLE=true: this build has no DDS Security (built without rc_ros's `security` feature)"
     )]
     NotBuilt,
 }

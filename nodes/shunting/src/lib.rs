@@ -7,7 +7,7 @@
 //!
 //! Inputs per cell in (a [`Sign`] each: target, free, obstacle or held), a field out.
 //! Nothing here knows what the cells stand for: the river-crossing task's classes become
-//! signs in `rc-planner`, occupancy maps in `rc-maps`.
+//! signs in `rc_planner`, occupancy maps in `rc_maps`.
 //!
 //! - [`ShuntingParams`]: A, E, the weight rule and the convergence rule, validated so that a
 //!   setting whose activity would diverge is refused with the reason.

@@ -19,7 +19,7 @@ pub fn rclpy(script: &str, domain: u16) -> Command {
             .join("interop")
             .join(script),
     );
-    ros_environment(&mut cmd, domain);
+    ros_env(&mut cmd, domain);
     cmd
 }
 
@@ -34,8 +34,42 @@ pub fn ros2(domain: u16) -> Command {
         ros2.display()
     );
     let mut cmd = Command::new(ros2);
-    ros_environment(&mut cmd, domain);
+    ros_env(&mut cmd, domain);
     cmd
+}
+
+/// `ros2` as in a shell that has sourced the colcon install tests/run.sh makes
+/// (`RC_COLCON_INSTALL`, docs/colcon.md): the suite's packages on the ament index, so
+/// that `ros2 run` and `ros2 launch PACKAGE FILE` find them.
+pub fn ros2_installed(domain: u16) -> Command {
+    let install = colcon_install();
+    let plain = ros2(domain);
+    let mut cmd = Command::new("sh");
+    cmd.args(["-c", ". \"$0/local_setup.sh\" && exec \"$@\""])
+        .arg(&install)
+        .arg(plain.get_program());
+    for (key, value) in plain.get_envs() {
+        if let Some(value) = value {
+            cmd.env(key, value);
+        }
+    }
+    cmd
+}
+
+/// The colcon install of the suite's packages (`RC_COLCON_INSTALL`).
+pub fn colcon_install() -> PathBuf {
+    let install = PathBuf::from(std::env::var("RC_COLCON_INSTALL").unwrap_or_else(|_| {
+        panic!(
+            "RC_COLCON_INSTALL is not set: tests/run.sh builds the suite with colcon \
+             (docs/colcon.md) and sets it"
+        )
+    }));
+    assert!(
+        install.join("local_setup.sh").is_file(),
+        "{} has no local_setup.sh: tests/run.sh makes it with colcon build",
+        install.display()
+    );
+    install
 }
 
 impl Procs {
@@ -98,7 +132,7 @@ fn ros_python() -> (PathBuf, PathBuf) {
 
 /// What a ROS 2 Python process of the tests needs: the rosidl-built messages, the venv's
 /// packages on the ament index, the test's domain, Fast DDS, loopback only.
-fn ros_environment(cmd: &mut Command, domain: u16) {
+pub fn ros_env(cmd: &mut Command, domain: u16) {
     let venv = ros_venv();
     let install = ros_msgs();
     let site = std::fs::read_dir(install.join("lib"))

@@ -1,7 +1,7 @@
 use super::*;
 
 /// Eq. 1's inputs on a map: blocked cells obstacles, `target` the only target. (Not
-/// `GridMap::goal_signs`: rc-maps links its own build of this crate, whose `Sign` is
+/// `GridMap::goal_signs`: rc_maps links its own build of this crate, whose `Sign` is
 /// another type than the one under test.)
 fn signs_of(blocked: &[bool], target: usize) -> Vec<Sign> {
     let mut signs: Vec<Sign> = blocked

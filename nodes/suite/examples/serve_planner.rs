@@ -1,6 +1,6 @@
 //! The shortest planner node: the RC task's side of `planner_node` (no maps, no nav2
 //! action), serving the lockstep protocol over ROS 2 topics. `cargo run --release -p
-//! rc-episode --example serve_planner -- --ros-args -p method:=wavefront`, then
+//! rc_suite --example serve_planner -- --ros-args -p method:=wavefront`, then
 //! `launch_scripts/suite.sh demo --planner "target/release/examples/serve_planner"`.
 use std::pin::pin;
 
