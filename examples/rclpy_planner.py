@@ -2,7 +2,7 @@
 
 Usage: python3 rclpy_planner.py [--ros-args -r __ns:=/NAME ...]
 
-It answers the planner's side of the contract (msgs/topics.json, docs/write-a-planner.md):
+It answers the planner's side of the contract (msgs/topics.json, docs/swap-in-a-planner.md):
 every move request on world/move is answered on planner/next_cell, and the landscape it
 climbed is published on planner/landscape. The plan is the suite's wavefront, step for
 step: Dijkstra from every cell whose class the animat's decision gives iota +1, through
