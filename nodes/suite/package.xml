@@ -8,8 +8,8 @@
   <description>The river-crossing animat suite: the world, decision, planner (also in the place of nav2's planner_server), evolver and recorder nodes, the planner, evolver and bag commands, and their launch files.</description>
   <maintainer email="maintainers@river-crossing.invalid">river-crossing maintainers</maintainer>
   <license>MIT OR Apache-2.0</license>
-
-  <exec_depend>rc_msgs</exec_depend>
+  <!-- No dependency on rc_msgs: the nodes carry their own types (msgs/), and without one
+       colcon builds the two packages side by side. rc_msgs is for ROS 2's own tools. -->
 
   <export>
     <build_type>ament_cargo</build_type>
