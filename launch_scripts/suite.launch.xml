@@ -18,9 +18,9 @@
 
   The nodes are executables on ros2-client (no rclcpp) in the package rc_suite, started
   as ROS nodes; `planner` is any command, started as it is given. Domain: ROS_DOMAIN_ID as
-  usual. They stay on loopback unless ROS_AUTOMATIC_DISCOVERY_RANGE is SUBNET or SYSTEM_DEFAULT (see the
-  README). The defaults of seed, eval and max_tournaments are the evolver node's own
-  (tests/suite/launch.rs compares them).
+  usual. They stay on loopback unless ROS_AUTOMATIC_DISCOVERY_RANGE is SUBNET or
+  SYSTEM_DEFAULT (see the README). The defaults of seed, eval and max_tournaments are the
+  evolver node's own (tests/suite/launch.rs compares them).
 -->
 <launch>
   <arg name="namespace" default="/" description="namespace of every node"/>
