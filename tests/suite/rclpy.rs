@@ -108,14 +108,7 @@ fn rclpy_on_fast_dds_sees_the_graph_the_parameters_and_the_topics() {
         }
         // `ros2 service list -t`: the parameter services, with rcl_interfaces' types.
         let services = by["services"].as_object().unwrap();
-        for (service, ty) in [
-            ("describe_parameters", "DescribeParameters"),
-            ("get_parameter_types", "GetParameterTypes"),
-            ("get_parameters", "GetParameters"),
-            ("list_parameters", "ListParameters"),
-            ("set_parameters", "SetParameters"),
-            ("set_parameters_atomically", "SetParametersAtomically"),
-        ] {
+        for (service, ty) in rc_suite_tests::PARAMETER_SERVICES {
             assert_eq!(
                 services[&format!("/{name}/{service}")],
                 serde_json::json!([format!("rcl_interfaces/srv/{ty}")]),

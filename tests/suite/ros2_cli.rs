@@ -90,17 +90,10 @@ fn contract_topics(node: &str, publishes: bool) -> BTreeMap<String, String> {
 
 /// What `ros2 node info` must show of `node`, by section.
 fn expected_info(node: &str) -> BTreeMap<String, BTreeMap<String, String>> {
-    let mut services: BTreeMap<String, String> = [
-        ("describe_parameters", "DescribeParameters"),
-        ("get_parameter_types", "GetParameterTypes"),
-        ("get_parameters", "GetParameters"),
-        ("list_parameters", "ListParameters"),
-        ("set_parameters", "SetParameters"),
-        ("set_parameters_atomically", "SetParametersAtomically"),
-    ]
-    .iter()
-    .map(|(s, t)| (format!("/{node}/{s}"), format!("rcl_interfaces/srv/{t}")))
-    .collect();
+    let mut services: BTreeMap<String, String> = rc_suite_tests::PARAMETER_SERVICES
+        .iter()
+        .map(|(s, t)| (format!("/{node}/{s}"), format!("rcl_interfaces/srv/{t}")))
+        .collect();
     services.insert(
         format!("/{node}/get_type_description"),
         "type_description_interfaces/srv/GetTypeDescription".into(),

@@ -8,7 +8,9 @@ pub mod hostile;
 pub mod maps;
 #[path = "support/ros.rs"]
 mod ros;
-pub use ros::{colcon_install, rclpy, ros_env, ros_msgs, ros_venv, ros2, ros2_installed};
+pub use ros::{
+    PARAMETER_SERVICES, colcon_install, rclpy, ros_env, ros_msgs, ros_venv, ros2, ros2_installed,
+};
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};

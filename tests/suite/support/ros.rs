@@ -72,6 +72,17 @@ pub fn colcon_install() -> PathBuf {
     install
 }
 
+/// The parameter services every ROS 2 node offers, by name, with their rcl_interfaces
+/// types.
+pub const PARAMETER_SERVICES: &[(&str, &str)] = &[
+    ("describe_parameters", "DescribeParameters"),
+    ("get_parameter_types", "GetParameterTypes"),
+    ("get_parameters", "GetParameters"),
+    ("list_parameters", "ListParameters"),
+    ("set_parameters", "SetParameters"),
+    ("set_parameters_atomically", "SetParametersAtomically"),
+];
+
 impl Procs {
     /// `ros2 ARGS` on the test's domain, again until it exits 0 and what it prints
     /// satisfies `done`, within `limit`: a fresh ros2 process sees the graph only once
