@@ -585,6 +585,7 @@ const OTHER_TOOLS: &[(&str, &[&str])] = &[
     ),
     ("valgrind", &["--tool"]),
     ("colcon build", &["--cargo-args"]),
+    ("cargo test", &["--lib", "--ignored", "--nocapture"]),
     ("cargo-ament-build", &["--features"]),
 ];
 
@@ -596,7 +597,11 @@ fn every_option_the_docs_quote_is_in_a_help_text() {
     for bin in binaries() {
         helps.push_str(&help_of(&rc_suite_tests::bin(&bin), &[]));
     }
-    for script in ["launch_scripts/suite.sh", "launch_scripts/keystore.sh"] {
+    for script in [
+        "launch_scripts/suite.sh",
+        "launch_scripts/keystore.sh",
+        "launch_scripts/planner_bench.sh",
+    ] {
         helps.push_str(&help_of(Path::new("bash"), &[&format!("{ROOT}/{script}")]));
     }
     let mut known = long_options(&helps);

@@ -5,7 +5,8 @@
 //!   and maze maps with scenarios whose optimal lengths come from an exact search.
 //! - [`GoalField`], [`plan`]: start-to-goal paths on a general grid, by the field or a
 //!   wavefront, kept warm between plans to one goal.
-//! - [`shortcut`]: a planned path straightened within line of sight.
+//! - [`shortcut`]: a planned path straightened within line of sight, or pulled taut
+//!   within its route first ([`tighten`]).
 //! - [`MapFrame`]: planning on a ROS map (`nav_msgs/OccupancyGrid`) between two poses, for
 //!   the planner node's topics and nav2's `ComputePathToPose` action.
 //! - [`tf`]: the robot's pose from TF's transforms, as nav2 finds the start.

@@ -20,7 +20,7 @@ use thiserror::Error;
 
 use crate::movingai::GridMap;
 use crate::route::GoalField;
-use crate::shortcut::shortcut;
+use crate::shortcut::tighten;
 use rc_shunting::Corners;
 use rc_shunting::PlannerKind;
 use rc_shunting::{ParamError, ShuntingParams};
@@ -60,9 +60,9 @@ pub struct OccupancyRules {
     /// the same to the bit for any number, so this only trades the settle's time against
     /// the other work on the machine.
     pub threads: u16,
-    /// Whether each path is shortcut within line of sight ([`crate::shortcut`]): the
-    /// field's route with its stair steps straightened. False (the default): the path
-    /// is gradient ascent's own, the model's.
+    /// Whether each path is pulled taut within its route and straightened within line
+    /// of sight ([`crate::tighten`]): the field's route without its detours and stair
+    /// steps. False (the default): the path is gradient ascent's own, the model's.
     pub shortcut: bool,
 }
 
@@ -166,7 +166,7 @@ impl Described for OccupancyRules {
             ),
             (
                 "shortcut",
-                "Whether each map path is straightened within line of sight, keeping its route past the obstacles (false: gradient ascent's own path).",
+                "Whether each map path is pulled taut within two cells of the field's and straightened within line of sight, keeping the field's route (false: gradient ascent's own path).",
             ),
         ])
         .collect()
@@ -681,7 +681,7 @@ impl MapFrame {
             return Err(PlanError::NoPath(from, to));
         }
         if self.shortcut {
-            plan = shortcut(&plan, &self.grid, self.corners);
+            plan = tighten(&plan, &self.grid, self.corners);
         }
         let header = Header {
             stamp,

@@ -1,6 +1,5 @@
-//! Shortcutting a planned path within line of sight: an optional step after gradient
-//! ascent that keeps the field's route (which side of each obstacle it passes) and
-//! straightens its stretches.
+//! Smoothing a planned path: optional steps after gradient ascent that keep the field's
+//! route (which side of each obstacle it passes) and straighten its stretches.
 //!
 //! Gradient ascent on the shunting field takes, at each cell, the most active
 //! neighbour. The activity sums every path to the goal, so it is highest along broad
@@ -9,6 +8,14 @@
 //! shortcut replaces each stretch of the path by a straight grid line between its ends
 //! (the octile-shortest 8-connected line, diagonal and straight steps spread evenly)
 //! where every step of that line is free under the corner rule.
+//!
+//! [`tighten`], what the planner node's `grid.shortcut` does, goes further: it pulls
+//! the path taut within its route first (the shortest path within two cells of it,
+//! again from each result while that shortens it), then shortcuts the result. A round
+//! moves the path by two cells at most, so it keeps the field's route at that scale:
+//! it may take the path to the far side of a small obstacle (one whose far side lies
+//! within two cells of the path), never round a larger one. Decision record 0012 has
+//! what each form leaves of the excess.
 //!
 //! [`route_optimum`] measures what the route itself costs: the shortest path that stays
 //! near the planned one. A path's excess over the map's optimum splits into its route's
@@ -20,7 +27,6 @@ use rc_lattice::Cell;
 use crate::movingai::GridMap;
 use crate::route::{Plan, step_length};
 use rc_shunting::Corners;
-use rc_shunting::octile_distances_from;
 
 /// The cells after `a` of the straight grid line from `a` to `b`: one step along the
 /// longer axis each, and along the shorter one where the rounded line moves, so its
@@ -89,34 +95,135 @@ pub fn shortcut(plan: &Plan, map: &GridMap, corners: Corners) -> Plan {
     }
 }
 
-/// The length of the shortest path from the first cell of `path` to its last through
-/// free cells within `radius` (in both axes) of one of its cells, under `corners`; `None`
-/// for an empty path.
-pub fn route_optimum(map: &GridMap, path: &[Cell], radius: u16, corners: Corners) -> Option<f64> {
-    let (&start, &end) = (path.first()?, path.last()?);
-    let (w, h) = (map.width as usize, map.height as usize);
-    let mut near = vec![false; w * h];
-    for c in path {
-        let (x0, y0) = (
-            c.x.saturating_sub(radius) as usize,
-            c.y.saturating_sub(radius) as usize,
-        );
-        let (x1, y1) = (
-            (c.x as usize + radius as usize).min(w - 1),
-            (c.y as usize + radius as usize).min(h - 1),
-        );
-        for y in y0..=y1 {
-            near[y * w + x0..=y * w + x1].fill(true);
+/// How far [`tighten`] moves a path in one round: the radius of [`route_optimum`] in
+/// `planner bench`. A round can take a path to the other side of an obstacle one cell
+/// wide (whose far side is two cells away), never of a wider one.
+pub const ROUTE_RADIUS: u16 = 2;
+
+/// Rounds of [`tighten`] at most: a cap well above what paths take (each round must
+/// shorten the path; on the bench's maps they stop after a few).
+const TIGHTEN_ROUNDS: usize = 64;
+
+/// `plan` pulled taut within its route, then [`shortcut`]: the shortest path through free
+/// cells within [`ROUTE_RADIUS`] cells (in both axes) of the planned one, again from each
+/// result while that shortens it, and the last straightened within line of sight. Never
+/// longer than the best within [`ROUTE_RADIUS`] of `plan` ([`route_optimum`]), every
+/// step one the corner rule allows; a plan that did not reach its goal is kept as it is.
+pub fn tighten(plan: &Plan, map: &GridMap, corners: Corners) -> Plan {
+    if !plan.reached || plan.path.len() < 3 {
+        return plan.clone();
+    }
+    let mut taut = plan.clone();
+    for _ in 0..TIGHTEN_ROUNDS {
+        // The path lies within its own corridor, so the best there is never longer; a
+        // tie keeps the path as it is.
+        match near_shortest(map, &taut.path, ROUTE_RADIUS, corners) {
+            Some(next) if next.length < taut.length - 1e-9 => taut = next,
+            _ => break,
         }
     }
-    let blocked: Vec<bool> = map
-        .blocked
-        .iter()
-        .zip(&near)
-        .map(|(&b, &n)| b || !n)
-        .collect();
-    let d = octile_distances_from(map.width, map.height, &blocked, corners, [end]);
-    Some(d[start.y as usize * w + start.x as usize])
+    shortcut(&taut, map, corners)
+}
+
+/// The shortest path from the first cell of `path` (at least one) to its last through
+/// free cells within `radius` (in both axes) of one of its cells, under `corners`: a
+/// Dijkstra over those cells alone, ties to the lower index. `None` where an end is
+/// blocked or the ends are not connected.
+fn near_shortest(map: &GridMap, path: &[Cell], radius: u16, corners: Corners) -> Option<Plan> {
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+    let w = map.width as usize;
+    let mut near: Vec<usize> = Vec::with_capacity(path.len() * 9);
+    for c in path {
+        let (x0, y0) = (c.x.saturating_sub(radius), c.y.saturating_sub(radius));
+        let x1 = (c.x as usize + radius as usize).min(w - 1) as u16;
+        let y1 = (c.y as usize + radius as usize).min(map.height as usize - 1) as u16;
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                if !map.is_blocked(Cell::new(x, y)) {
+                    near.push(y as usize * w + x as usize);
+                }
+            }
+        }
+    }
+    near.sort_unstable();
+    near.dedup();
+    let cell = |k: usize| Cell::new((near[k] % w) as u16, (near[k] / w) as u16);
+    let index = |c: Cell| near.binary_search(&(c.y as usize * w + c.x as usize)).ok();
+    let (start, end) = (path[0], path[path.len() - 1]);
+    let mut dist = vec![f64::INFINITY; near.len()];
+    let mut from = vec![usize::MAX; near.len()];
+    let mut heap = BinaryHeap::new();
+    let first = index(start)?;
+    let last = index(end)?;
+    dist[first] = 0.0;
+    heap.push((Reverse(Length(0.0)), Reverse(first)));
+    while let Some((Reverse(Length(d)), Reverse(k))) = heap.pop() {
+        if d > dist[k] {
+            continue;
+        }
+        let at = cell(k);
+        if at == end {
+            break;
+        }
+        for (dx, dy) in rc_lattice::NEIGHBOURS {
+            let (x, y) = (at.x as i32 + dx as i32, at.y as i32 + dy as i32);
+            if x < 0 || y < 0 || x >= map.width as i32 || y >= map.height as i32 {
+                continue;
+            }
+            let to = Cell::new(x as u16, y as u16);
+            let Some(j) = index(to) else { continue };
+            if !may_step(map, corners, at, to) {
+                continue;
+            }
+            let v = d + step_length(at, to);
+            if v < dist[j] {
+                dist[j] = v;
+                from[j] = k;
+                heap.push((Reverse(Length(v)), Reverse(j)));
+            }
+        }
+    }
+    if dist[last].is_infinite() {
+        return None;
+    }
+    let mut out = vec![end];
+    let mut k = last;
+    while from[k] != usize::MAX {
+        k = from[k];
+        out.push(cell(k));
+    }
+    out.reverse();
+    Some(Plan {
+        length: out.windows(2).map(|s| step_length(s[0], s[1])).sum(),
+        path: out,
+        reached: true,
+    })
+}
+
+/// A path length ordered totally (lengths are finite sums of 1 and sqrt 2).
+#[derive(Clone, Copy, PartialEq)]
+struct Length(f64);
+impl Eq for Length {}
+impl PartialOrd for Length {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Length {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+/// The length of the shortest path from the first cell of `path` to its last through
+/// free cells within `radius` (in both axes) of one of its cells, under `corners`; `None`
+/// for an empty path, or ends that are blocked or not connected there.
+pub fn route_optimum(map: &GridMap, path: &[Cell], radius: u16, corners: Corners) -> Option<f64> {
+    if path.is_empty() {
+        return None;
+    }
+    near_shortest(map, path, radius, corners).map(|p| p.length)
 }
 
 #[cfg(test)]
@@ -127,6 +234,7 @@ mod tests {
     use rand::SeedableRng;
     use rc_shunting::PlannerKind;
     use rc_shunting::ShuntingParams;
+    use rc_shunting::octile_distances_from;
     use std::f64::consts::SQRT_2;
 
     fn cells(v: &[(u16, u16)]) -> Vec<Cell> {
@@ -227,10 +335,81 @@ mod tests {
     }
 
     #[test]
-    fn shortcut_paths_are_legal_never_longer_and_never_below_the_optimum() {
+    fn tightening_passes_a_small_obstacle_either_side_and_a_large_one_as_planned() {
+        // The wall at x = 4, y 1 and 2 of the test above is a cell wide: from the path
+        // over its top the tightened path goes below, the best route there.
+        let mut small = GridMap {
+            width: 9,
+            height: 5,
+            blocked: vec![false; 45],
+        };
+        for y in [1, 2] {
+            small.blocked[y * 9 + 4] = true;
+        }
+        let over = plan_of(cells(&[
+            (2, 4),
+            (3, 3),
+            (3, 2),
+            (3, 1),
+            (3, 0),
+            (4, 0),
+            (5, 1),
+            (6, 1),
+            (7, 1),
+        ]));
+        let t = tighten(&over, &small, Corners::Avoid);
+        assert!((t.length - (3.0 * SQRT_2 + 2.0)).abs() < 1e-12, "{t:?}");
+        assert!(t.path.iter().all(|c| c.x != 4 || c.y >= 3), "{t:?}");
+        // A block 10 x 5: below it is shorter, but three cells and more from a path over
+        // its top, which the tightened path keeps to, at that route's best.
+        let (w, h) = (20u16, 10u16);
+        let mut large = GridMap {
+            width: w,
+            height: h,
+            blocked: vec![false; w as usize * h as usize],
+        };
+        for y in 2..=6 {
+            for x in 5..=14 {
+                large.blocked[y * w as usize + x] = true;
+            }
+        }
+        let mut path = cells(&[(3, 6), (4, 5), (4, 4), (4, 3), (4, 2), (4, 1)]);
+        // Along its top with a detour through row 0.
+        path.extend((5..=8).map(|x| Cell::new(x, 1)));
+        path.extend(cells(&[(9, 0), (10, 0)]));
+        path.extend((11..=15).map(|x| Cell::new(x, 1)));
+        path.extend(cells(&[(15, 2), (15, 3), (15, 4), (15, 5), (16, 6)]));
+        let planned = plan_of(path);
+        let t = tighten(&planned, &large, Corners::Avoid);
+        let mut over_only = large.clone();
+        for y in 7..h as usize {
+            for x in 5..=14 {
+                over_only.blocked[y * w as usize + x] = true;
+            }
+        }
+        let best_over =
+            octile_distances_from(w, h, &over_only.blocked, Corners::Avoid, [Cell::new(16, 6)])
+                [6 * w as usize + 3];
+        let best = octile_distances_from(w, h, &large.blocked, Corners::Avoid, [Cell::new(16, 6)])
+            [6 * w as usize + 3];
+        assert!(best < best_over - 1.0, "{best} {best_over}");
+        assert!(
+            (t.length - best_over).abs() < 1e-12,
+            "{} {best_over}",
+            t.length
+        );
+        assert!(t.length < planned.length - 1e-9);
+        assert!(
+            t.path.iter().all(|c| !(5..=14).contains(&c.x) || c.y <= 1),
+            "{t:?}"
+        );
+    }
+
+    #[test]
+    fn shortcut_and_tightened_paths_are_legal_never_longer_and_never_below_the_optimum() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
         let p = ShuntingParams::default();
-        let mut shortened = 0;
+        let (mut shortened, mut tightened) = (0, 0);
         for map in [
             GridMap::random(64, 64, 0.15, &mut rng),
             GridMap::rooms(64, 64, 8, &mut rng),
@@ -241,6 +420,18 @@ mod tests {
                     let field =
                         plan(PlannerKind::Shunting, &map, ends, &p, corners, 10_000).unwrap();
                     let s = shortcut(&field, &map, corners);
+                    let t = tighten(&field, &map, corners);
+                    let route = route_optimum(&map, &field.path, ROUTE_RADIUS, corners).unwrap();
+                    assert!(t.length <= route + 1e-9, "{} > {route}", t.length);
+                    for pair in t.path.windows(2) {
+                        let (a, b) = (pair[0], pair[1]);
+                        assert!(a.x.abs_diff(b.x) <= 1 && a.y.abs_diff(b.y) <= 1 && a != b);
+                        assert!(may_step(&map, corners, a, b), "{corners:?}: {a} to {b}");
+                    }
+                    let length: f64 = t.path.windows(2).map(|s| step_length(s[0], s[1])).sum();
+                    assert!((length - t.length).abs() < 1e-9);
+                    assert_eq!((t.path[0], *t.path.last().unwrap()), ends);
+                    tightened += usize::from(t.length < s.length - 1e-9);
                     assert_eq!((s.path[0], *s.path.last().unwrap()), ends);
                     for pair in s.path.windows(2) {
                         let (a, b) = (pair[0], pair[1]);
@@ -260,10 +451,12 @@ mod tests {
                         "{corners:?}: {} < {optimum}",
                         s.length
                     );
+                    assert!(t.length >= optimum - 1e-9);
                     shortened += usize::from(s.length < field.length - 1e-9);
                 }
             }
         }
         assert!(shortened > 0, "no path was shortened");
+        assert!(tightened > 0, "no path was tightened beyond the shortcut");
     }
 }

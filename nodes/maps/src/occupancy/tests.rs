@@ -295,7 +295,7 @@ fn bad_maps_are_refused_with_the_reason() {
 }
 
 #[test]
-fn with_grid_shortcut_each_path_is_the_field_path_straightened() {
+fn with_grid_shortcut_each_path_is_the_field_path_tightened() {
     use rand::SeedableRng;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
     let grid = GridMap::random(40, 40, 0.1, &mut rng);
@@ -333,7 +333,7 @@ fn with_grid_shortcut_each_path_is_the_field_path_straightened() {
             reached: true,
             length: a.length / plain.resolution(),
         };
-        let want = shortcut(&field_plan, &grid, Corners::Avoid);
+        let want = tighten(&field_plan, &grid, Corners::Avoid);
         assert_eq!(b.cells, want.path, "from {c}");
         assert!((b.length - want.length * plain.resolution()).abs() < 1e-9);
         assert_eq!(b.path.poses.len(), b.cells.len());

@@ -24,14 +24,11 @@ use rc_core::Class;
 use rc_maps::GoalField;
 use rc_maps::OccupancyRules;
 use rc_maps::{GridMap, generate_scenarios, parse_scenarios, scenarios_text};
-use rc_maps::{route_optimum, shortcut};
+use rc_maps::{ROUTE_RADIUS, route_optimum, tighten};
 use rc_shunting::ShuntingParams;
 use rc_shunting::{Corners, PlannerKind};
 use rc_world::{Instance, MapConfig, MapKind};
 use serde::Serialize;
-
-/// How far from a planned path `planner bench` looks for the best path its route allows.
-const ROUTE_RADIUS: u16 = 2;
 
 #[derive(Parser)]
 #[command(name = "planner", version)]
@@ -124,7 +121,8 @@ struct Row {
     optimal: f64,
     reached: bool,
     length: f64,
-    /// The path shortcut within line of sight (`rc_maps::shortcut`).
+    /// The path as the planner node's `grid.shortcut` makes it: pulled taut within its
+    /// route and straightened within line of sight (`rc_maps::tighten`).
     shortcut_length: f64,
     /// The shortest path within two cells of the planned one (`route_optimum`): what
     /// its route allows.
@@ -158,8 +156,7 @@ struct Summary {
     reached: usize,
     mean_ratio: Option<f64>,
     worst_ratio: Option<f64>,
-    /// The same after shortcutting each path within line of sight: what is left of
-    /// the excess is the route (which side of the obstacles), the rest its shape.
+    /// The same with each path as `grid.shortcut` makes it (`rc_maps::tighten`).
     shortcut_mean_ratio: Option<f64>,
     shortcut_worst_ratio: Option<f64>,
     /// The shortest paths within two cells of the planned ones over the optimum: the
@@ -381,7 +378,7 @@ fn main() -> Result<()> {
                     optimal: s.optimal,
                     reached: p.reached,
                     length: p.length,
-                    shortcut_length: shortcut(&p, &grid, corners).length,
+                    shortcut_length: tighten(&p, &grid, corners).length,
                     route_length: p
                         .reached
                         .then(|| route_optimum(&grid, &p.path, ROUTE_RADIUS, corners))
@@ -433,7 +430,7 @@ fn main() -> Result<()> {
                 },
             };
             println!(
-                "{:?} on {} ({}x{}): reached {} of {}; length / optimal mean {} worst {} (shortcut within line of sight: mean {} worst {}; best within {ROUTE_RADIUS} cells of the path: mean {} worst {}); {:.4} s per cold plan; {} per plan on a kept field (worst {}){}",
+                "{:?} on {} ({}x{}): reached {} of {}; length / optimal mean {} worst {} (shortcut, as grid.shortcut makes it: mean {} worst {}; best within {ROUTE_RADIUS} cells of the path: mean {} worst {}); {:.4} s per cold plan; {} per plan on a kept field (worst {}){}",
                 kind,
                 summary.map,
                 summary.width,
