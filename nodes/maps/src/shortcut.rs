@@ -95,9 +95,9 @@ pub fn shortcut(plan: &Plan, map: &GridMap, corners: Corners) -> Plan {
     }
 }
 
-/// How far [`tighten`] moves a path in one round: the radius of [`route_optimum`] in
-/// `planner bench`. A round can take a path to the other side of an obstacle one cell
-/// wide (whose far side is two cells away), never of a wider one.
+/// How far [`tighten`] moves a path in one round (in both axes), and the radius of
+/// [`route_optimum`] in `planner bench`: the scale at which both keep the field's route
+/// (the module docs).
 pub const ROUTE_RADIUS: u16 = 2;
 
 /// Rounds of [`tighten`] at most: a cap well above what paths take (each round must
