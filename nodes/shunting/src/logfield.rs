@@ -100,6 +100,9 @@ pub struct LogField {
     signs: Vec<Sign>,
     /// And the cells' attenuations ([`Self::settle_costed`]; empty for none).
     attenuation: Vec<f64>,
+    /// The single-path bound and Dijkstra's order it was settled with, which a warm
+    /// re-settle repairs for the new map.
+    bound: Bound,
 }
 
 /// How a log-space settle went.
@@ -255,6 +258,7 @@ impl LogField {
         // 1. The single-path lower bound, and the order in which Dijkstra settled the
         // cells (most active first): the sweeps below visit cells in it.
         let (order, reached) = single_path_bound(&rule, signs, removed.as_deref(), &mut log);
+        let bound = Bound::new(&rule, log.clone(), order, reached);
         for (i, &s) in signs.iter().enumerate() {
             if s == Sign::Negative {
                 negative[i] = -params.e / params.a;
@@ -270,7 +274,7 @@ impl LogField {
                 signs,
                 attenuation,
                 removed.as_deref(),
-                &order[..reached],
+                &bound.order[..bound.reached],
                 &mut log,
                 threads,
             )
@@ -281,10 +285,18 @@ impl LogField {
         // 3. Gauss-Seidel sweeps in log space to the fixed point.
         // The linear sweeps' pairs count against the same budget.
         let polish = sweep_pairs(
-            &order,
+            &bound.order,
             params.max_sweeps.saturating_sub(linear.sweeps),
             params.tolerance,
-            |i, _| rule.update(signs, removed.as_deref(), &mut log, &mut negative, i),
+            |i, _| {
+                rule.update(
+                    signs,
+                    removed.as_deref(),
+                    &mut log,
+                    &mut negative,
+                    i as usize,
+                )
+            },
         );
         let settle = LogSettle {
             linear_sweeps: linear.sweeps,
@@ -293,7 +305,7 @@ impl LogField {
             scales: linear.scales,
             updates: 2
                 * (linear.sweeps as u64 * linear.cells as u64
-                    + polish.sweeps as u64 * order.len() as u64),
+                    + polish.sweeps as u64 * bound.order.len() as u64),
         };
         Ok((
             LogField {
@@ -304,6 +316,7 @@ impl LogField {
                 removed,
                 signs: signs.to_vec(),
                 attenuation: attenuation.to_vec(),
+                bound,
             },
             settle,
         ))
@@ -519,9 +532,10 @@ fn single_path_bound(
     signs: &[Sign],
     removed: Option<&[u8]>,
     log: &mut [f64],
-) -> (Vec<usize>, usize) {
+) -> (Vec<u32>, usize) {
     let (w, h) = (rule.w, rule.h);
-    let mut order: Vec<usize> = Vec::with_capacity(w * h);
+    // Grids are at most 65,535 cells a side: a cell's index fits a `u32`.
+    let mut order: Vec<u32> = Vec::with_capacity(w * h);
     let mut queued = vec![false; w * h];
     let mut heap = BinaryHeap::new();
     for (i, &s) in signs.iter().enumerate() {
@@ -535,13 +549,13 @@ fn single_path_bound(
             continue;
         }
         queued[i] = true;
-        order.push(i);
+        order.push(i as u32);
         for (_, j, lw) in rule.links(i, removed) {
             if !signs[j].conducts() {
                 // An obstacle next to activity: updated right after this cell.
                 if signs[j] == Sign::Negative && !queued[j] {
                     queued[j] = true;
-                    order.push(j);
+                    order.push(j as u32);
                 }
                 continue;
             }
@@ -554,7 +568,7 @@ fn single_path_bound(
     }
     let reached = order.len();
     // The rest (behind obstacles that may turn positive, or never reached).
-    order.extend((0..w * h).filter(|&i| !queued[i]));
+    order.extend((0..w * h).filter(|&i| !queued[i]).map(|i| i as u32));
     (order, reached)
 }
 
@@ -568,7 +582,10 @@ fn log_add(a: f64, b: f64) -> f64 {
     }
 }
 
+mod bound;
 mod warm;
+
+use bound::{Bound, MapRule};
 
 #[cfg(test)]
 mod tests;

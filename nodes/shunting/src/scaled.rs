@@ -598,7 +598,7 @@ pub(crate) fn scaled_sweeps(
     signs: &[Sign],
     attenuation: &[f64],
     removed: Option<&[u8]>,
-    order: &[usize],
+    order: &[u32],
     log: &mut [f64],
     threads: usize,
 ) -> Linear {
@@ -606,6 +606,7 @@ pub(crate) fn scaled_sweeps(
     let mut depth = vec![0u32; grid.len()];
     let mut cells: Vec<u32> = Vec::with_capacity(order.len());
     for &i in order {
+        let i = i as usize;
         if signs[i].conducts() && log[i].is_finite() {
             let p = grid.at(i, w);
             grid.place(

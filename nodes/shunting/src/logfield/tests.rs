@@ -165,6 +165,14 @@ fn a_warm_resettle_after_a_map_change_is_the_cold_settle() {
                 let (warm, warm_settle) = old.resettle(&p, &signs, &[], corners).unwrap().unwrap();
                 assert!(warm_settle.converged, "{label}: {warm_settle:?}");
                 assert_same_field(&cold, &warm, &p, 1e-6, &label);
+                // The bound and order it repaired are the cold settle's to the bit, and
+                // so is a repair of a repair (the change undone).
+                assert_eq!(warm.bound, cold.bound, "{label}: the repaired bound");
+                let (back, _) = warm
+                    .resettle(&p, &signs_of(before, n + 1), &[], corners)
+                    .unwrap()
+                    .unwrap();
+                assert_eq!(back.bound, old.bound, "{label}: the bound repaired back");
                 // Where the change is local it does less work than the cold settle
                 // (not always fewer sweeps: on an 80 x 80 map the cold one needs
                 // about 20). In the maze a block opening corridors reaches most of
@@ -447,11 +455,13 @@ fn a_warm_resettle_after_a_cost_change_is_the_cold_settle() {
     let (warm, s) = old.resettle(&p, &after, &att, corners).unwrap().unwrap();
     assert!(s.converged, "{s:?}");
     assert_same_field(&cold, &warm, &p, 1e-9, "costs changed");
+    assert_eq!(warm.bound, cold.bound, "costs changed: the repaired bound");
     // Costs alone (the same obstacles) change it too.
     let halved: Vec<f64> = att.iter().map(|a| a / 2.0).collect();
     let (cold, _) = LogField::settle_costed(&p, size, size, &after, &halved, corners, 1).unwrap();
     let (warm, _) = old.resettle(&p, &after, &halved, corners).unwrap().unwrap();
     assert_same_field(&cold, &warm, &p, 1e-9, "costs halved");
+    assert_eq!(warm.bound, cold.bound, "costs halved: the repaired bound");
     assert!(matches!(
         LogField::settle_costed(&p, size, size, &after, &[-1.0; 4096], corners, 1),
         Err(ParamError::Attenuation { index: 0, .. })

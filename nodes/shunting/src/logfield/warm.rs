@@ -79,8 +79,21 @@ impl LogField {
         // values where the new bound reaches them, at the bound where only it does, and
         // at no activity where it does not (a region the change closed off); obstacles
         // keep theirs, and new ones start as in a cold settle.
-        let mut log = vec![f64::NEG_INFINITY; n];
-        let (order, _) = single_path_bound(&rule, signs, removed.as_deref(), &mut log);
+        let old_rule = LogRule::new(params, w, h, &self.attenuation);
+        let bound = self.bound.for_map(
+            &MapRule {
+                rule: &old_rule,
+                signs: &self.signs,
+                removed: self.removed.as_deref(),
+            },
+            &MapRule {
+                rule: &rule,
+                signs,
+                removed: removed.as_deref(),
+            },
+        );
+        let mut log = bound.log.clone();
+        let order = &bound.order;
         let mut negative = vec![0.0; n];
         for i in 0..n {
             if signs[i].conducts() && log[i].is_finite() && self.log[i].is_finite() {
@@ -95,7 +108,7 @@ impl LogField {
         }
         let mut position = vec![0u32; n];
         for (q, &i) in order.iter().enumerate() {
-            position[i] = q as u32;
+            position[i as usize] = q as u32;
         }
         // Where the start is not the old field, or the cell changed, sweeping begins.
         let starts: Vec<usize> = (0..n)
@@ -133,14 +146,17 @@ impl LogField {
             }
         };
         let spread = |q: usize, dirty: &mut Dirty| {
-            for j in neighbours(order[q]) {
+            for j in neighbours(order[q] as usize) {
                 dirty.insert(position[j] as usize);
             }
         };
         // The linear sweeps' hot loop works on bordered indices: each position's cell,
         // and each bordered cell's position (none on the border), so that spreading needs
         // no bounds checks.
-        let bordered: Vec<u32> = order.iter().map(|&i| grid.at(i, w) as u32).collect();
+        let bordered: Vec<u32> = order
+            .iter()
+            .map(|&i| grid.at(i as usize, w) as u32)
+            .collect();
         let mut position_of = vec![u32::MAX; grid.len()];
         for (q, &p) in bordered.iter().enumerate() {
             position_of[p as usize] = q as u32;
@@ -248,7 +264,7 @@ impl LogField {
             max.saturating_sub(linear.pairs),
             tolerance,
             |q, _| {
-                let i = order[q];
+                let i = order[q] as usize;
                 rule.update(signs, removed.as_deref(), &mut log, &mut negative, i);
                 let drift = if log[i] == spread_at[i] {
                     0.0
@@ -273,6 +289,7 @@ impl LogField {
                 removed,
                 signs: signs.to_vec(),
                 attenuation: attenuation.to_vec(),
+                bound,
             },
             LogSettle {
                 linear_sweeps: linear.pairs,
