@@ -572,6 +572,15 @@ fn single_path_bound(
     (order, reached)
 }
 
+/// The cells beside cell `i` of a `w` x `h` grid: each of the eight that lies on it.
+fn cells_beside(w: usize, h: usize, i: usize) -> impl Iterator<Item = usize> {
+    let (x0, y0) = ((i % w) as i32, (i / w) as i32);
+    NEIGHBOURS.iter().filter_map(move |&(dx, dy)| {
+        let (x, y) = (x0 + dx as i32, y0 + dy as i32);
+        (x >= 0 && y >= 0 && x < w as i32 && y < h as i32).then(|| y as usize * w + x as usize)
+    })
+}
+
 /// `ln(e^a + e^b)` without overflow or underflow.
 fn log_add(a: f64, b: f64) -> f64 {
     let (hi, lo) = if a >= b { (a, b) } else { (b, a) };

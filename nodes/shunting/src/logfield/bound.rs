@@ -95,14 +95,7 @@ impl Bound {
     fn repaired(&self, old: &MapRule, new: &MapRule) -> Bound {
         let n = self.log.len();
         let (w, h) = (new.rule.w, new.rule.h);
-        let neighbours = |i: usize| {
-            let (x0, y0) = ((i % w) as i32, (i / w) as i32);
-            NEIGHBOURS.iter().filter_map(move |&(dx, dy)| {
-                let (x, y) = (x0 + dx as i32, y0 + dy as i32);
-                (x >= 0 && y >= 0 && x < w as i32 && y < h as i32)
-                    .then(|| y as usize * w + x as usize)
-            })
-        };
+        let neighbours = |i: usize| cells_beside(w, h, i);
         let mask = |r: Option<&[u8]>, i: usize| r.map_or(0, |m| m[i]);
         let changed: Vec<usize> = (0..n)
             .filter(|&i| {

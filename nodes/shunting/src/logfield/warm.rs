@@ -65,16 +65,8 @@ impl LogField {
         let mask = |r: &Option<Vec<u8>>, i: usize| r.as_ref().map_or(0, |m| m[i]);
         let rule = LogRule::new(params, w, h, attenuation);
         let old_attenuation = |i: usize| self.attenuation.get(i).copied().unwrap_or(0.0);
-        // The cells beside cell i (every one of the eight: a removed diagonal's cell
-        // only takes an update too many).
-        let neighbours = |i: usize| {
-            let (x0, y0) = ((i % w) as i32, (i / w) as i32);
-            NEIGHBOURS.iter().filter_map(move |&(dx, dy)| {
-                let (x, y) = (x0 + dx as i32, y0 + dy as i32);
-                (x >= 0 && y >= 0 && x < w as i32 && y < h as i32)
-                    .then(|| y as usize * w + x as usize)
-            })
-        };
+        // Every one of the eight: a removed diagonal's cell only takes an update too many.
+        let neighbours = |i: usize| cells_beside(w, h, i);
         // The new map's bound and order: from the old field, cells start at their old
         // values where the new bound reaches them, at the bound where only it does, and
         // at no activity where it does not (a region the change closed off); obstacles
