@@ -23,8 +23,8 @@ fn constants(rule: &LogRule) -> [u64; 4] {
     [rule.ln_a, rule.ln_e, rule.steps[0].2, rule.steps[1].2].map(f64::to_bits)
 }
 
-/// Sign, attenuation and corner mask of one map: what the bound depends on besides the
-/// neighbours' bounds.
+/// The new map of a repair: its rule (and attenuations), signs and corner masks, what
+/// the bound depends on besides the neighbours' bounds.
 pub(super) struct MapRule<'a> {
     pub(super) rule: &'a LogRule,
     pub(super) signs: &'a [Sign],
@@ -70,18 +70,20 @@ impl Bound {
 
     /// [`Self::repaired`] where this bound was computed under `new`'s constants, else a
     /// fresh Dijkstra.
-    pub(super) fn for_map(&self, old: &MapRule, new: &MapRule) -> Bound {
+    pub(super) fn for_map(&self, old_signs: &[Sign], changed: &[usize], new: &MapRule) -> Bound {
         if constants(new.rule) == self.constants && self.log.len() == new.signs.len() {
-            return self.repaired(old, new);
+            return self.repaired(old_signs, changed, new);
         }
         let mut log = vec![f64::NEG_INFINITY; new.signs.len()];
         let (order, reached) = single_path_bound(new.rule, new.signs, new.removed, &mut log);
         Bound::new(new.rule, log, order, reached)
     }
 
-    /// The bound and order of the map `new` from those of `old`, this bound's map: the
-    /// same as [`single_path_bound`] gives on `new`, to the bit (tested), touching only
-    /// the cells whose bound the change moves (and one pass over the order).
+    /// The bound and order of the map `new` from this bound's map, whose signs were
+    /// `old_signs` and which differs from `new` in the `changed` cells' signs,
+    /// attenuations or corner masks: the same as [`single_path_bound`] gives on `new`,
+    /// to the bit (tested), touching only the cells whose bound the change moves (and
+    /// one pass over the order).
     ///
     /// A cell's bound is the largest of its input and what each neighbour offers it,
     /// each computed by the same additions as in the fresh Dijkstra, so equal inputs
@@ -92,24 +94,16 @@ impl Bound {
     /// every cell its new largest value. The order is Dijkstra's: the reached cells that
     /// conduct by falling bound, ties by index (the fresh Dijkstra's, its costs all
     /// positive), each obstacle right after its first neighbour there, then the rest.
-    fn repaired(&self, old: &MapRule, new: &MapRule) -> Bound {
+    fn repaired(&self, old_signs: &[Sign], changed: &[usize], new: &MapRule) -> Bound {
         let n = self.log.len();
         let (w, h) = (new.rule.w, new.rule.h);
         let neighbours = |i: usize| cells_beside(w, h, i);
-        let mask = |r: Option<&[u8]>, i: usize| r.map_or(0, |m| m[i]);
-        let changed: Vec<usize> = (0..n)
-            .filter(|&i| {
-                new.signs[i] != old.signs[i]
-                    || new.rule.attenuation(i).to_bits() != old.rule.attenuation(i).to_bits()
-                    || mask(new.removed, i) != mask(old.removed, i)
-            })
-            .collect();
         let mut log = self.log.clone();
 
         // 1. The values the new map no longer gives, from the most active down (a value
         // is only ever given by a more active neighbour, which is decided first).
         let mut heap = BinaryHeap::new();
-        for &i in &changed {
+        for &i in changed {
             for j in std::iter::once(i).chain(neighbours(i)) {
                 if log[j].is_finite() {
                     heap.push(Entry(log[j], j));
@@ -132,7 +126,7 @@ impl Bound {
 
         // 2. Dijkstra from the cells that lost their value and those beside the change.
         let mut heap = BinaryHeap::new();
-        for &i in &changed {
+        for &i in changed {
             for j in std::iter::once(i).chain(neighbours(i)) {
                 let best = new.best(&log, j);
                 if best > log[j] {
@@ -210,7 +204,7 @@ impl Bound {
         while at < old_order.len() {
             let i = old_order[at] as usize;
             at += 1;
-            if !old.signs[i].conducts() || !new.signs[i].conducts() || moved(i) {
+            if !old_signs[i].conducts() || !new.signs[i].conducts() || moved(i) {
                 continue; // an obstacle (placed with its neighbour), or a moved cell
             }
             while let Some(&f) = fresh.peek().filter(|&f| dijkstra(f, &i).is_lt()) {
@@ -224,7 +218,7 @@ impl Bound {
                 queued[i] = true;
                 while let Some(&j) = old_order
                     .get(at)
-                    .filter(|&&j| !old.signs[j as usize].conducts())
+                    .filter(|&&j| !old_signs[j as usize].conducts())
                 {
                     queued[j as usize] = true;
                     order.push(j);

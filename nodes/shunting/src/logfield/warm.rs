@@ -71,13 +71,17 @@ impl LogField {
         // values where the new bound reaches them, at the bound where only it does, and
         // at no activity where it does not (a region the change closed off); obstacles
         // keep theirs, and new ones start as in a cold settle.
-        let old_rule = LogRule::new(params, w, h, &self.attenuation);
+        // The cells whose own inputs changed: sign, attenuation or corner mask.
+        let changed: Vec<usize> = (0..n)
+            .filter(|&i| {
+                signs[i] != self.signs[i]
+                    || rule.attenuation(i) != old_attenuation(i)
+                    || mask(&removed, i) != mask(&self.removed, i)
+            })
+            .collect();
         let bound = self.bound.for_map(
-            &MapRule {
-                rule: &old_rule,
-                signs: &self.signs,
-                removed: self.removed.as_deref(),
-            },
+            &self.signs,
+            &changed,
             &MapRule {
                 rule: &rule,
                 signs,
@@ -104,12 +108,8 @@ impl LogField {
         }
         // Where the start is not the old field, or the cell changed, sweeping begins.
         let starts: Vec<usize> = (0..n)
-            .filter(|&i| {
-                log[i].to_bits() != self.log[i].to_bits()
-                    || signs[i] != self.signs[i]
-                    || rule.attenuation(i) != old_attenuation(i)
-                    || mask(&removed, i) != mask(&self.removed, i)
-            })
+            .filter(|&i| log[i].to_bits() != self.log[i].to_bits())
+            .chain(changed)
             .collect();
 
         // The linear sweeps, on every reached cell that conducts, from the old values.

@@ -270,11 +270,7 @@ pub fn run(a: Args) -> Result<()> {
         f(&summary["seconds_per_plan"]["wavefront_costs"]),
     );
     if let Some(path) = a.json {
-        let text = serde_json::to_string_pretty(
-            &serde_json::json!({ "summary": summary, "scenarios": rows }),
-        )?;
-        std::fs::write(&path, text + "\n")
-            .with_context(|| format!("writing {}", path.display()))?;
+        super::write_results(&path, &summary, &rows)?;
     }
     Ok(())
 }

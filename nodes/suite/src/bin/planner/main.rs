@@ -437,22 +437,12 @@ fn main() -> Result<()> {
                 summary.height,
                 summary.reached,
                 summary.scenarios,
-                summary.mean_ratio.map_or("-".into(), |v| format!("{v:.4}")),
-                summary
-                    .worst_ratio
-                    .map_or("-".into(), |v| format!("{v:.4}")),
-                summary
-                    .shortcut_mean_ratio
-                    .map_or("-".into(), |v| format!("{v:.4}")),
-                summary
-                    .shortcut_worst_ratio
-                    .map_or("-".into(), |v| format!("{v:.4}")),
-                summary
-                    .route_mean_ratio
-                    .map_or("-".into(), |v| format!("{v:.4}")),
-                summary
-                    .route_worst_ratio
-                    .map_or("-".into(), |v| format!("{v:.4}")),
+                ratio(summary.mean_ratio),
+                ratio(summary.worst_ratio),
+                ratio(summary.shortcut_mean_ratio),
+                ratio(summary.shortcut_worst_ratio),
+                ratio(summary.route_mean_ratio),
+                ratio(summary.route_worst_ratio),
                 summary.mean_seconds,
                 summary
                     .kept_mean_seconds
@@ -467,13 +457,26 @@ fn main() -> Result<()> {
                     )),
             );
             if let Some(path) = json {
-                let text = serde_json::to_string_pretty(
-                    &serde_json::json!({ "summary": summary, "scenarios": rows }),
-                )?;
-                std::fs::write(&path, text + "\n")
-                    .with_context(|| format!("writing {}", path.display()))?;
+                write_results(&path, &summary, &rows)?;
             }
         }
     }
     Ok(())
+}
+
+/// A length ratio as the summary lines print it (`-` for none).
+fn ratio(v: Option<f64>) -> String {
+    v.map_or("-".into(), |v| format!("{v:.4}"))
+}
+
+/// A run's results as `--json` writes them: its summary and one row per scenario.
+fn write_results(
+    path: &std::path::Path,
+    summary: &impl Serialize,
+    rows: &impl Serialize,
+) -> Result<()> {
+    let text = serde_json::to_string_pretty(
+        &serde_json::json!({ "summary": summary, "scenarios": rows }),
+    )?;
+    std::fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))
 }
