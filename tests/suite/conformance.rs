@@ -185,8 +185,27 @@ fn the_rclpy_planner_template_plans_as_the_wavefront_bit_for_bit() {
         .stdout(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    serde_json::to_writer(child.stdin.take().unwrap(), &cases).unwrap();
-    let out = child.wait_with_output().unwrap();
+    // Fed and awaited on a thread of its own, so that a template that hangs fails the
+    // test after a bounded wait instead of holding it.
+    let (pid, input) = (child.id(), serde_json::to_vec(&cases).unwrap());
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        use std::io::Write;
+        let mut stdin = child.stdin.take().unwrap();
+        let fed = stdin.write_all(&input);
+        drop(stdin);
+        tx.send((fed, child.wait_with_output())).ok();
+    });
+    let limit = Duration::from_secs(120);
+    let Ok((fed, out)) = rx.recv_timeout(limit) else {
+        std::process::Command::new("kill")
+            .args(["-KILL", &pid.to_string()])
+            .status()
+            .ok();
+        panic!("the template answered no case within {limit:?}");
+    };
+    fed.expect("the cases reach the template");
+    let out = out.expect("the template's output");
     assert!(out.status.success());
     let got: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
     for (i, (g, w)) in got.iter().zip(&want).enumerate() {
